@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(Refinery VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Task and motion planning by plan refinement with learned proposal distributions")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(REFINERY_WERROR "Treat warnings in Refinery's own code as errors (CI builds)" OFF)
+option(REFINERY_BUILD_TESTS "Build the test suite" ON)
+option(REFINERY_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
+option(REFINERY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# The executable lands in build/bin, the plugins in build/lib/refinery/plugins: the
+# loader looks in ../lib/refinery/plugins relative to the executable, so the build tree
+# and an installed prefix have the same shape and need no environment variable.
+include(GNUInstallDirs)
+set(REFINERY_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/refinery/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(REFINERY_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${REFINERY_PLUGIN_SUBDIR}")
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake" "${PROJECT_SOURCE_DIR}/sdk/cmake")
+include(RefineryDependencies)
+include(RefineryWarnings)
+include(RefineryPlugin)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(REFINERY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(sdk)
+add_subdirectory(plugins)
+
+if(REFINERY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

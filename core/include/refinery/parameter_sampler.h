@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// ParameterSampler: proposes values for one type of continuous plan parameter (a grasp
+/// pose, a putdown pose, a base pose). LearnableSampler adds the policy-gradient hooks.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "refinery/geometry.h"
+#include "refinery/rng.h"
+
+namespace refinery {
+
+class Scene;
+class SceneState;
+
+/// An axis-aligned box in the parameter's own coordinates.
+struct Bounds {
+  Eigen::VectorXd lower;
+  Eigen::VectorXd upper;
+  int dimension() const { return static_cast<int>(lower.size()); }
+  bool contains(const Eigen::VectorXd& x) const;
+};
+
+/// A sampled value, in the parameter's coordinates (inside its Bounds).
+struct ParameterValue {
+  Eigen::VectorXd values;
+};
+
+/// Everything a sampler may look at when it proposes a value.
+struct SampleContext {
+  std::string parameter;  ///< the symbolic pose reference, e.g. "gp_can1"
+  std::string type;       ///< the parameter type, e.g. "grasp_pose_left"; one sampler per type
+  std::string target;     ///< the object or location the parameter refers to, e.g. "can1"
+  Bounds bounds;          ///< where values may lie
+  Pose frame = Pose::Identity();  ///< world pose of the frame the bounds are expressed in
+  const Scene* scene = nullptr;         ///< may be null (unit tests)
+  const SceneState* state = nullptr;    ///< may be null (unit tests)
+};
+
+/// Thread-safety: one instance serves one thread.
+class ParameterSampler {
+ public:
+  ParameterSampler() = default;
+  ParameterSampler(const ParameterSampler&) = delete;
+  ParameterSampler& operator=(const ParameterSampler&) = delete;
+  virtual ~ParameterSampler();
+
+  /// A value inside context.bounds. Deterministic given the context and the Rng's state.
+  virtual ParameterValue sample(const SampleContext& context, Rng& rng) = 0;
+
+  /// Whether enumerate() lists a finite set of values (needed by backtracking refinement).
+  virtual bool canEnumerate() const { return false; }
+  /// The discrete values, in the order backtracking tries them. Throws PluginError when
+  /// canEnumerate() is false.
+  virtual std::vector<ParameterValue> enumerate(const SampleContext& context) const;
+};
+
+/// A sampler whose distribution is trained by policy gradient (PAPER.md, Section V).
+class LearnableSampler : public ParameterSampler {
+ public:
+  ~LearnableSampler() override;
+
+  /// The reward earned by the most recent sample of this sampler.
+  virtual void observe(double reward) = 0;
+  /// Ends an episode: one gradient step from the samples and rewards since the last one.
+  virtual void update() = 0;
+  /// The weights as YAML (features, theta); load() checks them against the configuration
+  /// and throws ConfigError naming `source` and what differs.
+  virtual YAML::Node save() const = 0;
+  virtual void load(const YAML::Node& weights, const std::string& source) = 0;
+};
+
+}  // namespace refinery

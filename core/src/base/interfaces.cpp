@@ -1,0 +1,64 @@
+// Out-of-line destructors and the small helpers of the plugin interfaces: anchoring the
+// vtables in core keeps dynamic_cast and exception matching working across plugins.
+#include <algorithm>
+
+#include "refinery/collision_world.h"
+#include "refinery/error.h"
+#include "refinery/motion_planner.h"
+#include "refinery/parameter_sampler.h"
+#include "refinery/task_planner.h"
+
+namespace refinery {
+
+TaskPlanner::~TaskPlanner() = default;
+MotionPlanner::~MotionPlanner() = default;
+CollisionWorld::~CollisionWorld() = default;
+ParameterSampler::~ParameterSampler() = default;
+LearnableSampler::~LearnableSampler() = default;
+
+std::vector<ParameterValue> ParameterSampler::enumerate(const SampleContext& context) const {
+  throw PluginError("sampler for parameter type '" + context.type +
+                    "' cannot enumerate its values (backtracking refinement needs a sampler "
+                    "that can, e.g. the baseline samplers)");
+}
+
+bool Bounds::contains(const Eigen::VectorXd& x) const {
+  if (x.size() != lower.size()) return false;
+  return (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all();
+}
+
+bool CollisionReport::involves(const std::string& body) const {
+  return std::any_of(contacts.begin(), contacts.end(), [&](const Contact& c) {
+    return c.body_a == body || c.body_b == body;
+  });
+}
+
+std::string PlanStep::toString() const {
+  std::string out = "(" + action;
+  for (const auto& argument : arguments) out += " " + argument;
+  return out + ")";
+}
+
+const char* toString(TaskPlanStatus status) {
+  switch (status) {
+    case TaskPlanStatus::Solved: return "solved";
+    case TaskPlanStatus::Unsolvable: return "unsolvable";
+    case TaskPlanStatus::Timeout: return "timeout";
+    case TaskPlanStatus::Error: return "error";
+  }
+  return "unknown";
+}
+
+const char* toString(MotionStatus status) {
+  switch (status) {
+    case MotionStatus::Solved: return "solved";
+    case MotionStatus::NoSolution: return "no_solution";
+    case MotionStatus::Timeout: return "timeout";
+    case MotionStatus::InvalidStart: return "invalid_start";
+    case MotionStatus::InvalidGoal: return "invalid_goal";
+    case MotionStatus::Error: return "error";
+  }
+  return "unknown";
+}
+
+}  // namespace refinery

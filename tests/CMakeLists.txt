@@ -1,0 +1,31 @@
+# GoogleTest suites, one folder per area (tests/<area>/CMakeLists.txt), run by ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that read ../shared (real robots, IPC benchmarks) find it through this variable;
+# .ci/run sets it. Without it they skip with a message.
+set(REFINERY_SHARED_DATA "$ENV{REFINERY_SHARED_DATA}" CACHE PATH "Folder with shared test data (robots/, pddl/)")
+
+# refinery_add_test(NAME SOURCES src... [LINK_LIBRARIES lib...])
+function(refinery_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK_LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE refinery::core GTest::gtest GTest::gtest_main ${ARG_LINK_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE
+    REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    REFINERY_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    REFINERY_PLUGIN_DIR="${REFINERY_PLUGIN_OUTPUT_DIR}"
+    REFINERY_CLI="$<TARGET_FILE:refinery>")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  refinery_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "REFINERY_SHARED_DATA=${REFINERY_SHARED_DATA}")
+endfunction()
+
+file(GLOB test_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+list(SORT test_dirs)
+foreach(dir IN LISTS test_dirs)
+  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory("${dir}")
+  endif()
+endforeach()

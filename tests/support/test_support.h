@@ -1,0 +1,35 @@
+#pragma once
+// Helpers shared by the test suites.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace refinery::test {
+
+/// The source tree (for examples/ and tests/ data files).
+inline std::filesystem::path sourceDir() { return REFINERY_SOURCE_DIR; }
+/// The build tree.
+inline std::filesystem::path binaryDir() { return REFINERY_BINARY_DIR; }
+/// The refinery executable under test.
+inline std::filesystem::path cliPath() { return REFINERY_CLI; }
+
+/// ../shared/data as named by REFINERY_SHARED_DATA, or empty when it is not set or missing.
+inline std::filesystem::path sharedDataDir() {
+  const char* value = std::getenv("REFINERY_SHARED_DATA");
+  if (value == nullptr || *value == '\0') return {};
+  std::filesystem::path dir(value);
+  return std::filesystem::is_directory(dir) ? dir : std::filesystem::path();
+}
+
+}  // namespace refinery::test
+
+/// Skips the current test, with a message, when the shared test data is absent.
+#define REFINERY_REQUIRE_SHARED_DATA()                                                    \
+  do {                                                                                    \
+    if (::refinery::test::sharedDataDir().empty())                                        \
+      GTEST_SKIP() << "REFINERY_SHARED_DATA is not set (point it at ../shared/data to run " \
+                      "the tests on real robots and IPC benchmarks)";                     \
+  } while (0)
