@@ -10,7 +10,10 @@ set(REFINERY_SHARED_DATA "$ENV{REFINERY_SHARED_DATA}" CACHE PATH "Folder with sh
 function(refinery_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK_LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE refinery::core GTest::gtest GTest::gtest_main ${ARG_LINK_LIBRARIES})
+  target_link_libraries(${name} PRIVATE refinery::core GTest::gtest GTest::gtest_main
+    nlohmann_json::nlohmann_json ${ARG_LINK_LIBRARIES})
+  # Both spellings work: #include "test_support.h" and #include "support/test_support.h".
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}" "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support")
   target_compile_definitions(${name} PRIVATE
     REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     REFINERY_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -21,12 +21,18 @@ function(refinery_add_plugin name)
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "refinery_add_plugin(${name}): SOURCES is empty")
   endif()
-  add_library(${name} MODULE ${ARG_SOURCES} "${REFINERY_SDK_ABI_SOURCE}")
-  target_link_libraries(${name} PRIVATE refinery::sdk ${ARG_LINK_LIBRARIES})
+  set(abi_source "${REFINERY_SDK_ABI_SOURCE}")
   if(DEFINED ARG_ABI_VERSION)
-    set_source_files_properties("${REFINERY_SDK_ABI_SOURCE}" TARGET_DIRECTORY ${name}
-      PROPERTIES COMPILE_DEFINITIONS "REFINERY_PLUGIN_ABI_OVERRIDE=${ARG_ABI_VERSION}")
+    # A per-target wrapper, so the override cannot leak into other plugins of this folder.
+    set(abi_source "${CMAKE_CURRENT_BINARY_DIR}/${name}_plugin_abi.cpp")
+    file(WRITE "${abi_source}"
+      "#define REFINERY_PLUGIN_ABI_OVERRIDE ${ARG_ABI_VERSION}\n#include \"${REFINERY_SDK_ABI_SOURCE}\"\n")
   endif()
+  add_library(${name} MODULE ${ARG_SOURCES} "${abi_source}")
+  target_link_libraries(${name} PRIVATE refinery::sdk ${ARG_LINK_LIBRARIES})
+  # GCC marks template statics (e.g. Boost's error categories) STB_GNU_UNIQUE, which makes a
+  # library impossible to unload; a plugin must be released with its last object.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   if(ARG_OUTPUT_DIRECTORY)
     set(out "${ARG_OUTPUT_DIRECTORY}")
   elseif(DEFINED REFINERY_PLUGIN_OUTPUT_DIR AND PROJECT_NAME STREQUAL "Refinery")

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "refinery/geometry.h"
 #include "refinery/rng.h"
@@ -36,9 +36,9 @@ struct SampleContext {
   std::string type;       ///< the parameter type, e.g. "grasp_pose_left"; one sampler per type
   std::string target;     ///< the object or location the parameter refers to, e.g. "can1"
   Bounds bounds;          ///< where values may lie
-  Pose frame = Pose::Identity();  ///< world pose of the frame the bounds are expressed in
-  const Scene* scene = nullptr;         ///< may be null (unit tests)
-  const SceneState* state = nullptr;    ///< may be null (unit tests)
+  Pose frame = Pose::Identity();      ///< world pose of the frame the bounds are expressed in
+  const Scene* scene = nullptr;       ///< may be null (unit tests)
+  const SceneState* state = nullptr;  ///< may be null (unit tests)
 };
 
 /// Thread-safety: one instance serves one thread.

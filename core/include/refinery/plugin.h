@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "refinery/plugin_context.h"
+#include "refinery/version.h"
 
 namespace refinery {
 
@@ -33,8 +34,10 @@ class PluginFactoryBase {
   virtual std::string description() const { return {}; }
 };
 
-/// A factory of one interface. create() validates `config` (the plugin's YAML mapping,
-/// without the `plugin:` key): an unknown key is a ConfigError listing the valid keys.
+/// A factory of one interface. create() validates `config` (the plugin's YAML mapping as
+/// written, `plugin:` key included, so that its marks still give line numbers): an unknown
+/// key is a ConfigError listing the valid keys. refinery::ConfigReader (config.h) does
+/// the bookkeeping.
 template <class Interface>
 class PluginFactory : public PluginFactoryBase {
  public:

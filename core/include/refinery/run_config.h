@@ -1,0 +1,88 @@
+#pragma once
+/// @file
+/// RunConfig: one YAML file that describes a run (DESIGN.md, "Config"). Relative paths
+/// resolve against the file's folder; every key is checked, and an unknown one is an error
+/// naming its line and the valid keys.
+///
+///   robot: ../models/pr2_lite/pr2_lite.urdf
+///   domain: ../domains/pick_place.pddl
+///   problem: {scenario: obstructed_pick_place, obstructions: 2, seed: 7}   # or {scene: FILE}
+///   seed: 1
+///   plugin_paths: [../../build/lib/refinery/plugins]
+///   plugins:
+///     task_planner:    {plugin: ff}
+///     motion_planner:  {plugin: ompl, planner: RRTConnect, time_limit: 0.2}
+///     collision_world: {plugin: bullet}
+///     samplers:
+///       grasp_pose:   {plugin: uniform}
+///   refinement: {algorithm: randomized, max_iterations: 100, max_replans: 5, time_limit: 60}
+///   training:   {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05}
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "refinery/plugin.h"
+#include "refinery/plugin_context.h"
+
+namespace refinery {
+
+/// One `{plugin: NAME, ...settings}` entry of the config.
+struct PluginSpec {
+  std::string plugin;    ///< the registered plugin name
+  YAML::Node settings;   ///< the whole mapping as written (`plugin:` included)
+  std::string key_path;  ///< e.g. "plugins.samplers.grasp_pose"
+  PluginInterface interface = PluginInterface::Sampler;
+};
+
+/// Where the problem comes from: a scenario generator or a scene file.
+struct ProblemSpec {
+  std::string scenario;         ///< generator name ("" when a scene file is given)
+  std::filesystem::path scene;  ///< scene file ("" when a scenario is given)
+  YAML::Node settings;          ///< the whole `problem:` mapping, for the generator
+};
+
+struct RefinementSettings {
+  std::string algorithm = "randomized";  ///< randomized | backtracking
+  int max_iterations = 100;              ///< Algorithm 1's N (resamples per refinement)
+  int max_replans = 5;                   ///< task plans tried after the first
+  double time_limit_s = 60.0;            ///< whole run
+};
+
+struct TrainingSettings {
+  int problems = 20;             ///< N
+  int samples_per_problem = 16;  ///< L
+  int episode_length = 4;        ///< epsilon
+  double step_size = 0.05;       ///< alpha
+};
+
+struct RunConfig {
+  std::filesystem::path file;  ///< the config file itself
+  std::filesystem::path dir;   ///< its folder (relative paths resolve here)
+  std::filesystem::path robot;
+  std::filesystem::path domain;
+  ProblemSpec problem;
+  std::uint64_t seed = 1;
+  std::vector<std::filesystem::path> plugin_paths;
+  std::optional<PluginSpec> task_planner;
+  std::optional<PluginSpec> motion_planner;
+  std::optional<PluginSpec> collision_world;
+  std::map<std::string, PluginSpec> samplers;  ///< by parameter type
+  RefinementSettings refinement;
+  TrainingSettings training;
+
+  /// Reads and checks a config file. Throws ConfigError naming file, line and key.
+  static RunConfig load(const std::filesystem::path& file);
+  /// Every plugin the config names, in a fixed order (task planner, motion planner,
+  /// collision world, samplers by type).
+  std::vector<PluginSpec> pluginSpecs() const;
+  /// The PluginContext for one of its plugins.
+  PluginContext contextFor(const PluginSpec& spec) const;
+};
+
+}  // namespace refinery

@@ -1,0 +1,138 @@
+#include "refinery/run_config.h"
+
+#include "refinery/config.h"
+#include "refinery/error.h"
+
+namespace refinery {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+PluginSpec readPluginSpec(ConfigReader& parent, const std::string& key, PluginInterface interface) {
+  ConfigReader reader = parent.childReader(key);
+  if (!reader.node().IsMap()) {
+    parent.failAt(key, "expected a mapping such as {plugin: NAME, ...settings}");
+  }
+  PluginSpec spec;
+  spec.plugin = reader.require<std::string>("plugin");
+  spec.settings = reader.node();
+  spec.key_path = reader.keyPath();
+  spec.interface = interface;
+  // The plugin's own settings are checked by its factory.
+  return spec;
+}
+
+void requireExisting(ConfigReader& reader, const std::string& key, const fs::path& path) {
+  std::error_code ec;
+  if (!path.empty() && !fs::exists(path, ec)) {
+    reader.failAt(key, "file not found: " + path.string());
+  }
+}
+
+}  // namespace
+
+RunConfig RunConfig::load(const fs::path& file) {
+  RunConfig config;
+  config.file = file;
+  config.dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  const YAML::Node root = loadYamlFile(file);
+  if (!root.IsDefined() || root.IsNull()) {
+    throw ConfigError(file.string() + ": the config is empty");
+  }
+  ConfigReader top(root, file.string(), "");
+
+  config.robot = top.getPath("robot", config.dir);
+  requireExisting(top, "robot", config.robot);
+  config.domain = top.getPath("domain", config.dir);
+  requireExisting(top, "domain", config.domain);
+  config.seed = top.get<std::uint64_t>("seed", 1);
+
+  if (top.has("problem")) {
+    ConfigReader problem = top.childReader("problem");
+    config.problem.settings = problem.node();
+    if (problem.has("scenario") == problem.has("scene")) {
+      problem.fail("give exactly one of 'scenario' (a generator) or 'scene' (a scene file)");
+    }
+    config.problem.scenario = problem.get<std::string>("scenario", "");
+    config.problem.scene = problem.getPath("scene", config.dir);
+    requireExisting(problem, "scene", config.problem.scene);
+    // A generator's own keys (obstructions, seed, ...) are checked by the generator.
+  }
+
+  for (const auto& entry : top.get<std::vector<std::string>>("plugin_paths", {})) {
+    fs::path path(entry);
+    config.plugin_paths.push_back(
+        (path.is_relative() ? config.dir / path : path).lexically_normal());
+  }
+
+  if (top.has("plugins")) {
+    ConfigReader plugins = top.childReader("plugins");
+    if (plugins.has("task_planner")) {
+      config.task_planner = readPluginSpec(plugins, "task_planner", PluginInterface::TaskPlanner);
+    }
+    if (plugins.has("motion_planner")) {
+      config.motion_planner =
+          readPluginSpec(plugins, "motion_planner", PluginInterface::MotionPlanner);
+    }
+    if (plugins.has("collision_world")) {
+      config.collision_world =
+          readPluginSpec(plugins, "collision_world", PluginInterface::CollisionWorld);
+    }
+    if (plugins.has("samplers")) {
+      ConfigReader samplers = plugins.childReader("samplers");
+      for (const auto& item : samplers.node()) {
+        const std::string type = item.first.as<std::string>();
+        config.samplers.emplace(type, readPluginSpec(samplers, type, PluginInterface::Sampler));
+      }
+      samplers.finish();
+    }
+    plugins.finish();
+  }
+
+  if (top.has("refinement")) {
+    ConfigReader refinement = top.childReader("refinement");
+    auto& r = config.refinement;
+    r.algorithm = refinement.getChoice("algorithm", r.algorithm, {"randomized", "backtracking"});
+    r.max_iterations =
+        static_cast<int>(refinement.getInt("max_iterations", r.max_iterations, 1, 1000000));
+    r.max_replans = static_cast<int>(refinement.getInt("max_replans", r.max_replans, 0, 10000));
+    r.time_limit_s = refinement.getPositive("time_limit", r.time_limit_s);
+    refinement.finish();
+  }
+
+  if (top.has("training")) {
+    ConfigReader training = top.childReader("training");
+    auto& t = config.training;
+    t.problems = static_cast<int>(training.getInt("problems", t.problems, 1, 100000));
+    t.samples_per_problem =
+        static_cast<int>(training.getInt("samples_per_problem", t.samples_per_problem, 1, 1000000));
+    t.episode_length =
+        static_cast<int>(training.getInt("episode_length", t.episode_length, 1, 1000000));
+    t.step_size = training.getPositive("step_size", t.step_size);
+    training.finish();
+  }
+
+  top.finish();
+  return config;
+}
+
+std::vector<PluginSpec> RunConfig::pluginSpecs() const {
+  std::vector<PluginSpec> specs;
+  if (task_planner) specs.push_back(*task_planner);
+  if (motion_planner) specs.push_back(*motion_planner);
+  if (collision_world) specs.push_back(*collision_world);
+  for (const auto& [type, spec] : samplers) specs.push_back(spec);
+  return specs;
+}
+
+PluginContext RunConfig::contextFor(const PluginSpec& spec) const {
+  PluginContext context;
+  context.config_dir = dir;
+  context.config_file = file.string();
+  context.key_path = spec.key_path;
+  context.seed = seed;
+  return context;
+}
+
+}  // namespace refinery
