@@ -198,3 +198,21 @@ TEST(PluginLoader, DefaultPathFindsTheBuiltPluginsWithoutEnvironment) {
 
 }  // namespace
 }  // namespace refinery
+
+namespace refinery {
+namespace {
+
+TEST(PluginLoader, MissingDependencyIsReportedWithTheDynamicLoaderMessage) {
+  PluginLoader loader = loaderFor({kRoot / "missing_dependency"});
+  EXPECT_TRUE(loader.list().empty());
+  const auto attempts = loader.attempts();
+  ASSERT_EQ(attempts.size(), 1U);
+  EXPECT_FALSE(attempts[0].accepted);
+  EXPECT_NE(attempts[0].outcome.find("libtest_dependency.so"), std::string::npos)
+      << attempts[0].outcome;
+  EXPECT_NE(attempts[0].outcome.find("cannot open shared object file"), std::string::npos)
+      << attempts[0].outcome;
+}
+
+}  // namespace
+}  // namespace refinery
