@@ -9,3 +9,24 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 # JSON output of the CLI (plugins --json, plan --json, run --json, runs.jsonl).
 find_package(nlohmann_json 3.10 REQUIRED)
+
+# Collision plugins. Bullet: Debian ships a double-precision build next to the float one;
+# its BulletConfig-float64.cmake gives include and library folders RELATIVE to
+# BULLET_ROOT_DIR, so they are made absolute here and wrapped in one imported target.
+# Double precision matches FCL and Eigen (Pose is double) and keeps thin gaps exact.
+find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake)
+if(NOT TARGET refinery::bullet)
+  add_library(refinery::bullet INTERFACE IMPORTED)
+  set(_refinery_bullet_libs "")
+  foreach(_lib IN ITEMS BulletCollision-float64 LinearMath-float64)
+    find_library(_refinery_bullet_${_lib} NAMES ${_lib} REQUIRED
+                 HINTS "${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS}")
+    list(APPEND _refinery_bullet_libs "${_refinery_bullet_${_lib}}")
+  endforeach()
+  set_target_properties(refinery::bullet PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIRS}"
+    INTERFACE_COMPILE_DEFINITIONS "BT_USE_DOUBLE_PRECISION"
+    INTERFACE_LINK_LIBRARIES "${_refinery_bullet_libs}")
+endif()
+# FCL 0.7 (target `fcl`, pulls in libccd and octomap).
+find_package(fcl 0.6 REQUIRED)

@@ -1,0 +1,324 @@
+#include "bullet_collision_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+
+#include "convex_hull.h"
+#include "refinery/error.h"
+#include "refinery/robot_model.h"
+#include "refinery/robot_state.h"
+
+namespace refinery::detail {
+
+namespace {
+
+// Bullet rounds convex shapes by a margin. Boxes and cylinders keep their outer size
+// (the margin is taken from inside), hulls are shrunk by it first: the geometry stays
+// exact on the faces and is rounded by this much at edges only.
+constexpr double kMargin = 1e-3;
+
+btTransform toBt(const Pose& pose) {
+  const Eigen::Matrix3d r = pose.linear();
+  const Eigen::Vector3d t = pose.translation();
+  return btTransform(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
+                                 r(2, 1), r(2, 2)),
+                     btVector3(t.x(), t.y(), t.z()));
+}
+
+double marginFor(double smallest_half_extent) {
+  return std::min(kMargin, 0.25 * smallest_half_extent);
+}
+
+}  // namespace
+
+struct BulletCollisionWorld::Geometry {
+  std::vector<std::unique_ptr<btCollisionShape>> owned;
+  btCollisionShape* root = nullptr;
+  /// Every convex child with its transform in the body frame (for distance()).
+  std::vector<std::pair<const btConvexShape*, btTransform>> convex;
+};
+
+class BulletCollisionWorld::Dispatcher : public btCollisionDispatcher {
+ public:
+  Dispatcher(btCollisionConfiguration* configuration, BulletCollisionWorld* owner)
+      : btCollisionDispatcher(configuration), owner_(owner) {}
+  BulletCollisionWorld* owner() const { return owner_; }
+
+ private:
+  BulletCollisionWorld* owner_;
+};
+
+namespace {
+
+std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding) {
+  std::unique_ptr<btConvexShape> out;
+  switch (shape.type) {
+    case Shape::Type::Box: {
+      const Shape s = paddedPrimitive(shape, padding);
+      const Eigen::Vector3d h = 0.5 * s.box_size;
+      out = std::make_unique<btBoxShape>(btVector3(h.x(), h.y(), h.z()));
+      out->setMargin(marginFor(h.minCoeff()));
+      break;
+    }
+    case Shape::Type::Sphere: {
+      const Shape s = paddedPrimitive(shape, padding);
+      out = std::make_unique<btSphereShape>(s.radius);
+      break;
+    }
+    case Shape::Type::Cylinder: {
+      const Shape s = paddedPrimitive(shape, padding);
+      out = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
+      out->setMargin(marginFor(std::min(s.radius, 0.5 * s.length)));
+      break;
+    }
+    case Shape::Type::Mesh: {
+      const ConvexHull hull = convexHull(*shape.mesh, padding, kMargin);
+      std::vector<btVector3> points;
+      points.reserve(hull.vertices.size());
+      for (const auto& v : hull.vertices) points.emplace_back(v.x(), v.y(), v.z());
+      auto convex = std::make_unique<btConvexHullShape>(&points[0].x(), static_cast<int>(points.size()),
+                                                        static_cast<int>(sizeof(btVector3)));
+      convex->setMargin(hull.shrink);
+      out = std::move(convex);
+      break;
+    }
+  }
+  return out;
+}
+
+std::shared_ptr<const BulletCollisionWorld::Geometry> makeGeometry(
+    const std::vector<PlacedShape>& shapes, double padding) {
+  if (shapes.empty()) return nullptr;
+  auto g = std::make_shared<BulletCollisionWorld::Geometry>();
+  for (const PlacedShape& placed : shapes) {
+    std::unique_ptr<btConvexShape> convex = makeConvex(placed.shape, padding);
+    g->convex.emplace_back(convex.get(), toBt(placed.origin));
+    g->owned.push_back(std::move(convex));
+  }
+  if (shapes.size() == 1 && shapes[0].origin.isApprox(Pose::Identity(), 0.0)) {
+    g->root = g->owned[0].get();
+  } else {
+    auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(shapes.size()));
+    for (auto& [child, transform] : g->convex)
+      compound->addChildShape(transform, const_cast<btConvexShape*>(child));
+    g->root = compound.get();
+    g->owned.push_back(std::move(compound));
+  }
+  return g;
+}
+
+}  // namespace
+
+BulletCollisionWorld::BulletCollisionWorld(std::shared_ptr<const RobotModel> robot,
+                                           const CollisionSettings& settings)
+    : table_(std::move(robot)), settings_(settings) {
+  createWorld();
+  for (std::size_t i = 0; i < table_.size(); ++i) {
+    const Body& b = table_.body(i);
+    objects_.push_back(makeObject(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0)));
+  }
+}
+
+BulletCollisionWorld::BulletCollisionWorld(const BulletCollisionWorld& other, int)
+    : CollisionWorld(), table_(other.table_), settings_(other.settings_) {
+  createWorld();
+  for (std::size_t i = 0; i < table_.size(); ++i)
+    objects_.push_back(makeObject(i, other.objects_[i].geometry));
+}
+
+BulletCollisionWorld::~BulletCollisionWorld() {
+  if (world_) {
+    for (auto& o : objects_)
+      if (o.object) world_->removeCollisionObject(o.object.get());
+  }
+  world_.reset();
+}
+
+void BulletCollisionWorld::createWorld() {
+  configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
+  dispatcher_ = std::make_unique<Dispatcher>(configuration_.get(), this);
+  dispatcher_->setNearCallback(&BulletCollisionWorld::nearCallback);
+  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  world_ = std::make_unique<btCollisionWorld>(dispatcher_.get(), broadphase_.get(),
+                                              configuration_.get());
+}
+
+BulletCollisionWorld::BodyObject BulletCollisionWorld::makeObject(
+    std::size_t id, std::shared_ptr<const Geometry> geometry) {
+  BodyObject o;
+  o.geometry = std::move(geometry);
+  if (o.geometry) {
+    o.object = std::make_unique<btCollisionObject>();
+    o.object->setCollisionShape(o.geometry->root);
+    o.object->setUserIndex(static_cast<int>(id));
+    o.object->setWorldTransform(toBt(table_.body(id).pose));
+    world_->addCollisionObject(o.object.get());
+  }
+  return o;
+}
+
+void BulletCollisionWorld::syncPose(std::size_t id) {
+  if (objects_[id].object) objects_[id].object->setWorldTransform(toBt(table_.body(id).pose));
+}
+
+void BulletCollisionWorld::reindexFrom(std::size_t id) {
+  for (std::size_t i = id; i < objects_.size(); ++i)
+    if (objects_[i].object) objects_[i].object->setUserIndex(static_cast<int>(i));
+}
+
+void BulletCollisionWorld::setRobotState(const RobotState& state) {
+  table_.setRobotState(state);
+  for (std::size_t i = 0; i < table_.size(); ++i) {
+    const Body& b = table_.body(i);
+    if (b.isLink() || b.attached_link >= 0) syncPose(i);
+  }
+}
+
+void BulletCollisionWorld::addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
+                                     const Pose& pose) {
+  validateShapes(name, shapes);
+  auto geometry = makeGeometry(shapes, 0.0);  // before the table changes: may throw
+  const std::size_t id = table_.addObject(name, shapes, pose);
+  objects_.push_back(makeObject(id, std::move(geometry)));
+}
+
+void BulletCollisionWorld::removeObject(const std::string& name) {
+  const std::size_t id = table_.removeObject(name);
+  if (objects_[id].object) world_->removeCollisionObject(objects_[id].object.get());
+  objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(id));
+  reindexFrom(id);
+}
+
+bool BulletCollisionWorld::hasObject(const std::string& name) const {
+  const int id = table_.find(name);
+  return id >= 0 && !table_.body(static_cast<std::size_t>(id)).isLink();
+}
+
+void BulletCollisionWorld::setObjectPose(const std::string& name, const Pose& pose) {
+  syncPose(table_.setObjectPose(name, pose));
+}
+
+Pose BulletCollisionWorld::objectPose(const std::string& name) const {
+  const std::size_t id = table_.require(name, "objectPose");
+  if (table_.body(id).isLink()) throw Error("objectPose: '" + name + "' is a robot link");
+  return table_.body(id).pose;
+}
+
+void BulletCollisionWorld::attachObject(const std::string& object, const std::string& link,
+                                        const Pose& link_T_object) {
+  syncPose(table_.attach(object, link, link_T_object));
+}
+
+void BulletCollisionWorld::detachObject(const std::string& object) {
+  syncPose(table_.detach(object));
+}
+
+void BulletCollisionWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,
+                                               bool allowed) {
+  table_.setAllowed(body_a, body_b, allowed);
+}
+
+void BulletCollisionWorld::nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                                        const btDispatcherInfo& info) {
+  static_cast<Dispatcher&>(dispatcher).owner()->processPair(pair, dispatcher, info);
+}
+
+void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                                       const btDispatcherInfo& info) {
+  if (found_ && report_ == nullptr) return;  // the verdict is known; skip the rest
+  auto* o0 = static_cast<btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  auto* o1 = static_cast<btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  const auto a = static_cast<std::size_t>(o0->getUserIndex());
+  const auto b = static_cast<std::size_t>(o1->getUserIndex());
+  if (!table_.checked(a, b) || !dispatcher.needsCollision(o0, o1)) return;
+
+  btCollisionObjectWrapper w0(nullptr, o0->getCollisionShape(), o0, o0->getWorldTransform(), -1, -1);
+  btCollisionObjectWrapper w1(nullptr, o1->getCollisionShape(), o1, o1->getWorldTransform(), -1, -1);
+  if (!pair.m_algorithm)
+    pair.m_algorithm = dispatcher.findAlgorithm(&w0, &w1, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+  if (!pair.m_algorithm) return;
+  // Manifolds are persistent in Bullet (made for simulation): points of an earlier query
+  // would survive into this one. Each query here is independent, so start empty.
+  manifolds_.resize(0);
+  pair.m_algorithm->getAllContactManifolds(manifolds_);
+  for (int i = 0; i < manifolds_.size(); ++i) manifolds_[i]->clearManifold();
+  btManifoldResult result(&w0, &w1);
+  pair.m_algorithm->processCollision(&w0, &w1, info, &result);
+
+  manifolds_.resize(0);
+  pair.m_algorithm->getAllContactManifolds(manifolds_);
+  double deepest = 0.0;
+  btVector3 point(0, 0, 0);
+  bool touching = false;
+  for (int i = 0; i < manifolds_.size(); ++i) {
+    const btPersistentManifold* m = manifolds_[i];
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& p = m->getContactPoint(k);
+      const double depth = -p.getDistance();
+      if (depth > settings_.penetration_tolerance && (!touching || depth > deepest)) {
+        touching = true;
+        deepest = depth;
+        point = p.getPositionWorldOnB();
+      }
+    }
+  }
+  if (!touching) return;
+  found_ = true;
+  if (report_ != nullptr) {
+    auto names = BodyTable::orderedPair(table_.body(a).name, table_.body(b).name);
+    Contact c;
+    c.body_a = std::move(names.first);
+    c.body_b = std::move(names.second);
+    c.depth = deepest;
+    c.point = Eigen::Vector3d(point.x(), point.y(), point.z());
+    report_->contacts.push_back(std::move(c));
+  }
+}
+
+bool BulletCollisionWorld::inCollision(CollisionReport* report) {
+  report_ = report;
+  found_ = false;
+  if (report_ != nullptr) report_->clear();
+  world_->performDiscreteCollisionDetection();
+  if (report_ != nullptr) {
+    std::sort(report_->contacts.begin(), report_->contacts.end(), [](const Contact& x, const Contact& y) {
+      return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
+    });
+  }
+  report_ = nullptr;
+  return found_;
+}
+
+double BulletCollisionWorld::distance(const std::string& body_a, const std::string& body_b) {
+  const std::size_t a = table_.require(body_a, "distance");
+  const std::size_t b = table_.require(body_b, "distance");
+  double best = std::numeric_limits<double>::infinity();
+  if (a == b || !objects_[a].geometry || !objects_[b].geometry) return best;
+  const btTransform ta = toBt(table_.body(a).pose);
+  const btTransform tb = toBt(table_.body(b).pose);
+  for (const auto& [sa, la] : objects_[a].geometry->convex) {
+    for (const auto& [sb, lb] : objects_[b].geometry->convex) {
+      btGjkEpaSolver2::sResults r;
+      const btTransform wa = ta * la;
+      const btTransform wb = tb * lb;
+      const btVector3 guess = wb.getOrigin() - wa.getOrigin();
+      // GJK/EPA run on the shapes without their margins (a sphere is a point with a margin
+      // of its radius); the margins are taken off afterwards.
+      double d = 0.0;
+      if (btGjkEpaSolver2::SignedDistance(sa, wa, sb, wb, guess, r))
+        d = r.distance - sa->getMargin() - sb->getMargin();
+      best = std::min(best, d);
+    }
+  }
+  return best;
+}
+
+std::unique_ptr<CollisionWorld> BulletCollisionWorld::clone() const {
+  return std::unique_ptr<CollisionWorld>(new BulletCollisionWorld(*this, 0));
+}
+
+}  // namespace refinery::detail

@@ -1,0 +1,77 @@
+#pragma once
+// BulletCollisionWorld: a CollisionWorld on Bullet's btCollisionWorld. One
+// btCollisionObject per body (a btCompoundShape when a body has several shapes or an
+// offset one), a btDbvtBroadphase, and a near callback that skips the pairs the BodyTable
+// does not check before any narrowphase runs. Boxes, spheres and cylinders are native
+// Bullet shapes; meshes are convex hulls (btConvexHullShape).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <btBulletCollisionCommon.h>
+
+#include "body_table.h"
+#include "collision_settings.h"
+#include "refinery/collision_world.h"
+
+namespace refinery::detail {
+
+class BulletCollisionWorld final : public CollisionWorld {
+ public:
+  BulletCollisionWorld(std::shared_ptr<const RobotModel> robot, const CollisionSettings& settings);
+  ~BulletCollisionWorld() override;
+
+  void setRobotState(const RobotState& state) override;
+  void addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
+                 const Pose& pose) override;
+  void removeObject(const std::string& name) override;
+  bool hasObject(const std::string& name) const override;
+  void setObjectPose(const std::string& name, const Pose& pose) override;
+  Pose objectPose(const std::string& name) const override;
+  void attachObject(const std::string& object, const std::string& link,
+                    const Pose& link_T_object) override;
+  void detachObject(const std::string& object) override;
+  void setCollisionAllowed(const std::string& body_a, const std::string& body_b,
+                           bool allowed) override;
+  bool inCollision(CollisionReport* report = nullptr) override;
+  double distance(const std::string& body_a, const std::string& body_b) override;
+  std::unique_ptr<CollisionWorld> clone() const override;
+
+  /// Immutable Bullet shapes of one body, shared between clones.
+  struct Geometry;
+
+ private:
+  class Dispatcher;
+  struct BodyObject {
+    std::shared_ptr<const Geometry> geometry;
+    std::unique_ptr<btCollisionObject> object;  // null for a body without shapes
+  };
+
+  BulletCollisionWorld(const BulletCollisionWorld& other, int /*clone tag*/);
+  void createWorld();
+  BodyObject makeObject(std::size_t id, std::shared_ptr<const Geometry> geometry);
+  void syncPose(std::size_t id);
+  void reindexFrom(std::size_t id);
+  static void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                           const btDispatcherInfo& info);
+  void processPair(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                   const btDispatcherInfo& info);
+
+  BodyTable table_;
+  CollisionSettings settings_;
+  // Declaration order matters: the world is destroyed first, while the objects, the
+  // broadphase and the dispatcher it refers to still exist.
+  std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
+  std::unique_ptr<Dispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::vector<BodyObject> objects_;  // parallel to table_.bodies()
+  std::unique_ptr<btCollisionWorld> world_;
+
+  // Per-query state, kept to avoid allocations in the loop.
+  CollisionReport* report_ = nullptr;
+  bool found_ = false;
+  btManifoldArray manifolds_;
+};
+
+}  // namespace refinery::detail

@@ -1,0 +1,33 @@
+#pragma once
+// The YAML settings both collision plugins accept, validated strictly (unknown key ->
+// ConfigError listing the valid keys, naming file:line and the key path).
+//
+//   padding: 0.0                 # metres added around every ROBOT LINK shape (>= 0)
+//   penetration_tolerance: 1e-5  # contacts shallower than this (metres) do not count, so
+//                                # objects resting on a surface are not "in collision"
+//   mesh_as: convex_hull         # how meshes collide; "convex_hull" (both plugins) or
+//                                # "mesh" (FCL only: the triangle surface, BVHModel<OBBRSS>)
+
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "refinery/plugin_context.h"
+
+namespace refinery::detail {
+
+enum class MeshMode { ConvexHull, Mesh };
+
+struct CollisionSettings {
+  double padding = 0.0;
+  double penetration_tolerance = 1e-5;
+  MeshMode mesh_as = MeshMode::ConvexHull;
+};
+
+/// `plugin` names the plugin in messages; `mesh_modes` lists the mesh_as values it supports.
+CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginContext& context,
+                                         const std::string& plugin,
+                                         const std::vector<std::string>& mesh_modes);
+
+}  // namespace refinery::detail

@@ -1,0 +1,262 @@
+#include "fcl_collision_world.h"
+
+#include <algorithm>
+#include <limits>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include "convex_hull.h"
+#include "refinery/error.h"
+#include "refinery/robot_state.h"
+
+namespace refinery::detail {
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> makeConvex(const ConvexHull& hull) {
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
+  auto faces = std::make_shared<std::vector<int>>();
+  for (const auto& face : hull.faces) {
+    faces->push_back(static_cast<int>(face.size()));
+    faces->insert(faces->end(), face.begin(), face.end());
+  }
+  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.faces.size()), faces);
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> makeBvh(const TriangleMesh& mesh) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    triangles.emplace_back(static_cast<std::size_t>(t.x()), static_cast<std::size_t>(t.y()),
+                           static_cast<std::size_t>(t.z()));
+  model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+  model->addSubModel(vertices, triangles);
+  model->endModel();
+  return model;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> makePart(const Shape& shape, double padding, MeshMode mode) {
+  std::shared_ptr<fcl::CollisionGeometryd> g;
+  const Shape s = paddedPrimitive(shape, padding);
+  switch (shape.type) {
+    case Shape::Type::Box:
+      g = std::make_shared<fcl::Boxd>(s.box_size.x(), s.box_size.y(), s.box_size.z());
+      break;
+    case Shape::Type::Sphere: g = std::make_shared<fcl::Sphered>(s.radius); break;
+    case Shape::Type::Cylinder: g = std::make_shared<fcl::Cylinderd>(s.radius, s.length); break;
+    case Shape::Type::Mesh:
+      g = mode == MeshMode::Mesh ? makeBvh(*shape.mesh) : makeConvex(convexHull(*shape.mesh, padding));
+      break;
+  }
+  g->computeLocalAABB();
+  return g;
+}
+
+std::shared_ptr<const FclCollisionWorld::Geometry> makeGeometry(const std::vector<PlacedShape>& shapes,
+                                                                double padding, MeshMode mode) {
+  if (shapes.empty()) return nullptr;
+  auto g = std::make_shared<FclCollisionWorld::Geometry>();
+  for (const PlacedShape& placed : shapes)
+    g->push_back(FclCollisionWorld::Part{makePart(placed.shape, padding, mode), placed.origin});
+  return g;
+}
+
+}  // namespace
+
+FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
+                                     const CollisionSettings& settings)
+    : table_(std::move(robot)), settings_(settings) {
+  request_.num_max_contacts = 4;
+  request_.enable_contact = true;  // the depth decides against penetration_tolerance
+  for (std::size_t i = 0; i < table_.size(); ++i) {
+    const Body& b = table_.body(i);
+    objects_.push_back(
+        makeObjects(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0, settings_.mesh_as)));
+  }
+}
+
+FclCollisionWorld::~FclCollisionWorld() = default;
+
+FclCollisionWorld::BodyObjects FclCollisionWorld::makeObjects(std::size_t id,
+                                                              std::shared_ptr<const Geometry> geometry) {
+  BodyObjects out;
+  out.geometry = std::move(geometry);
+  if (!out.geometry) return out;
+  for (const Part& part : *out.geometry) {
+    auto s = std::make_unique<ShapeObject>();
+    s->object = std::make_unique<fcl::CollisionObjectd>(part.geometry);
+    s->origin = part.origin;
+    s->body = id;
+    s->object->setUserData(s.get());
+    s->object->setTransform(table_.body(id).pose * part.origin);
+    s->object->computeAABB();
+    manager_.registerObject(s->object.get());
+    out.shapes.push_back(std::move(s));
+  }
+  manager_dirty_ = true;
+  return out;
+}
+
+void FclCollisionWorld::syncPose(std::size_t id) {
+  const Pose& pose = table_.body(id).pose;
+  for (auto& s : objects_[id].shapes) {
+    s->object->setTransform(pose * s->origin);
+    s->object->computeAABB();
+    manager_dirty_ = true;
+  }
+}
+
+void FclCollisionWorld::setRobotState(const RobotState& state) {
+  table_.setRobotState(state);
+  for (std::size_t i = 0; i < table_.size(); ++i) {
+    const Body& b = table_.body(i);
+    if (b.isLink() || b.attached_link >= 0) syncPose(i);
+  }
+}
+
+void FclCollisionWorld::addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
+                                  const Pose& pose) {
+  validateShapes(name, shapes);
+  auto geometry = makeGeometry(shapes, 0.0, settings_.mesh_as);  // may throw: table unchanged
+  const std::size_t id = table_.addObject(name, shapes, pose);
+  objects_.push_back(makeObjects(id, std::move(geometry)));
+}
+
+void FclCollisionWorld::removeObject(const std::string& name) {
+  const std::size_t id = table_.removeObject(name);
+  for (auto& s : objects_[id].shapes) manager_.unregisterObject(s->object.get());
+  objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(id));
+  for (std::size_t i = id; i < objects_.size(); ++i)
+    for (auto& s : objects_[i].shapes) s->body = i;
+  manager_dirty_ = true;
+}
+
+bool FclCollisionWorld::hasObject(const std::string& name) const {
+  const int id = table_.find(name);
+  return id >= 0 && !table_.body(static_cast<std::size_t>(id)).isLink();
+}
+
+void FclCollisionWorld::setObjectPose(const std::string& name, const Pose& pose) {
+  syncPose(table_.setObjectPose(name, pose));
+}
+
+Pose FclCollisionWorld::objectPose(const std::string& name) const {
+  const std::size_t id = table_.require(name, "objectPose");
+  if (table_.body(id).isLink()) throw Error("objectPose: '" + name + "' is a robot link");
+  return table_.body(id).pose;
+}
+
+void FclCollisionWorld::attachObject(const std::string& object, const std::string& link,
+                                     const Pose& link_T_object) {
+  syncPose(table_.attach(object, link, link_T_object));
+}
+
+void FclCollisionWorld::detachObject(const std::string& object) { syncPose(table_.detach(object)); }
+
+void FclCollisionWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,
+                                            bool allowed) {
+  table_.setAllowed(body_a, body_b, allowed);
+}
+
+bool FclCollisionWorld::collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2,
+                                        void* data) {
+  return static_cast<FclCollisionWorld*>(data)->onPair(o1, o2);
+}
+
+bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2) {
+  const std::size_t a = static_cast<const ShapeObject*>(o1->getUserData())->body;
+  const std::size_t b = static_cast<const ShapeObject*>(o2->getUserData())->body;
+  if (a == b || !table_.checked(a, b)) return false;
+  const std::pair<std::size_t, std::size_t> key(std::min(a, b), std::max(a, b));
+  if (report_ != nullptr &&
+      std::find(reported_.begin(), reported_.end(), key) != reported_.end())
+    return false;  // this pair of bodies is already in the report (another shape pair)
+  result_.clear();
+  fcl::collide(o1, o2, request_, result_);
+  if (!result_.isCollision()) return false;
+  double deepest = -1.0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < result_.numContacts(); ++i) {
+    const auto& c = result_.getContact(i);
+    if (c.penetration_depth > deepest) {
+      deepest = c.penetration_depth;
+      point = c.pos;
+    }
+  }
+  if (deepest <= settings_.penetration_tolerance) return false;
+  found_ = true;
+  if (report_ == nullptr) return true;  // the verdict is known: stop the broadphase
+  reported_.push_back(key);
+  auto names = BodyTable::orderedPair(table_.body(a).name, table_.body(b).name);
+  Contact contact;
+  contact.body_a = std::move(names.first);
+  contact.body_b = std::move(names.second);
+  contact.depth = deepest;
+  contact.point = point;
+  report_->contacts.push_back(std::move(contact));
+  return false;
+}
+
+bool FclCollisionWorld::inCollision(CollisionReport* report) {
+  if (manager_dirty_) {
+    manager_.update();
+    manager_dirty_ = false;
+  }
+  report_ = report;
+  found_ = false;
+  reported_.clear();
+  if (report_ != nullptr) report_->clear();
+  manager_.collide(this, &FclCollisionWorld::collideCallback);
+  if (report_ != nullptr) {
+    std::sort(report_->contacts.begin(), report_->contacts.end(), [](const Contact& x, const Contact& y) {
+      return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
+    });
+  }
+  report_ = nullptr;
+  return found_;
+}
+
+double FclCollisionWorld::distance(const std::string& body_a, const std::string& body_b) {
+  const std::size_t a = table_.require(body_a, "distance");
+  const std::size_t b = table_.require(body_b, "distance");
+  double best = std::numeric_limits<double>::infinity();
+  if (a == b) return best;
+  const fcl::DistanceRequestd request(false, true);
+  fcl::CollisionRequestd penetration(1, true);
+  for (const auto& sa : objects_[a].shapes) {
+    for (const auto& sb : objects_[b].shapes) {
+      fcl::DistanceResultd result;
+      fcl::distance(sa->object.get(), sb->object.get(), request, result);
+      double d = result.min_distance;
+      if (d <= 0.0) {
+        // Touching or penetrating: FCL's signed distance is not available for every pair,
+        // the contact's penetration depth is.
+        fcl::CollisionResultd contact;
+        fcl::collide(sa->object.get(), sb->object.get(), penetration, contact);
+        d = contact.numContacts() > 0 ? -contact.getContact(0).penetration_depth : 0.0;
+      }
+      best = std::min(best, d);
+    }
+  }
+  return best;
+}
+
+std::unique_ptr<CollisionWorld> FclCollisionWorld::clone() const {
+  auto copy = std::unique_ptr<FclCollisionWorld>(new FclCollisionWorld(nullptr, settings_));
+  copy->table_ = table_;
+  copy->objects_.clear();
+  for (std::size_t i = 0; i < table_.size(); ++i)
+    copy->objects_.push_back(copy->makeObjects(i, objects_[i].geometry));
+  return copy;
+}
+
+}  // namespace refinery::detail

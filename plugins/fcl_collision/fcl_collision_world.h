@@ -1,0 +1,82 @@
+#pragma once
+// FclCollisionWorld: a CollisionWorld on FCL. One fcl::CollisionObject per shape (FCL has
+// no compound shape), all in one DynamicAABBTreeCollisionManager; the broadphase callback
+// skips pairs of the same body and pairs the BodyTable does not check before running the
+// narrowphase. Boxes, spheres and cylinders are FCL primitives; meshes are fcl::Convex
+// hulls (mesh_as: convex_hull, the same hull the Bullet plugin uses) or triangle surfaces
+// in a BVHModel<OBBRSS> (mesh_as: mesh).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/collision_request.h>
+#include <fcl/narrowphase/collision_result.h>
+
+#include "body_table.h"
+#include "collision_settings.h"
+#include "refinery/collision_world.h"
+
+namespace refinery::detail {
+
+class FclCollisionWorld final : public CollisionWorld {
+ public:
+  FclCollisionWorld(std::shared_ptr<const RobotModel> robot, const CollisionSettings& settings);
+  ~FclCollisionWorld() override;
+
+  void setRobotState(const RobotState& state) override;
+  void addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
+                 const Pose& pose) override;
+  void removeObject(const std::string& name) override;
+  bool hasObject(const std::string& name) const override;
+  void setObjectPose(const std::string& name, const Pose& pose) override;
+  Pose objectPose(const std::string& name) const override;
+  void attachObject(const std::string& object, const std::string& link,
+                    const Pose& link_T_object) override;
+  void detachObject(const std::string& object) override;
+  void setCollisionAllowed(const std::string& body_a, const std::string& body_b,
+                           bool allowed) override;
+  bool inCollision(CollisionReport* report = nullptr) override;
+  double distance(const std::string& body_a, const std::string& body_b) override;
+  std::unique_ptr<CollisionWorld> clone() const override;
+
+  /// One FCL geometry and its place in the body frame; immutable, shared between clones.
+  struct Part {
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    Pose origin;
+  };
+  using Geometry = std::vector<Part>;
+
+ private:
+  struct ShapeObject {
+    std::unique_ptr<fcl::CollisionObjectd> object;
+    Pose origin;
+    std::size_t body = 0;
+  };
+  struct BodyObjects {
+    std::shared_ptr<const Geometry> geometry;
+    std::vector<std::unique_ptr<ShapeObject>> shapes;
+  };
+
+  BodyObjects makeObjects(std::size_t id, std::shared_ptr<const Geometry> geometry);
+  void syncPose(std::size_t id);
+  static bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data);
+  bool onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2);
+
+  BodyTable table_;
+  CollisionSettings settings_;
+  std::vector<BodyObjects> objects_;  // parallel to table_.bodies()
+  fcl::DynamicAABBTreeCollisionManagerd manager_;
+  bool manager_dirty_ = true;
+
+  // Per-query state, kept to avoid allocations in the loop.
+  CollisionReport* report_ = nullptr;
+  bool found_ = false;
+  std::vector<std::pair<std::size_t, std::size_t>> reported_;
+  fcl::CollisionRequestd request_;
+  fcl::CollisionResultd result_;
+};
+
+}  // namespace refinery::detail

@@ -1,0 +1,28 @@
+// Registers the "fcl" CollisionWorld plugin. Settings (all optional):
+//   padding: 0.0                 metres added around every robot link shape
+//   penetration_tolerance: 1e-5  contacts shallower than this do not count
+//   mesh_as: convex_hull         meshes collide as their convex hull (as in "bullet"), or
+//                                "mesh": as triangle surfaces (BVHModel<OBBRSS>; no padding)
+#include "collision_settings.h"
+#include "fcl_collision_world.h"
+#include "refinery/sdk/register.h"
+
+namespace {
+
+class FclCollisionWorldFactory : public refinery::CollisionWorldFactory {
+ public:
+  std::unique_ptr<refinery::CollisionWorld> create(const std::string& /*name*/,
+                                                   const YAML::Node& config,
+                                                   const refinery::PluginContext& context) const override {
+    const auto settings =
+        refinery::detail::parseCollisionSettings(config, context, "fcl", {"convex_hull", "mesh"});
+    return std::make_unique<refinery::detail::FclCollisionWorld>(context.robot, settings);
+  }
+  std::string description() const override {
+    return "FCL 0.7 (dynamic AABB tree): primitives native, meshes as convex hulls or BVH surfaces";
+  }
+};
+
+}  // namespace
+
+REFINERY_REGISTER_COLLISION_WORLD(FclCollisionWorldFactory, "fcl")
