@@ -1,0 +1,37 @@
+// The parts of Scene and SceneState that read the robot model.
+#include "refinery/error.h"
+#include "refinery/robot_model.h"
+#include "refinery/robot_state.h"
+#include "refinery/scene.h"
+
+namespace refinery {
+
+void Scene::applyRobotInit(RobotState& state) const {
+  const RobotModel& model = state.model();
+  for (const auto& [group, name] : robot_.group_states)
+    for (const auto& [variable, value] : model.groupState(group, name)) state.setPosition(variable, value);
+  for (const auto& [variable, value] : robot_.joints) state.setPosition(variable, value);
+  if (robot_.torso) state.setPosition(robot_.torso_joint, *robot_.torso);
+  if (robot_.base) {
+    for (const RobotJoint& joint : model.joints()) {
+      if (joint.type != JointType::Planar || joint.first_variable < 0) continue;
+      for (int k = 0; k < 3; ++k) state.setPosition(joint.first_variable + k, (*robot_.base)[k]);
+      return;
+    }
+    throw ModelError("scene " + source_.string() + ": robot.base is given but robot '" + model.name() +
+                     "' has no planar base joint");
+  }
+}
+
+Pose SceneState::worldPose(const std::string& body, const RobotState* robot) const {
+  const std::size_t i = index(body);
+  const auto& a = attachments_[i];
+  if (!a || robot == nullptr) return poses_[i];
+  const int link = robot->model().linkIndex(a->link);
+  if (link < 0)
+    throw ModelError("scene body '" + body + "' is attached to '" + a->link + "', which robot '" +
+                     robot->model().name() + "' does not have");
+  return robot->linkPose(link) * a->link_T_object;
+}
+
+}  // namespace refinery
