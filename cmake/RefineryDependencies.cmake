@@ -9,3 +9,9 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 # JSON output of the CLI (plugins --json, plan --json, run --json, runs.jsonl).
 find_package(nlohmann_json 3.10 REQUIRED)
+# Robot models: URDF (urdfdom, with console_bridge for its messages), SRDF (tinyxml2),
+# collision meshes (assimp: STL, DAE, OBJ).
+find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(assimp REQUIRED)

@@ -45,7 +45,10 @@ struct RobotJoint {
   std::optional<MimicSpec> mimic;
 };
 
-/// Limits of one variable. Continuous joints are unbounded (bounded = false).
+/// Limits of one variable. Continuous joints are unbounded (bounded = false); lower and
+/// upper then hold [-pi, pi], the range to sample them from. Planar and floating
+/// translations are unbounded with infinite lower/upper; quaternion components lie in
+/// [-1, 1].
 struct VariableLimits {
   double lower = 0.0;
   double upper = 0.0;
@@ -75,7 +78,12 @@ struct RobotLoadOptions {
   std::vector<std::filesystem::path> mesh_search_path;
   /// Skip loading meshes (faster; collision meshes then become empty bodies).
   bool load_meshes = true;
+  /// Apply the SRDF's disable_collisions. Off when generating them anew, so that a
+  /// collision world built for the model reports every non-adjacent pair.
+  bool use_srdf_disabled_collisions = true;
 };
+
+struct SrdfDocument;
 
 class RobotModel {
  public:
@@ -89,6 +97,10 @@ class RobotModel {
 
   const std::string& name() const;
   const std::filesystem::path& urdfPath() const;
+  /// The SRDF that was applied; empty when there was none.
+  const std::filesystem::path& srdfPath() const;
+  /// That SRDF's contents (an empty document when there was none).
+  const SrdfDocument& srdf() const;
   const std::vector<RobotLink>& links() const;
   const std::vector<RobotJoint>& joints() const;
   int rootLink() const;
@@ -100,6 +112,8 @@ class RobotModel {
   int variableCount() const;
   const std::vector<std::string>& variableNames() const;
   const std::vector<VariableLimits>& variableLimits() const;
+  /// The joint that owns a variable.
+  int variableJoint(int variable) const;
   /// Zero, clamped into the limits; or the SRDF group_state named "default" if any.
   Eigen::VectorXd defaultPositions() const;
 
@@ -112,9 +126,14 @@ class RobotModel {
   std::vector<std::pair<std::string, double>> groupState(std::string_view group,
                                                          std::string_view state) const;
 
-  /// False for pairs disabled in the SRDF, adjacent links, and a link with itself.
+  /// False for pairs disabled in the SRDF, adjacent links, and a link with itself: true
+  /// means a contact between the two links counts (the pair must be checked).
   bool collisionAllowed(int link_a, int link_b) const;
+  /// Number of distinct link pairs the SRDF disables (adjacent pairs not counted).
   std::size_t disabledPairCount() const;
+  /// True for links joined by a joint, or joined through links without collision geometry
+  /// or through fixed joints (MoveIt's setup assistant's "Adjacent" pairs).
+  bool linksAdjacent(int link_a, int link_b) const;
 
   /// World pose of every link for variable values `q` (size variableCount()).
   void forwardKinematics(const Eigen::VectorXd& q, std::vector<Pose>& link_poses) const;

@@ -1,0 +1,3 @@
+refinery_add_test(robot_model_test SOURCES robot_model_test.cpp)
+refinery_add_test(robot_errors_test SOURCES robot_errors_test.cpp)
+refinery_add_test(robot_shared_data_test SOURCES robot_shared_data_test.cpp)
