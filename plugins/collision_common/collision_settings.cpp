@@ -1,0 +1,26 @@
+#include "collision_settings.h"
+
+#include "refinery/config.h"
+
+namespace refinery::detail {
+
+CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginContext& context,
+                                         const std::string& plugin,
+                                         const std::vector<std::string>& mesh_modes) {
+  ConfigReader reader(config, context.config_file, context.key_path);
+  reader.allow("plugin");
+  CollisionSettings settings;
+  settings.padding = reader.getPositive("padding", settings.padding, true);
+  settings.penetration_tolerance =
+      reader.getPositive("penetration_tolerance", settings.penetration_tolerance, true);
+  const std::string mesh_as = reader.getChoice("mesh_as", "convex_hull", mesh_modes);
+  settings.mesh_as = mesh_as == "mesh" ? MeshMode::Mesh : MeshMode::ConvexHull;
+  reader.finish();
+  if (settings.mesh_as == MeshMode::Mesh && settings.padding > 0.0)
+    reader.failAt("padding", "collision plugin '" + plugin +
+                                 "': padding needs mesh_as: convex_hull (a triangle surface "
+                                 "cannot be padded)");
+  return settings;
+}
+
+}  // namespace refinery::detail
