@@ -24,9 +24,9 @@ constexpr double kMargin = 1e-3;
 btTransform toBt(const Pose& pose) {
   const Eigen::Matrix3d r = pose.linear();
   const Eigen::Vector3d t = pose.translation();
-  return btTransform(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                                 r(2, 1), r(2, 2)),
-                     btVector3(t.x(), t.y(), t.z()));
+  return btTransform(
+      btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
+      btVector3(t.x(), t.y(), t.z()));
 }
 
 double marginFor(double smallest_half_extent) {
@@ -80,8 +80,8 @@ std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding) {
       std::vector<btVector3> points;
       points.reserve(hull.vertices.size());
       for (const auto& v : hull.vertices) points.emplace_back(v.x(), v.y(), v.z());
-      auto convex = std::make_unique<btConvexHullShape>(&points[0].x(), static_cast<int>(points.size()),
-                                                        static_cast<int>(sizeof(btVector3)));
+      auto convex = std::make_unique<btConvexHullShape>(
+          &points[0].x(), static_cast<int>(points.size()), static_cast<int>(sizeof(btVector3)));
       convex->setMargin(hull.shrink);
       out = std::move(convex);
       break;
@@ -178,8 +178,8 @@ void BulletCollisionWorld::setRobotState(const RobotState& state) {
   }
 }
 
-void BulletCollisionWorld::addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
-                                     const Pose& pose) {
+void BulletCollisionWorld::addObject(const std::string& name,
+                                     const std::vector<PlacedShape>& shapes, const Pose& pose) {
   validateShapes(name, shapes);
   auto geometry = makeGeometry(shapes, 0.0);  // before the table changes: may throw
   const std::size_t id = table_.addObject(name, shapes, pose);
@@ -236,8 +236,10 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
   const auto b = static_cast<std::size_t>(o1->getUserIndex());
   if (!table_.checked(a, b) || !dispatcher.needsCollision(o0, o1)) return;
 
-  btCollisionObjectWrapper w0(nullptr, o0->getCollisionShape(), o0, o0->getWorldTransform(), -1, -1);
-  btCollisionObjectWrapper w1(nullptr, o1->getCollisionShape(), o1, o1->getWorldTransform(), -1, -1);
+  btCollisionObjectWrapper w0(nullptr, o0->getCollisionShape(), o0, o0->getWorldTransform(), -1,
+                              -1);
+  btCollisionObjectWrapper w1(nullptr, o1->getCollisionShape(), o1, o1->getWorldTransform(), -1,
+                              -1);
   if (!pair.m_algorithm)
     pair.m_algorithm = dispatcher.findAlgorithm(&w0, &w1, nullptr, BT_CONTACT_POINT_ALGORITHMS);
   if (!pair.m_algorithm) return;
@@ -285,9 +287,10 @@ bool BulletCollisionWorld::inCollision(CollisionReport* report) {
   if (report_ != nullptr) report_->clear();
   world_->performDiscreteCollisionDetection();
   if (report_ != nullptr) {
-    std::sort(report_->contacts.begin(), report_->contacts.end(), [](const Contact& x, const Contact& y) {
-      return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
-    });
+    std::sort(report_->contacts.begin(), report_->contacts.end(),
+              [](const Contact& x, const Contact& y) {
+                return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
+              });
   }
   report_ = nullptr;
   return found_;

@@ -10,9 +10,9 @@ namespace {
 
 class BulletCollisionWorldFactory : public refinery::CollisionWorldFactory {
  public:
-  std::unique_ptr<refinery::CollisionWorld> create(const std::string& /*name*/,
-                                                   const YAML::Node& config,
-                                                   const refinery::PluginContext& context) const override {
+  std::unique_ptr<refinery::CollisionWorld> create(
+      const std::string& /*name*/, const YAML::Node& config,
+      const refinery::PluginContext& context) const override {
     const auto settings =
         refinery::detail::parseCollisionSettings(config, context, "bullet", {"convex_hull"});
     return std::make_unique<refinery::detail::BulletCollisionWorld>(context.robot, settings);

@@ -10,15 +10,17 @@ namespace refinery::detail {
 
 namespace {
 
-bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+bool positiveFinite(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
 
 }  // namespace
 
 void validateShapes(const std::string& body, const std::vector<PlacedShape>& shapes) {
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const Shape& s = shapes[i].shape;
-    const std::string where = "body '" + body + "' shape " + std::to_string(i) + " (" +
-                              toString(s.type) + "): ";
+    const std::string where =
+        "body '" + body + "' shape " + std::to_string(i) + " (" + toString(s.type) + "): ";
     if (!shapes[i].origin.matrix().allFinite()) throw Error(where + "origin is not finite");
     switch (s.type) {
       case Shape::Type::Box:
@@ -67,7 +69,8 @@ int BodyTable::find(const std::string& name) const {
 
 std::size_t BodyTable::require(const std::string& name, const char* what) const {
   const int id = find(name);
-  if (id < 0) throw Error(std::string(what) + ": no body named '" + name + "' in the collision world");
+  if (id < 0)
+    throw Error(std::string(what) + ": no body named '" + name + "' in the collision world");
   return static_cast<std::size_t>(id);
 }
 
@@ -78,8 +81,7 @@ bool BodyTable::isLinkName(const std::string& name) const {
 std::size_t BodyTable::addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
                                  const Pose& pose) {
   if (name.empty()) throw Error("addObject: an object needs a name");
-  if (isLinkName(name))
-    throw Error("addObject: '" + name + "' is the name of a robot link");
+  if (isLinkName(name)) throw Error("addObject: '" + name + "' is the name of a robot link");
   if (find(name) >= 0) throw Error("addObject: there is already an object named '" + name + "'");
   if (!pose.matrix().allFinite()) throw Error("addObject: pose of '" + name + "' is not finite");
   validateShapes(name, shapes);
@@ -104,7 +106,8 @@ std::size_t BodyTable::setObjectPose(const std::string& name, const Pose& pose) 
   const std::size_t id = require(name, "setObjectPose");
   Body& b = bodies_[id];
   if (b.isLink()) throw Error("setObjectPose: '" + name + "' is a robot link");
-  if (!pose.matrix().allFinite()) throw Error("setObjectPose: pose of '" + name + "' is not finite");
+  if (!pose.matrix().allFinite())
+    throw Error("setObjectPose: pose of '" + name + "' is not finite");
   b.pose = pose;
   // An attached object stays attached, at its new place relative to the link.
   if (b.attached_link >= 0)

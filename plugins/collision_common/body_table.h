@@ -23,7 +23,7 @@ namespace refinery::detail {
 
 struct Body {
   std::string name;
-  int link = -1;           ///< robot link index for a link body, -1 for an object
+  int link = -1;  ///< robot link index for a link body, -1 for an object
   std::vector<PlacedShape> shapes;
   Pose pose = Pose::Identity();  ///< world_T_body
   int attached_link = -1;        ///< objects: the link it is attached to, or -1
@@ -68,9 +68,7 @@ class BodyTable {
 
   /// Whether the pair must be checked: not the same body, not a robot-internal pair the
   /// robot ignores, not allowed by setAllowed, not an attached object and its link.
-  bool checked(std::size_t a, std::size_t b) const {
-    return checked_[a * bodies_.size() + b] != 0;
-  }
+  bool checked(std::size_t a, std::size_t b) const { return checked_[a * bodies_.size() + b] != 0; }
   /// Changes whenever checked() may have changed (bodies added/removed, attachments,
   /// allowed pairs), so that a backend can refresh what it derives from it.
   std::uint64_t checkedRevision() const { return revision_; }

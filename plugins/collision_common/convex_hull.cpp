@@ -15,7 +15,8 @@ ConvexHull convexHull(const TriangleMesh& mesh, double padding, double shrink) {
     for (int x = -1; x <= 1; ++x)
       for (int y = -1; y <= 1; ++y)
         for (int z = -1; z <= 1; ++z)
-          if (x != 0 || y != 0 || z != 0) directions.push_back(Eigen::Vector3d(x, y, z).normalized());
+          if (x != 0 || y != 0 || z != 0)
+            directions.push_back(Eigen::Vector3d(x, y, z).normalized());
     coords.reserve(mesh.vertices.size() * directions.size() * 3);
     for (const auto& v : mesh.vertices)
       for (const auto& d : directions) {
@@ -27,8 +28,9 @@ ConvexHull convexHull(const TriangleMesh& mesh, double padding, double shrink) {
     for (const auto& v : mesh.vertices) coords.insert(coords.end(), {v.x(), v.y(), v.z()});
   }
   btConvexHullComputer computer;
-  const double applied = computer.compute(coords.data(), 3 * static_cast<int>(sizeof(double)),
-                   static_cast<int>(coords.size() / 3), shrink, shrink > 0.0 ? 0.5 : 0.0);
+  const double applied =
+      computer.compute(coords.data(), 3 * static_cast<int>(sizeof(double)),
+                       static_cast<int>(coords.size() / 3), shrink, shrink > 0.0 ? 0.5 : 0.0);
   const std::string source = mesh.source.empty() ? std::string("a mesh") : "mesh " + mesh.source;
   if (computer.vertices.size() < 4 || computer.faces.size() < 4)
     throw Error("convex hull of " + source + " is degenerate (flat or fewer than 4 vertices)");

@@ -21,7 +21,8 @@ namespace refinery::detail {
 namespace {
 
 std::shared_ptr<fcl::CollisionGeometryd> makeConvex(const ConvexHull& hull) {
-  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
+  auto vertices =
+      std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
   auto faces = std::make_shared<std::vector<int>>();
   for (const auto& face : hull.faces) {
     faces->push_back(static_cast<int>(face.size()));
@@ -44,7 +45,8 @@ std::shared_ptr<fcl::CollisionGeometryd> makeBvh(const TriangleMesh& mesh) {
   return model;
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> makePart(const Shape& shape, double padding, MeshMode mode) {
+std::shared_ptr<fcl::CollisionGeometryd> makePart(const Shape& shape, double padding,
+                                                  MeshMode mode) {
   std::shared_ptr<fcl::CollisionGeometryd> g;
   const Shape s = paddedPrimitive(shape, padding);
   switch (shape.type) {
@@ -54,15 +56,16 @@ std::shared_ptr<fcl::CollisionGeometryd> makePart(const Shape& shape, double pad
     case Shape::Type::Sphere: g = std::make_shared<fcl::Sphered>(s.radius); break;
     case Shape::Type::Cylinder: g = std::make_shared<fcl::Cylinderd>(s.radius, s.length); break;
     case Shape::Type::Mesh:
-      g = mode == MeshMode::Mesh ? makeBvh(*shape.mesh) : makeConvex(convexHull(*shape.mesh, padding));
+      g = mode == MeshMode::Mesh ? makeBvh(*shape.mesh)
+                                 : makeConvex(convexHull(*shape.mesh, padding));
       break;
   }
   g->computeLocalAABB();
   return g;
 }
 
-std::shared_ptr<const FclCollisionWorld::Geometry> makeGeometry(const std::vector<PlacedShape>& shapes,
-                                                                double padding, MeshMode mode) {
+std::shared_ptr<const FclCollisionWorld::Geometry> makeGeometry(
+    const std::vector<PlacedShape>& shapes, double padding, MeshMode mode) {
   if (shapes.empty()) return nullptr;
   auto g = std::make_shared<FclCollisionWorld::Geometry>();
   for (const PlacedShape& placed : shapes)
@@ -79,15 +82,15 @@ FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
   request_.enable_contact = true;  // the depth decides against penetration_tolerance
   for (std::size_t i = 0; i < table_.size(); ++i) {
     const Body& b = table_.body(i);
-    objects_.push_back(
-        makeObjects(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0, settings_.mesh_as)));
+    objects_.push_back(makeObjects(
+        i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0, settings_.mesh_as)));
   }
 }
 
 FclCollisionWorld::~FclCollisionWorld() = default;
 
-FclCollisionWorld::BodyObjects FclCollisionWorld::makeObjects(std::size_t id,
-                                                              std::shared_ptr<const Geometry> geometry) {
+FclCollisionWorld::BodyObjects FclCollisionWorld::makeObjects(
+    std::size_t id, std::shared_ptr<const Geometry> geometry) {
   BodyObjects out;
   out.geometry = std::move(geometry);
   if (!out.geometry) return out;
@@ -160,7 +163,9 @@ void FclCollisionWorld::attachObject(const std::string& object, const std::strin
   syncPose(table_.attach(object, link, link_T_object));
 }
 
-void FclCollisionWorld::detachObject(const std::string& object) { syncPose(table_.detach(object)); }
+void FclCollisionWorld::detachObject(const std::string& object) {
+  syncPose(table_.detach(object));
+}
 
 void FclCollisionWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,
                                             bool allowed) {
@@ -177,8 +182,7 @@ bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd*
   const std::size_t b = static_cast<const ShapeObject*>(o2->getUserData())->body;
   if (a == b || !table_.checked(a, b)) return false;
   const std::pair<std::size_t, std::size_t> key(std::min(a, b), std::max(a, b));
-  if (report_ != nullptr &&
-      std::find(reported_.begin(), reported_.end(), key) != reported_.end())
+  if (report_ != nullptr && std::find(reported_.begin(), reported_.end(), key) != reported_.end())
     return false;  // this pair of bodies is already in the report (another shape pair)
   result_.clear();
   fcl::collide(o1, o2, request_, result_);
@@ -217,9 +221,10 @@ bool FclCollisionWorld::inCollision(CollisionReport* report) {
   if (report_ != nullptr) report_->clear();
   manager_.collide(this, &FclCollisionWorld::collideCallback);
   if (report_ != nullptr) {
-    std::sort(report_->contacts.begin(), report_->contacts.end(), [](const Contact& x, const Contact& y) {
-      return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
-    });
+    std::sort(report_->contacts.begin(), report_->contacts.end(),
+              [](const Contact& x, const Contact& y) {
+                return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
+              });
   }
   report_ = nullptr;
   return found_;

@@ -11,9 +11,9 @@ namespace {
 
 class FclCollisionWorldFactory : public refinery::CollisionWorldFactory {
  public:
-  std::unique_ptr<refinery::CollisionWorld> create(const std::string& /*name*/,
-                                                   const YAML::Node& config,
-                                                   const refinery::PluginContext& context) const override {
+  std::unique_ptr<refinery::CollisionWorld> create(
+      const std::string& /*name*/, const YAML::Node& config,
+      const refinery::PluginContext& context) const override {
     const auto settings =
         refinery::detail::parseCollisionSettings(config, context, "fcl", {"convex_hull", "mesh"});
     return std::make_unique<refinery::detail::FclCollisionWorld>(context.robot, settings);

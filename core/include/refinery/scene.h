@@ -59,8 +59,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "refinery/geometry.h"
 
@@ -78,7 +78,7 @@ const char* toString(BodyKind kind);
 
 /// A horizontal supporting surface of a body (a table top), in the body's frame.
 struct Surface {
-  Pose origin = Pose::Identity();  ///< centre of the surface, z pointing up
+  Pose origin = Pose::Identity();                  ///< centre of the surface, z pointing up
   Eigen::Vector2d size = Eigen::Vector2d::Zero();  ///< extents along origin's x and y
 };
 
@@ -96,8 +96,8 @@ struct SceneBody {
 /// A named rectangle in the world, e.g. where an object is to be put down.
 struct SceneRegion {
   std::string name;
-  std::string on;                   ///< the body it lies on ("" when free-standing)
-  Pose pose = Pose::Identity();     ///< centre, z up
+  std::string on;                ///< the body it lies on ("" when free-standing)
+  Pose pose = Pose::Identity();  ///< centre, z up
   Eigen::Vector2d size = Eigen::Vector2d::Zero();
   Eigen::Vector4d color = Eigen::Vector4d(1.0, 0.0, 0.0, 1.0);  ///< RGBA, red by default
   /// Whether a world point lies in the rectangle (within `tolerance` of its plane).
@@ -129,7 +129,8 @@ class Scene {
   /// Reads a scene file. Throws ConfigError naming file:line for any bad key or value.
   static std::shared_ptr<const Scene> load(const std::filesystem::path& file);
   /// Reads a parsed scene; `file` is for messages and resolves relative mesh paths.
-  static std::shared_ptr<const Scene> fromYaml(const YAML::Node& root, const std::filesystem::path& file);
+  static std::shared_ptr<const Scene> fromYaml(const YAML::Node& root,
+                                               const std::filesystem::path& file);
 
   const std::vector<SceneBody>& bodies() const { return bodies_; }
   const std::vector<SceneRegion>& regions() const { return regions_; }
@@ -173,7 +174,8 @@ class SceneBuilder {
   /// Any body (several shapes, a custom surface).
   SceneBuilder& addBody(SceneBody body);
   /// Places `shape` upright on the top of table `table` at world (x, y), turned by yaw.
-  Pose poseOn(const std::string& table, const Shape& shape, double x, double y, double yaw = 0.0) const;
+  Pose poseOn(const std::string& table, const Shape& shape, double x, double y,
+              double yaw = 0.0) const;
   SceneBuilder& addRegion(SceneRegion region);
   /// A region on table `table`'s top, centred at world (x, y).
   SceneBuilder& addRegionOn(const std::string& name, const std::string& table, double x, double y,

@@ -11,7 +11,9 @@ namespace refinery {
 
 namespace {
 
-bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+bool positiveFinite(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
 
 std::string joinNames(const std::vector<std::string>& names) {
   std::string out;
@@ -47,7 +49,8 @@ void checkShape(const std::string& body, const Shape& s) {
         throw ConfigError(where + "sizes must be positive and finite");
       break;
     case Shape::Type::Sphere:
-      if (!positiveFinite(s.radius)) throw ConfigError(where + "radius must be positive and finite");
+      if (!positiveFinite(s.radius))
+        throw ConfigError(where + "radius must be positive and finite");
       break;
     case Shape::Type::Cylinder:
       if (!positiveFinite(s.radius) || !positiveFinite(s.length))
@@ -84,7 +87,8 @@ SceneBody makeTable(const std::string& name, const TableSpec& spec, const Pose& 
   if (!positiveFinite(spec.top.x()) || !positiveFinite(spec.top.y()) ||
       !positiveFinite(spec.thickness) || !positiveFinite(spec.height) ||
       !positiveFinite(spec.leg_width))
-    throw ConfigError("table '" + name + "': top, thickness, height and leg_width must be positive and finite");
+    throw ConfigError("table '" + name +
+                      "': top, thickness, height and leg_width must be positive and finite");
   if (2.0 * spec.leg_width > std::min(spec.top.x(), spec.top.y()))
     throw ConfigError("table '" + name + "': leg_width is wider than half the top");
   SceneBody table;
@@ -123,7 +127,8 @@ const SceneBody& Scene::body(const std::string& name) const {
   if (i < 0) {
     std::vector<std::string> names;
     for (const auto& b : bodies_) names.push_back(b.name);
-    throw ConfigError("the scene has no body named '" + name + "' (bodies: " + joinNames(names) + ")");
+    throw ConfigError("the scene has no body named '" + name + "' (bodies: " + joinNames(names) +
+                      ")");
   }
   return bodies_[static_cast<std::size_t>(i)];
 }
@@ -138,7 +143,8 @@ const SceneRegion& Scene::region(const std::string& name) const {
   if (const SceneRegion* r = findRegion(name)) return *r;
   std::vector<std::string> names;
   for (const auto& r : regions_) names.push_back(r.name);
-  throw ConfigError("the scene has no region named '" + name + "' (regions: " + joinNames(names) + ")");
+  throw ConfigError("the scene has no region named '" + name + "' (regions: " + joinNames(names) +
+                    ")");
 }
 
 std::vector<std::string> Scene::bodyNames(BodyKind kind) const {
@@ -168,7 +174,8 @@ SceneBuilder& SceneBuilder::addTable(const std::string& name, const TableSpec& s
   return addBody(makeTable(name, spec, floor_pose));
 }
 
-SceneBuilder& SceneBuilder::addMovable(const std::string& name, const Shape& shape, const Pose& pose) {
+SceneBuilder& SceneBuilder::addMovable(const std::string& name, const Shape& shape,
+                                       const Pose& pose) {
   SceneBody b;
   b.name = name;
   b.kind = BodyKind::Movable;
@@ -177,7 +184,8 @@ SceneBuilder& SceneBuilder::addMovable(const std::string& name, const Shape& sha
   return addBody(std::move(b));
 }
 
-SceneBuilder& SceneBuilder::addFixed(const std::string& name, const Shape& shape, const Pose& pose) {
+SceneBuilder& SceneBuilder::addFixed(const std::string& name, const Shape& shape,
+                                     const Pose& pose) {
   SceneBody b;
   b.name = name;
   b.kind = BodyKind::Fixed;
@@ -195,7 +203,8 @@ SceneBuilder& SceneBuilder::addBody(SceneBody body) {
   }
   checkPose("scene body '" + body.name + "'", body.pose);
   if (body.shapes.size() == 1 && body.bottom_offset == 0.0 && body.kind != BodyKind::Table)
-    body.bottom_offset = bottomOffset(body.shapes[0].shape) - body.shapes[0].origin.translation().z();
+    body.bottom_offset =
+        bottomOffset(body.shapes[0].shape) - body.shapes[0].origin.translation().z();
   scene_->bodies_.push_back(std::move(body));
   return *this;
 }
@@ -243,9 +252,11 @@ SceneBuilder& SceneBuilder::addRegionOn(const std::string& name, const std::stri
 
 SceneBuilder& SceneBuilder::setRobotInit(SceneRobotInit init) {
   if (init.base && !init.base->allFinite()) throw ConfigError("scene robot: base is not finite");
-  if (init.torso && !std::isfinite(*init.torso)) throw ConfigError("scene robot: torso is not finite");
+  if (init.torso && !std::isfinite(*init.torso))
+    throw ConfigError("scene robot: torso is not finite");
   for (const auto& [joint, value] : init.joints)
-    if (!std::isfinite(value)) throw ConfigError("scene robot: joint '" + joint + "' is not finite");
+    if (!std::isfinite(value))
+      throw ConfigError("scene robot: joint '" + joint + "' is not finite");
   scene_->robot_ = std::move(init);
   return *this;
 }
@@ -273,7 +284,9 @@ std::size_t SceneState::index(const std::string& body) const {
   return static_cast<std::size_t>(i);
 }
 
-const Pose& SceneState::pose(const std::string& body) const { return poses_[index(body)]; }
+const Pose& SceneState::pose(const std::string& body) const {
+  return poses_[index(body)];
+}
 
 void SceneState::setPose(const std::string& object, const Pose& pose) {
   const std::size_t i = index(object);
@@ -284,11 +297,13 @@ void SceneState::setPose(const std::string& object, const Pose& pose) {
   poses_[i] = pose;
 }
 
-void SceneState::attach(const std::string& object, const std::string& link, const Pose& link_T_object) {
+void SceneState::attach(const std::string& object, const std::string& link,
+                        const Pose& link_T_object) {
   const std::size_t i = index(object);
   const SceneBody& b = scene_->bodies()[i];
   if (b.kind != BodyKind::Movable)
-    throw Error("scene body '" + object + "' is a " + toString(b.kind) + " body and cannot be picked up");
+    throw Error("scene body '" + object + "' is a " + toString(b.kind) +
+                " body and cannot be picked up");
   if (link.empty()) throw Error("scene body '" + object + "': attach needs a link name");
   attachments_[i] = Attachment{link, link_T_object};
 }

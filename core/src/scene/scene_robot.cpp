@@ -9,7 +9,8 @@ namespace refinery {
 void Scene::applyRobotInit(RobotState& state) const {
   const RobotModel& model = state.model();
   for (const auto& [group, name] : robot_.group_states)
-    for (const auto& [variable, value] : model.groupState(group, name)) state.setPosition(variable, value);
+    for (const auto& [variable, value] : model.groupState(group, name))
+      state.setPosition(variable, value);
   for (const auto& [variable, value] : robot_.joints) state.setPosition(variable, value);
   if (robot_.torso) state.setPosition(robot_.torso_joint, *robot_.torso);
   if (robot_.base) {
@@ -18,8 +19,8 @@ void Scene::applyRobotInit(RobotState& state) const {
       for (int k = 0; k < 3; ++k) state.setPosition(joint.first_variable + k, (*robot_.base)[k]);
       return;
     }
-    throw ModelError("scene " + source_.string() + ": robot.base is given but robot '" + model.name() +
-                     "' has no planar base joint");
+    throw ModelError("scene " + source_.string() + ": robot.base is given but robot '" +
+                     model.name() + "' has no planar base joint");
   }
 }
 

@@ -63,7 +63,9 @@ struct CollisionWorldFactoryParam {
   }
 };
 
-inline void PrintTo(const CollisionWorldFactoryParam& param, std::ostream* os) { *os << param.label; }
+inline void PrintTo(const CollisionWorldFactoryParam& param, std::ostream* os) {
+  *os << param.label;
+}
 
 /// The planar test arm: base_link (a 0.4 x 0.4 x 0.5 box standing on the origin),
 /// shoulder (revolute about z at height 0.25) -> upper_arm (0.6 long along x), elbow at
@@ -113,9 +115,9 @@ inline const char* conformanceArmSrdf() {
 inline std::shared_ptr<const RobotModel> loadConformanceArm(bool with_srdf) {
   namespace fs = std::filesystem;
   const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  const fs::path dir = fs::temp_directory_path() /
-                       ("refinery_conformance_" + std::to_string(stamp) + "_" +
-                        std::to_string(std::random_device{}()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("refinery_conformance_" + std::to_string(stamp) + "_" +
+                                   std::to_string(std::random_device{}()));
   fs::create_directories(dir);
   const fs::path urdf = dir / "conformance_arm.urdf";
   std::ofstream(urdf) << conformanceArmUrdf();
@@ -276,7 +278,8 @@ TEST_P(CollisionWorldConformance, ReportNamesEveryPairOnceInNormalisedOrder) {
   ASSERT_TRUE(w->inCollision(&report));
   Pairs pairs = pairsOf(report);
   std::sort(pairs.begin(), pairs.end());
-  EXPECT_EQ(pairs, (Pairs{{"alpha", "beta"}, {"alpha", "zeta"}, {"beta", "zeta"}, {"far2", "twin"}}));
+  EXPECT_EQ(pairs,
+            (Pairs{{"alpha", "beta"}, {"alpha", "zeta"}, {"beta", "zeta"}, {"far2", "twin"}}));
   for (const auto& c : report.contacts) EXPECT_LT(c.body_a, c.body_b);
 }
 
@@ -493,7 +496,8 @@ TEST_P(CollisionWorldConformance, CloneWithRobotIsIndependent) {
   copy->detachObject("cube");
   state.setPosition("shoulder", 0.0);
   w->setRobotState(state);
-  EXPECT_TRUE(w->objectPose("cube").isApprox(state.linkPose(robot->linkIndex("hand")) * at(0.08, 0, 0), 1e-9));
+  EXPECT_TRUE(w->objectPose("cube").isApprox(
+      state.linkPose(robot->linkIndex("hand")) * at(0.08, 0, 0), 1e-9));
 }
 
 TEST_P(CollisionWorldConformance, RobotStateWithoutARobotIsAnError) {
