@@ -1,0 +1,110 @@
+#pragma once
+/// @file
+/// The high-level plan as the refiners see it (the "HLP" of Algorithm 1): a sequence of
+/// operators and the continuous parameters they use. The refiners (randomized and
+/// backtracking) only choose which parameter to (re)sample and in what order; everything
+/// geometric — sampling, IK feasibility, motion planning, precondition checks — happens
+/// behind this interface, so the refiners can be tested on hand-made problems.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "refinery/collision_world.h"
+#include "refinery/parameter_sampler.h"
+#include "refinery/rng.h"
+
+namespace refinery {
+
+/// One continuous parameter of the plan: a symbolic pose reference and its current value.
+struct PlanParameter {
+  std::string name;    ///< the symbol, e.g. "gp_can1_left"
+  std::string type;    ///< the parameter type (one sampler per type), e.g. "grasp_pose_left"
+  std::string target;  ///< what it refers to, e.g. "can1"
+  Bounds bounds;       ///< where its values lie
+  Pose frame = Pose::Identity();  ///< world pose of the bounds' frame
+  bool fixed = false;             ///< a given value (e.g. where the robot starts): never resampled
+  bool assigned = false;
+  ParameterValue value;
+};
+
+/// What motion planning one operator gave.
+struct StepOutcome {
+  enum class Kind { Success, MotionFailure, PreconditionViolation };
+  Kind kind = Kind::Success;
+  /// For a precondition violation: the parameters the violated predicate involves.
+  std::vector<int> violated_parameters;
+  std::string detail;     ///< what failed, for people ("trajectory collides: l_gripper ~ can2")
+  std::string predicate;  ///< the violated predicate, e.g. "(collision-free trajectory)"
+  CollisionReport collisions;  ///< what collided, where known (feeds symbolic failure facts)
+  bool ok() const { return kind == Kind::Success; }
+};
+
+/// Exact counters of one refinement.
+struct RefinementStats {
+  std::size_t iterations = 0;  ///< passes of MOTIONPLAN over the plan
+  std::size_t resamples = 0;   ///< calls of resample (Algorithm 1, lines 11 and 14)
+  std::size_t samples = 0;     ///< values drawn from samplers (incl. IK-infeasible ones)
+  std::size_t ik_calls = 0;    ///< IK feasibility checks
+  std::size_t ik_failures = 0;
+  std::size_t mp_calls = 0;  ///< calls of MotionPlanner::plan
+  double mp_time_s = 0.0;    ///< time inside those calls
+  std::size_t mp_failures = 0;
+  std::size_t precondition_violations = 0;
+  void add(const RefinementStats& other);
+};
+
+/// Hooks for learning (PAPER.md, Section V-A): every sample and every motion-planning
+/// outcome, in the order they happen.
+class RefinementObserver {
+ public:
+  virtual ~RefinementObserver();
+  /// A value was drawn for parameter `param` and checked for IK feasibility.
+  virtual void onSample(int /*param*/, bool /*ik_feasible*/) {}
+  /// Motion planning of operator `op` was attempted (a real call, not a cached result).
+  virtual void onMotion(int /*op*/, const StepOutcome& /*outcome*/) {}
+  /// A resample of parameter `param` is about to happen (after a failure).
+  virtual void onResample(int /*param*/) {}
+};
+
+class RefinementProblem {
+ public:
+  virtual ~RefinementProblem();
+
+  virtual std::size_t operatorCount() const = 0;
+  /// "(grasp left can1 gp_can1_left bp_start)"
+  virtual std::string operatorName(std::size_t op) const = 0;
+  virtual std::vector<PlanParameter>& parameters() = 0;
+  virtual const std::vector<PlanParameter>& parameters() const = 0;
+  /// The non-fixed parameters operator `op` uses: a motion-planning failure of `op`
+  /// resamples one of these (Algorithm 1, line 11).
+  virtual std::vector<int> operatorParameters(std::size_t op) const = 0;
+
+  /// Draws a new value for `param` from its sampler and checks it for IK feasibility
+  /// (counted in stats). Returns whether it is feasible; the value is kept either way.
+  virtual bool sample(int param, Rng& rng) = 0;
+  /// Whether the sampler of `param` can enumerate values (backtracking).
+  virtual bool canEnumerate(int param) const = 0;
+  virtual std::vector<ParameterValue> enumerate(int param) const = 0;
+  /// Sets `param` to `value` and checks IK feasibility (counted).
+  virtual bool assign(int param, const ParameterValue& value) = 0;
+
+  /// Motion plans operator `op` from the state operator op-1 left (op 0: the initial
+  /// state) and checks its preconditions. Results whose inputs have not changed may be
+  /// reused without calling the motion planner again.
+  virtual StepOutcome motionPlan(std::size_t op) = 0;
+
+  RefinementStats& stats() { return stats_; }
+  const RefinementStats& stats() const { return stats_; }
+  /// Not owned; null for none.
+  void setObserver(RefinementObserver* observer) { observer_ = observer; }
+  RefinementObserver* observer() const { return observer_; }
+
+ protected:
+  RefinementStats stats_;
+  RefinementObserver* observer_ = nullptr;
+};
+
+}  // namespace refinery

@@ -1,0 +1,201 @@
+#include "refinery/pick_place/scenarios.h"
+
+#include <cmath>
+
+#include "refinery/config.h"
+#include "refinery/error.h"
+#include "refinery/rng.h"
+
+namespace refinery {
+
+namespace {
+
+// Where things go on the paper's table (world frame, metres). The target can sits near the
+// robot's edge of the table, the putdown square to its right, the stash spots (where
+// obstructions may be put out of the way) to its left, all within reach of the arms from
+// the robot's start 1 m from the table's centre.
+constexpr double kCanXMin = 0.76, kCanXMax = 0.82;
+constexpr double kCanYMin = -0.10, kCanYMax = 0.15;
+const Eigen::Vector2d kGoalCentre(0.80, -0.45);
+constexpr double kGoalSize = 0.12;
+constexpr double kPostOffset = 0.11;  // from the goal's centre, along +-x and +-y
+constexpr double kPostRadius = 0.012;
+constexpr double kPostHeight = 0.30;
+const Eigen::Vector2d kStashCentres[] = {{0.78, 0.45}, {0.78, 0.60}, {0.93, 0.52}};
+constexpr double kStashSize = 0.12;
+// Clearances that keep a generated scene physically sensible.
+constexpr double kCanClearance = 0.12;    // between can centres
+constexpr double kGoalClearance = 0.16;   // obstruction centre to the goal's centre
+constexpr double kStashClearance = 0.12;  // obstruction centre to a stash spot
+constexpr double kEdgeMargin = 0.06;      // can centre to the table's edge
+constexpr double kOutOfReachBaseX = -0.6;
+
+bool onTable(const PaperTableLayout& table, const Eigen::Vector2d& p) {
+  return p.x() >= table.table_x - table.table_depth / 2 + kEdgeMargin &&
+         p.x() <= table.table_x + table.table_depth / 2 - kEdgeMargin &&
+         std::abs(p.y()) <= table.table_width / 2 - kEdgeMargin;
+}
+
+}  // namespace
+
+ScenarioSpec paperScenario(int number, std::uint64_t seed) {
+  ScenarioSpec spec;
+  spec.seed = seed;
+  switch (number) {
+    case 1: spec.obstructions = 1; break;
+    case 2: spec.obstructions = 2; break;
+    case 3: spec.obstructions = 3; break;
+    case 4:
+      spec.obstructions = 1;
+      spec.cardinal_posts = true;
+      break;
+    case 5:
+      spec.obstructions = 1;
+      spec.robot_out_of_reach = true;
+      break;
+    default:
+      throw ConfigError("paper scenario " + std::to_string(number) + " does not exist (1 to 5)");
+  }
+  return spec;
+}
+
+PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
+  if (spec.obstructions < 0 || spec.obstructions > 3) {
+    throw ConfigError("scenario: obstructions must be 0 to 3, got " +
+                      std::to_string(spec.obstructions));
+  }
+  if (!(spec.ring_inner > 0.0) || !(spec.ring_outer > spec.ring_inner)) {
+    throw ConfigError("scenario: the obstruction ring needs 0 < inner < outer radius");
+  }
+  const PaperTableLayout layout;
+  Rng rng = Rng(spec.seed).fork("scenario");
+  SceneBuilder builder;
+  TableSpec table;
+  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
+  table.thickness = layout.table_thickness;
+  table.height = layout.table_legs;
+  builder.addTable("table", table, Pose(Eigen::Translation3d(layout.table_x, 0.0, 0.0)));
+
+  const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
+  const Eigen::Vector2d target(rng.uniform(kCanXMin, kCanXMax), rng.uniform(kCanYMin, kCanYMax));
+  builder.addMovable("can1", can, builder.poseOn("table", can, target.x(), target.y()));
+
+  builder.addRegionOn("target", "table", kGoalCentre.x(), kGoalCentre.y(),
+                      Eigen::Vector2d(kGoalSize, kGoalSize));
+  std::vector<Eigen::Vector2d> posts;
+  if (spec.cardinal_posts) {
+    const Shape post = Shape::cylinder(kPostRadius, kPostHeight);
+    const Eigen::Vector2d offsets[] = {
+        {kPostOffset, 0}, {-kPostOffset, 0}, {0, kPostOffset}, {0, -kPostOffset}};
+    int index = 1;
+    for (const auto& offset : offsets) {
+      const Eigen::Vector2d p = kGoalCentre + offset;
+      posts.push_back(p);
+      builder.addFixed("post" + std::to_string(index++), post,
+                       builder.poseOn("table", post, p.x(), p.y()));
+    }
+  }
+  PickPlaceProblem problem;
+  for (int i = 0; i < spec.obstructions; ++i) {
+    const std::string name = "stash" + std::to_string(i + 1);
+    builder.addRegionOn(name, "table", kStashCentres[i].x(), kStashCentres[i].y(),
+                        Eigen::Vector2d(kStashSize, kStashSize));
+    problem.stash_regions.push_back(name);
+  }
+
+  std::vector<Eigen::Vector2d> cans{target};
+  for (int i = 0; i < spec.obstructions; ++i) {
+    // Uniform over the ring's area (radius by inverse CDF), rejected until it fits.
+    bool placed = false;
+    for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
+      const double r = std::sqrt(
+          rng.uniform(spec.ring_inner * spec.ring_inner, spec.ring_outer * spec.ring_outer));
+      const double angle = rng.uniform(-M_PI, M_PI);
+      const Eigen::Vector2d p = target + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      bool fits = onTable(layout, p) && (p - kGoalCentre).norm() >= kGoalClearance;
+      for (const auto& other : cans) fits = fits && (p - other).norm() >= kCanClearance;
+      for (const auto& stash : kStashCentres) fits = fits && (p - stash).norm() >= kStashClearance;
+      for (const auto& post : posts) fits = fits && (p - post).norm() >= kCanClearance;
+      if (!fits) continue;
+      cans.push_back(p);
+      builder.addMovable("can" + std::to_string(i + 2), can,
+                         builder.poseOn("table", can, p.x(), p.y()));
+      placed = true;
+    }
+    if (!placed)
+      throw Error("scenario generator: could not place obstruction " + std::to_string(i + 1));
+  }
+
+  SceneRobotInit robot;
+  robot.base = Eigen::Vector3d(spec.robot_out_of_reach ? kOutOfReachBaseX : 0.0, 0.0, 0.0);
+  robot.torso = layout.torso;
+  robot.group_states = {{"left_arm", "tucked"}, {"right_arm", "tucked"}};
+  builder.setRobotInit(robot);
+
+  problem.scene = builder.build();
+  problem.target_object = "can1";
+  problem.goal_region = "target";
+  problem.base_motion = spec.robot_out_of_reach;
+  problem.description =
+      std::to_string(spec.obstructions) + " obstruction(s)" +
+      (spec.cardinal_posts ? ", putdown blocked in the cardinal directions" : "") +
+      (spec.robot_out_of_reach ? ", robot out of reach" : "") + ", seed " +
+      std::to_string(spec.seed);
+  return problem;
+}
+
+PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& config_file,
+                                   const std::string& config_dir, std::uint64_t run_seed) {
+  ConfigReader reader(node, config_file, "problem");
+  if (reader.has("scene")) {
+    PickPlaceProblem problem;
+    problem.scene = Scene::load(reader.getPath("scene", config_dir, true));
+    problem.target_object = reader.get<std::string>("object", "can1");
+    problem.goal_region = reader.get<std::string>("region", "target");
+    problem.base_motion = reader.get<bool>("base_motion", false);
+    problem.stash_regions = reader.get<std::vector<std::string>>("stash_regions", {});
+    reader.finish();
+    const Scene& scene = *problem.scene;
+    if (scene.bodyIndex(problem.target_object) < 0 ||
+        scene.body(problem.target_object).kind != BodyKind::Movable) {
+      reader.failAt("object",
+                    "'" + problem.target_object + "' is not a movable object of the scene");
+    }
+    if (scene.findRegion(problem.goal_region) == nullptr) {
+      reader.failAt("region", "'" + problem.goal_region + "' is not a region of the scene");
+    }
+    if (problem.stash_regions.empty()) {
+      for (const auto& region : scene.regions()) {
+        if (region.name != problem.goal_region) problem.stash_regions.push_back(region.name);
+      }
+    }
+    for (const auto& name : problem.stash_regions) {
+      if (scene.findRegion(name) == nullptr || name == problem.goal_region) {
+        reader.failAt("stash_regions",
+                      "'" + name + "' is not a region of the scene other than the goal");
+      }
+    }
+    problem.description = "scene " + scene.sourceFile().filename().string();
+    return problem;
+  }
+  const std::string kind = reader.require<std::string>("scenario");
+  const auto seed = reader.get<std::uint64_t>("seed", run_seed);
+  ScenarioSpec spec;
+  if (kind == "paper") {
+    spec = paperScenario(static_cast<int>(reader.getInt("number", 1, 1, 5)), seed);
+  } else if (kind == "obstructed_pick_place") {
+    spec.seed = seed;
+    spec.obstructions = static_cast<int>(reader.getInt("obstructions", 1, 0, 3));
+    spec.cardinal_posts = reader.get<bool>("cardinal_posts", false);
+    spec.robot_out_of_reach = reader.get<bool>("robot_out_of_reach", false);
+    spec.ring_inner = reader.getPositive("ring_inner", spec.ring_inner);
+    spec.ring_outer = reader.getPositive("ring_outer", spec.ring_outer);
+  } else {
+    reader.failAt("scenario",
+                  "unknown scenario '" + kind + "' (valid: paper, obstructed_pick_place)");
+  }
+  reader.finish();
+  return generateScenario(spec);
+}
+
+}  // namespace refinery

@@ -1,0 +1,1 @@
+refinery_add_test(refiner_test SOURCES refiner_test.cpp)

@@ -1,0 +1,261 @@
+// The refiners on hand-made problems with known answers: parameters are numbers in
+// [0, 1], feasibility and operator success are simple predicates of their values.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "refinery/refinement/refiner.h"
+
+namespace refinery {
+namespace {
+
+class FakeProblem : public RefinementProblem {
+ public:
+  using Predicate = std::function<bool(const std::vector<double>&)>;
+  struct Op {
+    std::vector<int> params;
+    Predicate succeeds;                 // motion planning works
+    Predicate preconditions = nullptr;  // else a violation naming `violated`
+    std::vector<int> violated;
+  };
+
+  explicit FakeProblem(int param_count) {
+    for (int i = 0; i < param_count; ++i) {
+      PlanParameter p;
+      p.name = "p" + std::to_string(i);
+      p.type = "t";
+      p.bounds.lower = Eigen::VectorXd::Zero(1);
+      p.bounds.upper = Eigen::VectorXd::Ones(1);
+      params_.push_back(p);
+    }
+  }
+
+  std::vector<Op> ops;
+  std::function<bool(int, double)> feasible = [](int, double) { return true; };
+  bool enumerable = true;
+  std::vector<int> resampled;  // what the refiner chose, in order
+
+  std::size_t operatorCount() const override { return ops.size(); }
+  std::string operatorName(std::size_t op) const override {
+    return "(op" + std::to_string(op) + ")";
+  }
+  std::vector<PlanParameter>& parameters() override { return params_; }
+  const std::vector<PlanParameter>& parameters() const override { return params_; }
+  std::vector<int> operatorParameters(std::size_t op) const override { return ops[op].params; }
+
+  bool sample(int param, Rng& rng) override {
+    ++stats_.samples;
+    ParameterValue v;
+    v.values = Eigen::VectorXd::Constant(1, rng.uniform01());
+    return assign(param, v);
+  }
+  bool canEnumerate(int) const override { return enumerable; }
+  std::vector<ParameterValue> enumerate(int) const override {
+    std::vector<ParameterValue> values;
+    for (int i = 1; i <= 9; ++i) values.push_back({Eigen::VectorXd::Constant(1, i / 10.0)});
+    return values;
+  }
+  bool assign(int param, const ParameterValue& value) override {
+    params_[param].value = value;
+    params_[param].assigned = true;
+    ++stats_.ik_calls;
+    const bool ok = feasible(param, value.values[0]);
+    if (!ok) ++stats_.ik_failures;
+    if (observer_ != nullptr) observer_->onSample(param, ok);
+    return ok;
+  }
+  StepOutcome motionPlan(std::size_t op) override {
+    ++stats_.mp_calls;
+    const auto values = current();
+    StepOutcome out;
+    if (!ops[op].succeeds(values)) {
+      out.kind = StepOutcome::Kind::MotionFailure;
+      out.detail = "fake failure";
+    } else if (ops[op].preconditions && !ops[op].preconditions(values)) {
+      out.kind = StepOutcome::Kind::PreconditionViolation;
+      out.violated_parameters = ops[op].violated;
+    }
+    if (observer_ != nullptr) observer_->onMotion(static_cast<int>(op), out);
+    return out;
+  }
+  std::vector<double> current() const {
+    std::vector<double> v;
+    for (const auto& p : params_) v.push_back(p.assigned ? p.value.values[0] : -1.0);
+    return v;
+  }
+
+ private:
+  std::vector<PlanParameter> params_;
+};
+
+class Recorder : public RefinementObserver {
+ public:
+  void onSample(int param, bool feasible) override { samples.emplace_back(param, feasible); }
+  void onMotion(int op, const StepOutcome& outcome) override {
+    motions.emplace_back(op, outcome.ok());
+  }
+  void onResample(int param) override { resampled.push_back(param); }
+  std::vector<std::pair<int, bool>> samples;
+  std::vector<std::pair<int, bool>> motions;
+  std::vector<int> resampled;
+};
+
+FakeProblem::Op makeOp(std::vector<int> params, FakeProblem::Predicate succeeds) {
+  FakeProblem::Op op;
+  op.params = std::move(params);
+  op.succeeds = std::move(succeeds);
+  return op;
+}
+
+bool near(double a, double b) {
+  return std::abs(a - b) < 1e-9;
+}
+
+TEST(Backtracking, FindsTheOnlyCombinationAfterTheKnownNumberOfAttempts) {
+  FakeProblem problem(2);
+  problem.feasible = [](int param, double v) { return param != 0 || v >= 0.3 - 1e-9; };
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return true; }));
+  problem.ops.push_back(
+      makeOp({0, 1}, [](const auto& v) { return near(v[0], 0.5) && near(v[1], 0.8); }));
+  const RefinementResult result = refineBacktracking(problem, {1000}, Deadline::never());
+  ASSERT_TRUE(result.solved) << result.message;
+  EXPECT_TRUE(near(problem.current()[0], 0.5));
+  EXPECT_TRUE(near(problem.current()[1], 0.8));
+  // p0 = 0.3 and 0.4: op0 once, op1 for all nine p1; p0 = 0.5: op0, then op1 for 0.1..0.8.
+  EXPECT_EQ(problem.stats().mp_calls, 2U * (1 + 9) + (1 + 8));
+  EXPECT_EQ(problem.stats().iterations, problem.stats().mp_calls);
+}
+
+TEST(Backtracking, ExhaustsAnUnsolvableProblemAndReportsTheLastFailure) {
+  FakeProblem problem(1);
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return true; }));
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return false; }));
+  const RefinementResult result = refineBacktracking(problem, {1000}, Deadline::never());
+  EXPECT_FALSE(result.solved);
+  EXPECT_EQ(result.status, RefinementResult::Status::Infeasible);
+  ASSERT_TRUE(result.last_failure.has_value());
+  EXPECT_EQ(result.last_failure->op, 1U);
+  EXPECT_EQ(problem.stats().mp_calls, 18U);  // nine values, two operators each
+}
+
+TEST(Backtracking, StopsAtItsAttemptLimit) {
+  FakeProblem problem(1);
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return false; }));
+  const RefinementResult result = refineBacktracking(problem, {4}, Deadline::never());
+  EXPECT_EQ(result.status, RefinementResult::Status::IterationLimit);
+  EXPECT_EQ(problem.stats().mp_calls, 4U);
+}
+
+TEST(Backtracking, RefusesSamplersThatCannotEnumerate) {
+  FakeProblem problem(1);
+  problem.enumerable = false;
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return true; }));
+  const RefinementResult result = refineBacktracking(problem, {10}, Deadline::never());
+  EXPECT_EQ(result.status, RefinementResult::Status::Infeasible);
+  EXPECT_NE(result.message.find("p0"), std::string::npos);
+  EXPECT_EQ(problem.stats().mp_calls, 0U);
+}
+
+TEST(Randomized, InitialisesEveryParameterWithAFeasibleValue) {
+  FakeProblem problem(3);
+  problem.feasible = [](int, double v) { return v > 0.5; };
+  problem.ops.push_back(makeOp({0, 1, 2}, [](const auto&) { return true; }));
+  Rng rng(1);
+  const RefinementResult result = refineRandomized(problem, {}, rng, Deadline::never());
+  ASSERT_TRUE(result.solved);
+  for (double v : problem.current()) EXPECT_GT(v, 0.5);
+  EXPECT_EQ(problem.stats().iterations, 1U);
+  EXPECT_EQ(problem.stats().resamples, 0U);
+}
+
+TEST(Randomized, MotionFailureResamplesOnlyTheFailingOperatorsParameters) {
+  FakeProblem problem(3);
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return true; }));
+  problem.ops.push_back(makeOp({1, 2}, [](const auto& v) { return v[1] > 0.9 && v[2] > 0.9; }));
+  Recorder recorder;
+  problem.setObserver(&recorder);
+  Rng rng(7);
+  const RefinementResult result = refineRandomized(problem, {5000, 50}, rng, Deadline::never());
+  ASSERT_TRUE(result.solved);
+  ASSERT_FALSE(recorder.resampled.empty());
+  for (int p : recorder.resampled) EXPECT_TRUE(p == 1 || p == 2) << p;
+  EXPECT_EQ(problem.stats().resamples, recorder.resampled.size());
+  EXPECT_GT(problem.current()[1], 0.9);
+}
+
+TEST(Randomized, PreconditionViolationResamplesOnlyTheNamedParameters) {
+  FakeProblem problem(3);
+  FakeProblem::Op op = makeOp({0, 1, 2}, [](const auto&) { return true; });
+  op.preconditions = [](const auto& v) { return v[2] < 0.2; };
+  op.violated = {2};
+  problem.ops.push_back(op);
+  Recorder recorder;
+  problem.setObserver(&recorder);
+  Rng rng(3);
+  const RefinementResult result = refineRandomized(problem, {5000, 50}, rng, Deadline::never());
+  ASSERT_TRUE(result.solved);
+  for (int p : recorder.resampled) EXPECT_EQ(p, 2);
+}
+
+TEST(Randomized, GivesUpAtTheIterationLimitWithTheLastFailure) {
+  FakeProblem problem(2);
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return true; }));
+  problem.ops.push_back(makeOp({1}, [](const auto&) { return false; }));
+  Rng rng(2);
+  const RefinementResult result = refineRandomized(problem, {25, 50}, rng, Deadline::never());
+  EXPECT_FALSE(result.solved);
+  EXPECT_EQ(result.status, RefinementResult::Status::IterationLimit);
+  ASSERT_TRUE(result.last_failure.has_value());
+  EXPECT_EQ(result.last_failure->op, 1U);
+  EXPECT_EQ(problem.stats().iterations, 25U);
+  EXPECT_EQ(problem.stats().resamples, 25U);
+}
+
+TEST(Randomized, FixedParametersAreNeverResampled) {
+  FakeProblem problem(2);
+  problem.parameters()[0].fixed = true;
+  problem.parameters()[0].assigned = true;
+  problem.parameters()[0].value.values = Eigen::VectorXd::Constant(1, 0.25);
+  problem.ops.push_back(makeOp({0, 1}, [](const auto& v) { return v[1] > 0.8; }));
+  Recorder recorder;
+  problem.setObserver(&recorder);
+  Rng rng(4);
+  ASSERT_TRUE(refineRandomized(problem, {5000, 50}, rng, Deadline::never()).solved);
+  EXPECT_DOUBLE_EQ(problem.current()[0], 0.25);
+  for (const auto& [param, feasible] : recorder.samples) EXPECT_EQ(param, 1);
+}
+
+TEST(Randomized, SameSeedSameRefinement) {
+  auto run = [](std::uint64_t seed) {
+    FakeProblem problem(2);
+    problem.ops.push_back(makeOp({0, 1}, [](const auto& v) { return v[0] + v[1] > 1.7; }));
+    Rng rng(seed);
+    refineRandomized(problem, {5000, 50}, rng, Deadline::never());
+    return std::make_pair(problem.current(), problem.stats().resamples);
+  };
+  EXPECT_EQ(run(11), run(11));
+  EXPECT_NE(run(11), run(12));
+}
+
+TEST(Randomized, TrainingModeResamplesAfterSuccessUntilTheBudgetIsSpent) {
+  FakeProblem problem(2);
+  problem.ops.push_back(makeOp({0, 1}, [](const auto& v) { return v[0] > 0.3; }));
+  RandomizedRefinementSettings settings;
+  settings.max_iterations = 1000;
+  settings.continue_after_success = true;
+  settings.max_resamples = 16;
+  Rng rng(5);
+  refineRandomized(problem, settings, rng, Deadline::never());
+  EXPECT_EQ(problem.stats().resamples, 16U);
+}
+
+TEST(Randomized, ExpiredDeadlineIsATimeout) {
+  FakeProblem problem(1);
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return false; }));
+  Rng rng(1);
+  const auto result = refineRandomized(problem, {}, rng, Deadline::at(Deadline::Clock::now()));
+  EXPECT_EQ(result.status, RefinementResult::Status::Timeout);
+}
+
+}  // namespace
+}  // namespace refinery
