@@ -19,6 +19,9 @@ struct ArmInfo {
   std::string group;          ///< the SRDF chain group, e.g. "left_arm"
   std::string tip_link;       ///< the link IK places (the tool frame)
   std::string gripper_group;  ///< the SRDF end effector's group ("" when none)
+  /// Links that may touch an object the arm grasps: the subtree of the tip link's parent
+  /// (palm, fingers, tool frame).
+  std::vector<std::string> hand_links;
 };
 
 std::string graspSymbol(const std::string& object, const std::string& arm);

@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The geometric state between two operators of a plan: where the robot is and where the
+/// objects are (and which are held).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "refinery/robot_state.h"
+#include "refinery/scene.h"
+
+namespace refinery {
+
+struct GeometricState {
+  RobotState robot;
+  SceneState scene;
+};
+
+/// One piece of the final motion: the joint group that moves and its waypoints.
+struct Trajectory {
+  std::string action;  ///< the operator it belongs to, e.g. "(grasp left can1 gp_can1_left bp_start)"
+  std::string phase;   ///< "transit", "approach", "lift", "retreat", "base"
+  std::string group;
+  std::vector<std::string> joint_names;
+  std::vector<Eigen::VectorXd> waypoints;
+  /// Objects attached to robot links while this piece runs (object -> link).
+  std::vector<std::pair<std::string, std::string>> attached;
+};
+
+}  // namespace refinery
