@@ -9,3 +9,15 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 # JSON output of the CLI (plugins --json, plan --json, run --json, runs.jsonl).
 find_package(nlohmann_json 3.10 REQUIRED)
+
+# Motion planning plugin: OMPL 1.5 (Debian's libompl-dev). Its config sets variables, not
+# targets, and its OMPL_LIBRARIES drags in ODE and Boost; libompl.so already links those
+# itself, so only the library and its include folder are wrapped in an imported target.
+find_package(ompl 1.5 REQUIRED)
+if(NOT TARGET refinery::ompl)
+  add_library(refinery::ompl INTERFACE IMPORTED)
+  list(GET OMPL_LIBRARIES 0 _refinery_ompl_library)
+  set_target_properties(refinery::ompl PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${_refinery_ompl_library};Boost::system")
+endif()

@@ -1,0 +1,245 @@
+#include "ompl_motion_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <sstream>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+
+#include "group_space.h"
+#include "planner_registry.h"
+#include "refinery/robot_model.h"
+#include "refinery/robot_state.h"
+
+namespace refinery::detail {
+
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint_fast32_t seed32(Rng& rng) {
+  const auto seed = static_cast<std::uint_fast32_t>(rng.next() & 0xffffffffULL);
+  return seed == 0 ? 1 : seed;
+}
+
+// A state is valid when the robot, at the start state with the group's variables replaced,
+// touches nothing it may not touch. OMPL calls isValid() const, hence the mutable scratch.
+class WorldValidityChecker final : public ob::StateValidityChecker {
+ public:
+  WorldValidityChecker(const ob::SpaceInformationPtr& si, const GroupSpace& space,
+                       const JointGroup& group, const RobotState& start, CollisionWorld& world,
+                       std::size_t& checked)
+      : ob::StateValidityChecker(si),
+        space_(space),
+        group_(group),
+        state_(start),
+        world_(world),
+        checked_(checked) {}
+
+  bool isValid(const ob::State* state) const override {
+    space_.fromState(state, values_);
+    return isValidValues(values_, nullptr);
+  }
+
+  /// Group values (unwrapped is fine) -> collision-free? Fills `report` when given.
+  bool isValidValues(const Eigen::VectorXd& values, CollisionReport* report) const {
+    state_.setGroupPositions(group_, values);
+    world_.setRobotState(state_);
+    ++checked_;
+    return !world_.inCollision(report);
+  }
+
+ private:
+  const GroupSpace& space_;
+  const JointGroup& group_;
+  mutable RobotState state_;
+  CollisionWorld& world_;
+  std::size_t& checked_;
+  mutable Eigen::VectorXd values_;
+};
+
+// PathSimplifier's rng_ is protected; reseeding it keeps shortcutting reproducible.
+class SeededSimplifier final : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed)
+      : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+std::string describeContacts(const CollisionReport& report) {
+  std::string out;
+  for (const Contact& c : report.contacts)
+    out += (out.empty() ? "" : ", ") + c.body_a + " <-> " + c.body_b;
+  return out.empty() ? "no pair reported" : out;
+}
+
+ob::PlannerTerminationCondition untilDeadline(const Deadline& deadline) {
+  return ob::PlannerTerminationCondition([deadline] { return deadline.expired(); });
+}
+
+// Every state of the path at steps of at most `resolution` (in the space's metric), each
+// checked; returns the index of the first segment with a colliding or out-of-bounds state,
+// or -1 when the whole path is valid.
+long firstInvalidSegment(const ob::SpaceInformationPtr& si, const og::PathGeometric& path,
+                         double resolution) {
+  const auto& space = si->getStateSpace();
+  ob::State* probe = si->allocState();
+  long bad = -1;
+  const std::size_t count = path.getStateCount();
+  if (count > 0 && (!si->satisfiesBounds(path.getState(0)) || !si->isValid(path.getState(0))))
+    bad = 0;
+  for (std::size_t k = 0; bad < 0 && k + 1 < count; ++k) {
+    const ob::State* a = path.getState(k);
+    const ob::State* b = path.getState(k + 1);
+    const double d = space->distance(a, b);
+    const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(d / resolution)));
+    for (std::size_t j = 1; j <= steps; ++j) {
+      space->interpolate(a, b, static_cast<double>(j) / static_cast<double>(steps), probe);
+      if (!si->satisfiesBounds(probe) || !si->isValid(probe)) {
+        bad = static_cast<long>(k);
+        break;
+      }
+    }
+  }
+  si->freeState(probe);
+  return bad;
+}
+
+}  // namespace
+
+OmplMotionPlanner::OmplMotionPlanner(OmplSettings settings)
+    : settings_(std::move(settings)), call_seeds_(settings_.seed) {}
+
+MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, CollisionWorld& world,
+                                         Deadline deadline) {
+  const auto started = std::chrono::steady_clock::now();
+  // Drawn before anything can fail, so that the k-th call always gets the k-th seed.
+  Rng call_rng(call_seeds_.next());
+  MotionPlanResult result;
+  std::size_t checked = 0;
+  const auto finish = [&](MotionStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.states_checked = checked;
+    result.planning_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return result;
+  };
+
+  try {
+    const RobotModel& model = request.start_state.model();
+    const JointGroup& group = model.group(request.group);
+    const Eigen::VectorXd start = request.start_state.groupPositions(group);
+    const Eigen::VectorXd& goal = request.goal;
+    const auto n = static_cast<Eigen::Index>(group.variables.size());
+    if (goal.size() != n) {
+      return finish(MotionStatus::InvalidGoal, "goal has " + std::to_string(goal.size()) +
+                                                   " values but group '" + group.name + "' has " +
+                                                   std::to_string(n) + " variables");
+    }
+
+    auto sampler_seeds = std::make_shared<Rng>(call_rng.fork(1));
+    GroupSpace group_space(model, group, start, goal, settings_, sampler_seeds);
+    auto si = std::make_shared<ob::SpaceInformation>(group_space.space());
+    auto checker = std::make_shared<WorldValidityChecker>(si, group_space, group,
+                                                          request.start_state, world, checked);
+    si->setStateValidityChecker(checker);
+    const double extent = group_space.space()->getMaximumExtent();
+    si->setStateValidityCheckingResolution(std::min(1.0, settings_.resolution / extent));
+    si->setup();
+
+    const std::string where = "group '" + group.name + "'";
+    if (const std::string bad = group_space.outOfBounds(start); !bad.empty())
+      return finish(MotionStatus::InvalidStart, "start of " + where + " is out of bounds: " + bad);
+    if (!checker->isValidValues(start, &result.collisions))
+      return finish(MotionStatus::InvalidStart, "start of " + where + " is in collision: " +
+                                                    describeContacts(result.collisions));
+    if (const std::string bad = group_space.outOfBounds(goal); !bad.empty())
+      return finish(MotionStatus::InvalidGoal, "goal of " + where + " is out of bounds: " + bad);
+    result.collisions.clear();
+    if (!checker->isValidValues(goal, &result.collisions))
+      return finish(MotionStatus::InvalidGoal, "goal of " + where + " is in collision: " +
+                                                   describeContacts(result.collisions));
+
+    ob::ScopedState<> start_state(si), goal_state(si);
+    group_space.toState(start, start_state.get());
+    group_space.toState(goal, goal_state.get());
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(start_state, goal_state);
+
+    const ob::PlannerPtr planner = makePlanner(settings_.planner, si, seed32(call_rng));
+    for (const auto& [key, value] : settings_.planner_params)
+      planner->params().setParam(key, value);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+
+    const Deadline plan_deadline = deadline.capped(settings_.time_limit);
+    const ob::PlannerStatus status = planner->solve(untilDeadline(plan_deadline));
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+      if (plan_deadline.expired()) {
+        std::ostringstream text;
+        text << settings_.planner << " found no path for " << where << " within "
+             << (deadline.expired() ? "the deadline"
+                                    : "time_limit " + std::to_string(settings_.time_limit) + " s");
+        return finish(MotionStatus::Timeout, text.str());
+      }
+      return finish(MotionStatus::NoSolution, settings_.planner + " found no path for " + where +
+                                                  " (OMPL status: " + status.asString() + ")");
+    }
+
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    if (settings_.simplify) {
+      SeededSimplifier simplifier(si, seed32(call_rng));
+      simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)));
+    }
+    if (settings_.interpolate) {
+      std::size_t count = 1;
+      for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
+        count += si->getStateSpace()->validSegmentCount(path.getState(k), path.getState(k + 1));
+      if (count > static_cast<std::size_t>(settings_.max_waypoints))
+        path.interpolate(static_cast<unsigned int>(settings_.max_waypoints));
+      else
+        path.interpolate();
+    }
+
+    const long bad = firstInvalidSegment(si, path, settings_.resolution);
+    if (bad >= 0) {
+      return finish(MotionStatus::NoSolution, "the path of " + settings_.planner + " for " + where +
+                                                  " failed dense re-validation at resolution " +
+                                                  std::to_string(settings_.resolution) +
+                                                  " on segment " + std::to_string(bad) + " (of " +
+                                                  std::to_string(path.getStateCount() - 1) + ")");
+    }
+
+    std::vector<Eigen::VectorXd> wrapped(path.getStateCount());
+    for (std::size_t k = 0; k < wrapped.size(); ++k)
+      group_space.fromState(path.getState(k), wrapped[k]);
+    result.path = group_space.unwrap(wrapped, start);
+    // OMPL ends at a copy of the goal state: exact for linear variables; an angle may end a
+    // whole number of turns away from the requested value, which is kept.
+    Eigen::VectorXd& last = result.path.back();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double turns = std::round((last[i] - goal[i]) / (2.0 * kPi));
+      last[i] = goal[i] + turns * 2.0 * kPi;
+    }
+    return finish(MotionStatus::Solved, "");
+  } catch (const std::exception& e) {
+    result.path.clear();
+    return finish(MotionStatus::Error, std::string("ompl: ") + e.what());
+  }
+}
+
+}  // namespace refinery::detail

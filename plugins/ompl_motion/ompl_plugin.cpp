@@ -1,0 +1,66 @@
+// Registers the "ompl" MotionPlanner. Settings (all optional; strict: any other key is a
+// ConfigError listing these):
+//
+//   planner: RRTConnect    one of RRTConnect, RRT, RRTstar, BiTRRT, TRRT, LazyRRT, BiEST,
+//                          EST, PRM, PRMstar, LazyPRM, LazyPRMstar. The projection-based
+//                          planners (KPIECE1, BKPIECE1, LBKPIECE1, ProjEST, SBL, pSBL, PDST,
+//                          STRIDE) are refused: with OMPL 1.5.2 and Eigen 3.4 they abort.
+//   planner_params: {}     OMPL parameters of that planner by name, e.g. {range: 0.5}; each
+//                          is checked against the planner's ParamSet when the plugin is made.
+//   time_limit: 1.0        seconds of search per plan() call; the call's Deadline also ends it.
+//   resolution: 0.02       longest step between collision-checked states along a motion, in
+//                          the state space's distance: radians (Euclidean over the joint
+//                          angles) for an arm; metres + radians (|dxy| + 0.5|dtheta|) for an
+//                          SE2 base. The result path is re-checked at this step too.
+//   simplify: true         shortcut and smooth the path (OMPL PathSimplifier) ...
+//   simplify_time: 0.05    ... for at most this many seconds (and within the Deadline).
+//   interpolate: false     hand back the path densified at the checking resolution ...
+//   max_waypoints: 100     ... with at most this many waypoints (spread evenly when capped).
+//   base_bounds: none      [xmin, xmax, ymin, ymax] of a planar base group (SE2);
+//   base_margin: 1.0       without it: the joints' limits, else a box this many metres
+//                          around start and goal (also used for unbounded prismatic joints).
+//   seed: <run seed>       seed of the plugin's random streams (default: PluginContext::seed).
+//   log_level: warn        OMPL's console messages: debug, info, warn, error or none. Note:
+//                          OMPL keeps this level process-wide.
+//
+// Reproducibility: every OMPL random stream the plugin uses (planner, state samplers,
+// simplifier) is seeded locally from `seed`, never through the process-global
+// ompl::RNG::setSeed. With a planner that stops at its first solution (RRTConnect, RRT,
+// BiTRRT, TRRT, LazyRRT, BiEST, EST, LazyPRM) and simplification that finishes within
+// simplify_time, the same settings and seed give the same paths call for call. Not
+// reproducible: PRM and PRMstar (a second thread checks for solutions while the roadmap
+// grows), and the optimizing planners (RRTstar, PRMstar, LazyPRMstar), which refine until
+// time_limit and so depend on the clock.
+#include <ompl/util/Console.h>
+
+#include "ompl_motion_planner.h"
+#include "ompl_settings.h"
+#include "refinery/sdk/register.h"
+
+namespace {
+
+ompl::msg::LogLevel logLevel(const std::string& name) {
+  if (name == "debug") return ompl::msg::LOG_DEBUG;
+  if (name == "info") return ompl::msg::LOG_INFO;
+  if (name == "error") return ompl::msg::LOG_ERROR;
+  if (name == "none") return ompl::msg::LOG_NONE;
+  return ompl::msg::LOG_WARN;
+}
+
+class OmplMotionPlannerFactory : public refinery::MotionPlannerFactory {
+ public:
+  std::unique_ptr<refinery::MotionPlanner> create(
+      const std::string& /*name*/, const YAML::Node& config,
+      const refinery::PluginContext& context) const override {
+    refinery::detail::OmplSettings settings = refinery::detail::parseOmplSettings(config, context);
+    ompl::msg::setLogLevel(logLevel(settings.log_level));
+    return std::make_unique<refinery::detail::OmplMotionPlanner>(std::move(settings));
+  }
+  std::string description() const override {
+    return "OMPL 1.5 geometric planners (RRTConnect default) on a group's joint space or SE2 base";
+  }
+};
+
+}  // namespace
+
+REFINERY_REGISTER_MOTION_PLANNER(OmplMotionPlannerFactory, "ompl")

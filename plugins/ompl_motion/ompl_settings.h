@@ -1,0 +1,38 @@
+#pragma once
+// The settings of the "ompl" motion planner, read strictly from its YAML mapping. The keys
+// and their defaults are documented at the factory (ompl_plugin.cpp) and in
+// docs/motion-planning.md.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "refinery/plugin_context.h"
+
+namespace refinery::detail {
+
+struct OmplSettings {
+  std::string planner = "RRTConnect";
+  /// OMPL planner parameters by name (ompl::base::ParamSet), e.g. {range: 0.5}.
+  std::map<std::string, std::string> planner_params;
+  double time_limit = 1.0;   ///< seconds per plan() call
+  double resolution = 0.02;  ///< longest step between checked states, in the space's metric
+  bool simplify = true;
+  double simplify_time = 0.05;  ///< seconds, at most, spent simplifying
+  bool interpolate = false;
+  int max_waypoints = 100;
+  std::optional<std::vector<double>> base_bounds;  ///< xmin, xmax, ymin, ymax
+  double base_margin = 1.0;  ///< metres around start and goal when there are no bounds
+  std::uint64_t seed = 0;
+  std::string log_level = "warn";
+};
+
+/// Reads the settings; ConfigError (file:line:col, key path) for anything it cannot accept.
+/// Planner parameters are checked against the planner's ParamSet when it is first built.
+OmplSettings parseOmplSettings(const YAML::Node& config, const PluginContext& context);
+
+}  // namespace refinery::detail
