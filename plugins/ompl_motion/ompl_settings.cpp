@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -40,7 +41,13 @@ void checkPlannerParams(const OmplSettings& settings, ConfigReader& reader) {
                              "' (its parameters: " + (known.empty() ? "none" : joined(known)) +
                              ")");
     }
-    if (!planner->params().setParam(key, value)) {
+    bool accepted = false;
+    try {
+      accepted = planner->params().setParam(key, value);
+    } catch (const std::exception&) {
+      accepted = false;  // OMPL converts with boost::lexical_cast, which throws
+    }
+    if (!accepted) {
       params.failAt(key, "planner " + settings.planner + " refuses the value '" + value + "'");
     }
   }
