@@ -129,7 +129,7 @@ class RobotModel {
   /// False for pairs disabled in the SRDF, adjacent links, and a link with itself: true
   /// means a contact between the two links counts (the pair must be checked).
   bool collisionAllowed(int link_a, int link_b) const;
-  /// Number of distinct link pairs the SRDF disables (adjacent pairs not counted).
+  /// Number of distinct link pairs the SRDF's disable_collisions names.
   std::size_t disabledPairCount() const;
   /// True for links joined by a joint, or joined through links without collision geometry
   /// or through fixed joints (MoveIt's setup assistant's "Adjacent" pairs).

@@ -1,5 +1,6 @@
 // RobotModel::load: the URDF's kinematic tree (urdfdom), its collision geometry (meshes via
 // mesh_io), then the SRDF (srdf_apply.cpp).
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -33,6 +34,8 @@ class ConsoleCapture : public console_bridge::OutputHandler {
   std::string joined() const {
     std::string out;
     for (const auto& e : errors_) out += (out.empty() ? "" : "; ") + e;
+    // One-line messages: urdfdom sometimes ends or splits its text with newlines.
+    std::replace(out.begin(), out.end(), '\n', ' ');
     return out.empty() ? std::string("urdfdom could not parse it") : out;
   }
 
