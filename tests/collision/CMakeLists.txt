@@ -1,7 +1,9 @@
 # The collision plugins: the SDK conformance suite on both, their settings, attached
-# objects in a scene, and Bullet/FCL agreement on pr2_lite.
+# objects in a scene, and Bullet/FCL agreement on pr2_lite (and the real PR2).
 set(refinery_collision_plugins bullet_collision fcl_collision)
-
-refinery_add_test(collision_conformance_test SOURCES collision_conformance_test.cpp
-  LINK_LIBRARIES refinery::sdk)
-add_dependencies(collision_conformance_test ${refinery_collision_plugins})
+foreach(t IN ITEMS collision_conformance_test collision_agreement_test attached_object_test
+                   collision_settings_test)
+  string(REPLACE "_test" "" stem "${t}")
+  refinery_add_test(${t} SOURCES ${stem}_test.cpp LINK_LIBRARIES refinery::sdk)
+  add_dependencies(${t} ${refinery_collision_plugins})
+endforeach()

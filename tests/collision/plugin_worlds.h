@@ -1,16 +1,19 @@
 #pragma once
-// Collision worlds made through the PluginLoader, as a run makes them, for the tests and
-// benchmarks of tests/collision.
+// Collision worlds made through the PluginLoader, as a run makes them, and random robot
+// states, for the tests of tests/collision and the collision benchmarks.
 
+#include <cmath>
 #include <memory>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "refinery/collision_world.h"
 #include "refinery/plugin_context.h"
 #include "refinery/plugin_loader.h"
-#include "refinery/sdk/testing/collision_world_conformance.h"
+#include "refinery/rng.h"
+#include "refinery/robot_model.h"
 
 namespace refinery::test {
 
@@ -27,12 +30,29 @@ inline std::shared_ptr<CollisionWorld> makePluginWorld(const std::string& plugin
   return std::shared_ptr<CollisionWorld>(loader.create<CollisionWorld>(plugin, config, context));
 }
 
-inline refinery::testing::CollisionWorldFactoryParam pluginParam(const std::string& plugin,
-                                                                 const std::string& yaml = "{}",
-                                                                 const std::string& label = "") {
-  return {label.empty() ? plugin : label, [plugin, yaml](std::shared_ptr<const RobotModel> robot) {
-            return makePluginWorld(plugin, std::move(robot), yaml);
-          }};
+/// Where random base poses are drawn from: a box of x, y (and any theta).
+struct BaseBox {
+  Eigen::Vector2d lower = Eigen::Vector2d(-0.2, -0.8);
+  Eigen::Vector2d upper = Eigen::Vector2d(0.6, 0.8);
+};
+
+/// Every variable uniform in its limits (continuous joints in [-pi, pi]); a planar base
+/// uniform in `base` and any heading.
+inline Eigen::VectorXd randomPositions(const RobotModel& model, Rng& rng,
+                                       const BaseBox& base = {}) {
+  Eigen::VectorXd q(model.variableCount());
+  const auto& limits = model.variableLimits();
+  for (int i = 0; i < model.variableCount(); ++i) {
+    const auto& l = limits[static_cast<std::size_t>(i)];
+    q[i] = std::isfinite(l.lower) && std::isfinite(l.upper) ? rng.uniform(l.lower, l.upper) : 0.0;
+  }
+  for (const RobotJoint& joint : model.joints()) {
+    if (joint.type != JointType::Planar || joint.first_variable < 0) continue;
+    q[joint.first_variable] = rng.uniform(base.lower.x(), base.upper.x());
+    q[joint.first_variable + 1] = rng.uniform(base.lower.y(), base.upper.y());
+    q[joint.first_variable + 2] = rng.uniform(-M_PI, M_PI);
+  }
+  return q;
 }
 
 }  // namespace refinery::test
