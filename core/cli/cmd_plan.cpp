@@ -1,0 +1,137 @@
+// `refinery plan DOMAIN PROBLEM`: solves a PDDL task with a task-planner plugin and prints
+// the plan in IPC format. Exit 0 with a plan, 1 when unsolvable or out of time, 2 for bad
+// input (a PddlError from the parser, a missing plugin, a planner error).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "refinery/error.h"
+#include "refinery/pddl/task.h"
+#include "refinery/task_planner.h"
+#if __has_include("refinery/plugin_loader.h")
+#include "refinery/plugin_loader.h"
+#define REFINERY_PLAN_HAS_LOADER 1
+#else
+#include "refinery/pddl/ff_search.h"
+#define REFINERY_PLAN_HAS_LOADER 0
+#endif
+
+namespace refinery::cli {
+namespace {
+
+struct PlanOptions {
+  std::string domain;
+  std::string problem;
+  std::string planner = "ff";
+  std::string out;
+  bool json = false;
+  double time_limit = 0.0;  // seconds, <= 0: none
+};
+
+std::string costText(double cost) {
+  std::ostringstream s;
+  if (std::floor(cost) == cost && std::fabs(cost) < 1e15) {
+    s << static_cast<long long>(cost);
+  } else {
+    s << cost;
+  }
+  return s.str();
+}
+
+/// Writes `text` to `path` atomically: a temporary file in the same folder, then rename.
+void writeAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  const std::filesystem::path temp =
+      dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      throw Error(path.string() + ": cannot write the plan (cannot create " + temp.string() + ")");
+    out << text;
+    out.flush();
+    if (!out) throw Error(path.string() + ": cannot write the plan");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp);
+    throw Error(path.string() + ": cannot write the plan: " + ec.message());
+  }
+}
+
+TaskPlanResult solve(const PlanOptions& options, const pddl::Task& task) {
+  const Deadline deadline = Deadline::in(options.time_limit);
+#if REFINERY_PLAN_HAS_LOADER
+  PluginLoader loader;
+  PluginContext context;
+  context.key_path = "--planner";
+  auto planner =
+      loader.create<TaskPlanner>(options.planner, YAML::Node(YAML::NodeType::Map), context);
+  return planner->plan(task, deadline);
+#else
+  // Before the plugin loader exists the built-in FF search stands in for the "ff" plugin.
+  if (options.planner != "ff")
+    throw PluginError("--planner " + options.planner + ": only 'ff' is available in this build");
+  return pddl::ffSearch(task, pddl::FfOptions{}, deadline);
+#endif
+}
+
+int runPlan(const PlanOptions& options) {
+  const pddl::Task task = pddl::Task::fromFiles(options.domain, options.problem);
+  const TaskPlanResult result = solve(options, task);
+
+  std::string plan_text;
+  for (const auto& step : result.plan) plan_text += step.toString() + "\n";
+  if (result.solved()) plan_text += "; cost = " + costText(result.cost) + "\n";
+  if (result.solved() && !options.out.empty()) writeAtomically(options.out, plan_text);
+
+  if (options.json) {
+    nlohmann::json j;
+    j["status"] = toString(result.status);
+    j["plan"] = nlohmann::json::array();
+    for (const auto& step : result.plan) j["plan"].push_back(step.toString());
+    j["cost"] = result.cost;
+    j["stats"] = {{"expanded", result.stats.expanded},
+                  {"evaluated", result.stats.evaluated},
+                  {"generated", result.stats.generated},
+                  {"time_s", result.stats.time_s}};
+    if (!result.message.empty()) j["message"] = result.message;
+    std::cout << j.dump(2) << "\n";
+  } else if (result.solved()) {
+    std::cout << plan_text;
+  }
+
+  switch (result.status) {
+    case TaskPlanStatus::Solved: return kExitOk;
+    case TaskPlanStatus::Unsolvable:
+    case TaskPlanStatus::Timeout:
+      if (!options.json)
+        std::cerr << "refinery: " << toString(result.status) << ": " << result.message << "\n";
+      return kExitNoSolution;
+    case TaskPlanStatus::Error: break;
+  }
+  throw PluginError("planner '" + options.planner + "': " + result.message);
+}
+
+const RegisterCommand registration(30, [](CLI::App& root) {
+  auto* app = root.add_subcommand("plan", "solve a PDDL domain and problem with a task planner");
+  auto options = std::make_shared<PlanOptions>();
+  app->add_option("domain", options->domain, "PDDL domain file")->required();
+  app->add_option("problem", options->problem, "PDDL problem file")->required();
+  app->add_option("--planner", options->planner, "task-planner plugin (default: ff)");
+  app->add_option("--out", options->out, "also write the plan to this file (atomically)");
+  app->add_flag("--json", options->json, "print status, plan, cost and statistics as JSON");
+  app->add_option("--time-limit", options->time_limit, "seconds (default: no limit)");
+  return Command{app, [options] { return runPlan(*options); }};
+});
+
+}  // namespace
+}  // namespace refinery::cli
