@@ -21,8 +21,13 @@ function(refinery_add_test name)
     REFINERY_CLI="$<TARGET_FILE:refinery>")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
   refinery_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "REFINERY_SHARED_DATA=${REFINERY_SHARED_DATA}")
+  # Only pass a configured value: an empty one would hide the variable of the environment.
+  if(REFINERY_SHARED_DATA)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "REFINERY_SHARED_DATA=${REFINERY_SHARED_DATA}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 file(GLOB test_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")

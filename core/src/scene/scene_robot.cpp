@@ -19,6 +19,11 @@ void Scene::applyRobotInit(RobotState& state) const {
       for (int k = 0; k < 3; ++k) state.setPosition(joint.first_variable + k, (*robot_.base)[k]);
       return;
     }
+    // A holonomic base made of x, y and theta joints (pr2_lite): the SRDF group "base".
+    if (model.hasGroup("base") && model.group("base").variables.size() == 3) {
+      state.setGroupPositions(model.group("base"), *robot_.base);
+      return;
+    }
     throw ModelError("scene " + source_.string() + ": robot.base is given but robot '" +
                      model.name() + "' has no planar base joint");
   }

@@ -1,0 +1,204 @@
+#include "refinery/pick_place/session.h"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "refinery/error.h"
+#include "refinery/pddl/task.h"
+#include "refinery/pick_place/scenarios.h"
+#include "refinery/pick_place/symbols.h"
+
+namespace refinery {
+
+namespace {
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path.string() + ": cannot read the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+YAML::Node pluginSettings(const std::optional<PluginSpec>& spec, const std::string& fallback) {
+  if (spec) return spec->settings;
+  YAML::Node node(YAML::NodeType::Map);
+  node["plugin"] = fallback;
+  return node;
+}
+
+}  // namespace
+
+GeometricState initialState(const PickPlaceProblem& problem, const std::shared_ptr<const RobotModel>& robot) {
+  RobotState state(robot);
+  problem.scene->applyRobotInit(state);
+  return GeometricState{state, SceneState(problem.scene)};
+}
+
+PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader)
+    : config_(config), loader_(loader) {
+  if (config_.robot.empty()) throw ConfigError(config_.file.string() + ": missing required key 'robot'");
+  if (config_.domain.empty()) throw ConfigError(config_.file.string() + ": missing required key 'domain'");
+  robot_ = RobotModel::load(config_.robot);
+  domain_text_ = readFile(config_.domain);
+  arms_ = findArms(*robot_);
+
+  auto context = [&](const std::string& key_path) {
+    PluginContext ctx;
+    ctx.config_dir = config_.dir;
+    ctx.config_file = config_.file.string();
+    ctx.key_path = key_path;
+    ctx.robot = robot_;
+    ctx.seed = config_.seed;
+    return ctx;
+  };
+  task_planner_ = loader_.create<TaskPlanner>(config_.task_planner ? config_.task_planner->plugin : "ff",
+                                              pluginSettings(config_.task_planner, "ff"),
+                                              context("plugins.task_planner"));
+  motion_planner_ = loader_.create<MotionPlanner>(config_.motion_planner ? config_.motion_planner->plugin : "ompl",
+                                                  pluginSettings(config_.motion_planner, "ompl"),
+                                                  context("plugins.motion_planner"));
+  // One sampler per configured entry; a type without its own entry is served by the entry
+  // of its family ("grasp_pose" serves grasp_pose_left and grasp_pose_right).
+  std::map<std::string, ParameterSampler*> by_key;
+  for (const auto& [key, spec] : config_.samplers) {
+    samplers_.push_back(loader_.create<ParameterSampler>(spec.plugin, spec.settings, context(spec.key_path)));
+    by_key[key] = samplers_.back().get();
+  }
+  std::vector<std::string> types{"base_pose"};
+  for (const auto& arm : arms_) {
+    types.push_back("grasp_pose_" + arm.name);
+    types.push_back("putdown_pose_" + arm.name);
+  }
+  for (const auto& type : types) {
+    auto it = by_key.find(type);
+    if (it == by_key.end()) {
+      const auto family = type.substr(0, type.rfind('_'));
+      it = by_key.find(family);
+    }
+    if (it != by_key.end()) samplers_by_type_[type] = it->second;
+  }
+
+  IkOptions options;
+  options.max_attempts = 12;
+  options.position_tolerance = 1e-3;
+  options.orientation_tolerance = 1e-2;
+  for (const auto& arm : arms_) {
+    IkOptions arm_options = options;
+    arm_options.tip_link = arm.tip_link;
+    ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
+  }
+}
+
+PickPlaceSession::~PickPlaceSession() = default;
+
+PickPlaceProblem PickPlaceSession::problem(std::uint64_t seed) const {
+  if (!config_.problem.settings.IsDefined() || config_.problem.settings.IsNull()) {
+    throw ConfigError(config_.file.string() + ": missing required key 'problem'");
+  }
+  return problemFromConfig(config_.problem.settings, config_.file.string(), config_.dir.string(), seed);
+}
+
+PluginPtr<CollisionWorld> PickPlaceSession::makeWorld(const std::string& plugin, const YAML::Node& settings) const {
+  PluginContext ctx;
+  ctx.config_dir = config_.dir;
+  ctx.config_file = config_.file.string();
+  ctx.key_path = "plugins.collision_world";
+  ctx.robot = robot_;
+  ctx.seed = config_.seed;
+  return loader_.create<CollisionWorld>(plugin, settings, ctx);
+}
+
+RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t seed, Deadline deadline,
+                                 RefinementObserver* observer) {
+  const auto t0 = std::chrono::steady_clock::now();
+  deadline = deadline.capped(config_.refinement.time_limit_s);
+  RunOutcome outcome;
+  outcome.scene = problem.scene;
+  const GeometricState initial = initialState(problem, robot_);
+  outcome.initial_state = std::make_unique<GeometricState>(initial);
+  Rng rng(seed);
+
+  PluginPtr<CollisionWorld> world =
+      makeWorld(config_.collision_world ? config_.collision_world->plugin : "bullet",
+                pluginSettings(config_.collision_world, "bullet"));
+  populateCollisionWorld(initial.scene, *world);
+
+  PickPlaceResources resources;
+  resources.robot = robot_;
+  resources.arms = arms_;
+  resources.world = world.get();
+  resources.motion_planner = motion_planner_.get();
+  resources.samplers = samplers_by_type_;
+  resources.deadline = deadline;
+  resources.ik = [this, deadline](const RobotState& state, const ArmInfo& arm, const Pose& target,
+                                  Rng& ik_rng) -> std::optional<Eigen::VectorXd> {
+    const IkResult result = ik_.at(arm.group).solve(target, state.positions(), ik_rng, deadline);
+    if (!result.solved()) return std::nullopt;
+    RobotState solved = state;
+    solved.setPositions(result.positions);
+    return solved.groupPositions(state.model().group(arm.group));
+  };
+
+  auto finish = [&](const std::string& status, std::string message) {
+    outcome.status = status;
+    outcome.message = std::move(message);
+    outcome.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(outcome);
+  };
+
+  for (int attempt = 0; attempt <= config_.refinement.max_replans; ++attempt) {
+    if (deadline.expired()) return finish("timeout", "the time limit passed");
+    const std::string problem_text = pickPlaceProblemPddl(problem, arms_, outcome.facts);
+    const pddl::Task task = pddl::Task::fromStrings(domain_text_, problem_text, config_.domain.string(),
+                                                    "generated problem (" + problem.description + ")");
+    const TaskPlanResult plan = task_planner_->plan(task, deadline);
+    ++outcome.task_plans;
+    if (!plan.solved()) {
+      if (plan.status == TaskPlanStatus::Timeout) return finish("timeout", "task planning ran out of time");
+      return finish("task_planning_failed", std::string("no symbolic plan: ") + toString(plan.status) + " " + plan.message);
+    }
+    outcome.plan = plan.plan;
+
+    resources.rng = rng.fork("ik").fork(static_cast<std::uint64_t>(attempt));
+    PickPlaceRefinement refinement(problem, plan.plan, initial, resources);
+    refinement.setObserver(observer);
+    Rng refine_rng = rng.fork("refine").fork(static_cast<std::uint64_t>(attempt));
+    RefinementResult result;
+    if (config_.refinement.algorithm == "backtracking") {
+      BacktrackingSettings settings;
+      settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
+      result = refineBacktracking(refinement, settings, deadline);
+    } else {
+      RandomizedRefinementSettings settings;
+      settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
+      result = refineRandomized(refinement, settings, refine_rng, deadline);
+    }
+    outcome.final_refinement = refinement.stats();
+    outcome.all_refinements.add(refinement.stats());
+    outcome.parameters = refinement.parameters();
+    if (result.solved) {
+      outcome.solved = true;
+      outcome.trajectories = refinement.trajectories();
+      outcome.final_state = std::make_unique<GeometricState>(refinement.finalState());
+      return finish("solved", "");
+    }
+    if (result.status == RefinementResult::Status::Timeout) return finish("timeout", result.message);
+    if (result.last_failure) {
+      for (const auto& fact : refinement.failureFacts(result.last_failure->op, result.last_failure->outcome)) {
+        if (std::find(outcome.facts.begin(), outcome.facts.end(), fact) == outcome.facts.end()) {
+          outcome.facts.push_back(fact);
+        }
+      }
+      outcome.message = "last failure: " + refinement.operatorName(result.last_failure->op) + ": " +
+                        result.last_failure->outcome.detail;
+    } else {
+      outcome.message = result.message;
+    }
+  }
+  return finish("refinement_failed", "no valid refinement after " + std::to_string(outcome.task_plans) +
+                                         " symbolic plan(s); " + outcome.message);
+}
+
+}  // namespace refinery
