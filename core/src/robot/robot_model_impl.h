@@ -59,6 +59,8 @@ struct RobotModel::Impl {
 class RobotModelBuilder {
  public:
   static std::shared_ptr<const RobotModel> make(std::unique_ptr<RobotModel::Impl> impl);
+  /// The data behind a model, for the kinematics code of core (IK).
+  static const RobotModel::Impl& impl(const RobotModel& model) { return *model.impl_; }
 };
 
 namespace detail {
