@@ -272,6 +272,34 @@ TEST(RobotSrdf, GroupsStatesEndEffectorsVirtualJointAndDisabledPairs) {
   EXPECT_TRUE(state.groupPositions(model->group("arm")).isApprox(Eigen::Vector2d(0.1, 0.2)));
 }
 
+TEST(RobotSrdf, FloatingVirtualJoint) {
+  TempDir dir;
+  const auto urdf = dir.write("tiny.urdf", kTinyUrdf);
+  dir.write("tiny.srdf", R"(<robot name="tiny">
+    <virtual_joint name="free" type="floating" parent_frame="world" child_link="base"/>
+    <group name="body"><joint name="free"/></group></robot>)");
+  const auto model = RobotModel::load(urdf);
+  ASSERT_EQ(model->variableCount(), 11);
+  EXPECT_EQ(model->variableNames()[model->joints()[0].first_variable + 6], "free/rot_w");
+  EXPECT_DOUBLE_EQ(model->defaultPositions()[model->variableIndex("free/rot_w")], 1.0);
+  EXPECT_EQ(model->group("body").variables.size(), 7u);
+  Eigen::VectorXd q = model->defaultPositions();
+  const Eigen::Quaterniond rotation(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  q.segment<3>(model->variableIndex("free/trans_x")) = Eigen::Vector3d(0.5, -1, 2);
+  q[model->variableIndex("free/rot_x")] = rotation.x();
+  q[model->variableIndex("free/rot_y")] = rotation.y();
+  q[model->variableIndex("free/rot_z")] = rotation.z();
+  q[model->variableIndex("free/rot_w")] = rotation.w();
+  q[model->variableIndex("j1")] = 0.4;
+  std::vector<Pose> poses;
+  model->forwardKinematics(q, poses);
+  const Pose& base = poses[static_cast<std::size_t>(model->linkIndex("base"))];
+  EXPECT_TRUE(base.translation().isApprox(Eigen::Vector3d(0.5, -1, 2), 1e-12));
+  EXPECT_TRUE(base.linear().isApprox(rotation.toRotationMatrix(), 1e-12));
+  expectJacobianMatchesFiniteDifferences(*model, q, model->linkIndex("tip"),
+                                         Eigen::Vector3d(0.1, 0, 0));
+}
+
 TEST(RobotSrdf, ExplicitSrdfOptionWins) {
   TempDir dir;
   const auto urdf = dir.write("tiny.urdf", kTinyUrdf);
