@@ -78,6 +78,19 @@ TEST(RobotCli, Pr2LiteJsonAndTuckedState) {
   }
 }
 
+TEST(RobotCli, Pr2LiteFreeOfSelfCollisionInItsNamedStates) {
+  if (!bulletBuilt()) GTEST_SKIP() << "the bullet collision plugin is not built";
+  for (const std::string states :
+       {"--state arms:untucked", "--state left_arm:tucked --state right_arm:untucked",
+        "--state arms:tucked --state torso:up --state left_gripper:open --state right_gripper:open",
+        "--state arms:untucked --state torso:up --state left_gripper:closed"}) {
+    const auto j = runJson(pr2Lite() + " " + states);
+    EXPECT_TRUE(j["self_collision"]["checked"].get<bool>());
+    EXPECT_FALSE(j["self_collision"]["in_collision"].get<bool>())
+        << states << ": " << j["self_collision"].dump();
+  }
+}
+
 TEST(RobotCli, NoCollisionPluginFound) {
   const auto r = test::runCommand(cli() + " robot " + pr2Lite() + " --collision no_such_plugin");
   ASSERT_EQ(r.exit_code, 0) << r.output;

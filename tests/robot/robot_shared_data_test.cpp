@@ -80,6 +80,13 @@ TEST(SharedRobots, DrakePr2WithNamespaceAndMissingTextures) {
   EXPECT_GE(model->linkIndex("l_gripper_palm_link"), 0);
 }
 
+TEST(SharedRobots, KukaIiwaStlMeshes) {
+  REFINERY_REQUIRE_SHARED_DATA();
+  const auto model = RobotModel::load(robots() / "kuka_iiwa" / "model.urdf");
+  EXPECT_EQ(model->variableCount(), 7);
+  EXPECT_GE(meshShapes(*model), 7u);
+}
+
 // The PR2's DAE files say Y_UP but are Z-up: read as ROS does, a DAE mesh has the same
 // bounding box as the STL made from it.
 TEST(SharedRobots, DaeIsNotRotatedByItsUpAxis) {
