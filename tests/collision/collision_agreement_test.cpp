@@ -27,6 +27,7 @@ struct Tally {
   int free = 0;
   int in_band = 0;
   int outside = 0;
+  int table_contacts = 0;  ///< both report the robot touching the table
   std::string examples;
 };
 
@@ -53,6 +54,7 @@ Tally crossCheck(const std::shared_ptr<const RobotModel>& robot, int samples, st
     EXPECT_EQ(b, bullet->inCollision());
     EXPECT_EQ(f, fcl->inCollision());
     if (b && f) ++t.colliding;
+    if (rb.involves("table") && rf.involves("table")) ++t.table_contacts;
     if (!b && !f) ++t.free;
     if (b == f) continue;
     const double depth = b ? deepest(rb) : deepest(rf);
@@ -74,13 +76,15 @@ void expectAgreement(const Tally& t, int samples) {
   ::testing::Test::RecordProperty("colliding", t.colliding);
   ::testing::Test::RecordProperty("free", t.free);
   ::testing::Test::RecordProperty("disagreements_in_band", t.in_band);
-  std::cout << "both collide " << t.colliding << ", both free " << t.free << ", disagree within "
-            << kBand * 1e3 << " mm " << t.in_band << ", disagree outside " << t.outside << " (of "
-            << samples << ")\n";
+  std::cout << "both collide " << t.colliding << " (" << t.table_contacts
+            << " with the table), both free " << t.free << ", disagree within " << kBand * 1e3
+            << " mm " << t.in_band << ", disagree outside " << t.outside << " (of " << samples
+            << ")\n";
   EXPECT_EQ(t.outside, 0) << t.examples;
   // Meaningful only with both verdicts well represented.
   EXPECT_GT(t.colliding, samples / 10);
   EXPECT_GT(t.free, samples / 10);
+  EXPECT_GT(t.table_contacts, samples / 50);
 }
 
 TEST(CollisionAgreement, Pr2LiteAgainstThePaperTable) {

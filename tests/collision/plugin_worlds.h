@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
@@ -38,19 +39,23 @@ struct BaseBox {
 
 /// Every variable uniform in its limits (continuous joints in [-pi, pi]); a planar base
 /// uniform in `base` and any heading.
-inline Eigen::VectorXd randomPositions(const RobotModel& model, Rng& rng,
-                                       const BaseBox& base = {}) {
+inline Eigen::VectorXd randomPositions(const RobotModel& model, Rng& rng, const BaseBox& box = {}) {
   Eigen::VectorXd q(model.variableCount());
   const auto& limits = model.variableLimits();
   for (int i = 0; i < model.variableCount(); ++i) {
     const auto& l = limits[static_cast<std::size_t>(i)];
     q[i] = std::isfinite(l.lower) && std::isfinite(l.upper) ? rng.uniform(l.lower, l.upper) : 0.0;
   }
-  for (const RobotJoint& joint : model.joints()) {
-    if (joint.type != JointType::Planar || joint.first_variable < 0) continue;
-    q[joint.first_variable] = rng.uniform(base.lower.x(), base.upper.x());
-    q[joint.first_variable + 1] = rng.uniform(base.lower.y(), base.upper.y());
-    q[joint.first_variable + 2] = rng.uniform(-M_PI, M_PI);
+  std::vector<int> base;
+  for (const RobotJoint& joint : model.joints())
+    if (joint.type == JointType::Planar && joint.first_variable >= 0)
+      base = {joint.first_variable, joint.first_variable + 1, joint.first_variable + 2};
+  if (base.empty() && model.hasGroup("base") && model.group("base").variables.size() == 3)
+    base = model.group("base").variables;
+  if (!base.empty()) {
+    q[base[0]] = rng.uniform(box.lower.x(), box.upper.x());
+    q[base[1]] = rng.uniform(box.lower.y(), box.upper.y());
+    q[base[2]] = rng.uniform(-M_PI, M_PI);
   }
   return q;
 }

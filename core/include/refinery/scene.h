@@ -44,7 +44,8 @@
 ///     yaw: 0.0                    # optional
 ///     color: [1, 0, 0, 1]         # optional, RGBA, red by default
 /// robot:                          # the initial state, all optional
-///   base: [0.0, 0.0, 0.0]         # x, y, theta of the planar base joint
+///   base: [0.0, 0.0, 0.0]         # x, y, theta of the planar base joint (or of the
+///   base_group: base              #   three variables of this group when there is none)
 ///   torso: 0.3                    # value of `torso_joint`
 ///   torso_joint: torso_lift_joint # optional
 ///   group_states: {right_arm: tuck}   # SRDF group_state per group, applied first
@@ -107,6 +108,8 @@ struct SceneRegion {
 /// The robot's initial state as the scene gives it.
 struct SceneRobotInit {
   std::optional<Eigen::Vector3d> base;  ///< x, y, theta
+  /// Without a planar base joint, the group whose three variables are x, y, theta.
+  std::string base_group = "base";
   std::optional<double> torso;
   std::string torso_joint = "torso_lift_joint";
   std::vector<std::pair<std::string, std::string>> group_states;  ///< (group, state)

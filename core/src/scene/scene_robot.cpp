@@ -19,8 +19,17 @@ void Scene::applyRobotInit(RobotState& state) const {
       for (int k = 0; k < 3; ++k) state.setPosition(joint.first_variable + k, (*robot_.base)[k]);
       return;
     }
+    // No planar joint: a group of three variables x, y, theta (e.g. prismatic, prismatic,
+    // continuous joints) moves the base.
+    if (model.hasGroup(robot_.base_group) && model.group(robot_.base_group).variables.size() == 3) {
+      const auto& variables = model.group(robot_.base_group).variables;
+      for (std::size_t k = 0; k < 3; ++k)
+        state.setPosition(variables[k], (*robot_.base)[static_cast<int>(k)]);
+      return;
+    }
     throw ModelError("scene " + source_.string() + ": robot.base is given but robot '" +
-                     model.name() + "' has no planar base joint");
+                     model.name() + "' has neither a planar base joint nor a group '" +
+                     robot_.base_group + "' of three variables (x, y, theta)");
   }
 }
 

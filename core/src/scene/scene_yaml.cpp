@@ -227,6 +227,7 @@ SceneRobotInit readRobot(ConfigReader reader) {
     init.torso = torso;
   }
   init.torso_joint = reader.get<std::string>("torso_joint", init.torso_joint);
+  init.base_group = reader.get<std::string>("base_group", init.base_group);
   ConfigReader states = reader.childReader("group_states");
   if (states.node().IsMap()) {
     for (const auto& item : states.node()) {
