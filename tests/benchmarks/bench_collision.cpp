@@ -1,0 +1,103 @@
+// Collision checks per second: a robot against the paper's tabletop scene (table, three
+// cans), through the "bullet" and "fcl" plugins as a run loads them. One check is
+// setRobotState + inCollision() (no report, so a backend may stop at the first contact);
+// forward kinematics is done beforehand and not timed.
+//
+// Robots: pr2_lite (boxes) and the real PR2 with its meshes as convex hulls
+// ($REFINERY_SHARED_DATA/robots/pr2/pr2.urdf; skipped with a message when absent).
+// States: "arm" = the scene's initial state with the right arm uniform in its limits (what a
+// motion planner for that arm checks, mostly collision-free); "whole" = every joint uniform
+// and the base anywhere near the table (mostly in collision, so early exits dominate).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "collision/plugin_worlds.h"
+#include "refinery/robot_state.h"
+#include "refinery/scene.h"
+
+namespace {
+
+using namespace refinery;
+
+enum class Robot { Lite, Pr2 };
+enum class States { Arm, Whole };
+
+std::filesystem::path robotUrdf(Robot robot) {
+  if (robot == Robot::Lite)
+    return std::filesystem::path(REFINERY_SOURCE_DIR) / "examples/models/pr2_lite/pr2_lite.urdf";
+  const char* shared = std::getenv("REFINERY_SHARED_DATA");
+  if (shared == nullptr || *shared == '\0') return {};
+  return std::filesystem::path(shared) / "robots/pr2/pr2.urdf";
+}
+
+std::vector<RobotState> makeStates(const std::shared_ptr<const RobotModel>& model, const Scene& scene,
+                                   States kind, std::size_t count) {
+  Rng rng(12345);
+  RobotState initial(model);
+  scene.applyRobotInit(initial);
+  std::vector<RobotState> states;
+  states.reserve(count);
+  const JointGroup& arm = model->group("right_arm");
+  for (std::size_t i = 0; i < count; ++i) {
+    RobotState s = initial;
+    if (kind == States::Whole) {
+      s.setPositions(test::randomPositions(*model, rng));
+    } else {
+      Eigen::VectorXd q(static_cast<Eigen::Index>(arm.variables.size()));
+      for (std::size_t k = 0; k < arm.variables.size(); ++k) {
+        const auto& l = model->variableLimits()[static_cast<std::size_t>(arm.variables[k])];
+        q[static_cast<Eigen::Index>(k)] = rng.uniform(l.lower, l.upper);
+      }
+      s.setGroupPositions(arm, q);
+    }
+    s.linkPoses();  // forward kinematics now, not in the timed loop
+    states.push_back(std::move(s));
+  }
+  return states;
+}
+
+void collisionChecks(benchmark::State& bench, const std::string& plugin, Robot robot, States kind) {
+  const auto urdf = robotUrdf(robot);
+  if (urdf.empty() || !std::filesystem::exists(urdf)) {
+    bench.SkipWithError(robot == Robot::Pr2
+                            ? "skipped: the real PR2 needs REFINERY_SHARED_DATA (../shared/data)"
+                            : "skipped: examples/models/pr2_lite/pr2_lite.urdf is missing");
+    return;
+  }
+  auto model = RobotModel::load(urdf);
+  auto scene = Scene::load(std::filesystem::path(REFINERY_SOURCE_DIR) / "examples/scenes/paper_table.yaml");
+  auto world = test::makePluginWorld(plugin, model);
+  const SceneState scene_state(scene);
+  populateCollisionWorld(scene_state, *world);
+  const std::vector<RobotState> states = makeStates(model, *scene, kind, 1024);
+
+  std::size_t i = 0;
+  std::int64_t colliding = 0;
+  for (auto _ : bench) {
+    world->setRobotState(states[i]);
+    const bool hit = world->inCollision();
+    benchmark::DoNotOptimize(hit);
+    colliding += hit ? 1 : 0;
+    i = (i + 1) % states.size();
+  }
+  bench.counters["checks_per_s"] = benchmark::Counter(static_cast<double>(bench.iterations()),
+                                                      benchmark::Counter::kIsRate);
+  bench.counters["colliding"] =
+      benchmark::Counter(static_cast<double>(colliding) / static_cast<double>(bench.iterations()));
+  bench.counters["links"] = static_cast<double>(model->links().size());
+}
+
+BENCHMARK_CAPTURE(collisionChecks, bullet_pr2lite_arm, "bullet", Robot::Lite, States::Arm);
+BENCHMARK_CAPTURE(collisionChecks, fcl_pr2lite_arm, "fcl", Robot::Lite, States::Arm);
+BENCHMARK_CAPTURE(collisionChecks, bullet_pr2lite_whole, "bullet", Robot::Lite, States::Whole);
+BENCHMARK_CAPTURE(collisionChecks, fcl_pr2lite_whole, "fcl", Robot::Lite, States::Whole);
+BENCHMARK_CAPTURE(collisionChecks, bullet_pr2_meshes_arm, "bullet", Robot::Pr2, States::Arm);
+BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_meshes_arm, "fcl", Robot::Pr2, States::Arm);
+BENCHMARK_CAPTURE(collisionChecks, bullet_pr2_meshes_whole, "bullet", Robot::Pr2, States::Whole);
+BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_meshes_whole, "fcl", Robot::Pr2, States::Whole);
+
+}  // namespace
