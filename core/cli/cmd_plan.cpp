@@ -15,14 +15,8 @@
 #include "command.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
-#include "refinery/task_planner.h"
-#if __has_include("refinery/plugin_loader.h")
 #include "refinery/plugin_loader.h"
-#define REFINERY_PLAN_HAS_LOADER 1
-#else
-#include "refinery/pddl/ff_search.h"
-#define REFINERY_PLAN_HAS_LOADER 0
-#endif
+#include "refinery/task_planner.h"
 
 namespace refinery::cli {
 namespace {
@@ -69,19 +63,12 @@ void writeAtomically(const std::filesystem::path& path, const std::string& text)
 
 TaskPlanResult solve(const PlanOptions& options, const pddl::Task& task) {
   const Deadline deadline = Deadline::in(options.time_limit);
-#if REFINERY_PLAN_HAS_LOADER
   PluginLoader loader;
   PluginContext context;
-  context.key_path = "--planner";
+  context.key_path = "--planner " + options.planner;
   auto planner =
       loader.create<TaskPlanner>(options.planner, YAML::Node(YAML::NodeType::Map), context);
   return planner->plan(task, deadline);
-#else
-  // Before the plugin loader exists the built-in FF search stands in for the "ff" plugin.
-  if (options.planner != "ff")
-    throw PluginError("--planner " + options.planner + ": only 'ff' is available in this build");
-  return pddl::ffSearch(task, pddl::FfOptions{}, deadline);
-#endif
 }
 
 int runPlan(const PlanOptions& options) {

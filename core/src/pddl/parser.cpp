@@ -84,6 +84,7 @@ class Reader {
         continue;
       }
       TypedName entry;
+      entry.location = at(item);
       entry.name = variables ? expectVariable(item) : expectName(item, "a name");
       out.push_back(entry);
       ++pending;

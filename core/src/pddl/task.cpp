@@ -77,7 +77,6 @@ Task::Task(Domain domain, Problem problem)
 }
 
 void Task::index() {
-  const std::string& dfile = domain_.file;
   type_parents_.clear();
   type_parents_["object"] = {};
   for (const auto& t : domain_.types) {
@@ -93,8 +92,9 @@ void Task::index() {
   };
   all_objects_.clear();
   object_type_.clear();
-  auto addObjects = [&](const std::vector<TypedName>& list, const Location& where) {
+  auto addObjects = [&](const std::vector<TypedName>& list) {
     for (const auto& o : list) {
+      const Location& where = o.location;
       checkType(o.type, where);
       if (object_type_.count(o.name) != 0) {
         // IPC problems sometimes repeat a domain constant among the objects; that is fine
@@ -106,22 +106,7 @@ void Task::index() {
       all_objects_.push_back(o.name);
     }
   };
-  addObjects(domain_.constants, Location{dfile, 0, 0});
-  addObjects(problem_.objects, Location{problem_.file, 0, 0});
-
-  objects_of_type_.clear();
-  for (const auto& entry : type_parents_) objects_of_type_[entry.first];
-  for (const auto& object : all_objects_) {
-    std::set<std::string> seen;
-    std::vector<std::string> todo{object_type_[object], "object"};
-    while (!todo.empty()) {
-      const std::string t = todo.back();
-      todo.pop_back();
-      if (!seen.insert(t).second) continue;
-      objects_of_type_[t].push_back(object);
-      for (const auto& p : type_parents_[t]) todo.push_back(p);
-    }
-  }
+  addObjects(domain_.constants);
 
   // Names, arities and variables of every action.
   for (const auto& p : domain_.predicates)
@@ -203,6 +188,22 @@ void Task::index() {
     if (action.precondition) checkCondition(*action.precondition, scope);
     checkEffect(action.effect, scope);
   }
+  // The problem's objects only now: the domain may name its constants, not them.
+  addObjects(problem_.objects);
+  objects_of_type_.clear();
+  for (const auto& entry : type_parents_) objects_of_type_[entry.first];
+  for (const auto& object : all_objects_) {
+    std::set<std::string> seen;
+    std::vector<std::string> todo{object_type_[object], "object"};
+    while (!todo.empty()) {
+      const std::string t = todo.back();
+      todo.pop_back();
+      if (!seen.insert(t).second) continue;
+      objects_of_type_[t].push_back(object);
+      for (const auto& p : type_parents_[t]) todo.push_back(p);
+    }
+  }
+
   for (const auto& fact : problem_.init) checkAtom(fact, fact.location);
   Scope empty;
   checkCondition(problem_.goal, empty);
@@ -249,7 +250,7 @@ void Task::addObject(const std::string& name, const std::string& type) {
   if (lower.empty() || isVariable(lower)) detail::fail(where, "invalid object name");
   if (object_type_.count(lower) != 0) detail::fail(where, "object '" + lower + "' exists already");
   if (type_parents_.count(type) == 0) detail::fail(where, "unknown type '" + type + "'");
-  problem_.objects.push_back(TypedName{lower, TypeRef{type}});
+  problem_.objects.push_back(TypedName{lower, TypeRef{type}, where});
   index();
 }
 

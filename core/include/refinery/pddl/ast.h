@@ -27,6 +27,7 @@ using TypeRef = std::vector<std::string>;
 struct TypedName {
   std::string name;
   TypeRef type{"object"};
+  Location location;
 };
 
 /// `(predicate arg ...)`; arguments are objects, constants or variables (starting with '?').

@@ -1,0 +1,84 @@
+// Every supported IPC benchmark problem in $REFINERY_SHARED_DATA/pddl that FF solves in
+// about two seconds on the reference machine is solved, and its plan passes the (lifted,
+// independent) validator. The problems left out are listed in kSlow with the reason;
+// docs/task-planning.md has the measured numbers.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "../support/test_support.h"
+#include "refinery/pddl/ff_search.h"
+#include "refinery/pddl/task.h"
+#include "refinery/pddl/validator.h"
+
+namespace refinery::pddl {
+namespace {
+
+struct Benchmark {
+  std::string domain;
+  std::string problem;
+};
+
+const std::vector<std::string>& domains() {
+  static const std::vector<std::string> names{
+      "gripper",   "gripper-typed", "blocksworld",       "logistics",    "depots",
+      "rovers",    "satellite",     "miconic-strips",    "elevators08",  "visitall",
+      "floortile", "mprime",        "miconic-simpleadl", "assembly-adl", "snake"};
+  return names;
+}
+
+/// Problems not in the suite: FF needs more than a couple of seconds (or does not solve
+/// them within 10 s).
+const std::set<std::string>& slow() {
+  static const std::set<std::string> names{
+      "depots/p06",    "floortile/p01", "floortile/p02", "floortile/p03", "floortile/p04",
+      "floortile/p05", "floortile/p06", "floortile/p07", "floortile/p08", "mprime/p04",
+      "visitall/p02",  "visitall/p03",  "visitall/p04",  "visitall/p05",  "visitall/p06",
+      "visitall/p07",  "visitall/p08",  "snake/p01",     "snake/p02",     "snake/p03",
+      "snake/p04",     "snake/p05",     "snake/p06"};
+  return names;
+}
+
+std::vector<Benchmark> benchmarks() {
+  std::vector<Benchmark> out;
+  for (const auto& d : domains())
+    for (int i = 1; i <= (d == "snake" ? 6 : 8); ++i) {
+      const std::string p = "p0" + std::to_string(i);
+      if (slow().count(d + "/" + p) == 0) out.push_back({d, p});
+    }
+  return out;
+}
+
+class IpcBenchmark : public ::testing::TestWithParam<Benchmark> {};
+
+TEST_P(IpcBenchmark, SolvedAndValid) {
+  REFINERY_REQUIRE_SHARED_DATA();
+  const auto dir = test::sharedDataDir() / "pddl" / GetParam().domain;
+  const Task task = Task::fromFiles(dir / "domain.pddl", dir / (GetParam().problem + ".pddl"));
+  const TaskPlanResult result = ffSearch(task, FfOptions{}, Deadline::in(20.0));
+  ASSERT_EQ(result.status, TaskPlanStatus::Solved) << result.message;
+  const PlanValidation check = validatePlan(task, result.plan);
+  EXPECT_TRUE(check.valid) << check.message;
+  EXPECT_DOUBLE_EQ(check.cost, result.cost);
+  EXPECT_GT(result.stats.evaluated, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Ipc, IpcBenchmark, ::testing::ValuesIn(benchmarks()),
+                         [](const ::testing::TestParamInfo<Benchmark>& info) {
+                           std::string name = info.param.domain + "_" + info.param.problem;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+TEST(IpcBenchmarkData, EveryDomainParses) {
+  REFINERY_REQUIRE_SHARED_DATA();
+  for (const auto& d : domains()) {
+    const auto dir = test::sharedDataDir() / "pddl" / d;
+    EXPECT_NO_THROW(Task::fromFiles(dir / "domain.pddl", dir / "p01.pddl")) << d;
+  }
+}
+
+}  // namespace
+}  // namespace refinery::pddl
