@@ -32,8 +32,9 @@ std::vector<ArmInfo> findArms(const RobotModel& robot) {
     arms.push_back(arm);
   }
   if (arms.empty()) {
-    throw ModelError("robot '" + robot.name() +
-                     "': no arm found (the SRDF needs an end_effector whose parent_group is a chain)");
+    throw ModelError(
+        "robot '" + robot.name() +
+        "': no arm found (the SRDF needs an end_effector whose parent_group is a chain)");
   }
   return arms;
 }
@@ -42,14 +43,16 @@ std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo
   auto armSuffix = [&](const std::string& s) -> std::string {
     for (const auto& arm : arms) {
       const std::string tail = "_" + arm.name;
-      if (s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0) return arm.name;
+      if (s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0)
+        return arm.name;
     }
     return "";
   };
   if (symbol.rfind("gp_", 0) == 0) return "grasp_pose_" + armSuffix(symbol);
   if (symbol.rfind("pd_", 0) == 0) return "putdown_pose_" + armSuffix(symbol);
   if (symbol.rfind("bp_", 0) == 0) return "base_pose";
-  throw Error("'" + symbol + "' is not a pose reference of the pick-place domain (gp_, pd_ or bp_)");
+  throw Error("'" + symbol +
+              "' is not a pose reference of the pick-place domain (gp_, pd_ or bp_)");
 }
 
 }  // namespace refinery

@@ -30,7 +30,8 @@ StepOutcome violation(std::string predicate, std::vector<int> params, std::strin
 
 std::string describe(const CollisionReport& report) {
   std::string out;
-  for (const auto& c : report.contacts) out += (out.empty() ? "" : ", ") + c.body_a + " ~ " + c.body_b;
+  for (const auto& c : report.contacts)
+    out += (out.empty() ? "" : ", ") + c.body_a + " ~ " + c.body_b;
   return out.empty() ? "nothing named" : out;
 }
 
@@ -54,8 +55,8 @@ struct GraspPoses {
   Pose pre, grasp, lift;
 };
 
-std::optional<GraspPoses> graspPoses(const Eigen::VectorXd& value, const Pose& object, const SceneBody& body,
-                                     const OperatorSettings& settings) {
+std::optional<GraspPoses> graspPoses(const Eigen::VectorXd& value, const Pose& object,
+                                     const SceneBody& body, const OperatorSettings& settings) {
   const Eigen::Vector3d centre = object.translation();
   const Eigen::Vector3d pre = centre + value.head<3>();
   const Eigen::Vector2d toward = centre.head<2>() - pre.head<2>();
@@ -76,8 +77,8 @@ struct PlacePoses {
   Pose pre, place;
 };
 
-PlacePoses placePoses(const Eigen::VectorXd& value, const Eigen::Vector3d& rest, const Pose& link_T_object,
-                      const OperatorSettings& settings) {
+PlacePoses placePoses(const Eigen::VectorXd& value, const Eigen::Vector3d& rest,
+                      const Pose& link_T_object, const OperatorSettings& settings) {
   const Eigen::Vector3d pre = rest + value.head<3>();
   const Eigen::Vector2d toward = rest.head<2>() - pre.head<2>();
   const double yaw = toward.norm() > 1e-9 ? std::atan2(toward.y(), toward.x()) : 0.0;
@@ -94,9 +95,11 @@ Eigen::Vector3d restPoint(const SceneRegion& region, const SceneBody& body) {
   return region.pose.translation() + Eigen::Vector3d(0, 0, body.bottom_offset);
 }
 
-RobotState nominalState(const GeometricState& initial, const std::vector<PlanParameter>& values, int base) {
+RobotState nominalState(const GeometricState& initial, const std::vector<PlanParameter>& values,
+                        int base) {
   RobotState state = initial.robot;
-  if (base >= 0 && values[base].assigned) detail::setBasePose(state, baseFromParameter(values[base]));
+  if (base >= 0 && values[base].assigned)
+    detail::setBasePose(state, baseFromParameter(values[base]));
   return state;
 }
 
@@ -110,8 +113,9 @@ bool solveInto(PickPlaceResources& res, RobotState& state, const ArmInfo& arm, c
 
 /// Calls the motion planner, timing it; fills the diagnosis of what is in the way when
 /// the planner itself could not say (a straight-line check of the same motion).
-MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group, const RobotState& start,
-                            const Eigen::VectorXd& goal, OperatorResult& out) {
+MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
+                            const RobotState& start, const Eigen::VectorXd& goal,
+                            OperatorResult& out) {
   MotionRequest request{group, start, goal};
   const auto t0 = std::chrono::steady_clock::now();
   MotionPlanResult result = res.motion_planner->plan(request, *res.world, res.deadline);
@@ -119,26 +123,31 @@ MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group, c
   out.planner_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!result.solved() && result.collisions.contacts.empty()) {
     const JointGroup& g = start.model().group(group);
-    if (auto report = checkSegment(*res.world, start, g, start.groupPositions(g), goal, res.settings.check_step)) {
+    if (auto report = checkSegment(*res.world, start, g, start.groupPositions(g), goal,
+                                   res.settings.check_step)) {
       result.collisions = *report;
     }
   }
   return result;
 }
 
-Trajectory makeTrajectory(const std::string& action, const std::string& phase, const RobotState& state,
+Trajectory makeTrajectory(const std::string& action, const std::string& phase,
+                          const RobotState& robot, const SceneState& scene,
                           const std::string& group, std::vector<Eigen::VectorXd> waypoints,
-                          const SceneState& scene) {
+                          const std::string& object = "", const std::string& arm_group = "") {
   Trajectory t;
   t.action = action;
   t.phase = phase;
   t.group = group;
-  const JointGroup& g = state.model().group(group);
-  for (int v : g.variables) t.joint_names.push_back(state.model().variableNames()[v]);
+  const JointGroup& g = robot.model().group(group);
+  for (int v : g.variables) t.joint_names.push_back(robot.model().variableNames()[v]);
   t.waypoints = std::move(waypoints);
   for (const auto& body : scene.scene().bodies()) {
     if (const auto* a = scene.attachment(body.name)) t.attached.emplace_back(body.name, a->link);
   }
+  t.object = object;
+  t.arm_group = arm_group;
+  t.start = std::make_shared<const GeometricState>(GeometricState{robot, scene});
   return t;
 }
 
@@ -148,42 +157,50 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
       : Operator(std::move(name), {b.grasp, b.base}), b_(std::move(b)) {}
 
   bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
-                PickPlaceResources& res, std::map<std::string, std::string>& /*attached*/) override {
+                PickPlaceResources& res,
+                std::map<std::string, std::string>& /*attached*/) override {
     if (param != b_.grasp) return true;
     const SceneBody& body = initial.scene.scene().body(b_.object);
-    const auto poses = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object), body, res.settings);
+    const auto poses = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object),
+                                  body, res.settings);
     if (!poses) return false;
     RobotState state = nominalState(initial, values, b_.base);
     return solveInto(res, state, b_.arm, poses->pre) && solveInto(res, state, b_.arm, poses->grasp);
   }
 
-  std::pair<std::string, std::string> obstructionTarget(const std::vector<PlanParameter>& values) const override {
+  std::pair<std::string, std::string> obstructionTarget(
+      const std::vector<PlanParameter>& values) const override {
     return {values[b_.grasp].name, b_.object};
   }
 
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                       PickPlaceResources& res, std::map<std::string, std::string>& attached) override {
+                       PickPlaceResources& res,
+                       std::map<std::string, std::string>& attached) override {
     OperatorResult out{{}, start, {}, false, 0.0};
     const int gp = b_.grasp;
     if (!start.scene.heldBy(b_.arm.tip_link).empty()) {
-      out.outcome = violation("(empty " + b_.arm.name + ")", {gp}, "the gripper already holds something");
+      out.outcome =
+          violation("(empty " + b_.arm.name + ")", {gp}, "the gripper already holds something");
       return out;
     }
     if (start.scene.attachment(b_.object) != nullptr) {
-      out.outcome = violation("(not (held " + b_.object + "))", {gp}, b_.object + " is already held");
+      out.outcome =
+          violation("(not (held " + b_.object + "))", {gp}, b_.object + " is already held");
       return out;
     }
     const SceneBody& body = start.scene.scene().body(b_.object);
     const Pose object = start.scene.pose(b_.object);
     const auto poses = graspPoses(values[gp].value.values, object, body, res.settings);
     if (!poses) {
-      out.outcome = violation("(valid-grasp " + values[gp].name + ")", {gp}, "the pre-grasp lies inside the object");
+      out.outcome = violation("(valid-grasp " + values[gp].name + ")", {gp},
+                              "the pre-grasp lies inside the object");
       return out;
     }
     RobotState pre = start.robot;
     RobotState grasp = start.robot;
     RobotState lift = start.robot;
-    if (!solveInto(res, pre, b_.arm, poses->pre) || !(grasp = pre, solveInto(res, grasp, b_.arm, poses->grasp)) ||
+    if (!solveInto(res, pre, b_.arm, poses->pre) ||
+        !(grasp = pre, solveInto(res, grasp, b_.arm, poses->grasp)) ||
         !(lift = grasp, solveInto(res, lift, b_.arm, poses->lift))) {
       out.outcome = violation("(ik-feasible " + values[gp].name + ")", {gp, b_.base},
                               "no IK solution for the grasp from this base pose");
@@ -191,17 +208,18 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     }
     const JointGroup& arm = start.robot.model().group(b_.arm.group);
     detail::syncWorld(*res.world, attached, start, res.arms);
-    const MotionPlanResult transit = planMotion(res, b_.arm.group, start.robot, pre.groupPositions(arm), out);
+    const MotionPlanResult transit =
+        planMotion(res, b_.arm.group, start.robot, pre.groupPositions(arm), out);
     if (!transit.solved()) {
       out.outcome.kind = StepOutcome::Kind::MotionFailure;
-      out.outcome.detail = std::string("transit to the pre-grasp: ") + toString(transit.status) + " (" +
-                           describe(transit.collisions) + ")";
+      out.outcome.detail = std::string("transit to the pre-grasp: ") + toString(transit.status) +
+                           " (" + describe(transit.collisions) + ")";
       out.outcome.collisions = transit.collisions;
       return out;
     }
     allowHand(*res.world, b_.arm, b_.object, true);
-    if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm),
-                                res.settings.check_step)) {
+    if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
+                                grasp.groupPositions(arm), res.settings.check_step)) {
       allowHand(*res.world, b_.arm, b_.object, false);
       out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
                               "the approach collides: " + describe(*hit), *hit);
@@ -214,8 +232,8 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     out.end.robot = grasp;
     detail::syncWorld(*res.world, attached, out.end, res.arms);
     allowTables(*res.world, start.scene.scene(), b_.object, true);  // it leaves the table
-    auto hit = checkSegment(*res.world, grasp, arm, grasp.groupPositions(arm), lift.groupPositions(arm),
-                            res.settings.check_step);
+    auto hit = checkSegment(*res.world, grasp, arm, grasp.groupPositions(arm),
+                            lift.groupPositions(arm), res.settings.check_step);
     allowTables(*res.world, start.scene.scene(), b_.object, false);
     if (!hit) {
       res.world->setRobotState(lift);
@@ -229,11 +247,15 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
       return out;
     }
     out.end.robot = lift;
-    out.trajectories.push_back(makeTrajectory(name(), "transit", start.robot, b_.arm.group, transit.path, start.scene));
-    out.trajectories.push_back(makeTrajectory(name(), "approach", start.robot, b_.arm.group,
-                                              {pre.groupPositions(arm), grasp.groupPositions(arm)}, start.scene));
-    out.trajectories.push_back(makeTrajectory(name(), "lift", start.robot, b_.arm.group,
-                                              {grasp.groupPositions(arm), lift.groupPositions(arm)}, out.end.scene));
+    const std::string& g = b_.arm.group;
+    out.trajectories.push_back(
+        makeTrajectory(name(), "transit", start.robot, start.scene, g, transit.path));
+    out.trajectories.push_back(makeTrajectory(name(), "approach", pre, start.scene, g,
+                                              {pre.groupPositions(arm), grasp.groupPositions(arm)},
+                                              b_.object, g));
+    out.trajectories.push_back(makeTrajectory(name(), "lift", grasp, out.end.scene, g,
+                                              {grasp.groupPositions(arm), lift.groupPositions(arm)},
+                                              b_.object, g));
     return out;
   }
 
@@ -249,28 +271,33 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
         b_(std::move(b)) {}
 
   bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
-                PickPlaceResources& res, std::map<std::string, std::string>& /*attached*/) override {
+                PickPlaceResources& res,
+                std::map<std::string, std::string>& /*attached*/) override {
     if (param != b_.putdown) return true;
     const SceneBody& body = initial.scene.scene().body(b_.object);
     // The object is held as the plan's grasp of it holds it (or, without one, at the
     // tool frame's origin).
     Pose link_T_object = Pose::Identity();
     if (b_.grasp >= 0 && values[b_.grasp].assigned) {
-      const auto grasp = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object), body, res.settings);
+      const auto grasp = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object),
+                                    body, res.settings);
       if (grasp) link_T_object = grasp->grasp.inverse() * initial.scene.pose(b_.object);
     }
     const SceneRegion& region = initial.scene.scene().region(b_.region);
-    const auto poses = placePoses(values[b_.putdown].value.values, restPoint(region, body), link_T_object, res.settings);
+    const auto poses = placePoses(values[b_.putdown].value.values, restPoint(region, body),
+                                  link_T_object, res.settings);
     RobotState state = nominalState(initial, values, b_.base);
     return solveInto(res, state, b_.arm, poses.pre) && solveInto(res, state, b_.arm, poses.place);
   }
 
-  std::pair<std::string, std::string> obstructionTarget(const std::vector<PlanParameter>& values) const override {
+  std::pair<std::string, std::string> obstructionTarget(
+      const std::vector<PlanParameter>& values) const override {
     return {values[b_.putdown].name, b_.object};
   }
 
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                       PickPlaceResources& res, std::map<std::string, std::string>& attached) override {
+                       PickPlaceResources& res,
+                       std::map<std::string, std::string>& attached) override {
     OperatorResult out{{}, start, {}, false, 0.0};
     const int pd = b_.putdown;
     std::vector<int> blame{pd};
@@ -283,10 +310,12 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     }
     const SceneBody& body = start.scene.scene().body(b_.object);
     const SceneRegion& region = start.scene.scene().region(b_.region);
-    const PlacePoses poses = placePoses(values[pd].value.values, restPoint(region, body), held->link_T_object, res.settings);
+    const PlacePoses poses = placePoses(values[pd].value.values, restPoint(region, body),
+                                        held->link_T_object, res.settings);
     RobotState pre = start.robot;
     RobotState place = start.robot;
-    if (!solveInto(res, pre, b_.arm, poses.pre) || !(place = pre, solveInto(res, place, b_.arm, poses.place))) {
+    if (!solveInto(res, pre, b_.arm, poses.pre) ||
+        !(place = pre, solveInto(res, place, b_.arm, poses.place))) {
       std::vector<int> ik_blame = blame;
       ik_blame.push_back(b_.base);
       out.outcome = violation("(ik-feasible " + values[pd].name + ")", ik_blame,
@@ -295,17 +324,19 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     }
     const JointGroup& arm = start.robot.model().group(b_.arm.group);
     detail::syncWorld(*res.world, attached, start, res.arms);
-    const MotionPlanResult transit = planMotion(res, b_.arm.group, start.robot, pre.groupPositions(arm), out);
+    const MotionPlanResult transit =
+        planMotion(res, b_.arm.group, start.robot, pre.groupPositions(arm), out);
     if (!transit.solved()) {
       out.outcome.kind = StepOutcome::Kind::MotionFailure;
-      out.outcome.detail = std::string("transit to the pre-place: ") + toString(transit.status) + " (" +
-                           describe(transit.collisions) + ")";
+      out.outcome.detail = std::string("transit to the pre-place: ") + toString(transit.status) +
+                           " (" + describe(transit.collisions) + ")";
       out.outcome.collisions = transit.collisions;
       return out;
     }
-    allowTables(*res.world, start.scene.scene(), b_.object, true);  // it comes down onto the surface
-    if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm), place.groupPositions(arm),
-                                res.settings.check_step)) {
+    allowTables(*res.world, start.scene.scene(), b_.object,
+                true);  // it comes down onto the surface
+    if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
+                                place.groupPositions(arm), res.settings.check_step)) {
       allowTables(*res.world, start.scene.scene(), b_.object, false);
       out.outcome = violation("(collision-free place " + values[pd].name + ")", blame,
                               "the placing motion collides: " + describe(*hit), *hit);
@@ -314,7 +345,9 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     // Release: the object comes to rest on the surface below where it was let go.
     Pose rest = place.linkPose(place.model().linkIndex(b_.arm.tip_link)) * held->link_T_object;
     rest.translation().z() = region.pose.translation().z() + body.bottom_offset;
-    if (!region.contains(Eigen::Vector3d(rest.translation().x(), rest.translation().y(), region.pose.translation().z()), 0.01)) {
+    if (!region.contains(Eigen::Vector3d(rest.translation().x(), rest.translation().y(),
+                                         region.pose.translation().z()),
+                         0.01)) {
       allowTables(*res.world, start.scene.scene(), b_.object, false);
       out.outcome = violation("(in-region " + b_.object + " " + b_.region + ")", {pd},
                               b_.object + " would not rest inside " + b_.region);
@@ -324,8 +357,8 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     out.end.robot = place;
     detail::syncWorld(*res.world, attached, out.end, res.arms);
     allowHand(*res.world, b_.arm, b_.object, true);  // the fingers open around it
-    auto hit = checkSegment(*res.world, place, arm, place.groupPositions(arm), pre.groupPositions(arm),
-                            res.settings.check_step);
+    auto hit = checkSegment(*res.world, place, arm, place.groupPositions(arm),
+                            pre.groupPositions(arm), res.settings.check_step);
     allowHand(*res.world, b_.arm, b_.object, false);
     if (hit) {
       out.outcome = violation("(collision-free retreat " + values[pd].name + ")", blame,
@@ -334,11 +367,15 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
       return out;
     }
     out.end.robot = pre;
-    out.trajectories.push_back(makeTrajectory(name(), "transit", start.robot, b_.arm.group, transit.path, start.scene));
-    out.trajectories.push_back(makeTrajectory(name(), "place", start.robot, b_.arm.group,
-                                              {pre.groupPositions(arm), place.groupPositions(arm)}, start.scene));
-    out.trajectories.push_back(makeTrajectory(name(), "retreat", start.robot, b_.arm.group,
-                                              {place.groupPositions(arm), pre.groupPositions(arm)}, out.end.scene));
+    const std::string& g = b_.arm.group;
+    out.trajectories.push_back(
+        makeTrajectory(name(), "transit", start.robot, start.scene, g, transit.path));
+    out.trajectories.push_back(makeTrajectory(name(), "place", pre, start.scene, g,
+                                              {pre.groupPositions(arm), place.groupPositions(arm)},
+                                              b_.object, g));
+    out.trajectories.push_back(makeTrajectory(name(), "retreat", place, out.end.scene, g,
+                                              {place.groupPositions(arm), pre.groupPositions(arm)},
+                                              b_.object, g));
     return out;
   }
 
@@ -348,7 +385,8 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
 
 class MoveBaseOperator final : public PickPlaceRefinement::Operator {
  public:
-  MoveBaseOperator(std::string name, MoveBaseBinding b) : Operator(std::move(name), {b.from, b.to}), b_(b) {}
+  MoveBaseOperator(std::string name, MoveBaseBinding b)
+      : Operator(std::move(name), {b.from, b.to}), b_(b) {}
 
   bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
                 PickPlaceResources& res, std::map<std::string, std::string>& attached) override {
@@ -371,19 +409,22 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   }
 
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                       PickPlaceResources& res, std::map<std::string, std::string>& attached) override {
+                       PickPlaceResources& res,
+                       std::map<std::string, std::string>& attached) override {
     OperatorResult out{{}, start, {}, false, 0.0};
     const Eigen::Vector3d goal = baseFromParameter(values[b_.to]);
     detail::syncWorld(*res.world, attached, start, res.arms);
     const MotionPlanResult motion = planMotion(res, "base", start.robot, goal, out);
     if (!motion.solved()) {
       out.outcome.kind = StepOutcome::Kind::MotionFailure;
-      out.outcome.detail = std::string("base motion: ") + toString(motion.status) + " (" + describe(motion.collisions) + ")";
+      out.outcome.detail = std::string("base motion: ") + toString(motion.status) + " (" +
+                           describe(motion.collisions) + ")";
       out.outcome.collisions = motion.collisions;
       return out;
     }
     detail::setBasePose(out.end.robot, goal);
-    out.trajectories.push_back(makeTrajectory(name(), "base", start.robot, "base", motion.path, start.scene));
+    out.trajectories.push_back(
+        makeTrajectory(name(), "base", start.robot, start.scene, "base", motion.path));
     return out;
   }
 
@@ -402,13 +443,16 @@ Eigen::Vector3d baseFromParameter(const PlanParameter& parameter) {
   return Eigen::Vector3d(x, y, std::atan2(centre.y() - y, centre.x() - x));
 }
 
-std::unique_ptr<PickPlaceRefinement::Operator> makeGraspOperator(std::string name, GraspBinding binding) {
+std::unique_ptr<PickPlaceRefinement::Operator> makeGraspOperator(std::string name,
+                                                                 GraspBinding binding) {
   return std::make_unique<GraspOperator>(std::move(name), std::move(binding));
 }
-std::unique_ptr<PickPlaceRefinement::Operator> makePutdownOperator(std::string name, PutdownBinding binding) {
+std::unique_ptr<PickPlaceRefinement::Operator> makePutdownOperator(std::string name,
+                                                                   PutdownBinding binding) {
   return std::make_unique<PutdownOperator>(std::move(name), std::move(binding));
 }
-std::unique_ptr<PickPlaceRefinement::Operator> makeMoveBaseOperator(std::string name, MoveBaseBinding binding) {
+std::unique_ptr<PickPlaceRefinement::Operator> makeMoveBaseOperator(std::string name,
+                                                                    MoveBaseBinding binding) {
   return std::make_unique<MoveBaseOperator>(std::move(name), binding);
 }
 

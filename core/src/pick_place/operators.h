@@ -20,20 +20,25 @@ struct OperatorResult {
 
 class PickPlaceRefinement::Operator {
  public:
-  Operator(std::string name, std::vector<int> params) : name_(std::move(name)), params_(std::move(params)) {}
+  Operator(std::string name, std::vector<int> params)
+      : name_(std::move(name)), params_(std::move(params)) {}
   virtual ~Operator();
   const std::string& name() const { return name_; }
   /// Every parameter it uses, fixed ones included.
   const std::vector<int>& params() const { return params_; }
   /// IK feasibility of parameter `param` (one it owns) with the plan's current values,
   /// from the nominal state `initial` (the base moved to the operator's base pose).
-  virtual bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
-                        PickPlaceResources& resources, std::map<std::string, std::string>& attached) = 0;
-  virtual OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                               PickPlaceResources& resources, std::map<std::string, std::string>& attached) = 0;
+  virtual bool feasible(int param, const std::vector<PlanParameter>& values,
+                        const GeometricState& initial, PickPlaceResources& resources,
+                        std::map<std::string, std::string>& attached) = 0;
+  virtual OperatorResult apply(const GeometricState& start,
+                               const std::vector<PlanParameter>& values,
+                               PickPlaceResources& resources,
+                               std::map<std::string, std::string>& attached) = 0;
   /// The pose reference and object a failure of this operator is blamed on, for
   /// (obstructs blocker pose object) facts; empty when it has none (base motion).
-  virtual std::pair<std::string, std::string> obstructionTarget(const std::vector<PlanParameter>&) const {
+  virtual std::pair<std::string, std::string> obstructionTarget(
+      const std::vector<PlanParameter>&) const {
     return {};
   }
 
@@ -63,9 +68,12 @@ struct MoveBaseBinding {
   int to = -1;
 };
 
-std::unique_ptr<PickPlaceRefinement::Operator> makeGraspOperator(std::string name, GraspBinding binding);
-std::unique_ptr<PickPlaceRefinement::Operator> makePutdownOperator(std::string name, PutdownBinding binding);
-std::unique_ptr<PickPlaceRefinement::Operator> makeMoveBaseOperator(std::string name, MoveBaseBinding binding);
+std::unique_ptr<PickPlaceRefinement::Operator> makeGraspOperator(std::string name,
+                                                                 GraspBinding binding);
+std::unique_ptr<PickPlaceRefinement::Operator> makePutdownOperator(std::string name,
+                                                                   PutdownBinding binding);
+std::unique_ptr<PickPlaceRefinement::Operator> makeMoveBaseOperator(std::string name,
+                                                                    MoveBaseBinding binding);
 
 /// Base pose (x, y, theta) a base parameter stands for: its value relative to its frame,
 /// facing the frame's origin; a fixed parameter holds (x, y, theta) directly.

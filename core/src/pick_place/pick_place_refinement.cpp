@@ -48,8 +48,10 @@ struct PickPlaceRefinement::Cached {
   OperatorResult result;
 };
 
-PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem, const std::vector<PlanStep>& plan,
-                                         const GeometricState& initial, const PickPlaceResources& resources)
+PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
+                                         const std::vector<PlanStep>& plan,
+                                         const GeometricState& initial,
+                                         const PickPlaceResources& resources)
     : problem_(problem), initial_(initial), resources_(resources) {
   // Count IK calls of the operators (feasibility checks are counted in checkFeasible).
   const Scene& scene = *problem.scene;
@@ -75,7 +77,8 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem, const 
       centre = scene.region(target).pose.translation();
     }
     centre.z() = 0.0;
-    return parameterIndex(symbol, "base_pose", target, cube(2, kBaseSquareHalf), translation(centre));
+    return parameterIndex(symbol, "base_pose", target, cube(2, kBaseSquareHalf),
+                          translation(centre));
   };
 
   std::map<std::string, int> last_grasp;  // "arm/object" -> grasp parameter
@@ -91,8 +94,9 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem, const 
       b.arm = armNamed(resources_.arms, step.arguments[0]);
       b.object = step.arguments[1];
       const SceneBody& body = scene.body(b.object);
-      b.grasp = parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms), b.object,
-                               cube(3, kPoseCubeHalf), translation(body.pose.translation()));
+      b.grasp =
+          parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
+                         b.object, cube(3, kPoseCubeHalf), translation(body.pose.translation()));
       b.base = base_param(step.arguments[3]);
       last_grasp[b.arm.name + "/" + b.object] = b.grasp;
       ops_.push_back(makeGraspOperator(name, b));
@@ -103,15 +107,18 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem, const 
       b.object = step.arguments[1];
       b.region = step.arguments[3];
       const SceneRegion& region = scene.region(b.region);
-      const Eigen::Vector3d rest = region.pose.translation() + Eigen::Vector3d(0, 0, scene.body(b.object).bottom_offset);
-      b.putdown = parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms), b.region,
-                                 cube(3, kPoseCubeHalf), translation(rest));
+      const Eigen::Vector3d rest =
+          region.pose.translation() + Eigen::Vector3d(0, 0, scene.body(b.object).bottom_offset);
+      b.putdown =
+          parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
+                         b.region, cube(3, kPoseCubeHalf), translation(rest));
       const auto grasp = last_grasp.find(b.arm.name + "/" + b.object);
       b.grasp = grasp == last_grasp.end() ? -1 : grasp->second;
       b.base = base_param(step.arguments[4]);
       ops_.push_back(makePutdownOperator(name, b));
     } else {
-      throw Error("plan step " + name + ": the pick-place interface layer has no operator for '" + step.action + "'");
+      throw Error("plan step " + name + ": the pick-place interface layer has no operator for '" +
+                  step.action + "'");
     }
   }
 
@@ -125,9 +132,11 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem, const 
   for (auto& p : params_) {
     if (!p.fixed && resources_.samplers.find(p.type) == resources_.samplers.end()) {
       std::string known;
-      for (const auto& [type, sampler] : resources_.samplers) known += (known.empty() ? "" : ", ") + type;
-      throw ConfigError("no sampler for parameter type '" + p.type + "' (of " + p.name +
-                        "); configured under plugins.samplers: " + (known.empty() ? "none" : known));
+      for (const auto& [type, sampler] : resources_.samplers)
+        known += (known.empty() ? "" : ", ") + type;
+      throw ConfigError(
+          "no sampler for parameter type '" + p.type + "' (of " + p.name +
+          "); configured under plugins.samplers: " + (known.empty() ? "none" : known));
     }
   }
   cache_.resize(ops_.size());
@@ -135,8 +144,9 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem, const 
 
 PickPlaceRefinement::~PickPlaceRefinement() = default;
 
-int PickPlaceRefinement::parameterIndex(const std::string& symbol, const std::string& type, const std::string& target,
-                                        const Bounds& bounds, const Pose& frame) {
+int PickPlaceRefinement::parameterIndex(const std::string& symbol, const std::string& type,
+                                        const std::string& target, const Bounds& bounds,
+                                        const Pose& frame) {
   for (std::size_t i = 0; i < params_.size(); ++i) {
     if (params_[i].name == symbol) return static_cast<int>(i);
   }
@@ -150,8 +160,12 @@ int PickPlaceRefinement::parameterIndex(const std::string& symbol, const std::st
   return static_cast<int>(params_.size() - 1);
 }
 
-std::size_t PickPlaceRefinement::operatorCount() const { return ops_.size(); }
-std::string PickPlaceRefinement::operatorName(std::size_t op) const { return ops_[op]->name(); }
+std::size_t PickPlaceRefinement::operatorCount() const {
+  return ops_.size();
+}
+std::string PickPlaceRefinement::operatorName(std::size_t op) const {
+  return ops_[op]->name();
+}
 
 std::vector<int> PickPlaceRefinement::operatorParameters(std::size_t op) const {
   std::vector<int> out;
@@ -196,7 +210,8 @@ bool PickPlaceRefinement::sample(int param, Rng& rng) {
   }
   if (value.values.size() != context.bounds.lower.size()) {
     throw PluginError("sampler for '" + params_[param].type + "' returned a value of dimension " +
-                      std::to_string(value.values.size()) + ", expected " + std::to_string(context.bounds.lower.size()));
+                      std::to_string(value.values.size()) + ", expected " +
+                      std::to_string(context.bounds.lower.size()));
   }
   ++stats_.samples;
   params_[param].value = std::move(value);
@@ -235,8 +250,9 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
     return cached->result.outcome;  // same inputs: the same motion, no new planner call
   }
   static thread_local std::uint64_t next_serial = 0;
-  auto fresh = std::make_unique<Cached>(Cached{std::move(inputs), start_serial, ++next_serial,
-                                               ops_[op]->apply(startStateOf(op), params_, resources_, attached_)});
+  auto fresh = std::make_unique<Cached>(
+      Cached{std::move(inputs), start_serial, ++next_serial,
+             ops_[op]->apply(startStateOf(op), params_, resources_, attached_)});
   if (fresh->result.planner_called) {
     ++stats_.mp_calls;
     stats_.mp_time_s += fresh->result.planner_time_s;
@@ -244,7 +260,8 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
   const StepOutcome& outcome = fresh->result.outcome;
   if (outcome.kind == StepOutcome::Kind::MotionFailure) ++stats_.mp_failures;
   if (outcome.kind == StepOutcome::Kind::PreconditionViolation) ++stats_.precondition_violations;
-  if (observer_ != nullptr && fresh->result.planner_called) observer_->onMotion(static_cast<int>(op), outcome);
+  if (observer_ != nullptr && fresh->result.planner_called)
+    observer_->onMotion(static_cast<int>(op), outcome);
   cached = std::move(fresh);
   return cached->result.outcome;
 }
@@ -262,7 +279,8 @@ const GeometricState& PickPlaceRefinement::finalState() const {
   return cache_.empty() || !cache_.back() ? initial_ : cache_.back()->result.end;
 }
 
-std::vector<std::string> PickPlaceRefinement::failureFacts(std::size_t op, const StepOutcome& outcome) const {
+std::vector<std::string> PickPlaceRefinement::failureFacts(std::size_t op,
+                                                           const StepOutcome& outcome) const {
   const auto [pose, object] = ops_[op]->obstructionTarget(params_);
   if (pose.empty()) return {};
   const Scene& scene = *problem_.scene;
@@ -270,11 +288,13 @@ std::vector<std::string> PickPlaceRefinement::failureFacts(std::size_t op, const
   for (const auto& contact : outcome.collisions.contacts) {
     for (const auto* body : {&contact.body_a, &contact.body_b}) {
       const int index = scene.bodyIndex(*body);
-      if (index >= 0 && scene.bodies()[index].kind == BodyKind::Movable && *body != object) blockers.insert(*body);
+      if (index >= 0 && scene.bodies()[index].kind == BodyKind::Movable && *body != object)
+        blockers.insert(*body);
     }
   }
   std::vector<std::string> facts;
-  for (const auto& blocker : blockers) facts.push_back("(obstructs " + blocker + " " + pose + " " + object + ")");
+  for (const auto& blocker : blockers)
+    facts.push_back("(obstructs " + blocker + " " + pose + " " + object + ")");
   return facts;
 }
 

@@ -12,16 +12,16 @@ namespace {
 
 // Where things go on the paper's table (world frame, metres). The target can sits near the
 // robot's edge of the table, the putdown square to its right, the stash spots (where
-// obstructions may be put out of the way) to its left, all within reach of the arms from
-// the robot's start 1 m from the table's centre.
-constexpr double kCanXMin = 0.76, kCanXMax = 0.82;
-constexpr double kCanYMin = -0.10, kCanYMax = 0.15;
-const Eigen::Vector2d kGoalCentre(0.80, -0.45);
+// obstructions may be put out of the way) to its left, all within reach of the left arm
+// (and the can of the right arm too) from the robot's start 1 m from the table's centre.
+constexpr double kCanXMin = 0.74, kCanXMax = 0.80;
+constexpr double kCanYMin = 0.0, kCanYMax = 0.15;
+const Eigen::Vector2d kGoalCentre(0.80, -0.24);
 constexpr double kGoalSize = 0.12;
 constexpr double kPostOffset = 0.11;  // from the goal's centre, along +-x and +-y
 constexpr double kPostRadius = 0.012;
 constexpr double kPostHeight = 0.30;
-const Eigen::Vector2d kStashCentres[] = {{0.78, 0.45}, {0.78, 0.60}, {0.93, 0.52}};
+const Eigen::Vector2d kStashCentres[] = {{0.76, 0.44}, {0.89, 0.40}, {0.76, 0.58}};
 constexpr double kStashSize = 0.12;
 // Clearances that keep a generated scene physically sensible.
 constexpr double kCanClearance = 0.12;    // between can centres

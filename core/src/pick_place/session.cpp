@@ -30,7 +30,8 @@ YAML::Node pluginSettings(const std::optional<PluginSpec>& spec, const std::stri
 
 }  // namespace
 
-GeometricState initialState(const PickPlaceProblem& problem, const std::shared_ptr<const RobotModel>& robot) {
+GeometricState initialState(const PickPlaceProblem& problem,
+                            const std::shared_ptr<const RobotModel>& robot) {
   RobotState state(robot);
   problem.scene->applyRobotInit(state);
   return GeometricState{state, SceneState(problem.scene)};
@@ -38,8 +39,10 @@ GeometricState initialState(const PickPlaceProblem& problem, const std::shared_p
 
 PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader)
     : config_(config), loader_(loader) {
-  if (config_.robot.empty()) throw ConfigError(config_.file.string() + ": missing required key 'robot'");
-  if (config_.domain.empty()) throw ConfigError(config_.file.string() + ": missing required key 'domain'");
+  if (config_.robot.empty())
+    throw ConfigError(config_.file.string() + ": missing required key 'robot'");
+  if (config_.domain.empty())
+    throw ConfigError(config_.file.string() + ": missing required key 'domain'");
   robot_ = RobotModel::load(config_.robot);
   domain_text_ = readFile(config_.domain);
   arms_ = findArms(*robot_);
@@ -53,17 +56,18 @@ PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader
     ctx.seed = config_.seed;
     return ctx;
   };
-  task_planner_ = loader_.create<TaskPlanner>(config_.task_planner ? config_.task_planner->plugin : "ff",
-                                              pluginSettings(config_.task_planner, "ff"),
-                                              context("plugins.task_planner"));
-  motion_planner_ = loader_.create<MotionPlanner>(config_.motion_planner ? config_.motion_planner->plugin : "ompl",
-                                                  pluginSettings(config_.motion_planner, "ompl"),
-                                                  context("plugins.motion_planner"));
+  task_planner_ = loader_.create<TaskPlanner>(
+      config_.task_planner ? config_.task_planner->plugin : "ff",
+      pluginSettings(config_.task_planner, "ff"), context("plugins.task_planner"));
+  motion_planner_ = loader_.create<MotionPlanner>(
+      config_.motion_planner ? config_.motion_planner->plugin : "ompl",
+      pluginSettings(config_.motion_planner, "ompl"), context("plugins.motion_planner"));
   // One sampler per configured entry; a type without its own entry is served by the entry
   // of its family ("grasp_pose" serves grasp_pose_left and grasp_pose_right).
   std::map<std::string, ParameterSampler*> by_key;
   for (const auto& [key, spec] : config_.samplers) {
-    samplers_.push_back(loader_.create<ParameterSampler>(spec.plugin, spec.settings, context(spec.key_path)));
+    samplers_.push_back(
+        loader_.create<ParameterSampler>(spec.plugin, spec.settings, context(spec.key_path)));
     by_key[key] = samplers_.back().get();
   }
   std::vector<std::string> types{"base_pose"};
@@ -81,7 +85,7 @@ PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader
   }
 
   IkOptions options;
-  options.max_attempts = 12;
+  options.max_attempts = 6;  // feasibility checks: a few restarts, most fail fast
   options.position_tolerance = 1e-3;
   options.orientation_tolerance = 1e-2;
   for (const auto& arm : arms_) {
@@ -97,10 +101,12 @@ PickPlaceProblem PickPlaceSession::problem(std::uint64_t seed) const {
   if (!config_.problem.settings.IsDefined() || config_.problem.settings.IsNull()) {
     throw ConfigError(config_.file.string() + ": missing required key 'problem'");
   }
-  return problemFromConfig(config_.problem.settings, config_.file.string(), config_.dir.string(), seed);
+  return problemFromConfig(config_.problem.settings, config_.file.string(), config_.dir.string(),
+                           seed);
 }
 
-PluginPtr<CollisionWorld> PickPlaceSession::makeWorld(const std::string& plugin, const YAML::Node& settings) const {
+PluginPtr<CollisionWorld> PickPlaceSession::makeWorld(const std::string& plugin,
+                                                      const YAML::Node& settings) const {
   PluginContext ctx;
   ctx.config_dir = config_.dir;
   ctx.config_file = config_.file.string();
@@ -110,8 +116,8 @@ PluginPtr<CollisionWorld> PickPlaceSession::makeWorld(const std::string& plugin,
   return loader_.create<CollisionWorld>(plugin, settings, ctx);
 }
 
-RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t seed, Deadline deadline,
-                                 RefinementObserver* observer) {
+RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t seed,
+                                 Deadline deadline, RefinementObserver* observer) {
   const auto t0 = std::chrono::steady_clock::now();
   deadline = deadline.capped(config_.refinement.time_limit_s);
   RunOutcome outcome;
@@ -144,20 +150,24 @@ RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t 
   auto finish = [&](const std::string& status, std::string message) {
     outcome.status = status;
     outcome.message = std::move(message);
-    outcome.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    outcome.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return std::move(outcome);
   };
 
   for (int attempt = 0; attempt <= config_.refinement.max_replans; ++attempt) {
     if (deadline.expired()) return finish("timeout", "the time limit passed");
     const std::string problem_text = pickPlaceProblemPddl(problem, arms_, outcome.facts);
-    const pddl::Task task = pddl::Task::fromStrings(domain_text_, problem_text, config_.domain.string(),
-                                                    "generated problem (" + problem.description + ")");
+    const pddl::Task task =
+        pddl::Task::fromStrings(domain_text_, problem_text, config_.domain.string(),
+                                "generated problem (" + problem.description + ")");
     const TaskPlanResult plan = task_planner_->plan(task, deadline);
     ++outcome.task_plans;
     if (!plan.solved()) {
-      if (plan.status == TaskPlanStatus::Timeout) return finish("timeout", "task planning ran out of time");
-      return finish("task_planning_failed", std::string("no symbolic plan: ") + toString(plan.status) + " " + plan.message);
+      if (plan.status == TaskPlanStatus::Timeout)
+        return finish("timeout", "task planning ran out of time");
+      return finish("task_planning_failed",
+                    std::string("no symbolic plan: ") + toString(plan.status) + " " + plan.message);
     }
     outcome.plan = plan.plan;
 
@@ -184,9 +194,11 @@ RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t 
       outcome.final_state = std::make_unique<GeometricState>(refinement.finalState());
       return finish("solved", "");
     }
-    if (result.status == RefinementResult::Status::Timeout) return finish("timeout", result.message);
+    if (result.status == RefinementResult::Status::Timeout)
+      return finish("timeout", result.message);
     if (result.last_failure) {
-      for (const auto& fact : refinement.failureFacts(result.last_failure->op, result.last_failure->outcome)) {
+      for (const auto& fact :
+           refinement.failureFacts(result.last_failure->op, result.last_failure->outcome)) {
         if (std::find(outcome.facts.begin(), outcome.facts.end(), fact) == outcome.facts.end()) {
           outcome.facts.push_back(fact);
         }
@@ -197,7 +209,8 @@ RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t 
       outcome.message = result.message;
     }
   }
-  return finish("refinement_failed", "no valid refinement after " + std::to_string(outcome.task_plans) +
+  return finish("refinement_failed", "no valid refinement after " +
+                                         std::to_string(outcome.task_plans) +
                                          " symbolic plan(s); " + outcome.message);
 }
 

@@ -15,7 +15,8 @@ Pose horizontalToolPose(const Eigen::Vector3d& position, double yaw) {
 
 Eigen::Vector3d basePose(const RobotState& state) {
   const JointGroup& base = state.model().group("base");
-  if (base.variables.size() != 3) throw ModelError("robot group 'base' must have 3 variables (x, y, theta)");
+  if (base.variables.size() != 3)
+    throw ModelError("robot group 'base' must have 3 variables (x, y, theta)");
   return state.groupPositions(base);
 }
 
@@ -31,10 +32,11 @@ void syncWorld(CollisionWorld& world, std::map<std::string, std::string>& attach
     const auto* attachment = state.scene.attachment(body.name);
     const auto it = attached.find(body.name);
     if (attachment != nullptr) {
-      if (it != attached.end() && it->second == attachment->link) continue;
-      if (it != attached.end()) world.detachObject(body.name);
-      world.attachObject(body.name, attachment->link, attachment->link_T_object);
-      attached[body.name] = attachment->link;
+      if (it == attached.end() || it->second != attachment->link) {
+        if (it != attached.end()) world.detachObject(body.name);
+        world.attachObject(body.name, attachment->link, attachment->link_T_object);
+        attached[body.name] = attachment->link;
+      }
     } else {
       if (it != attached.end()) {
         world.detachObject(body.name);
@@ -54,8 +56,10 @@ void allowHand(CollisionWorld& world, const ArmInfo& arm, const std::string& obj
   for (const auto& link : arm.hand_links) world.setCollisionAllowed(link, object, allowed);
 }
 
-void allowTables(CollisionWorld& world, const Scene& scene, const std::string& object, bool allowed) {
-  for (const auto& table : scene.bodyNames(BodyKind::Table)) world.setCollisionAllowed(object, table, allowed);
+void allowTables(CollisionWorld& world, const Scene& scene, const std::string& object,
+                 bool allowed) {
+  for (const auto& table : scene.bodyNames(BodyKind::Table))
+    world.setCollisionAllowed(object, table, allowed);
 }
 
 std::optional<CollisionReport> checkSegment(CollisionWorld& world, RobotState state,

@@ -27,7 +27,8 @@ void syncWorld(CollisionWorld& world, std::map<std::string, std::string>& attach
 /// Allows or forbids contact between every hand link of `arm` and `object`.
 void allowHand(CollisionWorld& world, const ArmInfo& arm, const std::string& object, bool allowed);
 /// Allows or forbids contact between `object` and every table of the scene.
-void allowTables(CollisionWorld& world, const Scene& scene, const std::string& object, bool allowed);
+void allowTables(CollisionWorld& world, const Scene& scene, const std::string& object,
+                 bool allowed);
 
 /// Checks `state` with `group` moved along the straight segment from `from` to `to`, at
 /// most `step` apart (max-norm). Returns the first colliding report, or nothing.

@@ -43,11 +43,11 @@ using ArmIkSolver = std::function<std::optional<Eigen::VectorXd>(
 
 /// Geometry of the operators (metres).
 struct OperatorSettings {
-  double lift_height = 0.05;        ///< lift after grasping
-  double place_clearance = 0.004;   ///< the object is released this far above its surface
-  double min_standoff = 0.02;       ///< pre-grasp at least this far outside the object
-  double check_step = 0.02;         ///< rad: collision checks along straight joint segments
-  double grasp_height_margin = 0.03;///< grasp at least this far inside the object's height
+  double lift_height = 0.05;          ///< lift after grasping
+  double place_clearance = 0.004;     ///< the object is released this far above its surface
+  double min_standoff = 0.02;         ///< pre-grasp at least this far outside the object
+  double check_step = 0.02;           ///< rad: collision checks along straight joint segments
+  double grasp_height_margin = 0.03;  ///< grasp at least this far inside the object's height
 };
 
 /// Everything the operators share during one refinement. Not owned.
@@ -111,7 +111,7 @@ class PickPlaceRefinement final : public RefinementProblem {
 
   const PickPlaceProblem& problem_;
   GeometricState initial_;
-  PickPlaceResources resources_;  ///< a copy: its IK Rng is this refinement's own
+  PickPlaceResources resources_;                 ///< a copy: its IK Rng is this refinement's own
   std::map<std::string, std::string> attached_;  ///< what the world has attached
   std::vector<PlanParameter> params_;
   std::vector<std::unique_ptr<Operator>> ops_;

@@ -32,12 +32,12 @@ struct RunOutcome {
   /// "solved", "refinement_failed" (replans used up), "task_planning_failed", "timeout"
   std::string status;
   std::string message;
-  std::vector<PlanStep> plan;    ///< the last symbolic plan (the one refined last)
-  int task_plans = 0;            ///< symbolic plans made
+  std::vector<PlanStep> plan;  ///< the last symbolic plan (the one refined last)
+  int task_plans = 0;          ///< symbolic plans made
   double wall_time_s = 0.0;
-  RefinementStats final_refinement;  ///< of the last plan's refinement (Table I's numbers)
-  RefinementStats all_refinements;   ///< summed over every plan
-  std::vector<std::string> facts;    ///< failure facts learned, in order
+  RefinementStats final_refinement;       ///< of the last plan's refinement (Table I's numbers)
+  RefinementStats all_refinements;        ///< summed over every plan
+  std::vector<std::string> facts;         ///< failure facts learned, in order
   std::vector<PlanParameter> parameters;  ///< the last refinement's values
   std::vector<Trajectory> trajectories;   ///< valid when solved
   std::shared_ptr<const Scene> scene;
@@ -80,6 +80,7 @@ class PickPlaceSession {
 };
 
 /// The state a problem starts in: the robot as the scene's robot section sets it.
-GeometricState initialState(const PickPlaceProblem& problem, const std::shared_ptr<const RobotModel>& robot);
+GeometricState initialState(const PickPlaceProblem& problem,
+                            const std::shared_ptr<const RobotModel>& robot);
 
 }  // namespace refinery

@@ -1,0 +1,78 @@
+// `refinery run CONFIG [--seed N] [--json FILE] [--validate-with PLUGIN] [--svg FILE]
+//  [--time-limit S]`: one pick-and-place run of the TAMP loop.
+#include <iostream>
+#include <memory>
+
+#include "command.h"
+#include "refinery/atomic_file.h"
+#include "refinery/pick_place/session.h"
+#include "refinery/pick_place/validation.h"
+#include "refinery/plugin_loader.h"
+#include "refinery/run_config.h"
+#include "run_output.h"
+
+namespace refinery::cli {
+namespace {
+
+struct RunOptions {
+  std::string config;
+  std::optional<std::uint64_t> seed;
+  std::string json;
+  std::string validate_with;
+  double time_limit = 0.0;
+};
+
+int runRun(const RunOptions& options) {
+  const RunConfig config = RunConfig::load(options.config);
+  PluginLoader::Options loader_options;
+  loader_options.paths = config.plugin_paths;
+  PluginLoader loader(loader_options);
+  PickPlaceSession session(config, loader);
+  const std::uint64_t seed = options.seed.value_or(config.seed);
+  const PickPlaceProblem problem = session.problem(seed);
+  const RunOutcome outcome = session.run(problem, seed, Deadline::in(options.time_limit));
+  printRun(std::cout, outcome);
+
+  nlohmann::json json = runJson(outcome, seed);
+  if (!options.validate_with.empty()) {
+    bool validated = false;
+    std::string detail = "not solved";
+    if (outcome.solved) {
+      YAML::Node settings(YAML::NodeType::Map);
+      settings["plugin"] = options.validate_with;
+      auto world = session.makeWorld(options.validate_with, settings);
+      populateCollisionWorld(outcome.initial_state->scene, *world);
+      const TrajectoryValidation validation =
+          validateTrajectories(outcome.trajectories, *world, session.arms());
+      validated = validation.valid;
+      detail = validation.valid
+                   ? std::to_string(validation.states_checked) + " states collision-free"
+                   : validation.first_failure;
+    }
+    std::cout << "validated with " << options.validate_with << ": " << (validated ? "yes" : "no")
+              << " (" << detail << ")\n";
+    json["validated"] = validated;
+    json["validated_with"] = options.validate_with;
+    json["validation"] = detail;
+  }
+  if (!options.json.empty()) writeFileAtomically(options.json, json.dump(2) + "\n");
+  return outcome.solved ? kExitOk : kExitNoSolution;
+}
+
+const RegisterCommand registration(40, [](CLI::App& root) {
+  auto options = std::make_shared<RunOptions>();
+  auto* app = root.add_subcommand(
+      "run", "Plan, refine and replan one pick-and-place problem of a run config");
+  app->add_option("config", options->config, "Run config (YAML)")->required();
+  app->add_option("--seed", options->seed, "Seed of the run (default: the config's seed)");
+  app->add_option("--json", options->json, "Write the run as JSON to this file (atomically)");
+  app->add_option("--validate-with", options->validate_with,
+                  "Re-check every final trajectory densely in this collision plugin (e.g. fcl)");
+  app->add_option("--time-limit", options->time_limit,
+                  "Bound the whole run, in seconds (default: the config's)")
+      ->check(CLI::NonNegativeNumber);
+  return Command{app, [options] { return runRun(*options); }};
+});
+
+}  // namespace
+}  // namespace refinery::cli

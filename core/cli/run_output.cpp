@@ -1,0 +1,78 @@
+#include "run_output.h"
+
+#include <fmt/format.h>
+
+namespace refinery::cli {
+
+nlohmann::json statsJson(const RefinementStats& s) {
+  return {{"mp_calls", s.mp_calls},
+          {"mp_time_s", s.mp_time_s},
+          {"iterations", s.iterations},
+          {"resamples", s.resamples},
+          {"ik_calls", s.ik_calls},
+          {"ik_failures", s.ik_failures},
+          {"samples", s.samples},
+          {"mp_failures", s.mp_failures},
+          {"precondition_violations", s.precondition_violations}};
+}
+
+nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
+  nlohmann::json plan = nlohmann::json::array();
+  for (const auto& step : outcome.plan) plan.push_back(step.toString());
+  nlohmann::json parameters = nlohmann::json::object();
+  for (const auto& p : outcome.parameters) {
+    std::vector<double> values(p.value.values.data(),
+                               p.value.values.data() + p.value.values.size());
+    parameters[p.name] = {{"type", p.type}, {"value", values}, {"fixed", p.fixed}};
+  }
+  nlohmann::json trajectories = nlohmann::json::array();
+  for (const auto& t : outcome.trajectories) {
+    nlohmann::json waypoints = nlohmann::json::array();
+    for (const auto& w : t.waypoints)
+      waypoints.push_back(std::vector<double>(w.data(), w.data() + w.size()));
+    trajectories.push_back({{"action", t.action},
+                            {"phase", t.phase},
+                            {"group", t.group},
+                            {"joint_names", t.joint_names},
+                            {"waypoints", waypoints}});
+  }
+  return {{"solved", outcome.solved},
+          {"status", outcome.status},
+          {"message", outcome.message},
+          {"seed", seed},
+          {"plan", plan},
+          {"task_plans", outcome.task_plans},
+          {"wall_time_s", outcome.wall_time_s},
+          {"facts", outcome.facts},
+          {"final_refinement", statsJson(outcome.final_refinement)},
+          {"all_refinements", statsJson(outcome.all_refinements)},
+          {"parameters", parameters},
+          {"trajectories", trajectories}};
+}
+
+void printRun(std::ostream& out, const RunOutcome& outcome) {
+  out << "status: " << outcome.status
+      << (outcome.message.empty() ? "" : " (" + outcome.message + ")") << "\n";
+  out << "plan (" << outcome.task_plans << " symbolic plan" << (outcome.task_plans == 1 ? "" : "s")
+      << "):\n";
+  for (const auto& step : outcome.plan) out << "  " << step.toString() << "\n";
+  for (const auto& fact : outcome.facts) out << "learned: " << fact << "\n";
+  if (!outcome.parameters.empty()) out << "parameters:\n";
+  for (const auto& p : outcome.parameters) {
+    std::string values;
+    for (Eigen::Index i = 0; i < p.value.values.size(); ++i) {
+      values += fmt::format("{}{:.3f}", i == 0 ? "" : ", ", p.value.values[i]);
+    }
+    out << fmt::format("  {:<22} {:<18} [{}]{}\n", p.name, p.type, values,
+                       p.fixed ? " (fixed)" : "");
+  }
+  const auto& s = outcome.final_refinement;
+  out << fmt::format(
+      "final refinement: {} motion-planner calls ({:.3f} s), {} iterations, {} resamples, {} IK "
+      "checks "
+      "({} infeasible), {} samples\n",
+      s.mp_calls, s.mp_time_s, s.iterations, s.resamples, s.ik_calls, s.ik_failures, s.samples);
+  out << fmt::format("wall time: {:.3f} s\n", outcome.wall_time_s);
+}
+
+}  // namespace refinery::cli

@@ -1,0 +1,43 @@
+; Pick and place with symbolic pose references (Srivastava et al. 2014; Chitnis et al. 2016).
+;
+; The task planner never sees geometry. Grasp poses, putdown poses and base poses are
+; symbols (gp_can1_left, pd_target_left, bp_can1, ...) whose values the refiner samples.
+; When refinement fails because an object is in the way, the interface layer adds a fact
+; such as (obstructs can2 gp_can1_left can1) and asks for a new plan: the planner then
+; has to move can2 away (grasp it and put it down at its stash location) before it can
+; use that grasp of can1 again. Grasping an object clears every obstruction it caused.
+(define (domain pick-place)
+  (:requirements :strips :typing :negative-preconditions :equality
+                 :universal-preconditions :conditional-effects)
+  (:types
+    arm obj location base_pose pose_ref - object
+    grasp_pose putdown_pose - pose_ref)
+  (:predicates
+    (robot-at ?b - base_pose)
+    (reaches ?b - base_pose ?target - object)   ; from ?b the arms reach ?target (obj or location)
+    (empty ?a - arm)
+    (holding ?a - arm ?o - obj)
+    (grasp-of ?g - grasp_pose ?a - arm ?o - obj)
+    (putdown-of ?p - putdown_pose ?a - arm ?l - location)
+    (at ?o - obj ?l - location)
+    (obstructs ?blocker - obj ?p - pose_ref ?o - obj))
+
+  (:action move-base
+    :parameters (?from ?to - base_pose)
+    :precondition (and (robot-at ?from) (not (= ?from ?to)))
+    :effect (and (not (robot-at ?from)) (robot-at ?to)))
+
+  (:action grasp
+    :parameters (?a - arm ?o - obj ?g - grasp_pose ?b - base_pose)
+    :precondition (and (robot-at ?b) (reaches ?b ?o) (empty ?a) (grasp-of ?g ?a ?o)
+                       (forall (?x - obj) (not (obstructs ?x ?g ?o))))
+    :effect (and (holding ?a ?o) (not (empty ?a))
+                 (forall (?l - location) (not (at ?o ?l)))
+                 (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y)))))
+
+  (:action putdown
+    :parameters (?a - arm ?o - obj ?p - putdown_pose ?l - location ?b - base_pose)
+    :precondition (and (robot-at ?b) (reaches ?b ?l) (holding ?a ?o) (putdown-of ?p ?a ?l)
+                       (forall (?x - obj) (not (obstructs ?x ?p ?o)))
+                       (forall (?x - obj) (not (at ?x ?l))))
+    :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l))))

@@ -1,0 +1,14 @@
+# Paper scenario 5 (one obstruction; the robot starts out of reach of the table and must move its base), with hand-coded samplers, backtracking refinement (the paper's system B).
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: ../domains/pick_place.pddl
+problem: {scenario: paper, number: 5}
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, time_limit: 1.0}
+  collision_world: {plugin: bullet}
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline}
+refinement: {algorithm: backtracking, max_iterations: 200, max_replans: 5, time_limit: 120}

@@ -1,0 +1,37 @@
+#pragma once
+// The `baseline` sampler: the hand-coded, discretized distributions of the original system
+// (Srivastava et al. 2014), as the paper's baseline uses them. What it proposes depends on
+// the parameter type it serves:
+//   grasp_pose*:   a fixed set of approaches around the object (every 360/n degrees, the
+//                  robot's side first), at a fixed standoff, at a few heights;
+//   putdown_pose*: approaches only from the four cardinal directions (-x, +y, -y, +x);
+//   base_pose:     a fixed set of base positions around what the robot approaches.
+// sample() draws uniformly from the set; enumerate() lists it, for backtracking.
+
+#include <vector>
+
+#include "refinery/parameter_sampler.h"
+
+namespace refinery::baseline {
+
+struct HandCodedSettings {
+  int grasp_approaches = 8;
+  double grasp_standoff = 0.10;
+  std::vector<double> grasp_heights{0.0, 0.05};
+  double putdown_standoff = 0.10;
+  double putdown_height = 0.03;
+  double base_distance = 0.5;
+};
+
+class HandCodedSampler final : public ParameterSampler {
+ public:
+  explicit HandCodedSampler(HandCodedSettings settings) : settings_(std::move(settings)) {}
+  ParameterValue sample(const SampleContext& context, Rng& rng) override;
+  bool canEnumerate() const override { return true; }
+  std::vector<ParameterValue> enumerate(const SampleContext& context) const override;
+
+ private:
+  HandCodedSettings settings_;
+};
+
+}  // namespace refinery::baseline
