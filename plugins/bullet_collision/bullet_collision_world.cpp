@@ -142,7 +142,11 @@ void BulletCollisionWorld::createWorld() {
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<Dispatcher>(configuration_.get(), this);
   dispatcher_->setNearCallback(&BulletCollisionWorld::nearCallback);
-  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  auto broadphase = std::make_unique<btDbvtBroadphase>();
+  // Robot links teleport between queries: finding the new pairs once per query (tree
+  // against tree) is cheaper than colliding every moved proxy as its box is updated.
+  broadphase->m_deferedcollide = true;
+  broadphase_ = std::move(broadphase);
   world_ = std::make_unique<btCollisionWorld>(dispatcher_.get(), broadphase_.get(),
                                               configuration_.get());
 }
@@ -235,6 +239,13 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
   const auto a = static_cast<std::size_t>(o0->getUserIndex());
   const auto b = static_cast<std::size_t>(o1->getUserIndex());
   if (!table_.checked(a, b) || !dispatcher.needsCollision(o0, o1)) return;
+  // The broadphase pads every box by Bullet's (global) contact breaking threshold, 2 cm,
+  // to collect near-contacts for simulation. Only penetrations count here, so pairs whose
+  // tight boxes are apart need no narrowphase.
+  btVector3 min0, max0, min1, max1;
+  o0->getCollisionShape()->getAabb(o0->getWorldTransform(), min0, max0);
+  o1->getCollisionShape()->getAabb(o1->getWorldTransform(), min1, max1);
+  if (!TestAabbAgainstAabb2(min0, max0, min1, max1)) return;
 
   btCollisionObjectWrapper w0(nullptr, o0->getCollisionShape(), o0, o0->getWorldTransform(), -1,
                               -1);
