@@ -34,8 +34,8 @@ std::filesystem::path robotUrdf(Robot robot) {
   return std::filesystem::path(shared) / "robots/pr2/pr2.urdf";
 }
 
-std::vector<RobotState> makeStates(const std::shared_ptr<const RobotModel>& model, const Scene& scene,
-                                   States kind, std::size_t count) {
+std::vector<RobotState> makeStates(const std::shared_ptr<const RobotModel>& model,
+                                   const Scene& scene, States kind, std::size_t count) {
   Rng rng(12345);
   RobotState initial(model);
   scene.applyRobotInit(initial);
@@ -69,7 +69,8 @@ void collisionChecks(benchmark::State& bench, const std::string& plugin, Robot r
     return;
   }
   auto model = RobotModel::load(urdf);
-  auto scene = Scene::load(std::filesystem::path(REFINERY_SOURCE_DIR) / "examples/scenes/paper_table.yaml");
+  auto scene =
+      Scene::load(std::filesystem::path(REFINERY_SOURCE_DIR) / "examples/scenes/paper_table.yaml");
   auto world = test::makePluginWorld(plugin, model);
   const SceneState scene_state(scene);
   populateCollisionWorld(scene_state, *world);
@@ -84,8 +85,8 @@ void collisionChecks(benchmark::State& bench, const std::string& plugin, Robot r
     colliding += hit ? 1 : 0;
     i = (i + 1) % states.size();
   }
-  bench.counters["checks_per_s"] = benchmark::Counter(static_cast<double>(bench.iterations()),
-                                                      benchmark::Counter::kIsRate);
+  bench.counters["checks_per_s"] =
+      benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
   bench.counters["colliding"] =
       benchmark::Counter(static_cast<double>(colliding) / static_cast<double>(bench.iterations()));
   bench.counters["links"] = static_cast<double>(model->links().size());
