@@ -66,6 +66,35 @@ TEST_P(AttachedObject, HeldCanCollidesWithTheTableAndFollowsTheGripper) {
             (std::vector<std::pair<std::string, std::string>>{{"can1", "table"}}));
 }
 
+TEST_P(AttachedObject, PaperSceneStartsCollisionFree) {
+  // The robot 1 m from the table, its arms at zero or tucked, the cans resting on the top:
+  // nothing touches deeper than the tolerance.
+  auto robot = RobotModel::load(test::pr2LiteUrdf());
+  auto scene = Scene::load(test::sourceDir() / "examples/scenes/paper_table.yaml");
+  for (const bool tucked : {false, true}) {
+    RobotState state(robot);
+    scene->applyRobotInit(state);
+    if (tucked)
+      for (const auto& [variable, value] : robot->groupState("arms", "tucked"))
+        state.setPosition(variable, value);
+    auto world = test::makePluginWorld(GetParam(), robot);
+    world->setRobotState(state);
+    populateCollisionWorld(SceneState(scene), *world);
+    CollisionReport report;
+    EXPECT_FALSE(world->inCollision(&report))
+        << (tucked ? "tucked: " : "zero: ") << report.contacts.front().body_a << "/"
+        << report.contacts.front().body_b;
+    // Lifting the cans 1 cm or sinking them 1 cm decides: only sinking collides.
+    world->setObjectPose("can1", scene->body("can1").pose * Pose(Eigen::Translation3d(0, 0, 0.01)));
+    EXPECT_FALSE(world->inCollision());
+    world->setObjectPose("can1",
+                         scene->body("can1").pose * Pose(Eigen::Translation3d(0, 0, -0.01)));
+    ASSERT_TRUE(world->inCollision(&report));
+    EXPECT_EQ(pairsWith(report, "can1"),
+              (std::vector<std::pair<std::string, std::string>>{{"can1", "table"}}));
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Plugins, AttachedObject, ::testing::Values("bullet", "fcl"));
 
 }  // namespace
