@@ -54,7 +54,8 @@ class BulletCollisionWorld::Dispatcher : public btCollisionDispatcher {
 
 namespace {
 
-std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding) {
+std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding,
+                                          int hull_max_vertices) {
   std::unique_ptr<btConvexShape> out;
   switch (shape.type) {
     case Shape::Type::Box: {
@@ -76,7 +77,7 @@ std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding) {
       break;
     }
     case Shape::Type::Mesh: {
-      const ConvexHull hull = convexHull(*shape.mesh, padding, kMargin);
+      const ConvexHull hull = convexHull(*shape.mesh, padding, kMargin, hull_max_vertices);
       std::vector<btVector3> points;
       points.reserve(hull.vertices.size());
       for (const auto& v : hull.vertices) points.emplace_back(v.x(), v.y(), v.z());
@@ -91,11 +92,11 @@ std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding) {
 }
 
 std::shared_ptr<const BulletCollisionWorld::Geometry> makeGeometry(
-    const std::vector<PlacedShape>& shapes, double padding) {
+    const std::vector<PlacedShape>& shapes, double padding, int hull_max_vertices) {
   if (shapes.empty()) return nullptr;
   auto g = std::make_shared<BulletCollisionWorld::Geometry>();
   for (const PlacedShape& placed : shapes) {
-    std::unique_ptr<btConvexShape> convex = makeConvex(placed.shape, padding);
+    std::unique_ptr<btConvexShape> convex = makeConvex(placed.shape, padding, hull_max_vertices);
     g->convex.emplace_back(convex.get(), toBt(placed.origin));
     g->owned.push_back(std::move(convex));
   }
@@ -119,7 +120,8 @@ BulletCollisionWorld::BulletCollisionWorld(std::shared_ptr<const RobotModel> rob
   createWorld();
   for (std::size_t i = 0; i < table_.size(); ++i) {
     const Body& b = table_.body(i);
-    objects_.push_back(makeObject(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0)));
+    objects_.push_back(makeObject(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0,
+                                                  settings_.hull_max_vertices)));
   }
 }
 
@@ -185,7 +187,8 @@ void BulletCollisionWorld::setRobotState(const RobotState& state) {
 void BulletCollisionWorld::addObject(const std::string& name,
                                      const std::vector<PlacedShape>& shapes, const Pose& pose) {
   validateShapes(name, shapes);
-  auto geometry = makeGeometry(shapes, 0.0);  // before the table changes: may throw
+  auto geometry = makeGeometry(shapes, 0.0,
+                               settings_.hull_max_vertices);  // before the table changes: may throw
   const std::size_t id = table_.addObject(name, shapes, pose);
   objects_.push_back(makeObject(id, std::move(geometry)));
 }

@@ -15,6 +15,9 @@ CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginC
       reader.getPositive("penetration_tolerance", settings.penetration_tolerance, true);
   const std::string mesh_as = reader.getChoice("mesh_as", "convex_hull", mesh_modes);
   settings.mesh_as = mesh_as == "mesh" ? MeshMode::Mesh : MeshMode::ConvexHull;
+  settings.hull_max_vertices = static_cast<int>(reader.getInt("hull_max_vertices", 0, 0, 1000000));
+  if (settings.hull_max_vertices > 0 && settings.hull_max_vertices < 8)
+    reader.failAt("hull_max_vertices", "must be 0 (exact hulls) or at least 8");
   reader.finish();
   if (settings.mesh_as == MeshMode::Mesh && settings.padding > 0.0)
     reader.failAt("padding", "collision plugin '" + plugin +

@@ -7,6 +7,8 @@
 //                                # objects resting on a surface are not "in collision"
 //   mesh_as: convex_hull         # how meshes collide; "convex_hull" (both plugins) or
 //                                # "mesh" (FCL only: the triangle surface, BVHModel<OBBRSS>)
+//   hull_max_vertices: 0         # 0: exact hulls; else hulls with more vertices are
+//                                # simplified to about this many (>= 8), faster to collide
 
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@ struct CollisionSettings {
   double padding = 0.0;
   double penetration_tolerance = 1e-5;
   MeshMode mesh_as = MeshMode::ConvexHull;
+  int hull_max_vertices = 0;  ///< 0: exact hulls
 };
 
 /// `plugin` names the plugin in messages; `mesh_modes` lists the mesh_as values it supports.

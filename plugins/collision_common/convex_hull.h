@@ -21,9 +21,13 @@ struct ConvexHull {
 
 /// The hull of the mesh's vertices grown by `padding` (approximately: the vertices are
 /// offset along 26 directions) and then shrunk by `shrink` (every face moved inwards, as
-/// Bullet wants for a hull it rounds by a margin of that size). Throws Error when the
-/// mesh is degenerate (fewer than 4 non-coplanar vertices).
-ConvexHull convexHull(const TriangleMesh& mesh, double padding = 0.0, double shrink = 0.0);
+/// Bullet wants for a hull it rounds by a margin of that size). With `max_vertices` > 0 a
+/// hull with more vertices is simplified to the hull of its extreme vertices in
+/// `max_vertices` directions spread over the sphere (it lies inside the exact hull and
+/// touches it in those directions). Throws Error when the mesh is degenerate (fewer than
+/// 4 non-coplanar vertices).
+ConvexHull convexHull(const TriangleMesh& mesh, double padding = 0.0, double shrink = 0.0,
+                      int max_vertices = 0);
 
 /// A box, sphere or cylinder grown by `padding` on every side (meshes are returned as they
 /// are; pad them through convexHull).

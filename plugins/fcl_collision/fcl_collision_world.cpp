@@ -46,7 +46,7 @@ std::shared_ptr<fcl::CollisionGeometryd> makeBvh(const TriangleMesh& mesh) {
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> makePart(const Shape& shape, double padding,
-                                                  MeshMode mode) {
+                                                  const CollisionSettings& settings) {
   std::shared_ptr<fcl::CollisionGeometryd> g;
   const Shape s = paddedPrimitive(shape, padding);
   switch (shape.type) {
@@ -56,8 +56,9 @@ std::shared_ptr<fcl::CollisionGeometryd> makePart(const Shape& shape, double pad
     case Shape::Type::Sphere: g = std::make_shared<fcl::Sphered>(s.radius); break;
     case Shape::Type::Cylinder: g = std::make_shared<fcl::Cylinderd>(s.radius, s.length); break;
     case Shape::Type::Mesh:
-      g = mode == MeshMode::Mesh ? makeBvh(*shape.mesh)
-                                 : makeConvex(convexHull(*shape.mesh, padding));
+      g = settings.mesh_as == MeshMode::Mesh
+              ? makeBvh(*shape.mesh)
+              : makeConvex(convexHull(*shape.mesh, padding, 0.0, settings.hull_max_vertices));
       break;
   }
   g->computeLocalAABB();
@@ -65,11 +66,11 @@ std::shared_ptr<fcl::CollisionGeometryd> makePart(const Shape& shape, double pad
 }
 
 std::shared_ptr<const FclCollisionWorld::Geometry> makeGeometry(
-    const std::vector<PlacedShape>& shapes, double padding, MeshMode mode) {
+    const std::vector<PlacedShape>& shapes, double padding, const CollisionSettings& settings) {
   if (shapes.empty()) return nullptr;
   auto g = std::make_shared<FclCollisionWorld::Geometry>();
   for (const PlacedShape& placed : shapes)
-    g->push_back(FclCollisionWorld::Part{makePart(placed.shape, padding, mode), placed.origin});
+    g->push_back(FclCollisionWorld::Part{makePart(placed.shape, padding, settings), placed.origin});
   return g;
 }
 
@@ -82,8 +83,8 @@ FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
   request_.enable_contact = true;  // the depth decides against penetration_tolerance
   for (std::size_t i = 0; i < table_.size(); ++i) {
     const Body& b = table_.body(i);
-    objects_.push_back(makeObjects(
-        i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0, settings_.mesh_as)));
+    objects_.push_back(
+        makeObjects(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0, settings_)));
   }
 }
 
@@ -129,7 +130,7 @@ void FclCollisionWorld::setRobotState(const RobotState& state) {
 void FclCollisionWorld::addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
                                   const Pose& pose) {
   validateShapes(name, shapes);
-  auto geometry = makeGeometry(shapes, 0.0, settings_.mesh_as);  // may throw: table unchanged
+  auto geometry = makeGeometry(shapes, 0.0, settings_);  // may throw: table unchanged
   const std::size_t id = table_.addObject(name, shapes, pose);
   objects_.push_back(makeObjects(id, std::move(geometry)));
 }

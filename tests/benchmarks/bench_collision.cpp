@@ -8,6 +8,7 @@
 // States: "arm" = the scene's initial state with the right arm uniform in its limits (what a
 // motion planner for that arm checks, mostly collision-free); "whole" = every joint uniform
 // and the base anywhere near the table (mostly in collision, so early exits dominate).
+// "hull24": the PR2's hulls simplified to at most 24 vertices.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -60,7 +61,8 @@ std::vector<RobotState> makeStates(const std::shared_ptr<const RobotModel>& mode
   return states;
 }
 
-void collisionChecks(benchmark::State& bench, const std::string& plugin, Robot robot, States kind) {
+void collisionChecks(benchmark::State& bench, const std::string& plugin, Robot robot, States kind,
+                     const std::string& settings = "{}") {
   const auto urdf = robotUrdf(robot);
   if (urdf.empty() || !std::filesystem::exists(urdf)) {
     bench.SkipWithError(robot == Robot::Pr2
@@ -71,7 +73,7 @@ void collisionChecks(benchmark::State& bench, const std::string& plugin, Robot r
   auto model = RobotModel::load(urdf);
   auto scene =
       Scene::load(std::filesystem::path(REFINERY_SOURCE_DIR) / "examples/scenes/paper_table.yaml");
-  auto world = test::makePluginWorld(plugin, model);
+  auto world = test::makePluginWorld(plugin, model, settings);
   const SceneState scene_state(scene);
   populateCollisionWorld(scene_state, *world);
   const std::vector<RobotState> states = makeStates(model, *scene, kind, 1024);
@@ -100,5 +102,10 @@ BENCHMARK_CAPTURE(collisionChecks, bullet_pr2_meshes_arm, "bullet", Robot::Pr2, 
 BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_meshes_arm, "fcl", Robot::Pr2, States::Arm);
 BENCHMARK_CAPTURE(collisionChecks, bullet_pr2_meshes_whole, "bullet", Robot::Pr2, States::Whole);
 BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_meshes_whole, "fcl", Robot::Pr2, States::Whole);
+// Hulls simplified to at most 24 vertices (hull_max_vertices).
+BENCHMARK_CAPTURE(collisionChecks, bullet_pr2_hull24_arm, "bullet", Robot::Pr2, States::Arm,
+                  "{hull_max_vertices: 24}");
+BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_hull24_arm, "fcl", Robot::Pr2, States::Arm,
+                  "{hull_max_vertices: 24}");
 
 }  // namespace

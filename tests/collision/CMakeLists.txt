@@ -7,3 +7,6 @@ foreach(t IN ITEMS collision_conformance_test collision_agreement_test attached_
   refinery_add_test(${t} SOURCES ${stem}_test.cpp LINK_LIBRARIES refinery::sdk Threads::Threads)
   add_dependencies(${t} ${refinery_collision_plugins})
 endforeach()
+
+refinery_add_test(convex_hull_test SOURCES convex_hull_test.cpp
+  LINK_LIBRARIES refinery_collision_common refinery::bullet)

@@ -2,6 +2,8 @@
 // padding and penetration_tolerance do (identically in both plugins).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "plugin_worlds.h"
 #include "refinery/error.h"
 #include "refinery/robot_state.h"
@@ -34,12 +36,16 @@ TEST_P(CollisionSettings, UnknownKeysAndBadValuesAreLocatedConfigErrors) {
   EXPECT_NE(m.find("run.yaml:2:1"), std::string::npos) << m;
   EXPECT_NE(m.find("plugins.collision_world"), std::string::npos) << m;
   EXPECT_NE(m.find("unknown key 'paddding'"), std::string::npos) << m;
-  EXPECT_NE(m.find("mesh_as, padding, penetration_tolerance, plugin"), std::string::npos) << m;
+  EXPECT_NE(m.find("hull_max_vertices, mesh_as, padding, penetration_tolerance, plugin"),
+            std::string::npos)
+      << m;
   m = errorOf(GetParam(), "padding: -0.01\n");
   EXPECT_NE(m.find("run.yaml:2:10"), std::string::npos) << m;
   EXPECT_NE(m.find(">= 0"), std::string::npos) << m;
   m = errorOf(GetParam(), "penetration_tolerance: abc\n");
   EXPECT_NE(m.find("expected a number"), std::string::npos) << m;
+  m = errorOf(GetParam(), "hull_max_vertices: 4\n");
+  EXPECT_NE(m.find("at least 8"), std::string::npos) << m;
   m = errorOf(GetParam(), "mesh_as: voxels\n");
   EXPECT_NE(m.find("unknown value 'voxels'"), std::string::npos) << m;
   EXPECT_NE(m.find("convex_hull"), std::string::npos) << m;
@@ -85,6 +91,29 @@ TEST_P(CollisionSettings, PenetrationToleranceIgnoresShallowContacts) {
     w->addObject("can", single(Shape::cylinder(0.05, 0.25)), at(2, 0, 0.5 + 0.125));
     w->addObject("block", single(Shape::box(1, 1, 1)), at(2, 0, 0));
     EXPECT_FALSE(w->inCollision()) << "tolerance " << tolerance;
+  }
+}
+
+TEST_P(CollisionSettings, SimplifiedHullsStillCollide) {
+  // An octahedron-like mesh sphere of radius 0.1 made of many vertices.
+  auto mesh = std::make_shared<TriangleMesh>();
+  const int n = 16;
+  mesh->vertices.emplace_back(0, 0, 0.1);
+  for (int i = 1; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      mesh->vertices.emplace_back(0.1 * std::sin(M_PI * i / n) * std::cos(2 * M_PI * j / n),
+                                  0.1 * std::sin(M_PI * i / n) * std::sin(2 * M_PI * j / n),
+                                  0.1 * std::cos(M_PI * i / n));
+  mesh->vertices.emplace_back(0, 0, -0.1);
+  mesh->triangles.emplace_back(0, 1, 2);
+  for (const char* yaml : {"{}", "{hull_max_vertices: 24}"}) {
+    auto w = test::makePluginWorld(GetParam(), nullptr, yaml);
+    w->addObject("ball", single(Shape::fromMesh(mesh)), at(0, 0, 0));
+    w->addObject("probe", single(Shape::box(0.1, 0.1, 0.1)), at(0.05 + 0.08, 0, 0));  // 2 cm deep
+    EXPECT_TRUE(w->inCollision()) << yaml;
+    w->setObjectPose("probe", at(0.05 + 0.105, 0, 0));  // 5 mm away
+    EXPECT_FALSE(w->inCollision()) << yaml;
+    EXPECT_NEAR(w->distance("ball", "probe"), 0.005, 0.01) << yaml;
   }
 }
 
