@@ -151,6 +151,9 @@ void BulletCollisionWorld::createWorld() {
   broadphase_ = std::move(broadphase);
   world_ = std::make_unique<btCollisionWorld>(dispatcher_.get(), broadphase_.get(),
                                               configuration_.get());
+  filter_.table = &table_;
+  broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(&filter_);
+  filtered_revision_ = table_.checkedRevision();
 }
 
 BulletCollisionWorld::BodyObject BulletCollisionWorld::makeObject(
@@ -229,6 +232,18 @@ void BulletCollisionWorld::setCollisionAllowed(const std::string& body_a, const 
   table_.setAllowed(body_a, body_b, allowed);
 }
 
+bool BulletCollisionWorld::PairFilter::needBroadphaseCollision(btBroadphaseProxy* p0,
+                                                               btBroadphaseProxy* p1) const {
+  if ((p0->m_collisionFilterGroup & p1->m_collisionFilterMask) == 0 ||
+      (p1->m_collisionFilterGroup & p0->m_collisionFilterMask) == 0)
+    return false;
+  const auto* o0 = static_cast<const btCollisionObject*>(p0->m_clientObject);
+  const auto* o1 = static_cast<const btCollisionObject*>(p1->m_clientObject);
+  const auto a = static_cast<std::size_t>(o0->getUserIndex());
+  const auto b = static_cast<std::size_t>(o1->getUserIndex());
+  return a < table->size() && b < table->size() && table->checked(a, b);
+}
+
 void BulletCollisionWorld::nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
                                         const btDispatcherInfo& info) {
   static_cast<Dispatcher&>(dispatcher).owner()->processPair(pair, dispatcher, info);
@@ -296,6 +311,13 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
 }
 
 bool BulletCollisionWorld::inCollision(CollisionReport* report) {
+  if (filtered_revision_ != table_.checkedRevision()) {
+    // Which pairs are checked changed (attach, allow, add, remove): the pair cache was
+    // filtered with the old answers, so every proxy is made anew and its pairs found again.
+    for (auto& o : objects_)
+      if (o.object) world_->refreshBroadphaseProxy(o.object.get());
+    filtered_revision_ = table_.checkedRevision();
+  }
   report_ = report;
   found_ = false;
   if (report_ != nullptr) report_->clear();

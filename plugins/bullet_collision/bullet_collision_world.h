@@ -5,6 +5,7 @@
 // does not check before any narrowphase runs. Boxes, spheres and cylinders are native
 // Bullet shapes; meshes are convex hulls (btConvexHullShape).
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,6 +44,12 @@ class BulletCollisionWorld final : public CollisionWorld {
 
  private:
   class Dispatcher;
+  /// Keeps pairs that are never checked (adjacent links, SRDF pairs, allowed pairs) out of
+  /// the broadphase's pair cache altogether.
+  struct PairFilter : btOverlapFilterCallback {
+    const BodyTable* table = nullptr;
+    bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override;
+  };
   struct BodyObject {
     std::shared_ptr<const Geometry> geometry;
     std::unique_ptr<btCollisionObject> object;  // null for a body without shapes
@@ -67,6 +74,8 @@ class BulletCollisionWorld final : public CollisionWorld {
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::vector<BodyObject> objects_;  // parallel to table_.bodies()
   std::unique_ptr<btCollisionWorld> world_;
+  PairFilter filter_;
+  std::uint64_t filtered_revision_ = 0;  // table_.checkedRevision() the pair cache reflects
 
   // Per-query state, kept to avoid allocations in the loop.
   CollisionReport* report_ = nullptr;

@@ -212,6 +212,9 @@ TEST_P(CollisionWorldConformance, AllowedPairsAreSkipped) {
   CollisionReport report;
   ASSERT_TRUE(w->inCollision(&report));
   EXPECT_EQ(pairsOf(report), (Pairs{{"b", "c"}}));
+  // Many queries with nothing moving first: a backend that caches pairs (Bullet's
+  // broadphase settles still bodies) must still see a change of the allowed pairs.
+  for (int i = 0; i < 20; ++i) EXPECT_TRUE(w->inCollision());
   w->setCollisionAllowed("a", "b", false);
   ASSERT_TRUE(w->inCollision(&report));
   EXPECT_EQ(pairsOf(report), (Pairs{{"a", "b"}, {"b", "c"}}));
