@@ -4,11 +4,13 @@
 /// their own: a small planar-arm robot written to a temporary folder, and shorthands for
 /// placed shapes and poses. No tests are defined here.
 
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
