@@ -235,7 +235,9 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       const double turns = std::round((last[i] - goal[i]) / (2.0 * kPi));
       last[i] = goal[i] + turns * 2.0 * kPi;
     }
-    return finish(MotionStatus::Solved, "");
+    return finish(MotionStatus::Solved, settings_.planner + " in " + group_space.description() +
+                                            ": " + std::to_string(result.path.size()) +
+                                            " waypoints");
   } catch (const std::exception& e) {
     result.path.clear();
     return finish(MotionStatus::Error, std::string("ompl: ") + e.what());

@@ -12,8 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "refinery/motion_planner.h"
-#include "refinery/plugin_loader.h"
+#include "motion_worlds.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
 #include "robot/temp_files.h"
@@ -73,23 +72,6 @@ class MoverRobot {
   std::shared_ptr<const RobotModel> model_;
 };
 
-/// A world of collision plugin `plugin` ("bullet", "fcl") with settings `yaml`.
-inline std::shared_ptr<CollisionWorld> makePluginWorld(const std::string& plugin,
-                                                       std::shared_ptr<const RobotModel> robot,
-                                                       const std::string& yaml = "{}") {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
-  PluginContext context;
-  context.robot = std::move(robot);
-  context.key_path = "plugins.collision_world";
-  YAML::Node config = YAML::Load(yaml);
-  config["plugin"] = plugin;
-  return std::shared_ptr<CollisionWorld>(loader.create<CollisionWorld>(plugin, config, context));
-}
-
 /// The largest difference between two group values of the mover's arm or base, with the
 /// angles (the arm's continuous j3, the base's theta) compared modulo whole turns.
 inline double moverGap(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -100,32 +82,6 @@ inline double moverGap(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     gap = std::max(gap, std::abs(d));
   }
   return gap;
-}
-
-/// The "ompl" planner with settings `yaml` (a mapping), as a run makes it.
-inline PluginPtr<MotionPlanner> makeOmpl(const std::string& yaml = "{}", std::uint64_t seed = 1,
-                                         const std::string& config_file = "") {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
-  PluginContext context;
-  context.config_file = config_file;
-  context.key_path = "plugins.motion_planner";
-  context.seed = seed;
-  YAML::Node config = YAML::Load(yaml);
-  config["plugin"] = "ompl";
-  return loader.create<MotionPlanner>("ompl", config, context);
-}
-
-inline std::vector<PlacedShape> boxShape(double x, double y, double z) {
-  return {PlacedShape{Shape::box(x, y, z), Pose::Identity()}};
-}
-inline Pose at(double x, double y, double z) {
-  Pose p = Pose::Identity();
-  p.translation() = Eigen::Vector3d(x, y, z);
-  return p;
 }
 
 /// The first colliding state of `path` (group values; consecutive waypoints joined by

@@ -81,6 +81,9 @@ TEST_P(ArmAroundPost, BaseDrivesAroundAWallInSE2) {
   ASSERT_EQ(result.status, MotionStatus::Solved) << result.message;
   EXPECT_TRUE(result.path.front().isApprox(Eigen::Vector3d(-1.5, 0.0, 0.0), 1e-12));
   EXPECT_LT(moverGap(result.path.back(), goal), 1e-9);
+  EXPECT_NE(result.message.find("SE2(x=world_joint/x, y=world_joint/y, theta=world_joint/theta)"),
+            std::string::npos)
+      << result.message;
   EXPECT_EQ(firstCollision(*check_world_, start, "base", result.path, 0.0025), "");
   bool went_around = false;
   for (const auto& q : result.path) {
