@@ -90,25 +90,37 @@ ob::PlannerTerminationCondition untilDeadline(const Deadline& deadline) {
   return ob::PlannerTerminationCondition([deadline] { return deadline.expired(); });
 }
 
-// Every state of the path at steps of at most `resolution` (in the space's metric), each
-// checked; returns the index of the first segment with a colliding or out-of-bounds state,
-// or -1 when the whole path is valid.
-long firstInvalidSegment(const ob::SpaceInformationPtr& si, const og::PathGeometric& path,
-                         double resolution) {
+// Checks every state of the path: each waypoint and, on each segment, the states OMPL's
+// discrete motion validator places there (StateSpace::validSegmentCount: steps of at most
+// the checking resolution in every component of the space). Returns the index of the
+// first segment with a colliding or out-of-bounds state, or -1 when the path is valid.
+// This catches anything simplification or interpolation did not check; it cannot see
+// between those states (a path pulled tight by shortcutting may graze an obstacle there by
+// less than one step's motion: give the collision world some padding for a margin).
+long firstInvalidSegment(const ob::SpaceInformationPtr& si, const og::PathGeometric& path) {
   const auto& space = si->getStateSpace();
   ob::State* probe = si->allocState();
+  // Within bounds up to rounding (SO2 interpolation can land a hair past pi, which OMPL's
+  // satisfiesBounds refuses although the angle is fine).
+  const auto in_bounds = [&](const ob::State* state) {
+    si->copyState(probe, state);
+    space->enforceBounds(probe);
+    return space->distance(probe, state) < 1e-9;
+  };
   long bad = -1;
   const std::size_t count = path.getStateCount();
-  if (count > 0 && (!si->satisfiesBounds(path.getState(0)) || !si->isValid(path.getState(0))))
-    bad = 0;
+  for (std::size_t k = 0; bad < 0 && k < count; ++k) {
+    if (!in_bounds(path.getState(k))) bad = static_cast<long>(k == 0 ? 0 : k - 1);
+  }
+  if (bad < 0 && count > 0 && !si->isValid(path.getState(0))) bad = 0;
   for (std::size_t k = 0; bad < 0 && k + 1 < count; ++k) {
     const ob::State* a = path.getState(k);
     const ob::State* b = path.getState(k + 1);
-    const double d = space->distance(a, b);
-    const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(d / resolution)));
-    for (std::size_t j = 1; j <= steps; ++j) {
+    const unsigned int steps = std::max(1u, space->validSegmentCount(a, b));
+    for (unsigned int j = 1; j <= steps; ++j) {
       space->interpolate(a, b, static_cast<double>(j) / static_cast<double>(steps), probe);
-      if (!si->satisfiesBounds(probe) || !si->isValid(probe)) {
+      space->enforceBounds(probe);
+      if (!si->isValid(probe)) {
         bad = static_cast<long>(k);
         break;
       }
@@ -215,7 +227,7 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
         path.interpolate();
     }
 
-    const long bad = firstInvalidSegment(si, path, settings_.resolution);
+    const long bad = firstInvalidSegment(si, path);
     if (bad >= 0) {
       return finish(MotionStatus::NoSolution, "the path of " + settings_.planner + " for " + where +
                                                   " failed dense re-validation at resolution " +

@@ -221,6 +221,56 @@ TEST_F(OmplPlanner, ExceptionsBecomeTheErrorStatus) {
   EXPECT_NE(result.message.find("backend is broken"), std::string::npos) << result.message;
 }
 
+// A world that answers like `inner` for its first `honest` checks and then reports a
+// collision for every state: with a seeded planner it can fail exactly the last check.
+class TurningWorld final : public CollisionWorld {
+ public:
+  TurningWorld(CollisionWorld& inner, std::size_t honest) : inner_(inner), honest_(honest) {}
+  void setRobotState(const RobotState& state) override { inner_.setRobotState(state); }
+  void addObject(const std::string& n, const std::vector<PlacedShape>& s, const Pose& p) override {
+    inner_.addObject(n, s, p);
+  }
+  void removeObject(const std::string& n) override { inner_.removeObject(n); }
+  bool hasObject(const std::string& n) const override { return inner_.hasObject(n); }
+  void setObjectPose(const std::string& n, const Pose& p) override { inner_.setObjectPose(n, p); }
+  Pose objectPose(const std::string& n) const override { return inner_.objectPose(n); }
+  void attachObject(const std::string& o, const std::string& l, const Pose& p) override {
+    inner_.attachObject(o, l, p);
+  }
+  void detachObject(const std::string& o) override { inner_.detachObject(o); }
+  void setCollisionAllowed(const std::string& a, const std::string& b, bool allowed) override {
+    inner_.setCollisionAllowed(a, b, allowed);
+  }
+  bool inCollision(CollisionReport* report) override {
+    if (++calls_ <= honest_) return inner_.inCollision(report);
+    if (report != nullptr) report->contacts = {Contact{"l1", "ghost"}};
+    return true;
+  }
+  double distance(const std::string& a, const std::string& b) override {
+    return inner_.distance(a, b);
+  }
+  std::unique_ptr<CollisionWorld> clone() const override { return inner_.clone(); }
+
+ private:
+  CollisionWorld& inner_;
+  std::size_t honest_;
+  std::size_t calls_ = 0;
+};
+
+TEST_F(OmplPlanner, APathThatFailsReValidationIsNoSolution) {
+  const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  const MotionRequest request{"arm", start, Eigen::Vector3d(1.2, 0.0, 0.0)};
+  const auto honest = makeOmpl("{simplify: false}", 3)->plan(request, *world_, Deadline::never());
+  ASSERT_TRUE(honest.solved()) << honest.message;
+  // The same seeded run, but the very last check (the path's re-validation) now collides.
+  TurningWorld turning(*world_, honest.states_checked - 1);
+  const auto failed = makeOmpl("{simplify: false}", 3)->plan(request, turning, Deadline::never());
+  EXPECT_EQ(failed.status, MotionStatus::NoSolution);
+  EXPECT_NE(failed.message.find("re-validation"), std::string::npos) << failed.message;
+  EXPECT_TRUE(failed.path.empty());
+  EXPECT_EQ(failed.states_checked, honest.states_checked);
+}
+
 TEST_F(OmplPlanner, EnclosedGoalGivesNoSolutionOrTimeout) {
   world_->removeObject("post");
   // A closed room around (2, 0): the goal inside is free, but no path leads in.
