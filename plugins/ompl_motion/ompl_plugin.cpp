@@ -11,7 +11,10 @@
 //   resolution: 0.02       longest step between collision-checked states along a motion, in
 //                          the state space's distance: radians (Euclidean over the joint
 //                          angles) for an arm; metres + radians (|dxy| + 0.5|dtheta|) for an
-//                          SE2 base. The result path is re-checked at this step too.
+//                          SE2 base. OMPL gets it as the fraction resolution / maximum
+//                          extent and steps every component of the space at that fraction
+//                          of its own extent (so at most `resolution`); the returned path
+//                          is re-checked at those same states before it counts as solved.
 //   simplify: true         shortcut and smooth the path (OMPL PathSimplifier) ...
 //   simplify_time: 0.05    ... for at most this many seconds (and within the Deadline).
 //   interpolate: false     hand back the path densified at the checking resolution ...

@@ -419,6 +419,21 @@ TEST_F(OmplPlanner, TheSeedKeyOverridesTheRunSeed) {
   EXPECT_TRUE(samePath(from_key, from_run));
 }
 
+// Bullet and FCL answer the mover's queries alike, so one seed gives one path with either.
+TEST_F(OmplPlanner, SameSeedSamePathWithEitherCollisionPlugin) {
+  auto fcl_world = makePluginWorld("fcl", robot_.model());
+  fcl_world->addObject("post", boxShape(0.1, 0.1, 1.0), at(0.8, 0.0, 0.5));
+  const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  const MotionRequest request{"arm", start, Eigen::Vector3d(1.2, 0.0, 0.0)};
+  const auto with_bullet =
+      makeOmpl("{simplify_time: 5}", 5)->plan(request, *world_, Deadline::never());
+  const auto with_fcl =
+      makeOmpl("{simplify_time: 5}", 5)->plan(request, *fcl_world, Deadline::never());
+  ASSERT_TRUE(with_bullet.solved() && with_fcl.solved());
+  EXPECT_TRUE(samePath(with_bullet, with_fcl));
+  EXPECT_EQ(with_bullet.states_checked, with_fcl.states_checked);
+}
+
 // --- every supported planner ----------------------------------------------------------------
 
 class EveryPlanner : public ::testing::TestWithParam<std::string> {};
