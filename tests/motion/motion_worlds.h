@@ -1,6 +1,6 @@
 #pragma once
-// What the motion tests and benchmarks share (no GoogleTest here): collision worlds and the
-// "ompl" planner made through the PluginLoader, and the pr2_lite arm reach over the paper's
+// What the motion tests and benchmarks share (no GoogleTest here): the "ompl" planner made
+// through the PluginLoader (collision worlds: collision/plugin_worlds.h), and the pr2_lite arm reach over the paper's
 // table with a wall between start and goal.
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "collision/plugin_worlds.h"
 #include "refinery/collision_world.h"
 #include "refinery/motion_planner.h"
 #include "refinery/plugin_loader.h"
@@ -18,23 +19,6 @@
 #include "refinery/scene.h"
 
 namespace refinery::test {
-
-/// A world of collision plugin `plugin` ("bullet", "fcl") with settings `yaml`.
-inline std::shared_ptr<CollisionWorld> makePluginWorld(const std::string& plugin,
-                                                       std::shared_ptr<const RobotModel> robot,
-                                                       const std::string& yaml = "{}") {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
-  PluginContext context;
-  context.robot = std::move(robot);
-  context.key_path = "plugins.collision_world";
-  YAML::Node config = YAML::Load(yaml);
-  config["plugin"] = plugin;
-  return std::shared_ptr<CollisionWorld>(loader.create<CollisionWorld>(plugin, config, context));
-}
 
 /// The "ompl" planner with settings `yaml` (a mapping), as a run makes it.
 inline PluginPtr<MotionPlanner> makeOmpl(const std::string& yaml = "{}", std::uint64_t seed = 1,
