@@ -1,7 +1,7 @@
 #pragma once
 // What the motion tests and benchmarks share (no GoogleTest here): the "ompl" planner made
-// through the PluginLoader (collision worlds: collision/plugin_worlds.h), and the pr2_lite arm reach over the paper's
-// table with a wall between start and goal.
+// through the PluginLoader (collision worlds come from collision/plugin_worlds.h), and the
+// pr2_lite arm reach over the paper's table with a wall between start and goal.
 
 #include <filesystem>
 #include <memory>
