@@ -192,30 +192,40 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(start_state, goal_state);
 
-    const ob::PlannerPtr planner = makePlanner(settings_.planner, si, seed32(call_rng));
-    for (const auto& [key, value] : settings_.planner_params)
-      planner->params().setParam(key, value);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
+    const std::uint_fast32_t planner_seed = seed32(call_rng);
+    const std::uint_fast32_t simplifier_seed = seed32(call_rng);
+    og::PathGeometric path(si);
+    std::string how = settings_.planner;
+    if (settings_.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
+      // The straight motion is free: no search, nothing to simplify.
+      path = og::PathGeometric(si, start_state.get(), goal_state.get());
+      how = "direct motion";
+    } else {
+      const ob::PlannerPtr planner = makePlanner(settings_.planner, si, planner_seed);
+      for (const auto& [key, value] : settings_.planner_params)
+        planner->params().setParam(key, value);
+      planner->setProblemDefinition(pdef);
+      planner->setup();
 
-    const Deadline plan_deadline = deadline.capped(settings_.time_limit);
-    const ob::PlannerStatus status = planner->solve(untilDeadline(plan_deadline));
-    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-      if (plan_deadline.expired()) {
-        std::ostringstream text;
-        text << settings_.planner << " found no path for " << where << " within "
-             << (deadline.expired() ? "the deadline"
-                                    : "time_limit " + std::to_string(settings_.time_limit) + " s");
-        return finish(MotionStatus::Timeout, text.str());
+      const Deadline plan_deadline = deadline.capped(settings_.time_limit);
+      const ob::PlannerStatus status = planner->solve(untilDeadline(plan_deadline));
+      if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+        if (plan_deadline.expired()) {
+          std::ostringstream text;
+          text << settings_.planner << " found no path for " << where << " within "
+               << (deadline.expired()
+                       ? "the deadline"
+                       : "time_limit " + std::to_string(settings_.time_limit) + " s");
+          return finish(MotionStatus::Timeout, text.str());
+        }
+        return finish(MotionStatus::NoSolution, settings_.planner + " found no path for " + where +
+                                                    " (OMPL status: " + status.asString() + ")");
       }
-      return finish(MotionStatus::NoSolution, settings_.planner + " found no path for " + where +
-                                                  " (OMPL status: " + status.asString() + ")");
-    }
-
-    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-    if (settings_.simplify) {
-      SeededSimplifier simplifier(si, seed32(call_rng));
-      simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)));
+      path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+      if (settings_.simplify) {
+        SeededSimplifier simplifier(si, simplifier_seed);
+        simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)));
+      }
     }
     if (settings_.interpolate) {
       std::size_t count = 1;
@@ -229,7 +239,7 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
 
     const long bad = firstInvalidSegment(si, path);
     if (bad >= 0) {
-      return finish(MotionStatus::NoSolution, "the path of " + settings_.planner + " for " + where +
+      return finish(MotionStatus::NoSolution, "the path of " + how + " for " + where +
                                                   " failed dense re-validation at resolution " +
                                                   std::to_string(settings_.resolution) +
                                                   " on segment " + std::to_string(bad) + " (of " +
@@ -247,9 +257,8 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       const double turns = std::round((last[i] - goal[i]) / (2.0 * kPi));
       last[i] = goal[i] + turns * 2.0 * kPi;
     }
-    return finish(MotionStatus::Solved, settings_.planner + " in " + group_space.description() +
-                                            ": " + std::to_string(result.path.size()) +
-                                            " waypoints");
+    return finish(MotionStatus::Solved, how + " in " + group_space.description() + ": " +
+                                            std::to_string(result.path.size()) + " waypoints");
   } catch (const std::exception& e) {
     result.path.clear();
     return finish(MotionStatus::Error, std::string("ompl: ") + e.what());

@@ -15,6 +15,8 @@
 //                          extent and steps every component of the space at that fraction
 //                          of its own extent (so at most `resolution`); the returned path
 //                          is re-checked at those same states before it counts as solved.
+//   direct_first: true     check the straight motion from start to goal first; when it is
+//                          free the path is just [start, goal] and no planner runs.
 //   simplify: true         shortcut and smooth the path (OMPL PathSimplifier) ...
 //   simplify_time: 0.05    ... for at most this many seconds (and within the Deadline).
 //   interpolate: false     hand back the path densified at the checking resolution ...

@@ -86,6 +86,7 @@ OmplSettings parseOmplSettings(const YAML::Node& config, const PluginContext& co
 
   s.time_limit = reader.getPositive("time_limit", s.time_limit);
   s.resolution = reader.getPositive("resolution", s.resolution);
+  s.direct_first = reader.get<bool>("direct_first", s.direct_first);
   s.simplify = reader.get<bool>("simplify", s.simplify);
   s.simplify_time = reader.getPositive("simplify_time", s.simplify_time, /*allow_zero=*/true);
   s.interpolate = reader.get<bool>("interpolate", s.interpolate);

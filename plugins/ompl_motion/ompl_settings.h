@@ -21,6 +21,7 @@ struct OmplSettings {
   std::map<std::string, std::string> planner_params;
   double time_limit = 1.0;   ///< seconds per plan() call
   double resolution = 0.02;  ///< longest step between checked states, in the space's metric
+  bool direct_first = true;  ///< try the straight motion before searching
   bool simplify = true;
   double simplify_time = 0.05;  ///< seconds, at most, spent simplifying
   bool interpolate = false;

@@ -9,6 +9,7 @@
 // of calls that returned Solved).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 
 #include "motion/motion_worlds.h"
@@ -51,6 +52,19 @@ void BM_OmplPr2BaseAroundTable(benchmark::State& state, const std::string& plugi
            "{time_limit: 5, base_bounds: [-1.5, 3.5, -2.5, 2.5]}");
 }
 
+// The fixed cost of a call: a 0.1 rad move of the right arm in free space above the table
+// (space, planner and problem set up per call; the search connects at once).
+void BM_OmplPr2ShortFreeMove(benchmark::State& state, const std::string& plugin) {
+  const Pr2TableReach problem = Pr2TableReach::make();
+  auto world = problem.world(plugin);
+  const Eigen::VectorXd start = problem.start.groupPositions(problem.robot->group("right_arm"));
+  const Eigen::VectorXd goal = start + Eigen::VectorXd::Constant(7, 0.1 / std::sqrt(7.0));
+  runPlans(state, "right_arm", problem.start, goal, *world, "{time_limit: 5}");
+}
+
+BENCHMARK_CAPTURE(BM_OmplPr2ShortFreeMove, bullet, std::string("bullet"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(200);
 BENCHMARK_CAPTURE(BM_OmplPr2ArmReachOverTable, bullet, std::string("bullet"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);

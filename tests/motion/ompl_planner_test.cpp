@@ -150,6 +150,21 @@ TEST_F(OmplPlanner, ContinuousWristTakesTheShortWayRound) {
   EXPECT_NEAR(result.path.back()[2], 2.0 * kPi - 3.0, 1e-9);
 }
 
+// A free straight motion is taken as it is; without direct_first the planner searches.
+TEST_F(OmplPlanner, AFreeStraightMotionSkipsTheSearch) {
+  const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  const Eigen::Vector3d goal(-1.0, 0.3, 0.5);
+  const auto direct = plan("{}", start, goal);
+  ASSERT_EQ(direct.status, MotionStatus::Solved) << direct.message;
+  EXPECT_NE(direct.message.find("direct motion"), std::string::npos) << direct.message;
+  ASSERT_EQ(direct.path.size(), 2u);
+  EXPECT_LT(moverGap(direct.path.back(), goal), 1e-9);
+  const auto searched = plan("{direct_first: false, simplify: false}", start, goal);
+  ASSERT_EQ(searched.status, MotionStatus::Solved) << searched.message;
+  EXPECT_NE(searched.message.find("RRTConnect"), std::string::npos) << searched.message;
+  EXPECT_LT(direct.states_checked, searched.states_checked);
+}
+
 TEST_F(OmplPlanner, InvalidStartNamesTheCollidingPair) {
   const RobotState start = robot_.state(0, 0, 0, 0.0, 0.0, 0.0);  // l1/l2 through the post
   const auto result = plan("{}", start, Eigen::Vector3d(1.2, 0.0, 0.0));
@@ -357,11 +372,12 @@ TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{base_bounds: [0, 1, 0]}").find("base_bounds"), std::string::npos);
   EXPECT_NE(configError("{log_level: loud}").find("log_level"), std::string::npos);
   EXPECT_NE(configError("{seed: -3}").find("seed"), std::string::npos);
-  EXPECT_EQ(configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
-                        " simplify_time: 0, interpolate: true, max_waypoints: 50,"
-                        " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
-                        " planner_params: {range: 0.3}}"),
-            "");
+  EXPECT_EQ(
+      configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
+                  " simplify_time: 0, direct_first: false, interpolate: true, max_waypoints: 50,"
+                  " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
+                  " planner_params: {range: 0.3}}"),
+      "");
 }
 
 TEST(OmplSettings, PlannerParametersAreCheckedAgainstThePlanner) {
