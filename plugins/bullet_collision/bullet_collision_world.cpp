@@ -54,7 +54,8 @@ class BulletCollisionWorld::Dispatcher : public btCollisionDispatcher {
 
 namespace {
 
-std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding) {
+std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding,
+                                          int hull_max_vertices) {
   std::unique_ptr<btConvexShape> out;
   switch (shape.type) {
     case Shape::Type::Box: {
@@ -76,7 +77,7 @@ std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding) {
       break;
     }
     case Shape::Type::Mesh: {
-      const ConvexHull hull = convexHull(*shape.mesh, padding, kMargin);
+      const ConvexHull hull = convexHull(*shape.mesh, padding, kMargin, hull_max_vertices);
       std::vector<btVector3> points;
       points.reserve(hull.vertices.size());
       for (const auto& v : hull.vertices) points.emplace_back(v.x(), v.y(), v.z());
@@ -91,11 +92,11 @@ std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding) {
 }
 
 std::shared_ptr<const BulletCollisionWorld::Geometry> makeGeometry(
-    const std::vector<PlacedShape>& shapes, double padding) {
+    const std::vector<PlacedShape>& shapes, double padding, int hull_max_vertices) {
   if (shapes.empty()) return nullptr;
   auto g = std::make_shared<BulletCollisionWorld::Geometry>();
   for (const PlacedShape& placed : shapes) {
-    std::unique_ptr<btConvexShape> convex = makeConvex(placed.shape, padding);
+    std::unique_ptr<btConvexShape> convex = makeConvex(placed.shape, padding, hull_max_vertices);
     g->convex.emplace_back(convex.get(), toBt(placed.origin));
     g->owned.push_back(std::move(convex));
   }
@@ -119,7 +120,8 @@ BulletCollisionWorld::BulletCollisionWorld(std::shared_ptr<const RobotModel> rob
   createWorld();
   for (std::size_t i = 0; i < table_.size(); ++i) {
     const Body& b = table_.body(i);
-    objects_.push_back(makeObject(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0)));
+    objects_.push_back(makeObject(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0,
+                                                  settings_.hull_max_vertices)));
   }
 }
 
@@ -142,9 +144,16 @@ void BulletCollisionWorld::createWorld() {
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<Dispatcher>(configuration_.get(), this);
   dispatcher_->setNearCallback(&BulletCollisionWorld::nearCallback);
-  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  auto broadphase = std::make_unique<btDbvtBroadphase>();
+  // Robot links teleport between queries: finding the new pairs once per query (tree
+  // against tree) is cheaper than colliding every moved proxy as its box is updated.
+  broadphase->m_deferedcollide = true;
+  broadphase_ = std::move(broadphase);
   world_ = std::make_unique<btCollisionWorld>(dispatcher_.get(), broadphase_.get(),
                                               configuration_.get());
+  filter_.table = &table_;
+  broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(&filter_);
+  filtered_revision_ = table_.checkedRevision();
 }
 
 BulletCollisionWorld::BodyObject BulletCollisionWorld::makeObject(
@@ -181,7 +190,8 @@ void BulletCollisionWorld::setRobotState(const RobotState& state) {
 void BulletCollisionWorld::addObject(const std::string& name,
                                      const std::vector<PlacedShape>& shapes, const Pose& pose) {
   validateShapes(name, shapes);
-  auto geometry = makeGeometry(shapes, 0.0);  // before the table changes: may throw
+  auto geometry = makeGeometry(shapes, 0.0,
+                               settings_.hull_max_vertices);  // before the table changes: may throw
   const std::size_t id = table_.addObject(name, shapes, pose);
   objects_.push_back(makeObject(id, std::move(geometry)));
 }
@@ -222,6 +232,18 @@ void BulletCollisionWorld::setCollisionAllowed(const std::string& body_a, const 
   table_.setAllowed(body_a, body_b, allowed);
 }
 
+bool BulletCollisionWorld::PairFilter::needBroadphaseCollision(btBroadphaseProxy* p0,
+                                                               btBroadphaseProxy* p1) const {
+  if ((p0->m_collisionFilterGroup & p1->m_collisionFilterMask) == 0 ||
+      (p1->m_collisionFilterGroup & p0->m_collisionFilterMask) == 0)
+    return false;
+  const auto* o0 = static_cast<const btCollisionObject*>(p0->m_clientObject);
+  const auto* o1 = static_cast<const btCollisionObject*>(p1->m_clientObject);
+  const auto a = static_cast<std::size_t>(o0->getUserIndex());
+  const auto b = static_cast<std::size_t>(o1->getUserIndex());
+  return a < table->size() && b < table->size() && table->checked(a, b);
+}
+
 void BulletCollisionWorld::nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
                                         const btDispatcherInfo& info) {
   static_cast<Dispatcher&>(dispatcher).owner()->processPair(pair, dispatcher, info);
@@ -235,6 +257,13 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
   const auto a = static_cast<std::size_t>(o0->getUserIndex());
   const auto b = static_cast<std::size_t>(o1->getUserIndex());
   if (!table_.checked(a, b) || !dispatcher.needsCollision(o0, o1)) return;
+  // The broadphase pads every box by Bullet's (global) contact breaking threshold, 2 cm,
+  // to collect near-contacts for simulation. Only penetrations count here, so pairs whose
+  // tight boxes are apart need no narrowphase.
+  btVector3 min0, max0, min1, max1;
+  o0->getCollisionShape()->getAabb(o0->getWorldTransform(), min0, max0);
+  o1->getCollisionShape()->getAabb(o1->getWorldTransform(), min1, max1);
+  if (!TestAabbAgainstAabb2(min0, max0, min1, max1)) return;
 
   btCollisionObjectWrapper w0(nullptr, o0->getCollisionShape(), o0, o0->getWorldTransform(), -1,
                               -1);
@@ -282,6 +311,13 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
 }
 
 bool BulletCollisionWorld::inCollision(CollisionReport* report) {
+  if (filtered_revision_ != table_.checkedRevision()) {
+    // Which pairs are checked changed (attach, allow, add, remove): the pair cache was
+    // filtered with the old answers, so every proxy is made anew and its pairs found again.
+    for (auto& o : objects_)
+      if (o.object) world_->refreshBroadphaseProxy(o.object.get());
+    filtered_revision_ = table_.checkedRevision();
+  }
   report_ = report;
   found_ = false;
   if (report_ != nullptr) report_->clear();

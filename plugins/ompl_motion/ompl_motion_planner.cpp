@@ -90,25 +90,37 @@ ob::PlannerTerminationCondition untilDeadline(const Deadline& deadline) {
   return ob::PlannerTerminationCondition([deadline] { return deadline.expired(); });
 }
 
-// Every state of the path at steps of at most `resolution` (in the space's metric), each
-// checked; returns the index of the first segment with a colliding or out-of-bounds state,
-// or -1 when the whole path is valid.
-long firstInvalidSegment(const ob::SpaceInformationPtr& si, const og::PathGeometric& path,
-                         double resolution) {
+// Checks every state of the path: each waypoint and, on each segment, the states OMPL's
+// discrete motion validator places there (StateSpace::validSegmentCount: steps of at most
+// the checking resolution in every component of the space). Returns the index of the
+// first segment with a colliding or out-of-bounds state, or -1 when the path is valid.
+// This catches anything simplification or interpolation did not check; it cannot see
+// between those states (a path pulled tight by shortcutting may graze an obstacle there by
+// less than one step's motion: give the collision world some padding for a margin).
+long firstInvalidSegment(const ob::SpaceInformationPtr& si, const og::PathGeometric& path) {
   const auto& space = si->getStateSpace();
   ob::State* probe = si->allocState();
+  // Within bounds up to rounding (SO2 interpolation can land a hair past pi, which OMPL's
+  // satisfiesBounds refuses although the angle is fine).
+  const auto in_bounds = [&](const ob::State* state) {
+    si->copyState(probe, state);
+    space->enforceBounds(probe);
+    return space->distance(probe, state) < 1e-9;
+  };
   long bad = -1;
   const std::size_t count = path.getStateCount();
-  if (count > 0 && (!si->satisfiesBounds(path.getState(0)) || !si->isValid(path.getState(0))))
-    bad = 0;
+  for (std::size_t k = 0; bad < 0 && k < count; ++k) {
+    if (!in_bounds(path.getState(k))) bad = static_cast<long>(k == 0 ? 0 : k - 1);
+  }
+  if (bad < 0 && count > 0 && !si->isValid(path.getState(0))) bad = 0;
   for (std::size_t k = 0; bad < 0 && k + 1 < count; ++k) {
     const ob::State* a = path.getState(k);
     const ob::State* b = path.getState(k + 1);
-    const double d = space->distance(a, b);
-    const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(d / resolution)));
-    for (std::size_t j = 1; j <= steps; ++j) {
+    const unsigned int steps = std::max(1u, space->validSegmentCount(a, b));
+    for (unsigned int j = 1; j <= steps; ++j) {
       space->interpolate(a, b, static_cast<double>(j) / static_cast<double>(steps), probe);
-      if (!si->satisfiesBounds(probe) || !si->isValid(probe)) {
+      space->enforceBounds(probe);
+      if (!si->isValid(probe)) {
         bad = static_cast<long>(k);
         break;
       }
@@ -180,30 +192,40 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(start_state, goal_state);
 
-    const ob::PlannerPtr planner = makePlanner(settings_.planner, si, seed32(call_rng));
-    for (const auto& [key, value] : settings_.planner_params)
-      planner->params().setParam(key, value);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
+    const std::uint_fast32_t planner_seed = seed32(call_rng);
+    const std::uint_fast32_t simplifier_seed = seed32(call_rng);
+    og::PathGeometric path(si);
+    std::string how = settings_.planner;
+    if (settings_.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
+      // The straight motion is free: no search, nothing to simplify.
+      path = og::PathGeometric(si, start_state.get(), goal_state.get());
+      how = "direct motion";
+    } else {
+      const ob::PlannerPtr planner = makePlanner(settings_.planner, si, planner_seed);
+      for (const auto& [key, value] : settings_.planner_params)
+        planner->params().setParam(key, value);
+      planner->setProblemDefinition(pdef);
+      planner->setup();
 
-    const Deadline plan_deadline = deadline.capped(settings_.time_limit);
-    const ob::PlannerStatus status = planner->solve(untilDeadline(plan_deadline));
-    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-      if (plan_deadline.expired()) {
-        std::ostringstream text;
-        text << settings_.planner << " found no path for " << where << " within "
-             << (deadline.expired() ? "the deadline"
-                                    : "time_limit " + std::to_string(settings_.time_limit) + " s");
-        return finish(MotionStatus::Timeout, text.str());
+      const Deadline plan_deadline = deadline.capped(settings_.time_limit);
+      const ob::PlannerStatus status = planner->solve(untilDeadline(plan_deadline));
+      if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+        if (plan_deadline.expired()) {
+          std::ostringstream text;
+          text << settings_.planner << " found no path for " << where << " within "
+               << (deadline.expired()
+                       ? "the deadline"
+                       : "time_limit " + std::to_string(settings_.time_limit) + " s");
+          return finish(MotionStatus::Timeout, text.str());
+        }
+        return finish(MotionStatus::NoSolution, settings_.planner + " found no path for " + where +
+                                                    " (OMPL status: " + status.asString() + ")");
       }
-      return finish(MotionStatus::NoSolution, settings_.planner + " found no path for " + where +
-                                                  " (OMPL status: " + status.asString() + ")");
-    }
-
-    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-    if (settings_.simplify) {
-      SeededSimplifier simplifier(si, seed32(call_rng));
-      simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)));
+      path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+      if (settings_.simplify) {
+        SeededSimplifier simplifier(si, simplifier_seed);
+        simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)));
+      }
     }
     if (settings_.interpolate) {
       std::size_t count = 1;
@@ -215,9 +237,9 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
         path.interpolate();
     }
 
-    const long bad = firstInvalidSegment(si, path, settings_.resolution);
+    const long bad = firstInvalidSegment(si, path);
     if (bad >= 0) {
-      return finish(MotionStatus::NoSolution, "the path of " + settings_.planner + " for " + where +
+      return finish(MotionStatus::NoSolution, "the path of " + how + " for " + where +
                                                   " failed dense re-validation at resolution " +
                                                   std::to_string(settings_.resolution) +
                                                   " on segment " + std::to_string(bad) + " (of " +
@@ -235,7 +257,8 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       const double turns = std::round((last[i] - goal[i]) / (2.0 * kPi));
       last[i] = goal[i] + turns * 2.0 * kPi;
     }
-    return finish(MotionStatus::Solved, "");
+    return finish(MotionStatus::Solved, how + " in " + group_space.description() + ": " +
+                                            std::to_string(result.path.size()) + " waypoints");
   } catch (const std::exception& e) {
     result.path.clear();
     return finish(MotionStatus::Error, std::string("ompl: ") + e.what());

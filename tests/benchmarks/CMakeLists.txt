@@ -8,9 +8,10 @@ if(REFINERY_BUILD_BENCHMARKS)
                         benchmark::benchmark_main)
   # Benchmarks share helpers with the tests (tests/collision/plugin_worlds.h, ...).
   target_include_directories(refinery-microbench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
-  target_compile_definitions(refinery-microbench PRIVATE REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(refinery-microbench PRIVATE REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    REFINERY_PLUGIN_DIR="${REFINERY_PLUGIN_OUTPUT_DIR}")
   set_target_properties(refinery-microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
   refinery_set_warnings(refinery-microbench)
-  # The collision benchmarks load these plugins.
-  add_dependencies(refinery-microbench bullet_collision fcl_collision)
+  # The collision and motion benchmarks load these plugins.
+  add_dependencies(refinery-microbench bullet_collision fcl_collision ompl_motion)
 endif()

@@ -81,6 +81,9 @@ TEST_P(ArmAroundPost, BaseDrivesAroundAWallInSE2) {
   ASSERT_EQ(result.status, MotionStatus::Solved) << result.message;
   EXPECT_TRUE(result.path.front().isApprox(Eigen::Vector3d(-1.5, 0.0, 0.0), 1e-12));
   EXPECT_LT(moverGap(result.path.back(), goal), 1e-9);
+  EXPECT_NE(result.message.find("SE2(x=world_joint/x, y=world_joint/y, theta=world_joint/theta)"),
+            std::string::npos)
+      << result.message;
   EXPECT_EQ(firstCollision(*check_world_, start, "base", result.path, 0.0025), "");
   bool went_around = false;
   for (const auto& q : result.path) {
@@ -145,6 +148,21 @@ TEST_F(OmplPlanner, ContinuousWristTakesTheShortWayRound) {
     EXPECT_LE(q[2], 2.0 * kPi - 3.0 + 1e-9);
   }
   EXPECT_NEAR(result.path.back()[2], 2.0 * kPi - 3.0, 1e-9);
+}
+
+// A free straight motion is taken as it is; without direct_first the planner searches.
+TEST_F(OmplPlanner, AFreeStraightMotionSkipsTheSearch) {
+  const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  const Eigen::Vector3d goal(-1.0, 0.3, 0.5);
+  const auto direct = plan("{}", start, goal);
+  ASSERT_EQ(direct.status, MotionStatus::Solved) << direct.message;
+  EXPECT_NE(direct.message.find("direct motion"), std::string::npos) << direct.message;
+  ASSERT_EQ(direct.path.size(), 2u);
+  EXPECT_LT(moverGap(direct.path.back(), goal), 1e-9);
+  const auto searched = plan("{direct_first: false, simplify: false}", start, goal);
+  ASSERT_EQ(searched.status, MotionStatus::Solved) << searched.message;
+  EXPECT_NE(searched.message.find("RRTConnect"), std::string::npos) << searched.message;
+  EXPECT_LT(direct.states_checked, searched.states_checked);
 }
 
 TEST_F(OmplPlanner, InvalidStartNamesTheCollidingPair) {
@@ -216,6 +234,56 @@ TEST_F(OmplPlanner, ExceptionsBecomeTheErrorStatus) {
       planner->plan({"arm", start, Eigen::Vector3d(1.2, 0, 0)}, broken, Deadline::never());
   EXPECT_EQ(result.status, MotionStatus::Error);
   EXPECT_NE(result.message.find("backend is broken"), std::string::npos) << result.message;
+}
+
+// A world that answers like `inner` for its first `honest` checks and then reports a
+// collision for every state: with a seeded planner it can fail exactly the last check.
+class TurningWorld final : public CollisionWorld {
+ public:
+  TurningWorld(CollisionWorld& inner, std::size_t honest) : inner_(inner), honest_(honest) {}
+  void setRobotState(const RobotState& state) override { inner_.setRobotState(state); }
+  void addObject(const std::string& n, const std::vector<PlacedShape>& s, const Pose& p) override {
+    inner_.addObject(n, s, p);
+  }
+  void removeObject(const std::string& n) override { inner_.removeObject(n); }
+  bool hasObject(const std::string& n) const override { return inner_.hasObject(n); }
+  void setObjectPose(const std::string& n, const Pose& p) override { inner_.setObjectPose(n, p); }
+  Pose objectPose(const std::string& n) const override { return inner_.objectPose(n); }
+  void attachObject(const std::string& o, const std::string& l, const Pose& p) override {
+    inner_.attachObject(o, l, p);
+  }
+  void detachObject(const std::string& o) override { inner_.detachObject(o); }
+  void setCollisionAllowed(const std::string& a, const std::string& b, bool allowed) override {
+    inner_.setCollisionAllowed(a, b, allowed);
+  }
+  bool inCollision(CollisionReport* report) override {
+    if (++calls_ <= honest_) return inner_.inCollision(report);
+    if (report != nullptr) report->contacts = {Contact{"l1", "ghost"}};
+    return true;
+  }
+  double distance(const std::string& a, const std::string& b) override {
+    return inner_.distance(a, b);
+  }
+  std::unique_ptr<CollisionWorld> clone() const override { return inner_.clone(); }
+
+ private:
+  CollisionWorld& inner_;
+  std::size_t honest_;
+  std::size_t calls_ = 0;
+};
+
+TEST_F(OmplPlanner, APathThatFailsReValidationIsNoSolution) {
+  const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  const MotionRequest request{"arm", start, Eigen::Vector3d(1.2, 0.0, 0.0)};
+  const auto honest = makeOmpl("{simplify: false}", 3)->plan(request, *world_, Deadline::never());
+  ASSERT_TRUE(honest.solved()) << honest.message;
+  // The same seeded run, but the very last check (the path's re-validation) now collides.
+  TurningWorld turning(*world_, honest.states_checked - 1);
+  const auto failed = makeOmpl("{simplify: false}", 3)->plan(request, turning, Deadline::never());
+  EXPECT_EQ(failed.status, MotionStatus::NoSolution);
+  EXPECT_NE(failed.message.find("re-validation"), std::string::npos) << failed.message;
+  EXPECT_TRUE(failed.path.empty());
+  EXPECT_EQ(failed.states_checked, honest.states_checked);
 }
 
 TEST_F(OmplPlanner, EnclosedGoalGivesNoSolutionOrTimeout) {
@@ -304,11 +372,12 @@ TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{base_bounds: [0, 1, 0]}").find("base_bounds"), std::string::npos);
   EXPECT_NE(configError("{log_level: loud}").find("log_level"), std::string::npos);
   EXPECT_NE(configError("{seed: -3}").find("seed"), std::string::npos);
-  EXPECT_EQ(configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
-                        " simplify_time: 0, interpolate: true, max_waypoints: 50,"
-                        " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
-                        " planner_params: {range: 0.3}}"),
-            "");
+  EXPECT_EQ(
+      configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
+                  " simplify_time: 0, direct_first: false, interpolate: true, max_waypoints: 50,"
+                  " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
+                  " planner_params: {range: 0.3}}"),
+      "");
 }
 
 TEST(OmplSettings, PlannerParametersAreCheckedAgainstThePlanner) {
@@ -364,6 +433,21 @@ TEST_F(OmplPlanner, TheSeedKeyOverridesTheRunSeed) {
   const auto from_run = makeOmpl("{simplify: false}", 7)->plan(request, *world_, Deadline::never());
   ASSERT_TRUE(from_key.solved() && from_run.solved());
   EXPECT_TRUE(samePath(from_key, from_run));
+}
+
+// Bullet and FCL answer the mover's queries alike, so one seed gives one path with either.
+TEST_F(OmplPlanner, SameSeedSamePathWithEitherCollisionPlugin) {
+  auto fcl_world = makePluginWorld("fcl", robot_.model());
+  fcl_world->addObject("post", boxShape(0.1, 0.1, 1.0), at(0.8, 0.0, 0.5));
+  const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  const MotionRequest request{"arm", start, Eigen::Vector3d(1.2, 0.0, 0.0)};
+  const auto with_bullet =
+      makeOmpl("{simplify_time: 5}", 5)->plan(request, *world_, Deadline::never());
+  const auto with_fcl =
+      makeOmpl("{simplify_time: 5}", 5)->plan(request, *fcl_world, Deadline::never());
+  ASSERT_TRUE(with_bullet.solved() && with_fcl.solved());
+  EXPECT_TRUE(samePath(with_bullet, with_fcl));
+  EXPECT_EQ(with_bullet.states_checked, with_fcl.states_checked);
 }
 
 // --- every supported planner ----------------------------------------------------------------
