@@ -6,7 +6,7 @@ seed: 1
 plugins:
   task_planner: {plugin: ff}
   motion_planner: {plugin: ompl, planner: RRTConnect, time_limit: 1.0}
-  collision_world: {plugin: bullet}
+  collision_world: {plugin: bullet, padding: 0.004}  # plans keep 4 mm clear; validation uses none
   samplers:
     grasp_pose: {plugin: uniform}
     putdown_pose: {plugin: uniform}

@@ -129,7 +129,7 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
   SceneRobotInit robot;
   robot.base = Eigen::Vector3d(spec.robot_out_of_reach ? kOutOfReachBaseX : 0.0, 0.0, 0.0);
   robot.torso = layout.torso;
-  robot.group_states = {{"left_arm", "tucked"}, {"right_arm", "tucked"}};
+  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
   builder.setRobotInit(robot);
 
   problem.scene = builder.build();
