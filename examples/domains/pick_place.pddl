@@ -5,7 +5,8 @@
 ; When refinement fails because an object is in the way, the interface layer adds a fact
 ; such as (obstructs can2 gp_can1_left can1) and asks for a new plan: the planner then
 ; has to move can2 away (grasp it and put it down at its stash location) before it can
-; use that grasp of can1 again. Grasping an object clears every obstruction it caused.
+; use that grasp of can1 again. Putting an object down elsewhere clears every obstruction
+; it caused (merely holding it does not: it is still in the way).
 (define (domain pick-place)
   (:requirements :strips :typing :negative-preconditions :equality
                  :universal-preconditions :conditional-effects)
@@ -20,6 +21,7 @@
     (grasp-of ?g - grasp_pose ?a - arm ?o - obj)
     (putdown-of ?p - putdown_pose ?a - arm ?l - location)
     (at ?o - obj ?l - location)
+    (may-place ?o - obj ?l - location)          ; ?o may be put down in ?l
     (obstructs ?blocker - obj ?p - pose_ref ?o - obj))
 
   (:action move-base
@@ -32,12 +34,12 @@
     :precondition (and (robot-at ?b) (reaches ?b ?o) (empty ?a) (grasp-of ?g ?a ?o)
                        (forall (?x - obj) (not (obstructs ?x ?g ?o))))
     :effect (and (holding ?a ?o) (not (empty ?a))
-                 (forall (?l - location) (not (at ?o ?l)))
-                 (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y)))))
+                 (forall (?l - location) (not (at ?o ?l)))))
 
   (:action putdown
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?l - location ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?l) (holding ?a ?o) (putdown-of ?p ?a ?l)
+    :precondition (and (robot-at ?b) (reaches ?b ?l) (holding ?a ?o) (putdown-of ?p ?a ?l) (may-place ?o ?l)
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
-    :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l))))
+    :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
+                 (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y))))))

@@ -1,4 +1,4 @@
-# Paper scenario 1 (one obstruction) with uniform samplers and randomized refinement (U).
+# Paper scenario 1 with uniform samplers and randomized refinement (the ablation U).
 robot: ../models/pr2_lite/pr2_lite.urdf
 domain: ../domains/pick_place.pddl
 problem: {scenario: paper, number: 1}

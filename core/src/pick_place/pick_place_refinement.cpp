@@ -190,8 +190,9 @@ SampleContext PickPlaceRefinement::sampleContext(int param) const {
 
 bool PickPlaceRefinement::checkFeasible(int param) {
   ++stats_.ik_calls;
-  const bool ok = owner_[param] < 0 ||
-                  ops_[owner_[param]]->feasible(param, params_, initial_, resources_, attached_);
+  const bool ok =
+      owner_[param] < 0 || ops_[owner_[param]]->feasible(param, params_, initial_, resources_,
+                                                         *resources_.world_attachments);
   if (!ok) ++stats_.ik_failures;
   if (observer_ != nullptr) observer_->onSample(param, ok);
   return ok;
@@ -250,9 +251,9 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
     return cached->result.outcome;  // same inputs: the same motion, no new planner call
   }
   static thread_local std::uint64_t next_serial = 0;
-  auto fresh = std::make_unique<Cached>(
-      Cached{std::move(inputs), start_serial, ++next_serial,
-             ops_[op]->apply(startStateOf(op), params_, resources_, attached_)});
+  auto fresh = std::make_unique<Cached>(Cached{
+      std::move(inputs), start_serial, ++next_serial,
+      ops_[op]->apply(startStateOf(op), params_, resources_, *resources_.world_attachments)});
   if (fresh->result.planner_called) {
     ++stats_.mp_calls;
     stats_.mp_time_s += fresh->result.planner_time_s;

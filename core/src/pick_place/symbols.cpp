@@ -58,6 +58,13 @@ std::string pickPlaceProblemPddl(const PickPlaceProblem& problem, const std::vec
     out << "    (reaches " << (problem.base_motion ? baseSymbol(location) : startBaseSymbol())
         << " " << location << ")\n";
   }
+  // The goal region takes only the object that must go there; the stash regions any other.
+  out << "    (may-place " << problem.target_object << " " << problem.goal_region << ")\n";
+  for (const auto& object : objects) {
+    if (object == problem.target_object) continue;
+    for (const auto& stash : problem.stash_regions)
+      out << "    (may-place " << object << " " << stash << ")\n";
+  }
   for (const auto& fact : extra_facts) out << "    " << fact << "\n";
   out << "  )\n  (:goal (at " << problem.target_object << " " << problem.goal_region << ")))\n";
   return out.str();

@@ -55,6 +55,9 @@ struct PickPlaceResources {
   std::shared_ptr<const RobotModel> robot;
   std::vector<ArmInfo> arms;
   CollisionWorld* world = nullptr;
+  /// What `world` has attached now (object -> link), shared by every refinement that uses it.
+  std::shared_ptr<std::map<std::string, std::string>> world_attachments =
+      std::make_shared<std::map<std::string, std::string>>();
   MotionPlanner* motion_planner = nullptr;
   /// Sampler for each parameter type (resolved from the config's `samplers:`).
   std::map<std::string, ParameterSampler*> samplers;
@@ -112,7 +115,6 @@ class PickPlaceRefinement final : public RefinementProblem {
   const PickPlaceProblem& problem_;
   GeometricState initial_;
   PickPlaceResources resources_;                 ///< a copy: its IK Rng is this refinement's own
-  std::map<std::string, std::string> attached_;  ///< what the world has attached
   std::vector<PlanParameter> params_;
   std::vector<std::unique_ptr<Operator>> ops_;
   std::vector<int> owner_;  ///< the operator that checks a parameter's feasibility

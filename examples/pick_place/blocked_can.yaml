@@ -1,0 +1,14 @@
+# A blocked can (examples/scenes/blocked_can.yaml): replanning moves the obstruction; with uniform samplers and randomized refinement (the ablation U).
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: ../domains/pick_place.pddl
+problem: {scene: ../scenes/blocked_can.yaml, object: can1, region: target}
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, time_limit: 1.0}
+  collision_world: {plugin: bullet, padding: 0.004}  # plans keep 4 mm clear; validation uses none
+  samplers:
+    grasp_pose: {plugin: uniform}
+    putdown_pose: {plugin: uniform}
+    base_pose: {plugin: uniform}
+refinement: {algorithm: randomized, max_iterations: 40, max_replans: 6, time_limit: 120}

@@ -1,0 +1,14 @@
+# Paper scenario 4 with uniform samplers and randomized refinement (the ablation U).
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: ../domains/pick_place.pddl
+problem: {scenario: paper, number: 4}
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, time_limit: 1.0}
+  collision_world: {plugin: bullet, padding: 0.004}  # plans keep 4 mm clear; validation uses none
+  samplers:
+    grasp_pose: {plugin: uniform}
+    putdown_pose: {plugin: uniform}
+    base_pose: {plugin: uniform}
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 5, time_limit: 120}
