@@ -1,12 +1,17 @@
 // `refinery check CONFIG`: reads a run config, creates every plugin it names with its
 // settings (so each factory validates its own keys), and prints ok or the first error.
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "command.h"
 #include "refinery/collision_world.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
+#include "refinery/pddl/task.h"
+#include "refinery/pick_place/session.h"
+#include "refinery/pick_place/symbols.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/run_config.h"
 #include "refinery/task_planner.h"
@@ -36,15 +41,41 @@ void createPlugin(PluginLoader& loader, const RunConfig& config, const PluginSpe
   }
 }
 
+/// A full run config (robot + domain): everything `run` would load, and the problem it
+/// would solve, parsed with the domain.
+std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader) {
+  PickPlaceSession session(config, loader);
+  YAML::Node world_settings(YAML::NodeType::Map);
+  world_settings["plugin"] = "bullet";
+  session.makeWorld(config.collision_world ? config.collision_world->plugin : "bullet",
+                    config.collision_world ? config.collision_world->settings : world_settings);
+  if (config.problem.settings.IsDefined() && !config.problem.settings.IsNull()) {
+    const PickPlaceProblem problem = session.problem(config.seed);
+    std::ifstream in(config.domain);
+    std::stringstream domain;
+    domain << in.rdbuf();
+    pddl::Task::fromStrings(domain.str(), pickPlaceProblemPddl(problem, session.arms(), {}),
+                            config.domain.string(),
+                            "generated problem (" + problem.description + ")");
+  }
+  return config.pluginSpecs().size();
+}
+
 int runCheck(const CheckOptions& options) {
   const RunConfig config = RunConfig::load(options.config);
   PluginLoader::Options loader_options;
   loader_options.paths = config.plugin_paths;
   PluginLoader loader(loader_options);
-  const auto specs = config.pluginSpecs();
-  for (const auto& spec : specs) createPlugin(loader, config, spec);
-  std::cout << "ok: " << options.config << " (" << specs.size() << " plugin"
-            << (specs.size() == 1 ? "" : "s") << " created)\n";
+  std::size_t created = 0;
+  if (!config.robot.empty() && !config.domain.empty()) {
+    created = checkRunnable(config, loader);
+  } else {
+    const auto specs = config.pluginSpecs();
+    for (const auto& spec : specs) createPlugin(loader, config, spec);
+    created = specs.size();
+  }
+  std::cout << "ok: " << options.config << " (" << created << " plugin" << (created == 1 ? "" : "s")
+            << " created)\n";
   return kExitOk;
 }
 
