@@ -1,0 +1,151 @@
+#pragma once
+// What the pick-place tests share: plugins made through the PluginLoader from the build
+// tree only, pr2_lite, and the resources one refinement needs (built as
+// PickPlaceSession::run builds them), for tests that drive PickPlaceRefinement directly.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "refinery/collision_world.h"
+#include "refinery/inverse_kinematics.h"
+#include "refinery/motion_planner.h"
+#include "refinery/parameter_sampler.h"
+#include "refinery/pick_place/pick_place_refinement.h"
+#include "refinery/pick_place/session.h"
+#include "refinery/plugin_loader.h"
+#include "refinery/robot_model.h"
+#include "refinery/robot_state.h"
+#include "refinery/scene.h"
+#include "test_support.h"
+
+namespace refinery::test {
+
+/// Only the plugins of this build tree (no environment, no installed ones).
+inline PluginLoader::Options buildTreePlugins() {
+  PluginLoader::Options options;
+  options.paths = {REFINERY_PLUGIN_DIR};
+  options.use_environment = false;
+  options.use_default_paths = false;
+  return options;
+}
+
+inline std::filesystem::path pr2LiteUrdf() {
+  return sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf";
+}
+
+inline std::filesystem::path pickPlaceDomain() {
+  return sourceDir() / "examples/domains/pick_place.pddl";
+}
+
+/// Creates plugin `name` of interface I with the YAML mapping `yaml` (`plugin:` added).
+template <class I>
+PluginPtr<I> makePlugin(PluginLoader& loader, const std::string& name, const std::string& yaml,
+                        const std::shared_ptr<const RobotModel>& robot, const std::string& key_path,
+                        std::uint64_t seed = 1) {
+  PluginContext context;
+  context.config_file = "test.yaml";
+  context.key_path = key_path;
+  context.robot = robot;
+  context.seed = seed;
+  YAML::Node config = YAML::Load(yaml);
+  config["plugin"] = name;
+  return loader.create<I>(name, config, context);
+}
+
+/// The robot, a collision world holding a problem's scene, the ompl planner, one sampler
+/// plugin for every parameter type, and IK per arm: PickPlaceResources for one
+/// refinement of `problem`. Settings as the example configs use them.
+class OperatorRig {
+ public:
+  explicit OperatorRig(const PickPlaceProblem& problem, const std::string& sampler = "uniform",
+                       const std::string& collision = "bullet", std::uint64_t seed = 1)
+      : loader_(buildTreePlugins()) {
+    robot_ = RobotModel::load(pr2LiteUrdf());
+    arms_ = findArms(*robot_);
+    world_ = makePlugin<CollisionWorld>(loader_, collision, "{padding: 0.004}", robot_,
+                                        "plugins.collision_world", seed);
+    planner_ = makePlugin<MotionPlanner>(loader_, "ompl", "{planner: RRTConnect, time_limit: 1.0}",
+                                         robot_, "plugins.motion_planner", seed);
+    sampler_ =
+        makePlugin<ParameterSampler>(loader_, sampler, "{}", robot_, "plugins.samplers.pose", seed);
+    initial_ = std::make_unique<GeometricState>(initialState(problem, robot_));
+    populateCollisionWorld(initial_->scene, *world_);
+
+    IkOptions options;
+    options.max_attempts = 6;
+    options.position_tolerance = 1e-3;
+    options.orientation_tolerance = 1e-2;
+    for (const auto& arm : arms_) {
+      IkOptions arm_options = options;
+      arm_options.tip_link = arm.tip_link;
+      ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
+    }
+
+    resources_.robot = robot_;
+    resources_.arms = arms_;
+    resources_.world = world_.get();
+    resources_.motion_planner = planner_.get();
+    resources_.samplers["base_pose"] = sampler_.get();
+    for (const auto& arm : arms_) {
+      resources_.samplers["grasp_pose_" + arm.name] = sampler_.get();
+      resources_.samplers["putdown_pose_" + arm.name] = sampler_.get();
+    }
+    resources_.rng = Rng(seed).fork("ik");
+    resources_.ik = [this](const RobotState& state, const ArmInfo& arm, const Pose& target,
+                           Rng& rng) -> std::optional<Eigen::VectorXd> {
+      const IkResult result = ik_.at(arm.group).solve(target, state.positions(), rng);
+      if (!result.solved()) return std::nullopt;
+      RobotState solved = state;
+      solved.setPositions(result.positions);
+      return solved.groupPositions(state.model().group(arm.group));
+    };
+  }
+
+  const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
+  const std::vector<ArmInfo>& arms() const { return arms_; }
+  const GeometricState& initial() const { return *initial_; }
+  const PickPlaceResources& resources() const { return resources_; }
+  CollisionWorld& world() { return *world_; }
+  PluginLoader& loader() { return loader_; }
+
+ private:
+  PluginLoader loader_;
+  std::shared_ptr<const RobotModel> robot_;
+  std::vector<ArmInfo> arms_;
+  PluginPtr<CollisionWorld> world_;
+  PluginPtr<MotionPlanner> planner_;
+  PluginPtr<ParameterSampler> sampler_;
+  std::unique_ptr<GeometricState> initial_;
+  std::map<std::string, IkSolver> ik_;
+  PickPlaceResources resources_;
+};
+
+/// A plan step from its PDDL text's parts.
+inline PlanStep step(const std::string& action, std::vector<std::string> arguments) {
+  return PlanStep{action, std::move(arguments)};
+}
+
+/// The index of the parameter named `symbol`, or -1.
+inline int parameterNamed(const RefinementProblem& refinement, const std::string& symbol) {
+  const auto& params = refinement.parameters();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    if (params[i].name == symbol) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+/// A value of a parameter (relative to its frame).
+inline ParameterValue valueOf(std::initializer_list<double> values) {
+  ParameterValue value;
+  value.values.resize(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double v : values) value.values[i++] = v;
+  return value;
+}
+
+}  // namespace refinery::test

@@ -1,0 +1,142 @@
+// The generated PDDL problem with the pick-place domain and the ff planner, and what
+// failure facts do to the plan: the symbolic half of replanning, without geometry.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "pick_place_fixture.h"
+#include "refinery/error.h"
+#include "refinery/pddl/task.h"
+#include "refinery/pddl/validator.h"
+#include "refinery/pick_place/scenarios.h"
+#include "refinery/pick_place/symbols.h"
+
+namespace refinery {
+namespace {
+
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class ProblemPddl : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    robot_ = RobotModel::load(test::pr2LiteUrdf());
+    arms_ = findArms(*robot_);
+    domain_ = readText(test::pickPlaceDomain());
+    PluginLoader loader(test::buildTreePlugins());
+    ff_ = test::makePlugin<TaskPlanner>(loader, "ff", "{}", robot_, "plugins.task_planner");
+  }
+
+  /// Plans for `problem` with `facts`; the plan is checked by the independent validator.
+  std::vector<PlanStep> plan(const PickPlaceProblem& problem,
+                             const std::vector<std::string>& facts) {
+    const std::string text = pickPlaceProblemPddl(problem, arms_, facts);
+    const pddl::Task task = pddl::Task::fromStrings(domain_, text, "pick_place.pddl", "generated");
+    const TaskPlanResult result = ff_->plan(task, Deadline::in(10.0));
+    EXPECT_TRUE(result.solved()) << result.message << "\n" << text;
+    const pddl::PlanValidation validation = pddl::validatePlan(task, result.plan);
+    EXPECT_TRUE(validation.valid) << validation.message;
+    return result.plan;
+  }
+
+  std::shared_ptr<const RobotModel> robot_;
+  std::vector<ArmInfo> arms_;
+  std::string domain_;
+  PluginPtr<TaskPlanner> ff_;
+};
+
+/// The index of the first step with this action and object (second argument), or -1.
+int find(const std::vector<PlanStep>& plan, const std::string& action, const std::string& object) {
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (plan[i].action == action && plan[i].arguments.size() > 1 && plan[i].arguments[1] == object)
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+TEST_F(ProblemPddl, ArmsOfPr2LiteAreLeftAndRight) {
+  ASSERT_EQ(arms_.size(), 2u);
+  std::vector<std::string> names{arms_[0].name, arms_[1].name};
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"left", "right"}));
+  for (const auto& arm : arms_) {
+    EXPECT_EQ(arm.group, arm.name + "_arm");
+    EXPECT_FALSE(arm.hand_links.empty());
+  }
+}
+
+TEST_F(ProblemPddl, ClearProblemIsAGraspThenAPutdown) {
+  const auto problem = generateScenario(paperScenario(1, 3));
+  const auto steps = plan(problem, {});
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].action, "grasp");
+  EXPECT_EQ(steps[0].arguments[1], "can1");
+  EXPECT_EQ(steps[0].arguments[2], graspSymbol("can1", steps[0].arguments[0]));
+  EXPECT_EQ(steps[0].arguments[3], startBaseSymbol());
+  EXPECT_EQ(steps[1].action, "putdown");
+  EXPECT_EQ(steps[1].arguments[0], steps[0].arguments[0]);  // the arm that holds it
+  EXPECT_EQ(steps[1].arguments[1], "can1");
+  EXPECT_EQ(steps[1].arguments[2], putdownSymbol("target", steps[0].arguments[0]));
+  EXPECT_EQ(steps[1].arguments[3], "target");
+}
+
+TEST_F(ProblemPddl, ObstructedGraspsMakeThePlanMoveTheBlockerFirst) {
+  const auto problem = generateScenario(paperScenario(1, 3));
+  ASSERT_EQ(problem.scene->bodyNames(BodyKind::Movable),
+            (std::vector<std::string>{"can1", "can2"}));
+  const auto steps =
+      plan(problem, {"(obstructs can2 gp_can1_left can1)", "(obstructs can2 gp_can1_right can1)"});
+  const int grasp2 = find(steps, "grasp", "can2");
+  const int put2 = find(steps, "putdown", "can2");
+  const int grasp1 = find(steps, "grasp", "can1");
+  const int put1 = find(steps, "putdown", "can1");
+  ASSERT_GE(grasp2, 0);
+  ASSERT_GT(put2, grasp2);
+  ASSERT_GT(grasp1, put2);  // only once can2 is out of the way
+  ASSERT_GT(put1, grasp1);
+  // can2 goes to a stash region, can1 to the goal.
+  const std::string stash = steps[put2].arguments[3];
+  EXPECT_NE(std::find(problem.stash_regions.begin(), problem.stash_regions.end(), stash),
+            problem.stash_regions.end())
+      << stash;
+  EXPECT_EQ(steps[put1].arguments[3], "target");
+}
+
+TEST_F(ProblemPddl, OneObstructedArmIsAvoidedWithoutMovingTheBlocker) {
+  const auto problem = generateScenario(paperScenario(1, 3));
+  const auto steps = plan(problem, {"(obstructs can2 gp_can1_left can1)"});
+  const int grasp1 = find(steps, "grasp", "can1");
+  ASSERT_GE(grasp1, 0);
+  // Either the other arm's grasp, or the left one after can2 was put down.
+  if (steps[grasp1].arguments[2] == "gp_can1_left") {
+    const int put2 = find(steps, "putdown", "can2");
+    EXPECT_GE(put2, 0);
+    EXPECT_LT(put2, grasp1);
+  }
+}
+
+TEST_F(ProblemPddl, BaseMotionProblemsMoveTheBase) {
+  const auto problem = generateScenario(paperScenario(5, 2));
+  const auto steps = plan(problem, {});
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(steps[0].action, "move-base");
+  EXPECT_EQ(steps[0].arguments[0], startBaseSymbol());
+  const int grasp1 = find(steps, "grasp", "can1");
+  ASSERT_GT(grasp1, 0);
+  EXPECT_EQ(steps[grasp1].arguments[3], baseSymbol("can1"));
+}
+
+TEST_F(ProblemPddl, UnknownFactsArePddlErrors) {
+  const auto problem = generateScenario(paperScenario(1, 3));
+  const std::string text =
+      pickPlaceProblemPddl(problem, arms_, {"(obstructs can9 gp_can1_left can1)"});
+  EXPECT_THROW(pddl::Task::fromStrings(domain_, text), PddlError);
+}
+
+}  // namespace
+}  // namespace refinery

@@ -1,0 +1,211 @@
+// The scenario generators of the paper's Section VI and problemFromConfig.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "refinery/error.h"
+#include "refinery/pick_place/scenarios.h"
+#include "test_support.h"
+
+namespace refinery {
+namespace {
+
+Eigen::Vector2d xy(const Pose& pose) {
+  return pose.translation().head<2>();
+}
+
+/// Every body and region of a scene as one string of names and poses, to compare scenes.
+std::string describe(const Scene& scene) {
+  std::string out;
+  for (const auto& body : scene.bodies()) {
+    const Eigen::Vector3d p = body.pose.translation();
+    out += body.name + " " + toString(body.kind) + " " + std::to_string(p.x()) + " " +
+           std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
+  }
+  for (const auto& region : scene.regions()) {
+    const Eigen::Vector3d p = region.pose.translation();
+    out += region.name + " " + std::to_string(p.x()) + " " + std::to_string(p.y()) + "\n";
+  }
+  return out;
+}
+
+TEST(Scenarios, SameScenarioAndSeedGiveTheSameScene) {
+  for (int number = 1; number <= 5; ++number) {
+    const auto a = generateScenario(paperScenario(number, 17));
+    const auto b = generateScenario(paperScenario(number, 17));
+    EXPECT_EQ(describe(*a.scene), describe(*b.scene)) << "scenario " << number;
+    EXPECT_EQ(a.description, b.description);
+  }
+}
+
+TEST(Scenarios, DifferentSeedsGiveDifferentScenes) {
+  for (int number = 1; number <= 5; ++number) {
+    const auto a = generateScenario(paperScenario(number, 1));
+    const auto b = generateScenario(paperScenario(number, 2));
+    EXPECT_NE(describe(*a.scene), describe(*b.scene)) << "scenario " << number;
+    EXPECT_NE(xy(a.scene->body("can1").pose), xy(b.scene->body("can1").pose));
+  }
+}
+
+TEST(Scenarios, ObstructionsLieInTheRingAroundTheTargetAndOnTheTable) {
+  const PaperTableLayout layout;
+  const ScenarioSpec defaults;
+  for (int number = 1; number <= 5; ++number) {
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      const auto problem = generateScenario(paperScenario(number, seed));
+      const Scene& scene = *problem.scene;
+      const auto movable = scene.bodyNames(BodyKind::Movable);
+      const int expected = number <= 3 ? number : 1;
+      ASSERT_EQ(movable.size(), static_cast<std::size_t>(expected + 1));
+      EXPECT_EQ(movable.front(), "can1");
+      const Eigen::Vector2d target = xy(scene.body("can1").pose);
+      for (const auto& name : movable) {
+        const Eigen::Vector2d p = xy(scene.body(name).pose);
+        EXPECT_GE(p.x(), layout.table_x - layout.table_depth / 2) << name << " seed " << seed;
+        EXPECT_LE(p.x(), layout.table_x + layout.table_depth / 2) << name << " seed " << seed;
+        EXPECT_LE(std::abs(p.y()), layout.table_width / 2) << name << " seed " << seed;
+        // Standing on the top (frame at half the can's height above it).
+        EXPECT_NEAR(scene.body(name).pose.translation().z(),
+                    layout.table_legs + layout.table_thickness + layout.can_height / 2, 1e-9);
+        if (name == "can1") continue;
+        const double r = (p - target).norm();
+        EXPECT_GE(r, defaults.ring_inner - 1e-9) << name << " seed " << seed;
+        EXPECT_LE(r, defaults.ring_outer + 1e-9) << name << " seed " << seed;
+      }
+      EXPECT_EQ(problem.stash_regions.size(), static_cast<std::size_t>(expected));
+      EXPECT_EQ(problem.target_object, "can1");
+      EXPECT_NE(scene.findRegion(problem.goal_region), nullptr);
+    }
+  }
+}
+
+TEST(Scenarios, ScenarioFourHasFourFixedPostsAtThePutdownsCardinalDirections) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto problem = generateScenario(paperScenario(4, seed));
+    const Scene& scene = *problem.scene;
+    const Eigen::Vector2d goal = xy(scene.region(problem.goal_region).pose);
+    const auto posts = scene.bodyNames(BodyKind::Fixed);
+    ASSERT_EQ(posts.size(), 4u);
+    bool seen[4] = {false, false, false, false};  // +x, -x, +y, -y
+    for (const auto& name : posts) {
+      const Eigen::Vector2d offset = xy(scene.body(name).pose) - goal;
+      // On one axis through the square's centre, just outside it.
+      EXPECT_NEAR(std::min(std::abs(offset.x()), std::abs(offset.y())), 0.0, 1e-9) << name;
+      EXPECT_GT(offset.norm(), scene.region(problem.goal_region).size.maxCoeff() / 2) << name;
+      EXPECT_LT(offset.norm(), 0.2) << name;
+      const int direction = std::abs(offset.x()) > std::abs(offset.y()) ? (offset.x() > 0 ? 0 : 1)
+                                                                        : (offset.y() > 0 ? 2 : 3);
+      EXPECT_FALSE(seen[direction]) << name << " doubles a direction";
+      seen[direction] = true;
+    }
+    // The other scenarios have none.
+    EXPECT_TRUE(generateScenario(paperScenario(1, seed)).scene->bodyNames(BodyKind::Fixed).empty());
+  }
+}
+
+TEST(Scenarios, ScenarioFiveStartsTheRobotOutOfReach) {
+  const PaperTableLayout layout;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto five = generateScenario(paperScenario(5, seed));
+    EXPECT_TRUE(five.base_motion);
+    ASSERT_TRUE(five.scene->robotInit().base.has_value());
+    const Eigen::Vector3d base = *five.scene->robotInit().base;
+    // The table's near edge is more than 1.2 m away (a PR2 arm reaches under 1 m from
+    // its shoulder), and the target can further still.
+    const double near_edge = layout.table_x - layout.table_depth / 2;
+    EXPECT_GT(near_edge - base.x(), 1.2);
+    EXPECT_GT((xy(five.scene->body("can1").pose) - base.head<2>()).norm(), 1.3);
+
+    const auto one = generateScenario(paperScenario(1, seed));
+    EXPECT_FALSE(one.base_motion);
+    ASSERT_TRUE(one.scene->robotInit().base.has_value());
+    EXPECT_LT(near_edge - one.scene->robotInit().base->x(), 0.8);
+  }
+}
+
+TEST(Scenarios, BadSpecsAreConfigErrors) {
+  ScenarioSpec four;
+  four.obstructions = 4;
+  EXPECT_THROW(generateScenario(four), ConfigError);
+  ScenarioSpec negative;
+  negative.obstructions = -1;
+  EXPECT_THROW(generateScenario(negative), ConfigError);
+  ScenarioSpec ring;
+  ring.ring_inner = 0.3;
+  ring.ring_outer = 0.2;
+  EXPECT_THROW(generateScenario(ring), ConfigError);
+  EXPECT_THROW(paperScenario(6, 1), ConfigError);
+  EXPECT_THROW(paperScenario(0, 1), ConfigError);
+  EXPECT_NO_THROW(paperScenario(5, 1));
+}
+
+/// problemFromConfig's message for `yaml` (empty when it does not throw ConfigError).
+std::string problemError(const std::string& yaml) {
+  try {
+    problemFromConfig(YAML::Load(yaml), "run.yaml", ".", 1);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ProblemFromConfig, ReadsScenariosWithTheRunSeedAsDefault) {
+  const auto a = problemFromConfig(YAML::Load("{scenario: paper, number: 3}"), "run.yaml", ".", 9);
+  EXPECT_EQ(describe(*a.scene), describe(*generateScenario(paperScenario(3, 9)).scene));
+  const auto b =
+      problemFromConfig(YAML::Load("{scenario: paper, number: 3, seed: 4}"), "run.yaml", ".", 9);
+  EXPECT_EQ(describe(*b.scene), describe(*generateScenario(paperScenario(3, 4)).scene));
+  const auto c = problemFromConfig(
+      YAML::Load("{scenario: obstructed_pick_place, obstructions: 2, cardinal_posts: true}"),
+      "run.yaml", ".", 9);
+  EXPECT_EQ(c.scene->bodyNames(BodyKind::Movable).size(), 3u);
+  EXPECT_EQ(c.scene->bodyNames(BodyKind::Fixed).size(), 4u);
+}
+
+TEST(ProblemFromConfig, IsStrict) {
+  const std::string unknown = problemError("{scenario: paper, number: 1, colour: red}");
+  EXPECT_NE(unknown.find("colour"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("run.yaml"), std::string::npos) << unknown;
+
+  const std::string number = problemError("{scenario: paper, number: 6}");
+  EXPECT_NE(number.find("number"), std::string::npos) << number;
+  const std::string obstructions =
+      problemError("{scenario: obstructed_pick_place, obstructions: 4}");
+  EXPECT_NE(obstructions.find("obstructions"), std::string::npos) << obstructions;
+  const std::string kind = problemError("{scenario: kitchen}");
+  EXPECT_NE(kind.find("kitchen"), std::string::npos) << kind;
+  EXPECT_NE(problemError("{number: 2}"), "");  // neither a scenario nor a scene
+  // A key of the other form is unknown too.
+  const std::string mixed = problemError("{scenario: paper, number: 1, object: can1}");
+  EXPECT_NE(mixed.find("object"), std::string::npos) << mixed;
+}
+
+TEST(ProblemFromConfig, SceneFilesAreCheckedToo) {
+  const std::string scenes = (test::sourceDir() / "examples/scenes").string();
+  auto load = [&](const std::string& yaml) {
+    return problemFromConfig(YAML::Load(yaml), "run.yaml", scenes, 1);
+  };
+  const auto problem = load("{scene: blocked_can.yaml, object: can1, region: target}");
+  EXPECT_EQ(problem.target_object, "can1");
+  EXPECT_EQ(problem.stash_regions, std::vector<std::string>{"stash1"});
+  auto message = [&](const std::string& yaml) -> std::string {
+    try {
+      load(yaml);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string unknown = message("{scene: blocked_can.yaml, colour: red}");
+  EXPECT_NE(unknown.find("colour"), std::string::npos) << unknown;
+  const std::string fixed = message("{scene: blocked_can.yaml, object: post_left}");
+  EXPECT_NE(fixed.find("post_left"), std::string::npos) << fixed;
+  const std::string region = message("{scene: blocked_can.yaml, region: kitchen}");
+  EXPECT_NE(region.find("kitchen"), std::string::npos) << region;
+  const std::string stash = message("{scene: blocked_can.yaml, stash_regions: [target]}");
+  EXPECT_NE(stash.find("stash_regions"), std::string::npos) << stash;
+}
+
+}  // namespace
+}  // namespace refinery
