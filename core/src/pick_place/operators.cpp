@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 
 #include "refinery/error.h"
 #include "world_sync.h"
@@ -131,6 +132,16 @@ MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
   return result;
 }
 
+/// The motion planner may end a transit whole turns of a continuous joint away from the
+/// IK solution it was asked for (the same pose). Shifts the IK states that follow by the
+/// same turns so that the next piece starts exactly where the transit ended.
+void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
+                  std::initializer_list<RobotState*> states) {
+  const Eigen::VectorXd shift = reached - states.begin()[0]->groupPositions(group);
+  for (RobotState* state : states)
+    state->setGroupPositions(group, state->groupPositions(group) + shift);
+}
+
 Trajectory makeTrajectory(const std::string& action, const std::string& phase,
                           const RobotState& robot, const SceneState& scene,
                           const std::string& group, std::vector<Eigen::VectorXd> waypoints,
@@ -217,6 +228,7 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
       out.outcome.collisions = transit.collisions;
       return out;
     }
+    continueFrom(transit.path.back(), arm, {&pre, &grasp, &lift});
     allowHand(*res.world, b_.arm, b_.object, true);
     if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
                                 grasp.groupPositions(arm), res.settings.check_step)) {
@@ -333,6 +345,7 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
       out.outcome.collisions = transit.collisions;
       return out;
     }
+    continueFrom(transit.path.back(), arm, {&pre, &place});
     allowTables(*res.world, start.scene.scene(), b_.object,
                 true);  // it comes down onto the surface
     if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
@@ -422,7 +435,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
       out.outcome.collisions = motion.collisions;
       return out;
     }
-    detail::setBasePose(out.end.robot, goal);
+    detail::setBasePose(out.end.robot, motion.path.back());  // the heading may be turns away
     out.trajectories.push_back(
         makeTrajectory(name(), "base", start.robot, start.scene, "base", motion.path));
     return out;
