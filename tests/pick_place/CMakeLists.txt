@@ -2,4 +2,11 @@
 # failure facts, the operators through PickPlaceRefinement, replanning that moves an
 # obstruction, and `refinery run`. Plugins come from the build tree (REFINERY_PLUGIN_DIR).
 refinery_add_test(pick_place_test SOURCES scenarios_test.cpp problem_pddl_test.cpp)
-add_dependencies(pick_place_test ff_task)
+refinery_add_test(pick_place_operators_test SOURCES operators_test.cpp)
+refinery_add_test(pick_place_replanning_test SOURCES replanning_test.cpp)
+refinery_add_test(pick_place_cli_test SOURCES cli_run_test.cpp)
+foreach(test pick_place_test pick_place_operators_test pick_place_replanning_test
+        pick_place_cli_test)
+  add_dependencies(${test} ff_task ompl_motion bullet_collision fcl_collision baseline_samplers)
+endforeach()
+add_dependencies(pick_place_cli_test refinery)

@@ -1,0 +1,142 @@
+// `refinery run` end to end: the executable, the plugins, the JSON it writes, and its
+// exit codes (0 solved, 1 not solved, 2 bad input).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "robot/temp_files.h"
+#include "run_command.h"
+#include "test_support.h"
+
+namespace refinery {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+std::string run(const std::string& arguments) {
+  return quoted(test::cliPath()) + " run " + arguments;
+}
+
+fs::path example(const std::string& name) {
+  return test::sourceDir() / "examples/pick_place" / name;
+}
+
+/// A run config for the temporary folder: the example's robot and domain by absolute path,
+/// then `rest`.
+std::string config(const std::string& rest, const std::string& robot = "") {
+  const fs::path examples = test::sourceDir() / "examples";
+  return "robot: " +
+         (robot.empty() ? (examples / "models/pr2_lite/pr2_lite.urdf").string() : robot) +
+         "\n"
+         "domain: " +
+         (examples / "domains/pick_place.pddl").string() + "\n" + rest;
+}
+
+TEST(CliRun, ScenarioOneSolvesValidatesAndWritesJson) {
+  test::TempDir dir;
+  const fs::path out = dir.path() / "out.json";
+  const auto result = test::runCommand(
+      run(quoted(example("scenario1.yaml")) + " --validate-with fcl --json " + quoted(out)));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("status: solved"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("validated with fcl: yes"), std::string::npos) << result.output;
+
+  std::ifstream in(out);
+  ASSERT_TRUE(in) << out;
+  const nlohmann::json json = nlohmann::json::parse(in);
+  for (const char* key : {"solved", "status", "plan", "task_plans", "wall_time_s",
+                          "final_refinement", "parameters", "trajectories", "validated"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["solved"], true);
+  EXPECT_EQ(json["validated"], true);
+  EXPECT_EQ(json["validated_with"], "fcl");
+  EXPECT_EQ(json["status"], "solved");
+  EXPECT_GE(json["task_plans"].get<int>(), 1);
+  EXPECT_GE(json["wall_time_s"].get<double>(), 0.0);
+  ASSERT_TRUE(json["plan"].is_array());
+  ASSERT_GE(json["plan"].size(), 2u);
+  EXPECT_EQ(json["plan"].back().get<std::string>().rfind("(putdown ", 0), 0u) << json["plan"];
+  const auto& stats = json["final_refinement"];
+  for (const char* key : {"mp_calls", "mp_time_s", "iterations", "ik_calls", "samples"}) {
+    EXPECT_TRUE(stats.contains(key)) << key;
+  }
+  EXPECT_GE(stats["mp_calls"].get<int>(), 2);
+  EXPECT_GE(stats["samples"].get<int>(), 2);
+  EXPECT_GE(stats["ik_calls"].get<int>(), stats["samples"].get<int>());
+  EXPECT_TRUE(json["parameters"].contains("gp_can1_left") ||
+              json["parameters"].contains("gp_can1_right"))
+      << json["parameters"];
+  ASSERT_TRUE(json["trajectories"].is_array());
+  EXPECT_EQ(json["trajectories"].size(), 3 * json["plan"].size());
+  for (const auto& t : json["trajectories"]) {
+    for (const char* key : {"action", "group", "joint_names", "waypoints"}) {
+      EXPECT_TRUE(t.contains(key)) << key;
+    }
+    ASSERT_FALSE(t["waypoints"].empty());
+    for (const auto& w : t["waypoints"]) EXPECT_EQ(w.size(), t["joint_names"].size());
+  }
+}
+
+TEST(CliRun, ScenarioFourWithCardinalPutdownsIsNotSolved) {
+  // The hand-coded putdowns approach the square only from the four cardinal directions,
+  // where scenario 4's fixed posts stand; replanning cannot move them. (It fails with the
+  // config's default seed 1, in about a second.)
+  test::TempDir dir;
+  const fs::path out = dir.path() / "out.json";
+  const auto result =
+      test::runCommand(run(quoted(example("scenario4.yaml")) + " --json " + quoted(out)));
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("status: refinement_failed"), std::string::npos) << result.output;
+  std::ifstream in(out);
+  ASSERT_TRUE(in) << out;
+  const nlohmann::json json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["solved"], false);
+  EXPECT_EQ(json["status"], "refinement_failed");
+  EXPECT_GE(json["task_plans"].get<int>(), 2);  // it replanned before giving up
+  EXPECT_TRUE(json["trajectories"].empty());
+}
+
+TEST(CliRun, UnknownConfigKeyExitsTwoNamingTheLine) {
+  test::TempDir dir;
+  const fs::path file =
+      dir.write("run.yaml", config("problem: {scenario: paper, number: 1}\n"
+                                   "seed: 1\n"
+                                   "refinment: {algorithm: randomized}\n"));  // line 5
+  const auto result = test::runCommand(run(quoted(file)));
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("refinery: error:"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("run.yaml:5"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("refinment"), std::string::npos) << result.output;
+}
+
+TEST(CliRun, UnknownProblemKeyExitsTwoNamingIt) {
+  test::TempDir dir;
+  const fs::path file =
+      dir.write("run.yaml", config("problem: {scenario: paper, number: 1, colour: red}\n"));
+  const auto result = test::runCommand(run(quoted(file)));
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("run.yaml:3"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("colour"), std::string::npos) << result.output;
+}
+
+TEST(CliRun, MissingRobotFileExitsTwo) {
+  test::TempDir dir;
+  const fs::path missing = dir.path() / "no_such_robot.urdf";
+  const fs::path file =
+      dir.write("run.yaml", config("problem: {scenario: paper, number: 1}\n", missing.string()));
+  const auto result = test::runCommand(run(quoted(file)));
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("no_such_robot.urdf"), std::string::npos) << result.output;
+}
+
+}  // namespace
+}  // namespace refinery

@@ -1,0 +1,229 @@
+// The operators of the pick-place interface layer through PickPlaceRefinement, on small
+// hand-built scenes at the paper's table with pr2_lite: a clear pick and place, grasps
+// that cannot work, the failure-to-fact translation, base-pose feasibility.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "pick_place_fixture.h"
+#include "refinery/error.h"
+#include "refinery/pick_place/scenarios.h"
+#include "refinery/refinement/refiner.h"
+
+namespace refinery {
+namespace {
+
+using test::parameterNamed;
+using test::step;
+using test::valueOf;
+
+constexpr double kTableX = 1.0;
+
+/// The paper's table, can1 at (can_x, can_y), the target square at (0.80, -0.24), and
+/// whatever `extra` adds; the robot at the origin with its arms untucked.
+PickPlaceProblem tableProblem(double can_x, double can_y,
+                              const std::function<void(SceneBuilder&)>& extra = nullptr,
+                              const Eigen::Vector3d& base = Eigen::Vector3d::Zero(),
+                              bool base_motion = false) {
+  const PaperTableLayout layout;
+  SceneBuilder builder;
+  TableSpec table;
+  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
+  builder.addTable("table", table, Pose(Eigen::Translation3d(kTableX, 0.0, 0.0)));
+  const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
+  builder.addMovable("can1", can, builder.poseOn("table", can, can_x, can_y));
+  builder.addRegionOn("target", "table", 0.80, -0.24, Eigen::Vector2d(0.12, 0.12));
+  if (extra) extra(builder);
+  SceneRobotInit robot;
+  robot.base = base;
+  robot.torso = layout.torso;
+  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
+  builder.setRobotInit(robot);
+  PickPlaceProblem problem;
+  problem.scene = builder.build();
+  problem.base_motion = base_motion;
+  return problem;
+}
+
+const std::vector<PlanStep> kPickPlace{
+    step("grasp", {"left", "can1", "gp_can1_left", "bp_start"}),
+    step("putdown", {"left", "can1", "pd_target_left", "target", "bp_start"})};
+
+TEST(PickPlaceOperators, ClearPickAndPlaceRefinesAndLeavesTheCanInTheTarget) {
+  const PickPlaceProblem problem = tableProblem(0.78, 0.05);
+  for (std::uint64_t seed : {1, 2}) {
+    test::OperatorRig rig(problem, "uniform", "bullet", seed);
+    PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), rig.resources());
+    ASSERT_EQ(refinement.operatorCount(), 2u);
+    EXPECT_EQ(refinement.operatorName(0), "(grasp left can1 gp_can1_left bp_start)");
+    Rng rng(seed);
+    RandomizedRefinementSettings settings;
+    const RefinementResult result = refineRandomized(refinement, settings, rng, Deadline::in(60.0));
+    ASSERT_TRUE(result.solved) << "seed " << seed << ": " << result.message;
+    EXPECT_GE(refinement.stats().mp_calls, 2u);
+
+    const GeometricState& final_state = refinement.finalState();
+    EXPECT_EQ(final_state.scene.attachment("can1"), nullptr);
+    EXPECT_EQ(final_state.scene.heldBy(rig.arms()[0].tip_link), "");
+    const Pose can = final_state.scene.pose("can1");
+    const SceneRegion& target = problem.scene->region("target");
+    // Its bottom rests on the square (released a few mm above, then set down).
+    const Eigen::Vector3d bottom =
+        can.translation() - Eigen::Vector3d(0, 0, problem.scene->body("can1").bottom_offset);
+    EXPECT_TRUE(target.contains(bottom)) << bottom.transpose();
+    EXPECT_FALSE(target.contains(problem.scene->body("can1").pose.translation() -
+                                 Eigen::Vector3d(0, 0, problem.scene->body("can1").bottom_offset)));
+
+    const std::vector<Trajectory> trajectories = refinement.trajectories();
+    std::vector<std::string> phases;
+    for (const auto& t : trajectories) phases.push_back(t.phase);
+    EXPECT_EQ(phases, (std::vector<std::string>{"transit", "approach", "lift", "transit", "place",
+                                                "retreat"}));
+    for (const auto& t : trajectories) {
+      EXPECT_EQ(t.group, "left_arm");
+      EXPECT_GE(t.waypoints.size(), 2u) << t.phase;
+      EXPECT_EQ(t.joint_names.size(), static_cast<std::size_t>(t.waypoints.front().size()));
+      ASSERT_NE(t.start, nullptr);
+    }
+    EXPECT_EQ(trajectories[0].action, refinement.operatorName(0));
+    EXPECT_EQ(trajectories[5].action, refinement.operatorName(1));
+    // Carried: can1 is attached during the putdown's transit, not during the first one.
+    EXPECT_TRUE(trajectories[0].attached.empty());
+    ASSERT_EQ(trajectories[3].attached.size(), 1u);
+    EXPECT_EQ(trajectories[3].attached[0].first, "can1");
+    // The pieces join up: each starts where the one before ended.
+    for (std::size_t i = 1; i < trajectories.size(); ++i) {
+      EXPECT_LT((trajectories[i].waypoints.front() - trajectories[i - 1].waypoints.back())
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-6)
+          << trajectories[i].phase;
+    }
+  }
+}
+
+TEST(PickPlaceOperators, PreGraspInsideTheObjectIsAPreconditionViolationOfTheGrasp) {
+  const PickPlaceProblem problem = tableProblem(0.78, 0.05);
+  test::OperatorRig rig(problem);
+  PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), rig.resources());
+  const int gp = parameterNamed(refinement, "gp_can1_left");
+  ASSERT_GE(gp, 0);
+  EXPECT_FALSE(refinement.assign(gp, valueOf({0.01, 0.0, 0.0})));  // 1 cm from the axis
+  const StepOutcome outcome = refinement.motionPlan(0);
+  ASSERT_EQ(outcome.kind, StepOutcome::Kind::PreconditionViolation) << outcome.detail;
+  EXPECT_EQ(outcome.violated_parameters, std::vector<int>{gp});
+  EXPECT_NE(outcome.predicate.find("gp_can1_left"), std::string::npos) << outcome.predicate;
+  EXPECT_EQ(refinement.stats().mp_calls, 0u);  // found before any motion planning
+  EXPECT_EQ(refinement.stats().precondition_violations, 1u);
+  // The same grasp 12 cm out on the robot's side is fine.
+  EXPECT_TRUE(refinement.assign(gp, valueOf({-0.12, 0.0, 0.0})));
+}
+
+TEST(PickPlaceOperators, GraspTowardAWalledInObjectFailsNamingTheWall) {
+  // A fixed wall on the table between the robot and can1, taller than the can.
+  const PickPlaceProblem problem = tableProblem(0.80, 0.05, [](SceneBuilder& b) {
+    const Shape wall = Shape::box(0.02, 0.40, 0.32);
+    b.addFixed("wall", wall, b.poseOn("table", wall, 0.725, 0.05));
+  });
+  test::OperatorRig rig(problem);
+  PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), rig.resources());
+  const int gp = parameterNamed(refinement, "gp_can1_left");
+  // From the robot's side, through the wall: IK works, the motion does not.
+  EXPECT_TRUE(refinement.assign(gp, valueOf({-0.14, 0.0, 0.0})));
+  const StepOutcome outcome = refinement.motionPlan(0);
+  ASSERT_FALSE(outcome.ok());
+  bool names_wall = false;
+  for (const auto& c : outcome.collisions.contacts)
+    names_wall = names_wall || c.body_a == "wall" || c.body_b == "wall";
+  EXPECT_TRUE(names_wall) << outcome.detail;
+  // A fixed obstacle is no obstruction the task planner could remove.
+  EXPECT_TRUE(refinement.failureFacts(0, outcome).empty());
+}
+
+TEST(PickPlaceOperators, FailureFactsNameMovableBlockersOnly) {
+  const PickPlaceProblem problem = tableProblem(0.78, 0.05, [](SceneBuilder& b) {
+    const Shape can = Shape::cylinder(0.05, 0.25);
+    b.addMovable("can2", can, b.poseOn("table", can, 0.78, 0.20));
+    b.addMovable("can3", can, b.poseOn("table", can, 0.92, 0.20));
+    const Shape post = Shape::cylinder(0.012, 0.3);
+    b.addFixed("post", post, b.poseOn("table", post, 0.92, -0.05));
+  });
+  test::OperatorRig rig(problem);
+  PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), rig.resources());
+  StepOutcome outcome;
+  outcome.kind = StepOutcome::Kind::MotionFailure;
+  auto contact = [](const std::string& a, const std::string& b) {
+    Contact c;
+    c.body_a = a;
+    c.body_b = b;
+    return c;
+  };
+  outcome.collisions.contacts = {contact("l_gripper_palm_link", "can2"), contact("can1", "table"),
+                                 contact("post", "l_forearm_link"), contact("can2", "can3"),
+                                 contact("l_gripper_palm_link", "can1")};
+  const auto grasp_facts = refinement.failureFacts(0, outcome);
+  EXPECT_EQ(grasp_facts, (std::vector<std::string>{"(obstructs can2 gp_can1_left can1)",
+                                                   "(obstructs can3 gp_can1_left can1)"}));
+  const auto putdown_facts = refinement.failureFacts(1, outcome);
+  EXPECT_EQ(putdown_facts, (std::vector<std::string>{"(obstructs can2 pd_target_left can1)",
+                                                     "(obstructs can3 pd_target_left can1)"}));
+  // Tables, fixed obstacles, robot links and the handled object itself make no fact.
+  outcome.collisions.contacts = {contact("can1", "table"), contact("post", "l_forearm_link"),
+                                 contact("l_gripper_palm_link", "can1")};
+  EXPECT_TRUE(refinement.failureFacts(0, outcome).empty());
+  outcome.collisions.contacts.clear();
+  EXPECT_TRUE(refinement.failureFacts(0, outcome).empty());
+}
+
+TEST(PickPlaceOperators, BasePoseInsideTheTableIsInfeasibleBesideItFeasible) {
+  // The robot starts away from the table and drives to can1.
+  const PickPlaceProblem problem =
+      tableProblem(0.78, 0.05, nullptr, Eigen::Vector3d(-0.6, 0.0, 0.0), true);
+  const std::vector<PlanStep> plan{step("move-base", {"bp_start", "bp_can1"}),
+                                   step("grasp", {"left", "can1", "gp_can1_left", "bp_can1"})};
+  test::OperatorRig rig(problem);
+  PickPlaceRefinement refinement(problem, plan, rig.initial(), rig.resources());
+  const int bp = parameterNamed(refinement, "bp_can1");
+  ASSERT_GE(bp, 0);
+  EXPECT_EQ(refinement.parameters()[bp].type, "base_pose");
+  EXPECT_FALSE(refinement.parameters()[bp].fixed);
+  EXPECT_TRUE(refinement.parameters()[parameterNamed(refinement, "bp_start")].fixed);
+  // Relative to can1: at the table's centre, or 0.3 m further in than can1, the torso
+  // stands in the table top.
+  EXPECT_FALSE(refinement.assign(bp, valueOf({kTableX - 0.78, -0.05})));
+  EXPECT_FALSE(refinement.assign(bp, valueOf({0.30, 0.0})));
+  // Half a metre back, facing the table, is clear of it.
+  EXPECT_TRUE(refinement.assign(bp, valueOf({-0.50, 0.0})));
+  EXPECT_EQ(refinement.stats().ik_calls, 3u);
+  EXPECT_EQ(refinement.stats().ik_failures, 2u);
+  // Uniform samples over the 1 m square around can1 land on both sides.
+  Rng rng(3);
+  int feasible = 0;
+  for (int i = 0; i < 40; ++i) feasible += refinement.sample(bp, rng) ? 1 : 0;
+  EXPECT_GT(feasible, 0);
+  EXPECT_LT(feasible, 40);
+  EXPECT_EQ(refinement.stats().samples, 43u);
+}
+
+TEST(PickPlaceOperators, UnknownActionsAndMissingSamplersAreErrors) {
+  const PickPlaceProblem problem = tableProblem(0.78, 0.05);
+  test::OperatorRig rig(problem);
+  EXPECT_THROW(PickPlaceRefinement(problem, {step("stack", {"left", "can1"})}, rig.initial(),
+                                   rig.resources()),
+               Error);
+  EXPECT_THROW(PickPlaceRefinement(
+                   problem, {step("grasp", {"middle", "can1", "gp_can1_middle", "bp_start"})},
+                   rig.initial(), rig.resources()),
+               Error);
+  PickPlaceResources none = rig.resources();
+  none.samplers.erase("putdown_pose_left");
+  try {
+    PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), none);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("putdown_pose_left"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace refinery
