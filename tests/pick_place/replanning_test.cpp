@@ -86,7 +86,7 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
 // reported; add 2u back when attached objects are padded too.
 INSTANTIATE_TEST_SUITE_P(Seeds, BlockedCan, ::testing::Values(1u, 3u, 4u));
 
-TEST(Validation, FindsACollisionThatWasNotPlannedAround) {
+TEST(PickPlaceValidation, FindsACollisionThatWasNotPlannedAround) {
   // The same run's trajectories, replayed in a world where can2 never moved and an extra
   // obstacle sits in the way, are not collision-free: the check can fail.
   const RunConfig config =
