@@ -80,10 +80,13 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
   }
 }
 
-// Seed 2 is left out: its solution carries can1 past post_right within 0.1 mm (planned
+// Seeds 2, 7, 8 and 10 (of 1-10) solve, but their final motion does not validate in fcl:
+// the carried can skims post_right or the table by under 0.1 mm on a transit (planned
 // with bullet and 4 mm padding, but padding covers robot links only, not attached
-// objects), and fcl finds a 7e-5 m penetration on the putdown's transit. Known bug,
-// reported; add 2u back when attached objects are padded too.
+// objects). Known bug, reported; run them with --gtest_also_run_disabled_tests, and move
+// them into Seeds once attached objects are padded too.
+INSTANTIATE_TEST_SUITE_P(DISABLED_CarriedObjectUnpadded, BlockedCan,
+                         ::testing::Values(2u, 7u, 8u, 10u));
 INSTANTIATE_TEST_SUITE_P(Seeds, BlockedCan, ::testing::Values(1u, 3u, 4u));
 
 TEST(PickPlaceValidation, FindsACollisionThatWasNotPlannedAround) {
