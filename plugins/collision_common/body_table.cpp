@@ -46,6 +46,7 @@ BodyTable::BodyTable(std::shared_ptr<const RobotModel> robot) : robot_(std::move
   if (robot_) {
     RobotState state(robot_);
     link_poses_ = state.linkPoses();
+    positions_ = state.positions();
     const auto& links = robot_->links();
     for (std::size_t i = 0; i < links.size(); ++i) {
       if (links[i].collision.empty()) continue;
@@ -110,8 +111,7 @@ std::size_t BodyTable::setObjectPose(const std::string& name, const Pose& pose) 
     throw Error("setObjectPose: pose of '" + name + "' is not finite");
   b.pose = pose;
   // An attached object stays attached, at its new place relative to the link.
-  if (b.attached_link >= 0)
-    b.link_T_object = link_poses_[static_cast<std::size_t>(b.attached_link)].inverse() * pose;
+  if (b.attached_link >= 0) b.link_T_object = linkPose(b.attached_link).inverse() * pose;
   return id;
 }
 
@@ -121,7 +121,10 @@ void BodyTable::setRobotState(const RobotState& state) {
     throw Error("setRobotState: the state is of robot '" + state.model().name() +
                 "', the world's robot is '" + robot_->name() + "'");
   const std::vector<Pose>& poses = state.linkPoses();
-  link_poses_ = poses;
+  // Only the values are kept (copying every link pose costs more than the rest of this in
+  // a tight loop); the poses of links without geometry are recomputed if attach needs one.
+  positions_ = state.positions();
+  link_poses_valid_ = false;
   for (std::size_t i = 0; i < link_body_count_; ++i)
     bodies_[i].pose = poses[static_cast<std::size_t>(bodies_[i].link)];
   for (std::size_t i = link_body_count_; i < bodies_.size(); ++i) {
@@ -142,7 +145,7 @@ std::size_t BodyTable::attach(const std::string& object, const std::string& link
     throw Error("attachObject: link_T_object of '" + object + "' is not finite");
   b.attached_link = link_index;
   b.link_T_object = link_T_object;
-  b.pose = link_poses_[static_cast<std::size_t>(link_index)] * link_T_object;
+  b.pose = linkPose(link_index) * link_T_object;
   rebuildChecked();
   return id;
 }
@@ -155,6 +158,14 @@ std::size_t BodyTable::detach(const std::string& object) {
   b.link_T_object = Pose::Identity();
   rebuildChecked();
   return id;
+}
+
+const Pose& BodyTable::linkPose(int link) {
+  if (!link_poses_valid_) {
+    robot_->forwardKinematics(positions_, link_poses_);
+    link_poses_valid_ = true;
+  }
+  return link_poses_[static_cast<std::size_t>(link)];
 }
 
 std::pair<std::string, std::string> BodyTable::orderedPair(const std::string& a,

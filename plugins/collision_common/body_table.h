@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "refinery/geometry.h"
 
 namespace refinery {
@@ -84,7 +86,12 @@ class BodyTable {
   std::shared_ptr<const RobotModel> robot_;
   std::vector<Body> bodies_;
   std::size_t link_body_count_ = 0;
-  std::vector<Pose> link_poses_;
+  /// World pose of any link (with or without geometry) in the last robot state.
+  const Pose& linkPose(int link);
+
+  std::vector<Pose> link_poses_;  // of every link, valid when link_poses_valid_
+  Eigen::VectorXd positions_;     // the last robot state's variable values
+  bool link_poses_valid_ = true;
   std::set<std::pair<std::string, std::string>> allowed_;     // by name, normalised
   std::set<std::pair<std::string, std::string>> disallowed_;  // overrides the robot's
   std::vector<std::uint8_t> checked_;

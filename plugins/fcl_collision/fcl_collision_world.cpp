@@ -79,6 +79,10 @@ std::shared_ptr<const FclCollisionWorld::Geometry> makeGeometry(
 FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
                                      const CollisionSettings& settings)
     : table_(std::move(robot)), settings_(settings) {
+  // update() refits the tree; its default then re-inserts 10 leaves per call to keep it
+  // balanced, which costs more than the whole query for a teleporting robot. The refitted
+  // tree stays correct, and FCL still rebuilds it top-down if it gets much too deep.
+  manager_.tree_incremental_balance_pass = 0;
   request_.num_max_contacts = 4;
   request_.enable_contact = true;  // the depth decides against penetration_tolerance
   for (std::size_t i = 0; i < table_.size(); ++i) {

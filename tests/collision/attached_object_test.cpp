@@ -40,6 +40,8 @@ TEST_P(AttachedObject, HeldCanCollidesWithTheTableAndFollowsTheGripper) {
   const Pose palm_T_can = state.linkPose(palm).inverse() * scene_state.pose("can1");
   world->attachObject("can1", link, palm_T_can);
   scene_state.attach("can1", link, palm_T_can);
+  // Attached after the robot moved (torso up, base placed): it stays where it stood.
+  EXPECT_TRUE(world->objectPose("can1").isApprox(scene_state.pose("can1"), 1e-9));
   CollisionReport report;
   world->inCollision(&report);
   EXPECT_TRUE(pairsWith(report, "can1").empty()) << report.contacts.size() << " contacts";
