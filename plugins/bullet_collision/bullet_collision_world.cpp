@@ -120,7 +120,7 @@ BulletCollisionWorld::BulletCollisionWorld(std::shared_ptr<const RobotModel> rob
   createWorld();
   for (std::size_t i = 0; i < table_.size(); ++i) {
     const Body& b = table_.body(i);
-    objects_.push_back(makeObject(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0,
+    objects_.push_back(makeObject(i, makeGeometry(b.shapes, b.isPadded() ? settings_.padding : 0.0,
                                                   settings_.hull_max_vertices)));
   }
 }
@@ -128,8 +128,11 @@ BulletCollisionWorld::BulletCollisionWorld(std::shared_ptr<const RobotModel> rob
 BulletCollisionWorld::BulletCollisionWorld(const BulletCollisionWorld& other, int)
     : CollisionWorld(), table_(other.table_), settings_(other.settings_) {
   createWorld();
-  for (std::size_t i = 0; i < table_.size(); ++i)
+  for (std::size_t i = 0; i < table_.size(); ++i) {
     objects_.push_back(makeObject(i, other.objects_[i].geometry));
+    objects_.back().unpadded = other.objects_[i].unpadded;
+    objects_.back().padded = other.objects_[i].padded;
+  }
 }
 
 BulletCollisionWorld::~BulletCollisionWorld() {
@@ -170,6 +173,24 @@ BulletCollisionWorld::BodyObject BulletCollisionWorld::makeObject(
   return o;
 }
 
+void BulletCollisionWorld::updatePadding(std::size_t id) {
+  if (settings_.padding <= 0.0) return;
+  const Body& b = table_.body(id);
+  BodyObject& o = objects_[id];
+  std::shared_ptr<const Geometry>& wanted = b.isPadded() ? o.padded : o.unpadded;
+  if (!wanted)
+    wanted =
+        makeGeometry(b.shapes, b.isPadded() ? settings_.padding : 0.0, settings_.hull_max_vertices);
+  if (wanted == o.geometry) return;
+  // A new object rather than setCollisionShape: the pair cache holds algorithms made for
+  // the old shape, and removing the object drops them with its proxy.
+  if (o.object) world_->removeCollisionObject(o.object.get());
+  BodyObject fresh = makeObject(id, wanted);
+  fresh.unpadded = std::move(o.unpadded);
+  fresh.padded = std::move(o.padded);
+  o = std::move(fresh);
+}
+
 void BulletCollisionWorld::syncPose(std::size_t id) {
   if (objects_[id].object) objects_[id].object->setWorldTransform(toBt(table_.body(id).pose));
 }
@@ -193,7 +214,8 @@ void BulletCollisionWorld::addObject(const std::string& name,
   auto geometry = makeGeometry(shapes, 0.0,
                                settings_.hull_max_vertices);  // before the table changes: may throw
   const std::size_t id = table_.addObject(name, shapes, pose);
-  objects_.push_back(makeObject(id, std::move(geometry)));
+  objects_.push_back(makeObject(id, geometry));
+  objects_.back().unpadded = std::move(geometry);
 }
 
 void BulletCollisionWorld::removeObject(const std::string& name) {
@@ -220,11 +242,15 @@ Pose BulletCollisionWorld::objectPose(const std::string& name) const {
 
 void BulletCollisionWorld::attachObject(const std::string& object, const std::string& link,
                                         const Pose& link_T_object) {
-  syncPose(table_.attach(object, link, link_T_object));
+  const std::size_t id = table_.attach(object, link, link_T_object);
+  updatePadding(id);
+  syncPose(id);
 }
 
 void BulletCollisionWorld::detachObject(const std::string& object) {
-  syncPose(table_.detach(object));
+  const std::size_t id = table_.detach(object);
+  updatePadding(id);
+  syncPose(id);
 }
 
 void BulletCollisionWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,

@@ -51,13 +51,18 @@ class BulletCollisionWorld final : public CollisionWorld {
     bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override;
   };
   struct BodyObject {
-    std::shared_ptr<const Geometry> geometry;
+    std::shared_ptr<const Geometry> geometry;  ///< in use (padded or not, see Body::isPadded)
+    /// Objects with padding > 0: each variant once built, so that attaching and detaching
+    /// again only swaps (shared with clones).
+    std::shared_ptr<const Geometry> unpadded, padded;
     std::unique_ptr<btCollisionObject> object;  // null for a body without shapes
   };
 
   BulletCollisionWorld(const BulletCollisionWorld& other, int /*clone tag*/);
   void createWorld();
   BodyObject makeObject(std::size_t id, std::shared_ptr<const Geometry> geometry);
+  /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
+  void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
   void reindexFrom(std::size_t id);
   static void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,

@@ -31,6 +31,9 @@ struct Body {
   int attached_link = -1;        ///< objects: the link it is attached to, or -1
   Pose link_T_object = Pose::Identity();
   bool isLink() const { return link >= 0; }
+  /// Whether the `padding` setting applies: robot links, and objects while attached (a
+  /// held object keeps the gripper's clearance; a placed one rests on its support).
+  bool isPadded() const { return isLink() || attached_link >= 0; }
 };
 
 class BodyTable {

@@ -2,7 +2,9 @@
 // The YAML settings both collision plugins accept, validated strictly (unknown key ->
 // ConfigError listing the valid keys, naming file:line and the key path).
 //
-//   padding: 0.0                 # metres added around every ROBOT LINK shape (>= 0)
+//   padding: 0.0                 # metres added around every ROBOT LINK shape and every
+//                                # object while ATTACHED to a link (>= 0); free objects
+//                                # are never padded
 //   penetration_tolerance: 1e-5  # contacts shallower than this (metres) do not count, so
 //                                # objects resting on a surface are not "in collision"
 //   mesh_as: convex_hull         # how meshes collide; "convex_hull" (both plugins) or

@@ -88,7 +88,7 @@ FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
   for (std::size_t i = 0; i < table_.size(); ++i) {
     const Body& b = table_.body(i);
     objects_.push_back(
-        makeObjects(i, makeGeometry(b.shapes, b.isLink() ? settings_.padding : 0.0, settings_)));
+        makeObjects(i, makeGeometry(b.shapes, b.isPadded() ? settings_.padding : 0.0, settings_)));
   }
 }
 
@@ -114,6 +114,21 @@ FclCollisionWorld::BodyObjects FclCollisionWorld::makeObjects(
   return out;
 }
 
+void FclCollisionWorld::updatePadding(std::size_t id) {
+  if (settings_.padding <= 0.0) return;
+  const Body& b = table_.body(id);
+  BodyObjects& o = objects_[id];
+  std::shared_ptr<const Geometry>& wanted = b.isPadded() ? o.padded : o.unpadded;
+  if (!wanted) wanted = makeGeometry(b.shapes, b.isPadded() ? settings_.padding : 0.0, settings_);
+  if (wanted == o.geometry) return;
+  // FCL objects cannot change their geometry: the body's objects are made anew.
+  for (auto& s : o.shapes) manager_.unregisterObject(s->object.get());
+  BodyObjects fresh = makeObjects(id, wanted);
+  fresh.unpadded = std::move(o.unpadded);
+  fresh.padded = std::move(o.padded);
+  o = std::move(fresh);
+}
+
 void FclCollisionWorld::syncPose(std::size_t id) {
   const Pose& pose = table_.body(id).pose;
   for (auto& s : objects_[id].shapes) {
@@ -136,7 +151,8 @@ void FclCollisionWorld::addObject(const std::string& name, const std::vector<Pla
   validateShapes(name, shapes);
   auto geometry = makeGeometry(shapes, 0.0, settings_);  // may throw: table unchanged
   const std::size_t id = table_.addObject(name, shapes, pose);
-  objects_.push_back(makeObjects(id, std::move(geometry)));
+  objects_.push_back(makeObjects(id, geometry));
+  objects_.back().unpadded = std::move(geometry);
 }
 
 void FclCollisionWorld::removeObject(const std::string& name) {
@@ -165,11 +181,15 @@ Pose FclCollisionWorld::objectPose(const std::string& name) const {
 
 void FclCollisionWorld::attachObject(const std::string& object, const std::string& link,
                                      const Pose& link_T_object) {
-  syncPose(table_.attach(object, link, link_T_object));
+  const std::size_t id = table_.attach(object, link, link_T_object);
+  updatePadding(id);
+  syncPose(id);
 }
 
 void FclCollisionWorld::detachObject(const std::string& object) {
-  syncPose(table_.detach(object));
+  const std::size_t id = table_.detach(object);
+  updatePadding(id);
+  syncPose(id);
 }
 
 void FclCollisionWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,
@@ -264,8 +284,11 @@ std::unique_ptr<CollisionWorld> FclCollisionWorld::clone() const {
   auto copy = std::unique_ptr<FclCollisionWorld>(new FclCollisionWorld(nullptr, settings_));
   copy->table_ = table_;
   copy->objects_.clear();
-  for (std::size_t i = 0; i < table_.size(); ++i)
+  for (std::size_t i = 0; i < table_.size(); ++i) {
     copy->objects_.push_back(copy->makeObjects(i, objects_[i].geometry));
+    copy->objects_.back().unpadded = objects_[i].unpadded;
+    copy->objects_.back().padded = objects_[i].padded;
+  }
   return copy;
 }
 

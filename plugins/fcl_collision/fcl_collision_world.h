@@ -56,11 +56,16 @@ class FclCollisionWorld final : public CollisionWorld {
     std::size_t body = 0;
   };
   struct BodyObjects {
-    std::shared_ptr<const Geometry> geometry;
+    std::shared_ptr<const Geometry> geometry;  ///< in use (padded or not, see Body::isPadded)
+    /// Objects with padding > 0: each variant once built, so that attaching and detaching
+    /// again only swaps (shared with clones).
+    std::shared_ptr<const Geometry> unpadded, padded;
     std::vector<std::unique_ptr<ShapeObject>> shapes;
   };
 
   BodyObjects makeObjects(std::size_t id, std::shared_ptr<const Geometry> geometry);
+  /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
+  void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
   static bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data);
   bool onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2);

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "plugin_worlds.h"
 #include "refinery/error.h"
@@ -59,7 +62,7 @@ TEST(CollisionSettingsFcl, MeshSurfacesCannotBePadded) {
   EXPECT_NE(errorOf("bullet", "mesh_as: mesh\n").find("unknown value 'mesh'"), std::string::npos);
 }
 
-TEST_P(CollisionSettings, PaddingGrowsRobotLinksOnly) {
+TEST_P(CollisionSettings, PaddingGrowsRobotLinksNotFreeObjects) {
   auto robot = testing::loadConformanceArm(false);
   RobotState state(robot);
   for (const double padding : {0.0, 0.03}) {
@@ -75,6 +78,52 @@ TEST_P(CollisionSettings, PaddingGrowsRobotLinksOnly) {
     EXPECT_FALSE(report.involves("a"));
     if (padding > 0.0) {
       EXPECT_TRUE(report.involves("forearm"));
+    }
+  }
+}
+
+using PairList = std::vector<std::pair<std::string, std::string>>;
+
+// A can held by the hand, 2 cm (padding / 2) from a post, a table under it and a second
+// can on the table: with padding 0.04 the held can collides with all three; once detached
+// it is no longer padded and rests on the table between its neighbours.
+TEST_P(CollisionSettings, PaddingGrowsObjectsOnlyWhileAttached) {
+  auto robot = testing::loadConformanceArm(false);
+  RobotState state(robot);  // zero: the hand (a 0.05 sphere) at (1.1, 0, 0.25)
+  const double padding = 0.04;
+  const PairList held = {{"can", "can2"}, {"can", "post"}, {"can", "table"}};
+  for (const double p : {0.0, padding}) {
+    auto w = test::makePluginWorld(GetParam(), robot, "{padding: " + std::to_string(p) + "}");
+    w->setRobotState(state);
+    // The can (radius 0.03, 0.1 tall) at (1.3, 0, 0.25); its table top at z = 0.2.
+    w->addObject("can", single(Shape::cylinder(0.03, 0.1)), at(1.3, 0, 0.25));
+    w->addObject("table", single(Shape::box(0.08, 0.3, 0.1)), at(1.3, 0, 0.15));
+    w->addObject("post", single(Shape::box(0.1, 0.1, 1.0)), at(1.33 + padding / 2 + 0.05, 0, 0.5));
+    w->addObject("can2", single(Shape::cylinder(0.03, 0.1)),
+                 at(1.3, -(0.03 + padding / 2 + 0.03), 0.25));
+    ASSERT_FALSE(w->inCollision()) << "padding " << p << ": free objects are not padded";
+
+    w->attachObject("can", "hand", at(0.2, 0, 0));
+    CollisionReport report;
+    w->inCollision(&report);
+    EXPECT_EQ(testing::pairsOf(report), p > 0.0 ? held : PairList{}) << "padding " << p;
+    EXPECT_NEAR(w->distance("can", "post"), p > 0.0 ? -padding / 2 : padding / 2, 0.003);
+    // A clone of the world holding the can pads it too.
+    EXPECT_EQ(w->clone()->inCollision(), p > 0.0) << "padding " << p;
+
+    w->detachObject("can");
+    w->inCollision(&report);
+    EXPECT_EQ(testing::pairsOf(report), PairList{}) << "padding " << p << ", detached";
+    EXPECT_NEAR(w->distance("can", "post"), padding / 2, 0.003);
+    auto detached = w->clone();
+    EXPECT_FALSE(detached->inCollision()) << "padding " << p << ", detached clone";
+
+    // Held again (in the world and in the detached clone), and moved by the arm.
+    for (CollisionWorld* world : {w.get(), detached.get()}) {
+      world->attachObject("can", "hand", at(0.2, 0, 0));
+      EXPECT_EQ(world->inCollision(), p > 0.0) << "padding " << p << ", attached again";
+      world->detachObject("can");
+      EXPECT_FALSE(world->inCollision()) << "padding " << p << ", detached again";
     }
   }
 }
