@@ -31,6 +31,9 @@ class FfPlanner final : public TaskPlanner {
 ///   ehc_plateau_limit: n         EHC fails after n expansions on one plateau; 0 = never
 ///                                (default 1000)
 ///   lazy: true|false             best-first search with lazy evaluation (default false)
+///   ehc_relaxation: layered|add  EHC's relaxed plans: FF's layered graph or h_add best
+///                                supporters (default layered)
+///   fallback_relaxation: layered|add  the same for the best-first search (default add)
 class FfPlannerFactory final : public TaskPlannerFactory {
  public:
   std::string description() const override {
@@ -48,6 +51,12 @@ class FfPlannerFactory final : public TaskPlannerFactory {
     options.ehc_plateau_limit = static_cast<std::size_t>(reader.getInt(
         "ehc_plateau_limit", static_cast<long long>(options.ehc_plateau_limit), 0, 1000000000));
     options.lazy = reader.get<bool>("lazy", options.lazy);
+    options.add_supporters =
+        reader.getChoice("ehc_relaxation", "layered", {"layered", "add"}) == "add";
+    options.fallback_heuristic =
+        reader.getChoice("fallback_relaxation", "add", {"layered", "add"}) == "add"
+            ? pddl::FfOptions::Relaxation::Add
+            : pddl::FfOptions::Relaxation::Layered;
     reader.finish();
     if (!options.ehc && !options.fallback)
       reader.fail("ehc and fallback cannot both be false (there would be no search)");

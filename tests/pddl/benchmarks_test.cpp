@@ -32,11 +32,10 @@ const std::vector<std::string>& domains() {
 /// them within 10 s).
 const std::set<std::string>& slow() {
   static const std::set<std::string> names{
-      "depots/p06",    "floortile/p01", "floortile/p02", "floortile/p03", "floortile/p04",
-      "floortile/p05", "floortile/p06", "floortile/p07", "floortile/p08", "mprime/p04",
-      "visitall/p02",  "visitall/p03",  "visitall/p04",  "visitall/p05",  "visitall/p06",
-      "visitall/p07",  "visitall/p08",  "snake/p01",     "snake/p02",     "snake/p03",
-      "snake/p04",     "snake/p05",     "snake/p06"};
+      "floortile/p03", "floortile/p04", "floortile/p05", "floortile/p06", "floortile/p07",
+      "floortile/p08", "visitall/p02",  "visitall/p03",  "visitall/p04",  "visitall/p05",
+      "visitall/p06",  "visitall/p07",  "visitall/p08",  "snake/p01",     "snake/p02",
+      "snake/p03",     "snake/p04",     "snake/p05",     "snake/p06"};
   return names;
 }
 

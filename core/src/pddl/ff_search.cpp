@@ -15,6 +15,7 @@ namespace refinery::pddl {
 namespace {
 
 constexpr int kInfinity = std::numeric_limits<int>::max();
+constexpr long kLongInfinity = std::numeric_limits<long>::max();
 
 /// The delete relaxation: one relaxed action per operator (its unconditional adds) and
 /// one per conditional effect (precondition plus effect condition; negative literals are
@@ -41,11 +42,79 @@ class RelaxedPlanGraph {
     }
     level_.assign(n, kInfinity);
     marked_.assign(n, 0);
+    cost_.assign(n, 0);
+    supporter_.assign(n, 0);
+    is_goal_.assign(n, 0);
+    for (AtomId g : task.goal.positive) is_goal_[g] = 1;
+    pre_sum_.resize(actions_.size());
     true_stamp_.assign(n, 0);
     true_layer_.assign(n, 0);
     counter_.resize(actions_.size());
     action_level_.resize(actions_.size());
     op_used_.assign(task.operators.size(), 0);
+  }
+
+  /// h_FF with h_add best supporters (as in Fast Downward's FF heuristic): the relaxed
+  /// plan is the union of best supporters back from the goals; helpful actions are its
+  /// actions that are applicable in `state`.
+  int evaluateAdd(const State& state, std::vector<std::size_t>* helpful) {
+    using Entry = std::pair<long, AtomId>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+    std::fill(cost_.begin(), cost_.end(), kLongInfinity);
+    for (std::size_t r = 0; r < actions_.size(); ++r) {
+      counter_[r] = static_cast<int>(actions_[r].pre.size());
+      pre_sum_[r] = 0;
+    }
+    for (AtomId a = 0; a < task_.atoms.size(); ++a)
+      if (testBit(state, a)) {
+        cost_[a] = 0;
+        heap.emplace(0, a);
+      }
+    auto fire = [&](std::size_t r) {
+      const long c = pre_sum_[r] + 1;
+      for (AtomId a : actions_[r].add)
+        if (c < cost_[a]) {
+          cost_[a] = c;
+          supporter_[a] = r;
+          heap.emplace(c, a);
+        }
+    };
+    for (std::size_t r : no_pre_) fire(r);
+    std::size_t goals_open = task_.goal.positive.size();
+    ++stamp_;
+    while (!heap.empty() && goals_open > 0) {
+      const auto [c, a] = heap.top();
+      heap.pop();
+      if (c > cost_[a] || marked_[a] == stamp_) continue;
+      marked_[a] = stamp_;  // popped: final
+      if (is_goal_[a]) --goals_open;
+      for (std::size_t r : pre_of_[a]) {
+        pre_sum_[r] = std::min(pre_sum_[r] + c, kLongInfinity / 2);
+        if (--counter_[r] == 0) fire(r);
+      }
+    }
+    if (goals_open > 0) return kInfinity;
+    ++stamp_;
+    used_ops_.clear();
+    if (helpful != nullptr) helpful->clear();
+    stack_.clear();
+    for (AtomId g : task_.goal.positive) stack_.push_back(g);
+    while (!stack_.empty()) {
+      const AtomId g = stack_.back();
+      stack_.pop_back();
+      if (cost_[g] == 0 || marked_[g] == stamp_) continue;
+      marked_[g] = stamp_;
+      const std::size_t r = supporter_[g];
+      if (op_used_[actions_[r].op] != stamp_) {
+        op_used_[actions_[r].op] = stamp_;
+        used_ops_.push_back(actions_[r].op);
+        if (helpful != nullptr && pre_sum_[r] == 0) helpful->push_back(actions_[r].op);
+      }
+      for (AtomId p : actions_[r].pre) stack_.push_back(p);
+    }
+    int h = 0;
+    for (std::size_t o : used_ops_) h += task_.operators[o].goal_operator ? 0 : 1;
+    return h;
   }
 
   /// h_FF of `state` (kInfinity when the goal is relaxed-unreachable). Fills `helpful`
@@ -109,10 +178,7 @@ class RelaxedPlanGraph {
     actions_.push_back(RelaxedAction{op, std::move(pre), std::move(add)});
   }
 
-  bool isGoal(AtomId a) const {
-    return std::find(task_.goal.positive.begin(), task_.goal.positive.end(), a) !=
-           task_.goal.positive.end();
-  }
+  bool isGoal(AtomId a) const { return is_goal_[a] != 0; }
 
   int extract(std::vector<std::size_t>* helpful) {
     int max_level = 0;
@@ -191,6 +257,11 @@ class RelaxedPlanGraph {
   std::vector<int> counter_;
   std::vector<int> action_level_;
   std::vector<unsigned> marked_;
+  std::vector<long> cost_;
+  std::vector<std::size_t> supporter_;
+  std::vector<char> is_goal_;
+  std::vector<long> pre_sum_;
+  std::vector<AtomId> stack_;
   std::vector<unsigned> true_stamp_;
   std::vector<int> true_layer_;
   std::vector<unsigned> op_used_;
@@ -299,17 +370,22 @@ class FfSearch {
         return;
       }
     }
+    fallback_ = true;
+    const int h_fallback = options_.ehc ? evaluate(registry_.get(start), nullptr) : h0;
+    if (h_fallback == kInfinity) return unsolvable("the goal is unreachable even ignoring deletes");
     if (options_.lazy) {
-      lazyGreedyBestFirst(start, h0);
+      lazyGreedyBestFirst(start, h_fallback);
     } else {
-      greedyBestFirst(start, h0);
+      greedyBestFirst(start, h_fallback);
     }
   }
 
  private:
   int evaluate(const State& s, std::vector<std::size_t>* helpful) {
     ++result_.stats.evaluated;
-    int h = rpg_.evaluate(s, helpful);
+    const bool add = fallback_ ? options_.fallback_heuristic == FfOptions::Relaxation::Add
+                               : options_.add_supporters;
+    int h = add ? rpg_.evaluateAdd(s, helpful) : rpg_.evaluate(s, helpful);
     // Negative goals are invisible to the relaxation; a non-goal state is never 0.
     if (h == 0 && !holds(task_.goal, s)) h = 1;
     return h;
@@ -552,6 +628,7 @@ class FfSearch {
   std::vector<std::vector<std::size_t>> by_atom_;
   std::vector<std::size_t> no_pre_;
   std::uint64_t ticks_ = 0;
+  bool fallback_ = false;  ///< in the best-first search (which may use another heuristic)
 };
 
 double secondsSince(std::chrono::steady_clock::time_point start) {

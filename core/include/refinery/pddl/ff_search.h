@@ -25,6 +25,13 @@ struct FfOptions {
   std::size_t ehc_plateau_limit = 1000;
   /// Best-first search evaluates states when they are expanded rather than generated.
   bool lazy = false;
+  /// EHC's relaxed plans from h_add best supporters instead of FF's layered graph.
+  bool add_supporters = false;
+  /// The relaxed plans of the best-first fallback: FF's layered graph or h_add best
+  /// supporters (the default: it solves e.g. depots p05/p06, where the layered graph's
+  /// plateaus are too wide).
+  enum class Relaxation { Layered, Add };
+  Relaxation fallback_heuristic = Relaxation::Add;
 };
 
 /// Grounds `task` and searches. Unsolvable when the relaxed goal is unreachable or the
