@@ -29,7 +29,7 @@ class FfPlanner final : public TaskPlanner {
 ///   helpful_actions: true|false  EHC considers helpful actions only (default true)
 ///   fallback: true|false         greedy best-first search when EHC fails (default true)
 ///   ehc_plateau_limit: n         EHC fails after n expansions on one plateau; 0 = never
-///                                (default 1000)
+///                                (default 20000)
 ///   lazy: true|false             best-first search with lazy evaluation (default false)
 ///   ehc_relaxation: layered|add  EHC's relaxed plans: FF's layered graph or h_add best
 ///                                supporters (default layered)

@@ -33,9 +33,9 @@ const std::vector<std::string>& domains() {
 const std::set<std::string>& slow() {
   static const std::set<std::string> names{
       "floortile/p03", "floortile/p04", "floortile/p05", "floortile/p06", "floortile/p07",
-      "floortile/p08", "visitall/p02",  "visitall/p03",  "visitall/p04",  "visitall/p05",
-      "visitall/p06",  "visitall/p07",  "visitall/p08",  "snake/p01",     "snake/p02",
-      "snake/p03",     "snake/p04",     "snake/p05",     "snake/p06"};
+      "floortile/p08", "visitall/p03",  "visitall/p04",  "visitall/p05",  "visitall/p06",
+      "visitall/p07",  "visitall/p08",  "snake/p01",     "snake/p02",     "snake/p03",
+      "snake/p04",     "snake/p05",     "snake/p06"};
   return names;
 }
 

@@ -22,7 +22,7 @@ struct FfOptions {
   bool fallback = true;
   /// EHC gives up (and the fallback starts) when one breadth-first search for a better
   /// state expands more than this many states; 0 = no limit (FF's original behaviour).
-  std::size_t ehc_plateau_limit = 1000;
+  std::size_t ehc_plateau_limit = 20000;
   /// Best-first search evaluates states when they are expanded rather than generated.
   bool lazy = false;
   /// EHC's relaxed plans from h_add best supporters instead of FF's layered graph.
