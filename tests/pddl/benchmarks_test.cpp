@@ -9,6 +9,7 @@
 
 #include "../support/test_support.h"
 #include "refinery/pddl/ff_search.h"
+#include "refinery/pddl/grounding.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
 
@@ -49,6 +50,27 @@ std::vector<Benchmark> benchmarks() {
   return out;
 }
 
+/// A second simulation, on the grounded task: every step must match an applicable ground
+/// operator and the last state must satisfy the ground goal. Empty when it does.
+std::string simulateGround(const GroundTask& g, const std::vector<PlanStep>& plan) {
+  State state = initialState(g);
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const GroundOperator* match = nullptr;
+    for (const auto& op : g.operators)
+      if (!op.goal_operator && op.name == plan[i].action && op.args == plan[i].arguments &&
+          holds(op.precondition, state)) {
+        match = &op;
+        break;
+      }
+    if (match == nullptr) return "step " + std::to_string(i) + " has no applicable ground operator";
+    state = pddl::apply(*match, state);
+  }
+  // A disjunctive goal is met when one of its goal operators is applicable.
+  for (const auto& op : g.operators)
+    if (op.goal_operator && holds(op.precondition, state)) return {};
+  return holds(g.goal, state) ? std::string() : "the ground goal does not hold";
+}
+
 class IpcBenchmark : public ::testing::TestWithParam<Benchmark> {};
 
 TEST_P(IpcBenchmark, SolvedAndValid) {
@@ -61,6 +83,7 @@ TEST_P(IpcBenchmark, SolvedAndValid) {
   EXPECT_TRUE(check.valid) << check.message;
   EXPECT_DOUBLE_EQ(check.cost, result.cost);
   EXPECT_GT(result.stats.evaluated, 0u);
+  EXPECT_EQ(simulateGround(ground(task), result.plan), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Ipc, IpcBenchmark, ::testing::ValuesIn(benchmarks()),
