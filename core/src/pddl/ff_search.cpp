@@ -50,6 +50,9 @@ class RelaxedPlanGraph {
     true_stamp_.assign(n, 0);
     true_layer_.assign(n, 0);
     counter_.resize(actions_.size());
+    pre_count_.resize(actions_.size());
+    for (std::size_t r = 0; r < actions_.size(); ++r)
+      pre_count_[r] = static_cast<int>(actions_[r].pre.size());
     action_level_.resize(actions_.size());
     op_used_.assign(task.operators.size(), 0);
   }
@@ -61,10 +64,8 @@ class RelaxedPlanGraph {
     using Entry = std::pair<long, AtomId>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     std::fill(cost_.begin(), cost_.end(), kLongInfinity);
-    for (std::size_t r = 0; r < actions_.size(); ++r) {
-      counter_[r] = static_cast<int>(actions_[r].pre.size());
-      pre_sum_[r] = 0;
-    }
+    std::copy(pre_count_.begin(), pre_count_.end(), counter_.begin());
+    std::fill(pre_sum_.begin(), pre_sum_.end(), 0);
     for (AtomId a = 0; a < task_.atoms.size(); ++a)
       if (testBit(state, a)) {
         cost_[a] = 0;
@@ -121,16 +122,19 @@ class RelaxedPlanGraph {
   /// with the operators applicable in `state` that achieve a layer-1 subgoal.
   int evaluate(const State& state, std::vector<std::size_t>* helpful) {
     std::fill(level_.begin(), level_.end(), kInfinity);
-    for (std::size_t a = 0; a < actions_.size(); ++a) {
-      counter_[a] = static_cast<int>(actions_[a].pre.size());
-      action_level_[a] = kInfinity;
-    }
+    std::copy(pre_count_.begin(), pre_count_.end(), counter_.begin());
+    std::fill(action_level_.begin(), action_level_.end(), kInfinity);
+    layer0_.clear();
     frontier_.clear();
-    for (AtomId a = 0; a < task_.atoms.size(); ++a)
-      if (testBit(state, a)) {
+    for (std::size_t w = 0; w < state.size(); ++w) {
+      std::uint64_t bits = state[w];
+      while (bits != 0) {
+        const auto a = static_cast<AtomId>(w * 64 + static_cast<unsigned>(__builtin_ctzll(bits)));
+        bits &= bits - 1;
         level_[a] = 0;
         frontier_.push_back(a);
       }
+    }
     std::size_t goals_open = 0;
     for (AtomId g : task_.goal.positive)
       if (level_[g] == kInfinity) ++goals_open;
@@ -140,6 +144,7 @@ class RelaxedPlanGraph {
       next_.clear();
       auto fire = [&](std::size_t r) {
         action_level_[r] = layer;
+        if (layer == 0) layer0_.push_back(r);
         for (AtomId a : actions_[r].add)
           if (level_[a] == kInfinity) {
             level_[a] = layer + 1;
@@ -232,8 +237,7 @@ class RelaxedPlanGraph {
       if (layers_.size() > 1) {
         ++stamp_;
         for (AtomId g : layers_[1]) marked_[g] = stamp_;
-        for (std::size_t r = 0; r < actions_.size(); ++r) {
-          if (action_level_[r] != 0) continue;
+        for (std::size_t r : layer0_) {
           const bool useful = std::any_of(actions_[r].add.begin(), actions_[r].add.end(),
                                           [&](AtomId a) { return marked_[a] == stamp_; });
           if (useful && op_used_[actions_[r].op] != stamp_) {
@@ -255,6 +259,8 @@ class RelaxedPlanGraph {
   std::vector<std::size_t> no_pre_;
   std::vector<int> level_;
   std::vector<int> counter_;
+  std::vector<int> pre_count_;
+  std::vector<std::size_t> layer0_;  ///< relaxed actions applicable in the evaluated state
   std::vector<int> action_level_;
   std::vector<unsigned> marked_;
   std::vector<long> cost_;
