@@ -371,13 +371,15 @@ class FfSearch {
       if (enforcedHillClimbing(start, h0)) return;
       if (result_.status == TaskPlanStatus::Timeout) return;
       if (!options_.fallback) {
-        result_.status = TaskPlanStatus::Unsolvable;
+        // EHC is incomplete: its failure proves nothing, so this is not "unsolvable".
+        result_.status = TaskPlanStatus::Error;
         result_.message = "enforced hill-climbing failed and the fallback is off";
         return;
       }
     }
     fallback_ = true;
-    const int h_fallback = options_.ehc ? evaluate(registry_.get(start), nullptr) : h0;
+    // The fallback may use another relaxation than EHC: evaluate the start again.
+    const int h_fallback = evaluate(registry_.get(start), nullptr);
     if (h_fallback == kInfinity) return unsolvable("the goal is unreachable even ignoring deletes");
     if (options_.lazy) {
       lazyGreedyBestFirst(start, h_fallback);

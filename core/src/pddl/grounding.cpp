@@ -143,6 +143,10 @@ class Grounder {
     for (const auto& a : d.actions) markFluent(a.effect);
     tuples_.assign(preds_.size(), {});
     tuple_count_.assign(preds_.size(), 0);
+    by_arg_.resize(preds_.size());
+    for (std::size_t p = 0; p < preds_.size(); ++p)
+      by_arg_[p].assign(preds_[p]->parameters.size(),
+                        std::vector<std::vector<std::uint32_t>>(object_names_.size()));
     for (const auto& fact : task_.problem().init) {
       Key key{pred_id_.at(fact.predicate)};
       for (const auto& arg : fact.args) key.push_back(object_id_.at(arg));
@@ -289,7 +293,9 @@ class Grounder {
     if (!reached_.insert(key).second) return false;
     auto& flat = tuples_[key[0]];
     flat.insert(flat.end(), key.begin() + 1, key.end());
-    ++tuple_count_[key[0]];
+    const auto index = static_cast<std::uint32_t>(tuple_count_[key[0]]++);
+    auto& by_arg = by_arg_[key[0]];
+    for (std::size_t j = 0; j + 1 < key.size(); ++j) by_arg[j][key[j + 1]].push_back(index);
     return true;
   }
 
@@ -415,8 +421,19 @@ class Grounder {
       if (tuple_count_[pred] > 0) join(schema_index, b, k + 1);
       return;
     }
+    // With an argument already fixed (a constant or a bound variable), only the tuples
+    // with that value there are candidates.
+    const std::vector<std::uint32_t>* candidates = nullptr;
+    for (std::size_t j = 0; j < arity && candidates == nullptr; ++j) {
+      const int t = atom.terms[j];
+      const int value = t >= 0 ? t : b[-t - 1];
+      if (value >= 0) candidates = &by_arg_[pred][j][value];
+    }
     std::vector<int> newly;
-    for (std::size_t i = 0; i < tuple_count_[pred]; ++i) {
+    // Index loops: the lists grow while this join runs (atoms reached meanwhile).
+    for (std::size_t c = 0; c < (candidates != nullptr ? candidates->size() : tuple_count_[pred]);
+         ++c) {
+      const std::size_t i = candidates != nullptr ? (*candidates)[c] : c;
       bool match = true;
       newly.clear();
       for (std::size_t j = 0; j < arity && match; ++j) {
@@ -765,6 +782,8 @@ class Grounder {
   std::unordered_set<Key, KeyHash> reached_;
   std::vector<std::vector<int>> tuples_;
   std::vector<std::size_t> tuple_count_;
+  /// [predicate][argument position][object]: indices of the reached tuples with that value.
+  std::vector<std::vector<std::vector<std::vector<std::uint32_t>>>> by_arg_;
   std::unordered_set<Key, KeyHash> recorded_set_;
   std::vector<Key> recorded_;
   std::unordered_map<Key, AtomId, KeyHash> atom_id_;

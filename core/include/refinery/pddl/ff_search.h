@@ -18,7 +18,8 @@ struct FfOptions {
   bool ehc = true;
   /// Restrict EHC to helpful actions (FF's pruning; the fallback always uses all).
   bool helpful_actions = true;
-  /// When EHC fails, run the complete greedy best-first search.
+  /// When EHC fails, run the complete greedy best-first search. Without it an EHC
+  /// failure is status Error (EHC is incomplete, so its failure proves nothing).
   bool fallback = true;
   /// EHC gives up (and the fallback starts) when one breadth-first search for a better
   /// state expands more than this many states; 0 = no limit (FF's original behaviour).
