@@ -1,0 +1,12 @@
+# The collision plugins: the SDK conformance suite on both, their settings, attached
+# objects in a scene, and Bullet/FCL agreement on pr2_lite (and the real PR2).
+set(refinery_collision_plugins bullet_collision fcl_collision)
+foreach(t IN ITEMS collision_conformance_test collision_agreement_test attached_object_test
+                   collision_settings_test collision_threads_test)
+  string(REPLACE "_test" "" stem "${t}")
+  refinery_add_test(${t} SOURCES ${stem}_test.cpp LINK_LIBRARIES refinery::sdk Threads::Threads)
+  add_dependencies(${t} ${refinery_collision_plugins})
+endforeach()
+
+refinery_add_test(convex_hull_test SOURCES convex_hull_test.cpp
+  LINK_LIBRARIES refinery_collision_common refinery::bullet)

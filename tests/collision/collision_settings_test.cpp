@@ -1,0 +1,123 @@
+// The collision plugins' YAML settings: strict keys with located messages, and what
+// padding and penetration_tolerance do (identically in both plugins).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "plugin_worlds.h"
+#include "refinery/error.h"
+#include "refinery/robot_state.h"
+#include "refinery/sdk/testing/collision_test_helpers.h"
+
+namespace refinery {
+namespace {
+
+using testing::at;
+using testing::single;
+
+class CollisionSettings : public ::testing::TestWithParam<std::string> {};
+
+std::string errorOf(const std::string& plugin, const std::string& yaml) {
+  PluginLoader loader;
+  PluginContext context;
+  context.config_file = "run.yaml";
+  context.key_path = "plugins.collision_world";
+  YAML::Node config = YAML::Load("plugin: " + plugin + "\n" + yaml);
+  try {
+    loader.create<CollisionWorld>(plugin, config, context);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST_P(CollisionSettings, UnknownKeysAndBadValuesAreLocatedConfigErrors) {
+  std::string m = errorOf(GetParam(), "paddding: 0.01\n");
+  EXPECT_NE(m.find("run.yaml:2:1"), std::string::npos) << m;
+  EXPECT_NE(m.find("plugins.collision_world"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown key 'paddding'"), std::string::npos) << m;
+  EXPECT_NE(m.find("hull_max_vertices, mesh_as, padding, penetration_tolerance, plugin"),
+            std::string::npos)
+      << m;
+  m = errorOf(GetParam(), "padding: -0.01\n");
+  EXPECT_NE(m.find("run.yaml:2:10"), std::string::npos) << m;
+  EXPECT_NE(m.find(">= 0"), std::string::npos) << m;
+  m = errorOf(GetParam(), "penetration_tolerance: abc\n");
+  EXPECT_NE(m.find("expected a number"), std::string::npos) << m;
+  m = errorOf(GetParam(), "hull_max_vertices: 4\n");
+  EXPECT_NE(m.find("at least 8"), std::string::npos) << m;
+  m = errorOf(GetParam(), "mesh_as: voxels\n");
+  EXPECT_NE(m.find("unknown value 'voxels'"), std::string::npos) << m;
+  EXPECT_NE(m.find("convex_hull"), std::string::npos) << m;
+}
+
+TEST(CollisionSettingsFcl, MeshSurfacesCannotBePadded) {
+  const std::string m = errorOf("fcl", "mesh_as: mesh\npadding: 0.01\n");
+  EXPECT_NE(m.find("padding needs mesh_as: convex_hull"), std::string::npos) << m;
+  EXPECT_EQ(errorOf("fcl", "mesh_as: mesh\n"), "no error");
+  // Bullet has convex hulls only.
+  EXPECT_NE(errorOf("bullet", "mesh_as: mesh\n").find("unknown value 'mesh'"), std::string::npos);
+}
+
+TEST_P(CollisionSettings, PaddingGrowsRobotLinksOnly) {
+  auto robot = testing::loadConformanceArm(false);
+  RobotState state(robot);
+  for (const double padding : {0.0, 0.03}) {
+    auto w = test::makePluginWorld(GetParam(), robot, "{padding: " + std::to_string(padding) + "}");
+    w->setRobotState(state);
+    // 2 cm beside the forearm (which is 0.08 wide along y, centred on y = 0).
+    w->addObject("post", single(Shape::box(0.1, 0.1, 1.0)), at(0.85, 0.04 + 0.02 + 0.05, 0.5));
+    // Two objects 2 cm apart are not padded.
+    w->addObject("a", single(Shape::box(0.1, 0.1, 0.1)), at(5, 0, 0));
+    w->addObject("b", single(Shape::box(0.1, 0.1, 0.1)), at(5.12, 0, 0));
+    CollisionReport report;
+    EXPECT_EQ(w->inCollision(&report), padding > 0.02) << "padding " << padding;
+    EXPECT_FALSE(report.involves("a"));
+    if (padding > 0.0) {
+      EXPECT_TRUE(report.involves("forearm"));
+    }
+  }
+}
+
+TEST_P(CollisionSettings, PenetrationToleranceIgnoresShallowContacts) {
+  for (const double tolerance : {1e-5, 0.01}) {
+    auto w = test::makePluginWorld(GetParam(), nullptr,
+                                   "{penetration_tolerance: " + std::to_string(tolerance) + "}");
+    w->addObject("a", single(Shape::box(1, 1, 1)), at(0, 0, 0));
+    w->addObject("b", single(Shape::box(1, 1, 1)), at(0.995, 0, 0));  // 5 mm deep
+    EXPECT_EQ(w->inCollision(), tolerance < 0.005) << "tolerance " << tolerance;
+    // Resting exactly on top: touching, never a collision.
+    w->setObjectPose("b", at(0, 0, 1.0));
+    w->addObject("can", single(Shape::cylinder(0.05, 0.25)), at(2, 0, 0.5 + 0.125));
+    w->addObject("block", single(Shape::box(1, 1, 1)), at(2, 0, 0));
+    EXPECT_FALSE(w->inCollision()) << "tolerance " << tolerance;
+  }
+}
+
+TEST_P(CollisionSettings, SimplifiedHullsStillCollide) {
+  // An octahedron-like mesh sphere of radius 0.1 made of many vertices.
+  auto mesh = std::make_shared<TriangleMesh>();
+  const int n = 16;
+  mesh->vertices.emplace_back(0, 0, 0.1);
+  for (int i = 1; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      mesh->vertices.emplace_back(0.1 * std::sin(M_PI * i / n) * std::cos(2 * M_PI * j / n),
+                                  0.1 * std::sin(M_PI * i / n) * std::sin(2 * M_PI * j / n),
+                                  0.1 * std::cos(M_PI * i / n));
+  mesh->vertices.emplace_back(0, 0, -0.1);
+  mesh->triangles.emplace_back(0, 1, 2);
+  for (const char* yaml : {"{}", "{hull_max_vertices: 24}"}) {
+    auto w = test::makePluginWorld(GetParam(), nullptr, yaml);
+    w->addObject("ball", single(Shape::fromMesh(mesh)), at(0, 0, 0));
+    w->addObject("probe", single(Shape::box(0.1, 0.1, 0.1)), at(0.05 + 0.08, 0, 0));  // 2 cm deep
+    EXPECT_TRUE(w->inCollision()) << yaml;
+    w->setObjectPose("probe", at(0.05 + 0.105, 0, 0));  // 5 mm away
+    EXPECT_FALSE(w->inCollision()) << yaml;
+    EXPECT_NEAR(w->distance("ball", "probe"), 0.005, 0.01) << yaml;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Plugins, CollisionSettings, ::testing::Values("bullet", "fcl"));
+
+}  // namespace
+}  // namespace refinery
