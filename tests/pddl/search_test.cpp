@@ -72,6 +72,11 @@ TEST(PddlSearch, ExhaustedSearchSpaceIsUnsolvable) {
     EXPECT_EQ(r.status, TaskPlanStatus::Unsolvable) << r.message;
     EXPECT_GT(r.stats.expanded, 0u);
   }
+  // EHC alone is incomplete: its failure is not a proof of unsolvability.
+  FfOptions ehc_only;
+  ehc_only.fallback = false;
+  const TaskPlanResult r = solve(task, ehc_only);
+  EXPECT_EQ(r.status, TaskPlanStatus::Error) << r.message;
 }
 
 TEST(PddlSearch, ConditionalEffectsDisjunctionsAndActionCosts) {
