@@ -34,10 +34,10 @@ ChildOutcome runChild(const std::vector<std::string>& argv, const std::filesyste
   posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
   posix_spawnattr_setpgroup(&attributes, 0);
 
-  // posix_spawn has no working-directory action in glibc 2.36's public API; the paths
-  // handed to the child are absolute, so the child runs in our working directory and
-  // `work_dir` only holds the files.
-  (void)work_dir;
+  // Run in the temporary folder, so that planners which write extra files (e.g.
+  // Fast Downward's output.sas) leave them there (posix_spawn_file_actions_addchdir_np,
+  // glibc >= 2.29); every path handed to the child is absolute anyway.
+  posix_spawn_file_actions_addchdir_np(&actions, work_dir.c_str());
   pid_t pid = 0;
   const bool search_path = argv.front().find('/') == std::string::npos;
   const int rc = search_path
