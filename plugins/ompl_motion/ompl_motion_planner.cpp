@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -195,6 +196,7 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     const std::uint_fast32_t planner_seed = seed32(call_rng);
     const std::uint_fast32_t simplifier_seed = seed32(call_rng);
     og::PathGeometric path(si);
+    std::optional<og::PathGeometric> unsimplified;  // the planner's path, when simplified
     std::string how = settings_.planner;
     if (settings_.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
       // The straight motion is free: no search, nothing to simplify.
@@ -223,21 +225,39 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       }
       path = *pdef->getSolutionPath()->as<og::PathGeometric>();
       if (settings_.simplify) {
+        unsimplified = path;
         SeededSimplifier simplifier(si, simplifier_seed);
-        simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)));
+        // atLeastOnce = false: with true, OMPL runs every step of its first pass whatever the
+        // termination condition says, so simplify_time would be no limit at all.
+        simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)),
+                            /*atLeastOnce=*/false);
       }
     }
-    if (settings_.interpolate) {
+    const auto densify = [&](og::PathGeometric& p) {
+      if (!settings_.interpolate) return;
       std::size_t count = 1;
-      for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
-        count += si->getStateSpace()->validSegmentCount(path.getState(k), path.getState(k + 1));
+      for (std::size_t k = 0; k + 1 < p.getStateCount(); ++k)
+        count += si->getStateSpace()->validSegmentCount(p.getState(k), p.getState(k + 1));
       if (count > static_cast<std::size_t>(settings_.max_waypoints))
-        path.interpolate(static_cast<unsigned int>(settings_.max_waypoints));
+        p.interpolate(static_cast<unsigned int>(settings_.max_waypoints));
       else
-        path.interpolate();
+        p.interpolate();
+    };
+    densify(path);
+    long bad = firstInvalidSegment(si, path);
+    if (bad >= 0 && unsimplified) {
+      // Simplification stopped by simplify_time can leave a segment it never checked; the
+      // planner's own path was checked motion by motion, so it is the fallback.
+      const long bad_simplified = bad;
+      const std::size_t simplified_segments = path.getStateCount() - 1;
+      path = *unsimplified;
+      densify(path);
+      bad = firstInvalidSegment(si, path);
+      if (bad < 0) {
+        how += " (unsimplified: the simplified path failed re-validation on segment " +
+               std::to_string(bad_simplified) + " of " + std::to_string(simplified_segments) + ")";
+      }
     }
-
-    const long bad = firstInvalidSegment(si, path);
     if (bad >= 0) {
       return finish(MotionStatus::NoSolution, "the path of " + how + " for " + where +
                                                   " failed dense re-validation at resolution " +

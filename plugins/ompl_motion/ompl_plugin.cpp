@@ -18,7 +18,7 @@
 //   direct_first: true     check the straight motion from start to goal first; when it is
 //                          free the path is just [start, goal] and no planner runs.
 //   simplify: true         shortcut and smooth the path (OMPL PathSimplifier) ...
-//   simplify_time: 0.05    ... for at most this many seconds (and within the Deadline).
+//   simplify_time: 0.1     ... for at most this many seconds (and within the Deadline).
 //   interpolate: false     hand back the path densified at the checking resolution ...
 //   max_waypoints: 100     ... with at most this many waypoints (spread evenly when capped).
 //   base_bounds: none      [xmin, xmax, ymin, ymax] of a planar base group (SE2);

@@ -23,7 +23,7 @@ struct OmplSettings {
   double resolution = 0.02;  ///< longest step between checked states, in the space's metric
   bool direct_first = true;  ///< try the straight motion before searching
   bool simplify = true;
-  double simplify_time = 0.05;  ///< seconds, at most, spent simplifying
+  double simplify_time = 0.1;  ///< seconds, at most, spent simplifying
   bool interpolate = false;
   int max_waypoints = 100;
   std::optional<std::vector<double>> base_bounds;  ///< xmin, xmax, ymin, ymax

@@ -42,6 +42,14 @@ void BM_OmplPr2ArmReachOverTable(benchmark::State& state, const std::string& plu
   runPlans(state, "right_arm", problem.start, problem.goal, *world, "{time_limit: 5}");
 }
 
+// The same reach without simplification: what the search alone costs.
+void BM_OmplPr2ArmReachUnsimplified(benchmark::State& state, const std::string& plugin) {
+  const Pr2TableReach problem = Pr2TableReach::make();
+  auto world = problem.world(plugin);
+  runPlans(state, "right_arm", problem.start, problem.goal, *world,
+           "{time_limit: 5, simplify: false}");
+}
+
 void BM_OmplPr2BaseAroundTable(benchmark::State& state, const std::string& plugin) {
   const Pr2TableReach problem = Pr2TableReach::make();
   RobotState start = problem.start;
@@ -69,6 +77,9 @@ BENCHMARK_CAPTURE(BM_OmplPr2ArmReachOverTable, bullet, std::string("bullet"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
 BENCHMARK_CAPTURE(BM_OmplPr2ArmReachOverTable, fcl, std::string("fcl"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(30);
+BENCHMARK_CAPTURE(BM_OmplPr2ArmReachUnsimplified, bullet, std::string("bullet"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
 BENCHMARK_CAPTURE(BM_OmplPr2BaseAroundTable, bullet, std::string("bullet"))

@@ -366,6 +366,7 @@ TEST(OmplSettings, UnknownKeysAreRefusedByName) {
 TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{time_limit: -1}").find("time_limit"), std::string::npos);
   EXPECT_NE(configError("{resolution: 0}").find("resolution"), std::string::npos);
+  EXPECT_NE(configError("{simplify_time: 0}").find("simplify_time"), std::string::npos);
   EXPECT_NE(configError("{simplify: maybe}").find("simplify"), std::string::npos);
   EXPECT_NE(configError("{max_waypoints: 1}").find("max_waypoints"), std::string::npos);
   EXPECT_NE(configError("{base_bounds: [1, 0, 0, 1]}").find("base_bounds"), std::string::npos);
@@ -374,7 +375,7 @@ TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{seed: -3}").find("seed"), std::string::npos);
   EXPECT_EQ(
       configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
-                  " simplify_time: 0, direct_first: false, interpolate: true, max_waypoints: 50,"
+                  " simplify_time: 0.2, direct_first: false, interpolate: true, max_waypoints: 50,"
                   " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
                   " planner_params: {range: 0.3}}"),
       "");
