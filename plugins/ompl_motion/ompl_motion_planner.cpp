@@ -80,6 +80,21 @@ class SeededSimplifier final : public og::PathSimplifier {
   }
 };
 
+// OMPL's PathSimplifier::simplify, step for step, except that B-spline smoothing (most of
+// its cost, and what multiplies the waypoints) runs only when asked, and that every step
+// honours the time limit (OMPL's atLeastOnce runs its whole first pass regardless).
+void simplifyPath(og::PathSimplifier& simplifier, og::PathGeometric& path,
+                  const ob::PlannerTerminationCondition& ptc, bool smooth) {
+  bool more = !ptc && simplifier.reduceVertices(path);
+  if (!ptc) simplifier.collapseCloseVertices(path);
+  for (int times = 0; more && times < 5 && !ptc; ++times) more = simplifier.reduceVertices(path);
+  for (int times = 0; times < 5 && !ptc; ++times) {
+    const bool shortcut = simplifier.shortcutPath(path);
+    if (!(simplifier.reduceVertices(path) || shortcut)) break;
+  }
+  if (smooth && !ptc) simplifier.smoothBSpline(path, 3, path.length() / 100.0);
+}
+
 std::string describeContacts(const CollisionReport& report) {
   std::string out;
   for (const Contact& c : report.contacts)
@@ -227,10 +242,8 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       if (settings_.simplify) {
         unsimplified = path;
         SeededSimplifier simplifier(si, simplifier_seed);
-        // atLeastOnce = false: with true, OMPL runs every step of its first pass whatever the
-        // termination condition says, so simplify_time would be no limit at all.
-        simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)),
-                            /*atLeastOnce=*/false);
+        simplifyPath(simplifier, path, untilDeadline(deadline.capped(settings_.simplify_time)),
+                     settings_.smooth);
       }
     }
     const auto densify = [&](og::PathGeometric& p) {

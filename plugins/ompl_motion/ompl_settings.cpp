@@ -88,6 +88,7 @@ OmplSettings parseOmplSettings(const YAML::Node& config, const PluginContext& co
   s.resolution = reader.getPositive("resolution", s.resolution);
   s.direct_first = reader.get<bool>("direct_first", s.direct_first);
   s.simplify = reader.get<bool>("simplify", s.simplify);
+  s.smooth = reader.get<bool>("smooth", s.smooth);
   s.simplify_time = reader.getPositive("simplify_time", s.simplify_time);
   s.interpolate = reader.get<bool>("interpolate", s.interpolate);
   s.max_waypoints = static_cast<int>(reader.getInt("max_waypoints", s.max_waypoints, 2, 1000000));

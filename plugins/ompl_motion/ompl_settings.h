@@ -23,6 +23,7 @@ struct OmplSettings {
   double resolution = 0.02;  ///< longest step between checked states, in the space's metric
   bool direct_first = true;  ///< try the straight motion before searching
   bool simplify = true;
+  bool smooth = false;         ///< B-spline smoothing after shortcutting
   double simplify_time = 0.1;  ///< seconds, at most, spent simplifying
   bool interpolate = false;
   int max_waypoints = 100;

@@ -373,12 +373,12 @@ TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{base_bounds: [0, 1, 0]}").find("base_bounds"), std::string::npos);
   EXPECT_NE(configError("{log_level: loud}").find("log_level"), std::string::npos);
   EXPECT_NE(configError("{seed: -3}").find("seed"), std::string::npos);
-  EXPECT_EQ(
-      configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
-                  " simplify_time: 0.2, direct_first: false, interpolate: true, max_waypoints: 50,"
-                  " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
-                  " planner_params: {range: 0.3}}"),
-      "");
+  EXPECT_EQ(configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
+                        " simplify_time: 0.2, smooth: true, direct_first: false, interpolate: "
+                        "true, max_waypoints: 50,"
+                        " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
+                        " planner_params: {range: 0.3}}"),
+            "");
 }
 
 TEST(OmplSettings, PlannerParametersAreCheckedAgainstThePlanner) {
@@ -403,7 +403,8 @@ bool samePath(const MotionPlanResult& a, const MotionPlanResult& b) {
 // Same settings and seed: the same paths (bit for bit) and the same number of checks, call
 // for call; successive calls and other seeds explore differently.
 TEST_F(OmplPlanner, SameSeedSamePathsCallForCall) {
-  for (const char* yaml : {"{simplify: false}", "{simplify: true, simplify_time: 5}"}) {
+  for (const char* yaml : {"{simplify: false}", "{simplify: true, simplify_time: 5}",
+                           "{smooth: true, simplify_time: 5}"}) {
     SCOPED_TRACE(yaml);
     const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
     const MotionRequest request{"arm", start, Eigen::Vector3d(1.2, 0.0, 0.0)};
