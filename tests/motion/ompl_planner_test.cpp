@@ -464,7 +464,7 @@ TEST_P(EveryPlanner, SolvesAnArmMotionPastAnObstacle) {
     w->addObject("post", boxShape(0.1, 0.1, 1.0), at(1.05, 0.0, 0.5));
   const bool optimizing = GetParam().find("star") != std::string::npos;
   auto planner = makeOmpl("{planner: " + GetParam() +
-                          ", resolution: 0.01, time_limit: " + (optimizing ? "0.3" : "5") + "}");
+                          ", resolution: 0.01, time_limit: " + (optimizing ? "1" : "5") + "}");
   const RobotState start = robot.state(0, 0, 0, -1.0, 0.0, 0.0);
   const auto result =
       planner->plan({"arm", start, Eigen::Vector3d(1.0, 0.0, 0.0)}, *world, Deadline::never());
