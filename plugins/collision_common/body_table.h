@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "refinery/geometry.h"
 
 namespace refinery {
@@ -29,6 +31,9 @@ struct Body {
   int attached_link = -1;        ///< objects: the link it is attached to, or -1
   Pose link_T_object = Pose::Identity();
   bool isLink() const { return link >= 0; }
+  /// Whether the `padding` setting applies: robot links, and objects while attached (a
+  /// held object keeps the gripper's clearance; a placed one rests on its support).
+  bool isPadded() const { return isLink() || attached_link >= 0; }
 };
 
 class BodyTable {
@@ -84,7 +89,12 @@ class BodyTable {
   std::shared_ptr<const RobotModel> robot_;
   std::vector<Body> bodies_;
   std::size_t link_body_count_ = 0;
-  std::vector<Pose> link_poses_;
+  /// World pose of any link (with or without geometry) in the last robot state.
+  const Pose& linkPose(int link);
+
+  std::vector<Pose> link_poses_;  // of every link, valid when link_poses_valid_
+  Eigen::VectorXd positions_;     // the last robot state's variable values
+  bool link_poses_valid_ = true;
   std::set<std::pair<std::string, std::string>> allowed_;     // by name, normalised
   std::set<std::pair<std::string, std::string>> disallowed_;  // overrides the robot's
   std::vector<std::uint8_t> checked_;

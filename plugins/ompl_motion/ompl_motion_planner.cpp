@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -78,6 +79,21 @@ class SeededSimplifier final : public og::PathSimplifier {
     rng_.setLocalSeed(seed);
   }
 };
+
+// OMPL's PathSimplifier::simplify, step for step, except that B-spline smoothing (most of
+// its cost, and what multiplies the waypoints) runs only when asked, and that every step
+// honours the time limit (OMPL's atLeastOnce runs its whole first pass regardless).
+void simplifyPath(og::PathSimplifier& simplifier, og::PathGeometric& path,
+                  const ob::PlannerTerminationCondition& ptc, bool smooth) {
+  bool more = !ptc && simplifier.reduceVertices(path);
+  if (!ptc) simplifier.collapseCloseVertices(path);
+  for (int times = 0; more && times < 5 && !ptc; ++times) more = simplifier.reduceVertices(path);
+  for (int times = 0; times < 5 && !ptc; ++times) {
+    const bool shortcut = simplifier.shortcutPath(path);
+    if (!(simplifier.reduceVertices(path) || shortcut)) break;
+  }
+  if (smooth && !ptc) simplifier.smoothBSpline(path, 3, path.length() / 100.0);
+}
 
 std::string describeContacts(const CollisionReport& report) {
   std::string out;
@@ -195,6 +211,7 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     const std::uint_fast32_t planner_seed = seed32(call_rng);
     const std::uint_fast32_t simplifier_seed = seed32(call_rng);
     og::PathGeometric path(si);
+    std::optional<og::PathGeometric> unsimplified;  // the planner's path, when simplified
     std::string how = settings_.planner;
     if (settings_.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
       // The straight motion is free: no search, nothing to simplify.
@@ -223,21 +240,37 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       }
       path = *pdef->getSolutionPath()->as<og::PathGeometric>();
       if (settings_.simplify) {
+        unsimplified = path;
         SeededSimplifier simplifier(si, simplifier_seed);
-        simplifier.simplify(path, untilDeadline(deadline.capped(settings_.simplify_time)));
+        simplifyPath(simplifier, path, untilDeadline(deadline.capped(settings_.simplify_time)),
+                     settings_.smooth);
       }
     }
-    if (settings_.interpolate) {
+    const auto densify = [&](og::PathGeometric& p) {
+      if (!settings_.interpolate) return;
       std::size_t count = 1;
-      for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
-        count += si->getStateSpace()->validSegmentCount(path.getState(k), path.getState(k + 1));
+      for (std::size_t k = 0; k + 1 < p.getStateCount(); ++k)
+        count += si->getStateSpace()->validSegmentCount(p.getState(k), p.getState(k + 1));
       if (count > static_cast<std::size_t>(settings_.max_waypoints))
-        path.interpolate(static_cast<unsigned int>(settings_.max_waypoints));
+        p.interpolate(static_cast<unsigned int>(settings_.max_waypoints));
       else
-        path.interpolate();
+        p.interpolate();
+    };
+    densify(path);
+    long bad = firstInvalidSegment(si, path);
+    if (bad >= 0 && unsimplified) {
+      // Simplification stopped by simplify_time can leave a segment it never checked; the
+      // planner's own path was checked motion by motion, so it is the fallback.
+      const long bad_simplified = bad;
+      const std::size_t simplified_segments = path.getStateCount() - 1;
+      path = *unsimplified;
+      densify(path);
+      bad = firstInvalidSegment(si, path);
+      if (bad < 0) {
+        how += " (unsimplified: the simplified path failed re-validation on segment " +
+               std::to_string(bad_simplified) + " of " + std::to_string(simplified_segments) + ")";
+      }
     }
-
-    const long bad = firstInvalidSegment(si, path);
     if (bad >= 0) {
       return finish(MotionStatus::NoSolution, "the path of " + how + " for " + where +
                                                   " failed dense re-validation at resolution " +

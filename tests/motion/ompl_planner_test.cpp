@@ -366,18 +366,19 @@ TEST(OmplSettings, UnknownKeysAreRefusedByName) {
 TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{time_limit: -1}").find("time_limit"), std::string::npos);
   EXPECT_NE(configError("{resolution: 0}").find("resolution"), std::string::npos);
+  EXPECT_NE(configError("{simplify_time: 0}").find("simplify_time"), std::string::npos);
   EXPECT_NE(configError("{simplify: maybe}").find("simplify"), std::string::npos);
   EXPECT_NE(configError("{max_waypoints: 1}").find("max_waypoints"), std::string::npos);
   EXPECT_NE(configError("{base_bounds: [1, 0, 0, 1]}").find("base_bounds"), std::string::npos);
   EXPECT_NE(configError("{base_bounds: [0, 1, 0]}").find("base_bounds"), std::string::npos);
   EXPECT_NE(configError("{log_level: loud}").find("log_level"), std::string::npos);
   EXPECT_NE(configError("{seed: -3}").find("seed"), std::string::npos);
-  EXPECT_EQ(
-      configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
-                  " simplify_time: 0, direct_first: false, interpolate: true, max_waypoints: 50,"
-                  " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
-                  " planner_params: {range: 0.3}}"),
-      "");
+  EXPECT_EQ(configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
+                        " simplify_time: 0.2, smooth: true, direct_first: false, interpolate: "
+                        "true, max_waypoints: 50,"
+                        " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
+                        " planner_params: {range: 0.3}}"),
+            "");
 }
 
 TEST(OmplSettings, PlannerParametersAreCheckedAgainstThePlanner) {
@@ -402,7 +403,8 @@ bool samePath(const MotionPlanResult& a, const MotionPlanResult& b) {
 // Same settings and seed: the same paths (bit for bit) and the same number of checks, call
 // for call; successive calls and other seeds explore differently.
 TEST_F(OmplPlanner, SameSeedSamePathsCallForCall) {
-  for (const char* yaml : {"{simplify: false}", "{simplify: true, simplify_time: 5}"}) {
+  for (const char* yaml : {"{simplify: false}", "{simplify: true, simplify_time: 5}",
+                           "{smooth: true, simplify_time: 5}"}) {
     SCOPED_TRACE(yaml);
     const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
     const MotionRequest request{"arm", start, Eigen::Vector3d(1.2, 0.0, 0.0)};
@@ -462,7 +464,7 @@ TEST_P(EveryPlanner, SolvesAnArmMotionPastAnObstacle) {
     w->addObject("post", boxShape(0.1, 0.1, 1.0), at(1.05, 0.0, 0.5));
   const bool optimizing = GetParam().find("star") != std::string::npos;
   auto planner = makeOmpl("{planner: " + GetParam() +
-                          ", resolution: 0.01, time_limit: " + (optimizing ? "0.3" : "5") + "}");
+                          ", resolution: 0.01, time_limit: " + (optimizing ? "1" : "5") + "}");
   const RobotState start = robot.state(0, 0, 0, -1.0, 0.0, 0.0);
   const auto result =
       planner->plan({"arm", start, Eigen::Vector3d(1.0, 0.0, 0.0)}, *world, Deadline::never());

@@ -9,6 +9,7 @@
 
 #include "../support/test_support.h"
 #include "refinery/pddl/ff_search.h"
+#include "refinery/pddl/grounding.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
 
@@ -32,9 +33,8 @@ const std::vector<std::string>& domains() {
 /// them within 10 s).
 const std::set<std::string>& slow() {
   static const std::set<std::string> names{
-      "depots/p06",    "floortile/p01", "floortile/p02", "floortile/p03", "floortile/p04",
-      "floortile/p05", "floortile/p06", "floortile/p07", "floortile/p08", "mprime/p04",
-      "visitall/p02",  "visitall/p03",  "visitall/p04",  "visitall/p05",  "visitall/p06",
+      "floortile/p03", "floortile/p04", "floortile/p05", "floortile/p06", "floortile/p07",
+      "floortile/p08", "visitall/p03",  "visitall/p04",  "visitall/p05",  "visitall/p06",
       "visitall/p07",  "visitall/p08",  "snake/p01",     "snake/p02",     "snake/p03",
       "snake/p04",     "snake/p05",     "snake/p06"};
   return names;
@@ -50,6 +50,27 @@ std::vector<Benchmark> benchmarks() {
   return out;
 }
 
+/// A second simulation, on the grounded task: every step must match an applicable ground
+/// operator and the last state must satisfy the ground goal. Empty when it does.
+std::string simulateGround(const GroundTask& g, const std::vector<PlanStep>& plan) {
+  State state = initialState(g);
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const GroundOperator* match = nullptr;
+    for (const auto& op : g.operators)
+      if (!op.goal_operator && op.name == plan[i].action && op.args == plan[i].arguments &&
+          holds(op.precondition, state)) {
+        match = &op;
+        break;
+      }
+    if (match == nullptr) return "step " + std::to_string(i) + " has no applicable ground operator";
+    state = pddl::apply(*match, state);
+  }
+  // A disjunctive goal is met when one of its goal operators is applicable.
+  for (const auto& op : g.operators)
+    if (op.goal_operator && holds(op.precondition, state)) return {};
+  return holds(g.goal, state) ? std::string() : "the ground goal does not hold";
+}
+
 class IpcBenchmark : public ::testing::TestWithParam<Benchmark> {};
 
 TEST_P(IpcBenchmark, SolvedAndValid) {
@@ -62,6 +83,7 @@ TEST_P(IpcBenchmark, SolvedAndValid) {
   EXPECT_TRUE(check.valid) << check.message;
   EXPECT_DOUBLE_EQ(check.cost, result.cost);
   EXPECT_GT(result.stats.evaluated, 0u);
+  EXPECT_EQ(simulateGround(ground(task), result.plan), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Ipc, IpcBenchmark, ::testing::ValuesIn(benchmarks()),
