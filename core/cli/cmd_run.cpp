@@ -6,6 +6,7 @@
 #include "command.h"
 #include "refinery/atomic_file.h"
 #include "refinery/pick_place/session.h"
+#include "refinery/pick_place/svg_render.h"
 #include "refinery/pick_place/validation.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/run_config.h"
@@ -19,6 +20,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::string json;
   std::string validate_with;
+  std::string svg;
   double time_limit = 0.0;
 };
 
@@ -56,6 +58,13 @@ int runRun(const RunOptions& options) {
     json["validation"] = detail;
   }
   if (!options.json.empty()) writeFileAtomically(options.json, json.dump(2) + "\n");
+  if (!options.svg.empty()) {
+    SvgRenderOptions svg_options = svgOptionsFor(problem);
+    svg_options.subtitle = problem.description + "  \xc2\xb7  " + options.config + "  \xc2\xb7  seed " +
+                           std::to_string(seed);
+    writeFileAtomically(options.svg,
+                        renderRunSvg(outcome, *session.robot(), session.arms(), svg_options));
+  }
   return outcome.solved ? kExitOk : kExitNoSolution;
 }
 
@@ -68,6 +77,9 @@ const RegisterCommand registration(40, [](CLI::App& root) {
   app->add_option("--json", options->json, "Write the run as JSON to this file (atomically)");
   app->add_option("--validate-with", options->validate_with,
                   "Re-check every final trajectory densely in this collision plugin (e.g. fcl)");
+  app->add_option("--svg", options->svg,
+                  "Draw the run from above as SVG into this file (atomically): scene, robot, "
+                  "sampled values, tool-frame paths");
   app->add_option("--time-limit", options->time_limit,
                   "Bound the whole run, in seconds (default: the config's)")
       ->check(CLI::NonNegativeNumber);
