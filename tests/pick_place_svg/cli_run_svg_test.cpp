@@ -29,8 +29,8 @@ std::string readFile(const fs::path& path) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("refinery-run-svg-" + std::to_string(::getpid()) + "-" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("refinery-run-svg-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -54,7 +54,8 @@ TEST(CliRunSvg, WritesThePictureOfTheRun) {
   ASSERT_NE(root, nullptr);
 
   std::set<std::string> drawn;
-  for (const auto* g : test::byTagAndClass(root, "g", "body")) drawn.insert(g->Attribute("data-name"));
+  for (const auto* g : test::byTagAndClass(root, "g", "body"))
+    drawn.insert(g->Attribute("data-name"));
   std::set<std::string> expected;
   const PickPlaceProblem problem = generateScenario(paperScenario(1, 1));
   for (const auto& body : problem.scene->bodies()) expected.insert(body.name);

@@ -50,9 +50,9 @@ PickPlaceProblem testProblem() {
   return problem;
 }
 
-PlanParameter parameter(const std::string& name, const std::string& type,
-                        const std::string& target, const Eigen::Vector3d& frame,
-                        const Eigen::VectorXd& value, bool assigned = true) {
+PlanParameter parameter(const std::string& name, const std::string& type, const std::string& target,
+                        const Eigen::Vector3d& frame, const Eigen::VectorXd& value,
+                        bool assigned = true) {
   PlanParameter p;
   p.name = name;
   p.type = type;
@@ -197,8 +197,7 @@ TEST(RunSvg, ParsesAndDrawsEveryBodyAndRegionWithItsName) {
   EXPECT_STREQ(goal->Attribute("fill"), "#ff0000");
   EXPECT_DOUBLE_EQ(number(goal, "fill-opacity"), 1.0);
   EXPECT_TRUE(test::hasClass(*p.group("region", "stash1"), "stash"));
-  EXPECT_LT(number(p.group("region", "stash1")->FirstChildElement("polygon"), "fill-opacity"),
-            0.5);
+  EXPECT_LT(number(p.group("region", "stash1")->FirstChildElement("polygon"), "fill-opacity"), 0.5);
 }
 
 TEST(RunSvg, WorldPointsLandWhereTheOrientationSays) {
@@ -271,9 +270,9 @@ TEST(RunSvg, UnsolvedRunShowsTheLastValuesAndNoPaths) {
   ASSERT_NE(p.root, nullptr);
   EXPECT_TRUE(byTagAndClass(p.root, "path", "ee-path").empty());
   EXPECT_TRUE(byTagAndClass(p.root, "g", "final-object").empty());
-  // The assigned values, not the unassigned one.
-  EXPECT_EQ(p.names("parameter"),
-            (std::set<std::string>{"gp_can1_left", "pd_target_left", "bp_start"}));
+  // The assigned values, not the unassigned one, nor the fixed start (the robot's
+  // footprint shows it).
+  EXPECT_EQ(p.names("parameter"), (std::set<std::string>{"gp_can1_left", "pd_target_left"}));
   // The grasp value sits at the object's centre + its xy: world (0.9, 0.02).
   const auto* grasp = p.group("parameter", "gp_can1_left")->FirstChildElement("circle");
   ASSERT_NE(grasp, nullptr);
@@ -307,7 +306,8 @@ TEST(RunSvg, SolvedRunDrawsAToolFramePathPerArmTrajectory) {
     const auto points = test::pathPoints(paths[k]->Attribute("d"));
     ASSERT_EQ(points.size(), t.waypoints.size());
     const ArmInfo& arm = k == 0 ? f.arms[0].group == "left_arm" ? f.arms[0] : f.arms[1]
-                                : f.arms[0].group == "right_arm" ? f.arms[0] : f.arms[1];
+                         : f.arms[0].group == "right_arm" ? f.arms[0]
+                                                          : f.arms[1];
     for (std::size_t i = 0; i < points.size(); ++i) {
       RobotState s = t.start->robot;
       s.setGroupPositions(f.robot->group(t.group), t.waypoints[i]);

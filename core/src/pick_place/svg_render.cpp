@@ -20,8 +20,8 @@ namespace {
 
 using detail::Footprint;
 using detail::SvgAttributes;
-using detail::SvgWriter;
 using detail::svgNumber;
+using detail::SvgWriter;
 using Vec2 = Eigen::Vector2d;
 
 // Colours (a colour-blind-friendly palette where it matters: the phases).
@@ -57,11 +57,12 @@ const char* phaseColour(const std::string& phase) {
 
 // Layout (pixels).
 constexpr double kMargin = 16.0;
-constexpr double kTitleHeight = 64.0;
+constexpr double kLineHeight = 18.0;  // of the title band
 constexpr double kFooterHeight = 48.0;
 constexpr double kLegendWidth = 230.0;
 constexpr double kLegendRow = 18.0;
 constexpr double kWorldPadding = 0.12;  // metres around everything drawn (room for labels)
+constexpr double kLightRegion = 0.35;   // opacity of stash and other regions, times their alpha
 
 // ---- What is drawn, in world coordinates ------------------------------------------------
 
@@ -257,14 +258,40 @@ std::string lengthText(double metres) {
 }
 
 std::string rgbOf(const Eigen::Vector4d& c) {
-  auto channel = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  auto channel = [](double v) {
+    return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
+  };
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", channel(c[0]), channel(c[1]), channel(c[2]));
+  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", channel(c[0]), channel(c[1]),
+                channel(c[2]));
   return buffer;
 }
 
-std::string shorten(const std::string& text, std::size_t n) {
-  return text.size() <= n ? text : text.substr(0, n - 3) + "...";
+/// Words into lines of at most `width` characters, at most `max_lines` of them (the last
+/// one ending in "..." when the text is longer).
+std::vector<std::string> wrap(const std::string& text, std::size_t width, std::size_t max_lines) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t space = text.find(' ', i);
+    const std::string word =
+        text.substr(i, space == std::string::npos ? std::string::npos : space - i);
+    i = space == std::string::npos ? text.size() : space + 1;
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) lines.push_back(line);
+  if (lines.size() > max_lines) {
+    lines.resize(max_lines);
+    std::string& last = lines.back();
+    if (last.size() + 3 > width && width > 3) last.resize(width - 3);
+    last += "...";
+  }
+  return lines;
 }
 
 // ---- Drawing ----------------------------------------------------------------------------
@@ -383,9 +410,10 @@ void writeDefs(SvgWriter& svg) {
            ".subtitle{font-family:sans-serif;font-size:12px;fill:#333}"
            ".legend{font-family:sans-serif;font-size:11px;fill:#111}");
   // One arrowhead per colour (SVG 1.1 markers cannot take the line's colour).
-  std::vector<std::pair<std::string, std::string>> arrows = {
-      {"grasp", kGraspColour}, {"putdown", kPutdownColour}, {"base", kBaseColour},
-      {"move", "#555555"}};
+  std::vector<std::pair<std::string, std::string>> arrows = {{"grasp", kGraspColour},
+                                                             {"putdown", kPutdownColour},
+                                                             {"base", kBaseColour},
+                                                             {"move", "#555555"}};
   for (const auto& p : kPhases) arrows.emplace_back(std::string("phase-") + p.phase, p.colour);
   arrows.emplace_back("phase-other", kOtherPhaseColour);
   for (const auto& [id, colour] : arrows) {
@@ -393,8 +421,8 @@ void writeDefs(SvgWriter& svg) {
                         {"viewBox", "0 0 10 10"},
                         {"refX", "8"},
                         {"refY", "5"},
-                        {"markerWidth", "6"},
-                        {"markerHeight", "6"},
+                        {"markerWidth", "4"},
+                        {"markerHeight", "4"},
                         {"orient", "auto"}});
     svg.leaf("path", {{"d", "M 0 0 L 10 5 L 0 10 z"}, {"fill", colour}});
     svg.close();
@@ -414,6 +442,7 @@ struct LegendEntry {
   std::string fill;
   std::string stroke;
   std::string text;
+  double fill_opacity = 1.0;
 };
 
 void writeLegend(SvgWriter& svg, const std::vector<LegendEntry>& entries, double x, double y) {
@@ -433,6 +462,7 @@ void writeLegend(SvgWriter& svg, const std::vector<LegendEntry>& entries, double
       SvgAttributes a{{"x", svgNumber(sx - 8)}, {"y", svgNumber(cy - 6)}, {"width", "16"},
                       {"height", "12"},         {"fill", e.fill},         {"stroke", e.stroke}};
       if (e.swatch == "outline") a.emplace_back("stroke-dasharray", "3,2");
+      if (e.fill_opacity < 1.0) a.emplace_back("fill-opacity", svgNumber(e.fill_opacity));
       svg.leaf("rect", a);
     } else if (e.swatch == "circle" || e.swatch == "dot") {
       svg.leaf("circle", {{"cx", svgNumber(sx)},
@@ -450,9 +480,8 @@ void writeLegend(SvgWriter& svg, const std::vector<LegendEntry>& entries, double
                         {"stroke", e.stroke},
                         {"stroke-width", "1.5"}});
     } else {
-      SvgAttributes a{{"x1", svgNumber(sx - 10)}, {"y1", svgNumber(cy)},
-                      {"x2", svgNumber(sx + 10)}, {"y2", svgNumber(cy)},
-                      {"stroke", e.stroke},       {"stroke-width", "2.5"}};
+      SvgAttributes a{{"x1", svgNumber(sx - 10)}, {"y1", svgNumber(cy)}, {"x2", svgNumber(sx + 10)},
+                      {"y2", svgNumber(cy)},      {"stroke", e.stroke},  {"stroke-width", "2.5"}};
       if (e.swatch == "dashed") a.emplace_back("stroke-dasharray", "4,3");
       svg.leaf("line", a);
     }
@@ -464,14 +493,13 @@ void writeLegend(SvgWriter& svg, const std::vector<LegendEntry>& entries, double
 
 std::string titleOf(const RunOutcome& outcome) {
   char buffer[256];
-  std::snprintf(buffer, sizeof buffer,
-                "%s  \xc2\xb7  plan of %zu steps  \xc2\xb7  %zu MP calls (%zu over all plans)  "
-                "\xc2\xb7  %d task plan%s  \xc2\xb7  %.2f s",
-                outcome.status.empty() ? (outcome.solved ? "solved" : "not solved")
-                                       : outcome.status.c_str(),
-                outcome.plan.size(), outcome.final_refinement.mp_calls,
-                outcome.all_refinements.mp_calls, outcome.task_plans,
-                outcome.task_plans == 1 ? "" : "s", outcome.wall_time_s);
+  std::snprintf(
+      buffer, sizeof buffer,
+      "%s  \xc2\xb7  plan of %zu steps  \xc2\xb7  %zu MP calls (%zu over all plans)  "
+      "\xc2\xb7  %d task plan%s  \xc2\xb7  %.2f s",
+      outcome.status.empty() ? (outcome.solved ? "solved" : "not solved") : outcome.status.c_str(),
+      outcome.plan.size(), outcome.final_refinement.mp_calls, outcome.all_refinements.mp_calls,
+      outcome.task_plans, outcome.task_plans == 1 ? "" : "s", outcome.wall_time_s);
   return buffer;
 }
 
@@ -582,7 +610,8 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
 
   std::vector<MarkerDraw> markers;
   for (const auto& p : outcome.parameters) {
-    if (!p.assigned || p.value.values.size() < 2) continue;
+    // A fixed value (where the robot starts) is the robot's start footprint already.
+    if (p.fixed || !p.assigned || p.value.values.size() < 2) continue;
     markers.push_back(markerOf(p));
     extent.add(markers.back().at);
   }
@@ -614,7 +643,6 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   view.scale = std::min(options.pixels_per_metre, options.max_drawing_px / size.maxCoeff());
   const double draw_width = size.y() * view.scale;
   const double draw_height = size.x() * view.scale;
-  view.origin = Vec2(kMargin + view.scale * extent.hi.y(), kTitleHeight + view.scale * extent.hi.x());
 
   // ---- The legend's entries: only what the picture shows.
   std::vector<LegendEntry> legend;
@@ -633,7 +661,9 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
       const std::string text = std::string(role) == "goal"    ? "goal region (" + r.name + ")"
                                : std::string(role) == "stash" ? "stash regions"
                                                               : "other regions";
-      legend.push_back({"fill", rgbOf(r.colour), rgbOf(r.colour * 0.6), text});
+      const double alpha = std::clamp(r.colour[3], 0.0, 1.0);
+      legend.push_back({"fill", rgbOf(r.colour), rgbOf(r.colour * 0.6), text,
+                        r.role == "goal" ? alpha : kLightRegion * alpha});
       break;
     }
   }
@@ -645,7 +675,7 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   if (!base_paths.empty()) phases_shown.insert("base");
   for (const auto& p : kPhases) {
     if (phases_shown.count(p.phase) != 0) {
-      legend.push_back({"line", "none", p.colour,
+      legend.push_back({std::string(p.phase) == "retreat" ? "dashed" : "line", "none", p.colour,
                         std::string(p.phase) == "base" ? "base path (centre)"
                                                        : std::string(p.phase) + " (tool frame)"});
     }
@@ -655,7 +685,8 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
       legend.push_back({"line", "none", kOtherPhaseColour, phase + " (tool frame)"});
   }
   auto hasMarker = [&](const char* kind) {
-    return std::any_of(markers.begin(), markers.end(), [&](const auto& m) { return m.kind == kind; });
+    return std::any_of(markers.begin(), markers.end(),
+                       [&](const auto& m) { return m.kind == kind; });
   };
   if (hasMarker("grasp")) legend.push_back({"dot", "#ffffff", kGraspColour, "grasp pose values"});
   if (hasMarker("putdown"))
@@ -664,7 +695,18 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
 
   const double legend_height = kLegendRow * legend.size() + 24.0;
   const double width = kMargin + draw_width + kMargin + kLegendWidth;
-  const double height = kTitleHeight + std::max(draw_height, legend_height) + kFooterHeight;
+  // The title band: the title, the subtitle, an unsolved run's message (wrapped).
+  const std::size_t chars_per_line =
+      std::max<std::size_t>(60, static_cast<std::size_t>((width - 2 * kMargin) / 6.8));
+  std::vector<std::string> notes;
+  if (!options.subtitle.empty()) notes.push_back(options.subtitle);
+  if (!outcome.solved && !outcome.message.empty()) {
+    for (auto& line : wrap(outcome.message, chars_per_line, 3)) notes.push_back(std::move(line));
+  }
+  const double title_height = 24.0 + kLineHeight * notes.size() + 22.0;
+  view.origin =
+      Vec2(kMargin + view.scale * extent.hi.y(), title_height + view.scale * extent.hi.x());
+  const double height = title_height + std::max(draw_height, legend_height) + kFooterHeight;
 
   // ---- Write.
   SvgWriter svg;
@@ -681,21 +723,20 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   writeDefs(svg);
   svg.leaf("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
   svg.leaf("rect", {{"x", svgNumber(kMargin)},
-                    {"y", svgNumber(kTitleHeight)},
+                    {"y", svgNumber(title_height)},
                     {"width", svgNumber(draw_width)},
                     {"height", svgNumber(draw_height)},
                     {"fill", "#fafafa"},
                     {"stroke", "#dddddd"}});
 
   // Title.
-  svg.leaf("text", {{"x", svgNumber(kMargin)}, {"y", "24"}, {"class", "title"}},
-           titleOf(outcome));
-  std::string second = options.subtitle;
-  if (!outcome.solved && !outcome.message.empty())
-    second += (second.empty() ? "" : "  \xc2\xb7  ") + outcome.message;
-  if (!second.empty()) {
-    svg.leaf("text", {{"x", svgNumber(kMargin)}, {"y", "44"}, {"class", "subtitle"}},
-             shorten(second, 160));
+  svg.leaf("text", {{"x", svgNumber(kMargin)}, {"y", "24"}, {"class", "title"}}, titleOf(outcome));
+  for (std::size_t i = 0; i < notes.size(); ++i) {
+    svg.leaf("text",
+             {{"x", svgNumber(kMargin)},
+              {"y", svgNumber(24.0 + kLineHeight * (i + 1))},
+              {"class", i == 0 && !options.subtitle.empty() ? "subtitle" : "subtitle message"}},
+             notes[i]);
   }
 
   Painter paint(svg, view);
@@ -720,21 +761,22 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   svg.open("g", {{"class", "regions"}});
   for (const auto& r : regions) {
     const double alpha = std::clamp(r.colour[3], 0.0, 1.0);
-    SvgAttributes style{{"fill", rgbOf(r.colour)}, {"stroke", rgbOf(r.colour * 0.6)},
-                        {"stroke-width", "1.5"}};
+    SvgAttributes style{
+        {"fill", rgbOf(r.colour)}, {"stroke", rgbOf(r.colour * 0.6)}, {"stroke-width", "1.5"}};
     if (r.role == "goal") {
       style.emplace_back("fill-opacity", svgNumber(alpha));
     } else {
-      style.emplace_back("fill-opacity", svgNumber(0.35 * alpha));
+      style.emplace_back("fill-opacity", svgNumber(kLightRegion * alpha));
       style.emplace_back("stroke-dasharray", "4,3");
     }
     svg.open("g", {{"class", "region " + r.role}, {"data-name", r.name}});
     paint.footprint(r.outline, style);
-    // Below the rectangle, so that objects set down on it do not hide the name.
+    // Outside the upper left corner, so that objects set down on it, the putdown values in
+    // front of it and things beside it (the posts of scenario 4) do not hide the name.
     Extent e;
     e.add(r.outline);
-    paint.label(view.toSvg(Vec2(e.lo.x(), 0.5 * (e.lo.y() + e.hi.y()))) + Vec2(0, 12), r.name,
-                {{"fill", rgbOf(r.colour * 0.5)}});
+    paint.label(view.toSvg(Vec2(e.hi.x(), e.hi.y())) + Vec2(-2, -3), r.name,
+                {{"fill", rgbOf(r.colour * 0.5)}, {"text-anchor", "end"}});
     svg.close();
   }
   svg.close();
@@ -743,20 +785,26 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   auto drawRobot = [&](const RobotPose& r, const std::string& cls, SvgAttributes style) {
     svg.open("g", {{"class", "robot " + cls}});
     for (const auto& f : r.outline) paint.footprint(f, style);
-    const Vec2 c = view.toSvg(r.centre);
-    const Vec2 tip = view.toSvg(r.centre + r.heading * (r.reach + 0.08));
+    const Vec2 c = view.toSvg(r.centre + r.heading * (0.5 * r.reach));
+    const Vec2 tip = view.toSvg(r.centre + r.heading * (r.reach + 0.06));
     paint.line(c, tip, {{"stroke", kRobotStroke}, {"stroke-width", "2"}});
     svg.close();
   };
   if (robot_start) {
     drawRobot(*robot_start, "start",
-              {{"fill", "#d8d8d8"}, {"fill-opacity", "0.6"}, {"stroke", kRobotStroke},
+              {{"fill", "#d8d8d8"},
+               {"fill-opacity", "0.6"},
+               {"stroke", kRobotStroke},
                {"stroke-width", "1.5"}});
-    paint.label(view.toSvg(robot_start->centre) + Vec2(0, 4), "robot");
+    paint.label(view.toSvg(robot_start->centre - 0.5 * robot_start->reach * robot_start->heading),
+                "robot (start)", {{"fill", kRobotStroke}});
   }
   for (const auto& r : base_path_poses) {
-    drawRobot(r, "path", {{"fill", "none"}, {"stroke", "#999999"}, {"stroke-width", "0.8"},
-                          {"stroke-opacity", "0.7"}});
+    drawRobot(r, "path",
+              {{"fill", "none"},
+               {"stroke", "#999999"},
+               {"stroke-width", "0.8"},
+               {"stroke-opacity", "0.7"}});
   }
   for (const auto& path : base_paths) {
     paint.polyline(path, {{"class", "base-path phase-base"},
@@ -767,7 +815,9 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   }
   if (robot_end) {
     drawRobot(*robot_end, "end",
-              {{"fill", "none"}, {"stroke", "#000000"}, {"stroke-width", "1.5"},
+              {{"fill", "none"},
+               {"stroke", "#000000"},
+               {"stroke-width", "1.5"},
                {"stroke-dasharray", "6,3"}});
   }
 
@@ -786,8 +836,12 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   svg.open("g", {{"class", "final-objects"}});
   for (const auto& m : moves) {
     svg.open("g", {{"class", "final-object"}, {"data-name", m.name}});
+    // No label: it would crowd the goal region's; the arrow says which object it is.
+    svg.leaf("title", {}, m.name + " at the end");
     paint.line(view.toSvg(m.from), view.toSvg(m.to),
-               {{"stroke", "#555555"}, {"stroke-width", "1"}, {"stroke-dasharray", "3,3"},
+               {{"stroke", "#555555"},
+                {"stroke-width", "1"},
+                {"stroke-dasharray", "3,3"},
                 {"marker-end", "url(#arrow-move)"}});
     for (const auto& f : m.outline) {
       paint.footprint(f, {{"fill", m.role == Role::Target ? kTargetFill : kObstructionFill},
@@ -796,26 +850,58 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
                           {"stroke-width", "2"},
                           {"stroke-dasharray", "4,2"}});
     }
-    labelAbove(m.outline, m.name + " (end)");
     svg.close();
   }
   svg.close();
 
-  // Tool-frame paths, one per arm trajectory.
+  // The parameter values' arrows go under the paths (an approach runs along its grasp
+  // value's arrow), their dots above.
+  svg.open("g", {{"class", "parameter-arrows"}});
+  for (const auto& m : markers) {
+    if (!m.has_toward) continue;
+    const Vec2 at = view.toSvg(m.at);
+    const Vec2 d = view.toSvg(m.toward) - at;
+    if (d.norm() <= 6.0) continue;
+    const double length = std::min(0.6 * d.norm(), m.kind == "base" ? 26.0 : 16.0);
+    paint.line(
+        at, at + d.normalized() * length,
+        {{"stroke", markerColour(m.kind)},
+         {"stroke-width", "1.5"},
+         {"marker-end", "url(#arrow-" + std::string(m.kind == "other" ? "base" : m.kind) + ")"}});
+  }
+  svg.close();
+
+  // Tool-frame paths, one per arm trajectory. A vertical motion (a lift, often) has no
+  // extent from above: a ring marks where it happens.
   svg.open("g", {{"class", "ee-paths"}});
   for (const auto& p : paths) {
     svg.open("g", {{"class", "ee-path-group"}});
     svg.leaf("title", {}, p.action + " " + p.phase + " (" + p.arm + " arm)");
-    paint.polyline(p.points, {{"class", "ee-path phase-" + p.phase},
-                              {"data-phase", p.phase},
-                              {"data-arm", p.arm},
-                              {"data-action", p.action},
-                              {"fill", "none"},
-                              {"stroke", phaseColour(p.phase)},
-                              {"stroke-width", "2"},
-                              {"stroke-linejoin", "round"},
-                              {"stroke-opacity", "0.9"},
-                              {"marker-end", phaseArrowId(p.phase)}});
+    double length_px = 0.0;
+    for (std::size_t i = 1; i < p.points.size(); ++i)
+      length_px += (p.points[i] - p.points[i - 1]).norm() * view.scale;
+    SvgAttributes style{{"class", "ee-path phase-" + p.phase},
+                        {"data-phase", p.phase},
+                        {"data-arm", p.arm},
+                        {"data-action", p.action},
+                        {"fill", "none"},
+                        {"stroke", phaseColour(p.phase)},
+                        {"stroke-width", p.phase == "transit" ? "2.5" : "2"},
+                        {"stroke-linejoin", "round"},
+                        {"stroke-linecap", "round"}};
+    if (p.phase == "retreat") style.emplace_back("stroke-dasharray", "5,4");
+    if (length_px >= 4.0) style.emplace_back("marker-end", phaseArrowId(p.phase));
+    paint.polyline(p.points, style);
+    if (length_px < 4.0) {
+      const Vec2 c = view.toSvg(p.points.front());
+      svg.leaf("circle", {{"class", "ee-path-vertical"},
+                          {"cx", svgNumber(c.x())},
+                          {"cy", svgNumber(c.y())},
+                          {"r", "7"},
+                          {"fill", "none"},
+                          {"stroke", phaseColour(p.phase)},
+                          {"stroke-width", "2"}});
+    }
     svg.close();
   }
   svg.close();
@@ -827,17 +913,6 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
     svg.open("g", {{"class", "parameter " + m.kind}, {"data-name", m.name}});
     svg.leaf("title", {}, m.value);
     const Vec2 at = view.toSvg(m.at);
-    if (m.has_toward) {
-      const Vec2 toward = view.toSvg(m.toward);
-      const Vec2 d = toward - at;
-      if (d.norm() > 6.0) {
-        const double length = std::min(0.6 * d.norm(), m.kind == "base" ? 26.0 : 16.0);
-        paint.line(at, at + d.normalized() * length,
-                   {{"stroke", colour}, {"stroke-width", "1.5"},
-                    {"marker-end", "url(#arrow-" + std::string(m.kind == "other" ? "base" : m.kind) +
-                                       ")"}});
-      }
-    }
     if (m.kind == "base") {
       svg.leaf("rect", {{"x", svgNumber(at.x() - 4.5)},
                         {"y", svgNumber(at.y() - 4.5)},
@@ -859,17 +934,16 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   svg.close();
 
   // Legend, scale bar, axes.
-  writeLegend(svg, legend, kMargin + draw_width + kMargin + 8, kTitleHeight + 14);
+  writeLegend(svg, legend, kMargin + draw_width + kMargin + 8, title_height + 14);
   const double bar = niceScaleLength(view.scale);
-  const double bar_y = kTitleHeight + draw_height + 26;
+  const double bar_y = title_height + draw_height + 26;
   svg.open("g", {{"class", "scale-bar"}, {"data-length-m", svgNumber(bar)}});
   const Vec2 b0(kMargin + 4, bar_y);
   const Vec2 b1 = b0 + Vec2(bar * view.scale, 0);
   paint.line(b0, b1, {{"stroke", "#111111"}, {"stroke-width", "3"}});
   paint.line(b0 - Vec2(0, 5), b0 + Vec2(0, 5), {{"stroke", "#111111"}, {"stroke-width", "1.5"}});
   paint.line(b1 - Vec2(0, 5), b1 + Vec2(0, 5), {{"stroke", "#111111"}, {"stroke-width", "1.5"}});
-  svg.leaf("text",
-           {{"x", svgNumber(b1.x() + 8)}, {"y", svgNumber(bar_y + 4)}, {"class", "legend"}},
+  svg.leaf("text", {{"x", svgNumber(b1.x() + 8)}, {"y", svgNumber(bar_y + 4)}, {"class", "legend"}},
            lengthText(bar));
   svg.close();
   svg.open("g", {{"class", "axes"}});
@@ -878,10 +952,10 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
              {{"stroke", "#111111"}, {"stroke-width", "1.5"}, {"marker-end", "url(#arrow-move)"}});
   paint.line(a0, a0 - Vec2(28, 0),
              {{"stroke", "#111111"}, {"stroke-width", "1.5"}, {"marker-end", "url(#arrow-move)"}});
-  svg.leaf("text", {{"x", svgNumber(a0.x() + 5)}, {"y", svgNumber(a0.y() - 20)}, {"class", "legend"}},
-           "x");
-  svg.leaf("text", {{"x", svgNumber(a0.x() - 38)}, {"y", svgNumber(a0.y() + 4)}, {"class", "legend"}},
-           "y");
+  svg.leaf("text",
+           {{"x", svgNumber(a0.x() + 5)}, {"y", svgNumber(a0.y() - 20)}, {"class", "legend"}}, "x");
+  svg.leaf("text",
+           {{"x", svgNumber(a0.x() - 38)}, {"y", svgNumber(a0.y() + 4)}, {"class", "legend"}}, "y");
   svg.close();
 
   svg.close();

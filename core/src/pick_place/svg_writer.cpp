@@ -72,7 +72,8 @@ void SvgWriter::indent() {
 }
 
 void SvgWriter::writeAttributes(std::ostringstream& out, const SvgAttributes& attributes) {
-  for (const auto& [name, value] : attributes) out << ' ' << name << "=\"" << xmlEscape(value) << '"';
+  for (const auto& [name, value] : attributes)
+    out << ' ' << name << "=\"" << xmlEscape(value) << '"';
 }
 
 }  // namespace refinery::detail

@@ -47,8 +47,8 @@ SvgRenderOptions svgOptionsFor(const PickPlaceProblem& problem);
 
 /// Where world points land in the picture (see the file comment for the orientation).
 struct SvgView {
-  double scale = 1.0;                                   ///< pixels per metre
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();     ///< the pixel of world (0, 0)
+  double scale = 1.0;                                ///< pixels per metre
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< the pixel of world (0, 0)
   Eigen::Vector2d toSvg(const Eigen::Vector2d& world_xy) const {
     return {origin.x() - scale * world_xy.y(), origin.y() - scale * world_xy.x()};
   }
