@@ -60,8 +60,9 @@ int runRun(const RunOptions& options) {
   if (!options.json.empty()) writeFileAtomically(options.json, json.dump(2) + "\n");
   if (!options.svg.empty()) {
     SvgRenderOptions svg_options = svgOptionsFor(problem);
-    svg_options.subtitle = problem.description + "  \xc2\xb7  " + options.config +
-                           "  \xc2\xb7  run seed " + std::to_string(seed);
+    svg_options.subtitle =
+        (problem.description.empty() ? "" : problem.description + "  \xc2\xb7  ") + options.config +
+        "  \xc2\xb7  run seed " + std::to_string(seed);
     writeFileAtomically(options.svg,
                         renderRunSvg(outcome, *session.robot(), session.arms(), svg_options));
   }

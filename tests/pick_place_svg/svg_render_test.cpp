@@ -320,6 +320,10 @@ TEST(RunSvg, SolvedRunDrawsAToolFramePathPerArmTrajectory) {
                   std::abs(points.front().second - points.back().second),
               5.0);
   }
+  // One numbered badge per plan step that moved something (the grasp and the base motion).
+  std::set<std::string> steps;
+  for (const auto* g : byTagAndClass(p.root, "g", "step")) steps.insert(g->Attribute("data-step"));
+  EXPECT_EQ(steps, (std::set<std::string>{"1", "2"}));
   // The base moved: its path, and the robot at the end.
   EXPECT_EQ(byTagAndClass(p.root, "path", "base-path").size(), 1u);
   EXPECT_EQ(byTagAndClass(p.root, "g", "end").size(), 1u);

@@ -95,6 +95,13 @@ struct PathDraw {
   std::vector<Vec2> points;
 };
 
+/// A plan step's number, on the middle of its first motion.
+struct StepBadge {
+  int step = 0;
+  std::string action;
+  Vec2 at = Vec2::Zero();
+};
+
 struct MarkerDraw {
   std::string kind;  // "grasp", "putdown", "base" or "other"
   std::string name;
@@ -182,6 +189,20 @@ RobotPose robotPoseOf(const RobotModel& model, int base_link, const RobotState& 
   }
   if (reach > 0.0) r.reach = reach;
   return r;
+}
+
+/// The point halfway along a polyline.
+Vec2 halfway(const std::vector<Vec2>& points) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) total += (points[i] - points[i - 1]).norm();
+  double left = 0.5 * total;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const double segment = (points[i] - points[i - 1]).norm();
+    if (segment >= left && segment > 0.0)
+      return points[i - 1] + (points[i] - points[i - 1]) * (left / segment);
+    left -= segment;
+  }
+  return points.front();
 }
 
 std::string valueText(const std::string& name, const Eigen::VectorXd& v) {
@@ -408,7 +429,9 @@ void writeDefs(SvgWriter& svg) {
            "paint-order:stroke;stroke:#fff;stroke-width:3px;stroke-linejoin:round}"
            ".title{font-family:sans-serif;font-size:15px;font-weight:bold;fill:#111}"
            ".subtitle{font-family:sans-serif;font-size:12px;fill:#333}"
-           ".legend{font-family:sans-serif;font-size:11px;fill:#111}");
+           ".legend{font-family:sans-serif;font-size:11px;fill:#111}"
+           ".badge{font-family:sans-serif;font-size:10px;font-weight:bold;fill:#fff;"
+           "text-anchor:middle}");
   // One arrowhead per colour (SVG 1.1 markers cannot take the line's colour).
   std::vector<std::pair<std::string, std::string>> arrows = {{"grasp", kGraspColour},
                                                              {"putdown", kPutdownColour},
@@ -471,6 +494,10 @@ void writeLegend(SvgWriter& svg, const std::vector<LegendEntry>& entries, double
                           {"fill", e.fill},
                           {"stroke", e.stroke},
                           {"stroke-width", "1.5"}});
+    } else if (e.swatch == "badge") {
+      svg.leaf("circle",
+               {{"cx", svgNumber(sx)}, {"cy", svgNumber(cy)}, {"r", "7"}, {"fill", e.fill}});
+      svg.leaf("text", {{"x", svgNumber(sx)}, {"y", svgNumber(cy + 3.5)}, {"class", "badge"}}, "1");
     } else if (e.swatch == "square") {
       svg.leaf("rect", {{"x", svgNumber(sx - 4)},
                         {"y", svgNumber(cy - 4)},
@@ -579,6 +606,20 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
     }
   }
 
+  std::vector<StepBadge> badges;
+  auto stepOf = [&](const std::string& action) {
+    for (std::size_t i = 0; i < outcome.plan.size(); ++i) {
+      if (outcome.plan[i].toString() == action) return static_cast<int>(i) + 1;
+    }
+    return static_cast<int>(badges.size()) + 1;
+  };
+  auto badgeAt = [&](const Trajectory& t, const std::vector<Vec2>& points) {
+    if (points.empty()) return;
+    for (const auto& b : badges) {
+      if (b.action == t.action) return;
+    }
+    badges.push_back({stepOf(t.action), t.action, halfway(points)});
+  };
   if (solved) {
     for (const Trajectory& t : outcome.trajectories) {
       if (t.start == nullptr || !robot.hasGroup(t.group) || t.waypoints.empty()) continue;
@@ -592,6 +633,7 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
           path.points.push_back(stateAt(t, group, w).linkPose(tip).translation().head<2>());
           extent.add(path.points.back());
         }
+        badgeAt(t, path.points);
         paths.push_back(std::move(path));
       } else if (base_link >= 0) {
         std::vector<Vec2> centres;
@@ -603,6 +645,7 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
           for (const auto& f : pose.outline) extent.add(f);
           if (i % every == 0 && i > 0 && i + 1 < n) base_path_poses.push_back(std::move(pose));
         }
+        badgeAt(t, centres);
         base_paths.push_back(std::move(centres));
       }
     }
@@ -692,6 +735,8 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
   if (hasMarker("putdown"))
     legend.push_back({"dot", "#ffffff", kPutdownColour, "putdown pose values"});
   if (hasMarker("base")) legend.push_back({"square", "#ffffff", kBaseColour, "base pose values"});
+  if (!badges.empty())
+    legend.push_back({"badge", "#222222", "#ffffff", "plan step (on its first motion)"});
 
   const double legend_height = kLegendRow * legend.size() + 24.0;
   const double width = kMargin + draw_width + kMargin + kLegendWidth;
@@ -929,6 +974,24 @@ std::string renderRunSvg(const RunOutcome& outcome, const RobotModel& robot,
                           {"stroke", colour},
                           {"stroke-width", "2"}});
     }
+    svg.close();
+  }
+  svg.close();
+
+  // Plan step numbers.
+  svg.open("g", {{"class", "steps"}});
+  for (const auto& b : badges) {
+    const Vec2 c = view.toSvg(b.at);
+    svg.open("g", {{"class", "step"}, {"data-step", std::to_string(b.step)}});
+    svg.leaf("title", {}, std::to_string(b.step) + ". " + b.action);
+    svg.leaf("circle", {{"cx", svgNumber(c.x())},
+                        {"cy", svgNumber(c.y())},
+                        {"r", "7"},
+                        {"fill", "#222222"},
+                        {"stroke", "#ffffff"},
+                        {"stroke-width", "1.5"}});
+    svg.leaf("text", {{"x", svgNumber(c.x())}, {"y", svgNumber(c.y() + 3.5)}, {"class", "badge"}},
+             std::to_string(b.step));
     svg.close();
   }
   svg.close();
