@@ -95,6 +95,14 @@ void simplifyPath(og::PathSimplifier& simplifier, og::PathGeometric& path,
   if (smooth && !ptc) simplifier.smoothBSpline(path, 3, path.length() / 100.0);
 }
 
+struct ClearOnExit {
+  explicit ClearOnExit(ob::PlannerPtr p) : planner(std::move(p)) {}
+  ClearOnExit(const ClearOnExit&) = delete;
+  ClearOnExit& operator=(const ClearOnExit&) = delete;
+  ~ClearOnExit() { planner->clear(); }
+  ob::PlannerPtr planner;
+};
+
 std::string describeContacts(const CollisionReport& report) {
   std::string out;
   for (const Contact& c : report.contacts)
@@ -219,6 +227,8 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       how = "direct motion";
     } else {
       const ob::PlannerPtr planner = makePlanner(settings_.planner, si, planner_seed);
+      // LazyPRM (1.5.2) frees its roadmap's states in clear(), not in its destructor.
+      const ClearOnExit clear_on_exit{planner};
       for (const auto& [key, value] : settings_.planner_params)
         planner->params().setParam(key, value);
       planner->setProblemDefinition(pdef);
