@@ -80,14 +80,9 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
   }
 }
 
-// Seeds 2, 7, 8 and 10 (of 1-10) solve, but their final motion does not validate in fcl:
-// the carried can skims post_right or the table by under 0.1 mm on a transit (planned
-// with bullet and 4 mm padding, but padding covers robot links only, not attached
-// objects). Known bug, reported; run them with --gtest_also_run_disabled_tests, and move
-// them into Seeds once attached objects are padded too.
-INSTANTIATE_TEST_SUITE_P(DISABLED_CarriedObjectUnpadded, BlockedCan,
-                         ::testing::Values(2u, 7u, 8u, 10u));
-INSTANTIATE_TEST_SUITE_P(Seeds, BlockedCan, ::testing::Values(1u, 3u, 4u));
+// Seeds 2, 7, 8 and 10 once failed validation in fcl: the carried can skimmed a post by
+// under 0.1 mm because padding did not cover held objects. The plugins now pad them.
+INSTANTIATE_TEST_SUITE_P(Seeds, BlockedCan, ::testing::Values(1u, 2u, 3u, 4u, 7u, 8u, 10u));
 
 TEST(PickPlaceValidation, FindsACollisionThatWasNotPlannedAround) {
   // The same run's trajectories, replayed in a world where can2 never moved and an extra

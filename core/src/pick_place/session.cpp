@@ -59,9 +59,9 @@ PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader
   task_planner_ = loader_.create<TaskPlanner>(
       config_.task_planner ? config_.task_planner->plugin : "ff",
       pluginSettings(config_.task_planner, "ff"), context("plugins.task_planner"));
-  motion_planner_ = loader_.create<MotionPlanner>(
-      config_.motion_planner ? config_.motion_planner->plugin : "ompl",
-      pluginSettings(config_.motion_planner, "ompl"), context("plugins.motion_planner"));
+  // Created here once so that a bad setting fails early; run() makes one per run, seeded
+  // with the run's seed, so that --seed changes the planner's random draws too.
+  motion_planner_ = makeMotionPlanner(config_.seed);
   // One sampler per configured entry; a type without its own entry is served by the entry
   // of its family ("grasp_pose" serves grasp_pose_left and grasp_pose_right).
   std::map<std::string, ParameterSampler*> by_key;
@@ -96,6 +96,18 @@ PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader
 }
 
 PickPlaceSession::~PickPlaceSession() = default;
+
+PluginPtr<MotionPlanner> PickPlaceSession::makeMotionPlanner(std::uint64_t seed) const {
+  PluginContext ctx;
+  ctx.config_dir = config_.dir;
+  ctx.config_file = config_.file.string();
+  ctx.key_path = "plugins.motion_planner";
+  ctx.robot = robot_;
+  ctx.seed = seed;
+  return loader_.create<MotionPlanner>(
+      config_.motion_planner ? config_.motion_planner->plugin : "ompl",
+      pluginSettings(config_.motion_planner, "ompl"), ctx);
+}
 
 PickPlaceProblem PickPlaceSession::problem(std::uint64_t seed) const {
   if (!config_.problem.settings.IsDefined() || config_.problem.settings.IsNull()) {
@@ -135,7 +147,8 @@ RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t 
   resources.robot = robot_;
   resources.arms = arms_;
   resources.world = world.get();
-  resources.motion_planner = motion_planner_.get();
+  const PluginPtr<MotionPlanner> motion_planner = makeMotionPlanner(seed);
+  resources.motion_planner = motion_planner.get();
   resources.samplers = samplers_by_type_;
   resources.deadline = deadline;
   resources.ik = [this, deadline](const RobotState& state, const ArmInfo& arm, const Pose& target,

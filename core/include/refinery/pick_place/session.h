@@ -65,6 +65,8 @@ class PickPlaceSession {
   const std::map<std::string, ParameterSampler*>& samplers() const { return samplers_by_type_; }
   /// Creates a collision world of the configured plugin (e.g. for validation).
   PluginPtr<CollisionWorld> makeWorld(const std::string& plugin, const YAML::Node& settings) const;
+  /// Creates the configured motion planner, seeded with `seed`.
+  PluginPtr<MotionPlanner> makeMotionPlanner(std::uint64_t seed) const;
 
  private:
   RunConfig config_;
