@@ -109,7 +109,7 @@ int runPlan(const PlanOptions& options) {
 }
 
 const RegisterCommand registration(30, [](CLI::App& root) {
-  auto* app = root.add_subcommand("plan", "solve a PDDL domain and problem with a task planner");
+  auto* app = root.add_subcommand("plan", "Solve a PDDL domain and problem with a task planner");
   auto options = std::make_shared<PlanOptions>();
   app->add_option("domain", options->domain, "PDDL domain file")->required();
   app->add_option("problem", options->problem, "PDDL problem file")->required();
