@@ -162,6 +162,16 @@ Trajectory makeTrajectory(const std::string& action, const std::string& phase,
   return t;
 }
 
+/// A straight joint-space piece of an arm from `from` to `to` (approach, lift, place,
+/// retreat), handling `object`.
+Trajectory straightPiece(const std::string& action, const std::string& phase,
+                         const RobotState& from, const RobotState& to, const SceneState& scene,
+                         const std::string& group, const std::string& object) {
+  const JointGroup& g = from.model().group(group);
+  return makeTrajectory(action, phase, from, scene, group,
+                        {from.groupPositions(g), to.groupPositions(g)}, object, group);
+}
+
 class GraspOperator final : public PickPlaceRefinement::Operator {
  public:
   GraspOperator(std::string name, GraspBinding b)
@@ -262,12 +272,10 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     const std::string& g = b_.arm.group;
     out.trajectories.push_back(
         makeTrajectory(name(), "transit", start.robot, start.scene, g, transit.path));
-    out.trajectories.push_back(makeTrajectory(name(), "approach", pre, start.scene, g,
-                                              {pre.groupPositions(arm), grasp.groupPositions(arm)},
-                                              b_.object, g));
-    out.trajectories.push_back(makeTrajectory(name(), "lift", grasp, out.end.scene, g,
-                                              {grasp.groupPositions(arm), lift.groupPositions(arm)},
-                                              b_.object, g));
+    out.trajectories.push_back(
+        straightPiece(name(), "approach", pre, grasp, start.scene, g, b_.object));
+    out.trajectories.push_back(
+        straightPiece(name(), "lift", grasp, lift, out.end.scene, g, b_.object));
     return out;
   }
 
@@ -383,12 +391,10 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     const std::string& g = b_.arm.group;
     out.trajectories.push_back(
         makeTrajectory(name(), "transit", start.robot, start.scene, g, transit.path));
-    out.trajectories.push_back(makeTrajectory(name(), "place", pre, start.scene, g,
-                                              {pre.groupPositions(arm), place.groupPositions(arm)},
-                                              b_.object, g));
-    out.trajectories.push_back(makeTrajectory(name(), "retreat", place, out.end.scene, g,
-                                              {place.groupPositions(arm), pre.groupPositions(arm)},
-                                              b_.object, g));
+    out.trajectories.push_back(
+        straightPiece(name(), "place", pre, place, start.scene, g, b_.object));
+    out.trajectories.push_back(
+        straightPiece(name(), "retreat", place, pre, out.end.scene, g, b_.object));
     return out;
   }
 
