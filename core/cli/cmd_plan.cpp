@@ -3,16 +3,15 @@
 // input (a PddlError from the parser, a missing plugin, a planner error).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "refinery/atomic_file.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/plugin_loader.h"
@@ -40,27 +39,6 @@ std::string costText(double cost) {
   return s.str();
 }
 
-/// Writes `text` to `path` atomically: a temporary file in the same folder, then rename.
-void writeAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  const std::filesystem::path temp =
-      dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw Error(path.string() + ": cannot write the plan (cannot create " + temp.string() + ")");
-    out << text;
-    out.flush();
-    if (!out) throw Error(path.string() + ": cannot write the plan");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp);
-    throw Error(path.string() + ": cannot write the plan: " + ec.message());
-  }
-}
-
 TaskPlanResult solve(const PlanOptions& options, const pddl::Task& task) {
   const Deadline deadline = Deadline::in(options.time_limit);
   PluginLoader loader;
@@ -78,7 +56,7 @@ int runPlan(const PlanOptions& options) {
   std::string plan_text;
   for (const auto& step : result.plan) plan_text += step.toString() + "\n";
   if (result.solved()) plan_text += "; cost = " + costText(result.cost) + "\n";
-  if (result.solved() && !options.out.empty()) writeAtomically(options.out, plan_text);
+  if (result.solved() && !options.out.empty()) writeFileAtomically(options.out, plan_text);
 
   if (options.json) {
     nlohmann::json j;
