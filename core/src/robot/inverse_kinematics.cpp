@@ -181,6 +181,14 @@ IkResult IkSolver::solve(const Pose& target, const Eigen::VectorXd& seed, Rng& r
   Eigen::VectorXd q = seed;
   Eigen::VectorXd trial = seed;
 
+  // The best configuration seen so far is what an unsolved call returns.
+  auto keepBest = [&](const Eigen::VectorXd& at, const Eigen::Matrix<double, 6, 1>& err,
+                      double at_cost) {
+    best_cost = at_cost;
+    result.positions = at;
+    result.position_error = err.head<3>().norm();
+    result.orientation_error = err.tail<3>().norm();
+  };
   for (int attempt = 0; attempt < s.options.max_attempts; ++attempt) {
     ++result.attempts;
     if (attempt > 0) s.randomize(q, rng);
@@ -190,12 +198,7 @@ IkResult IkSolver::solve(const Pose& target, const Eigen::VectorXd& seed, Rng& r
     double c = cost(e);
     double lambda = 1e-3;
     for (int it = 0; it < s.options.max_iterations; ++it) {
-      if (c < best_cost) {
-        best_cost = c;
-        result.positions = q;
-        result.position_error = e.head<3>().norm();
-        result.orientation_error = e.tail<3>().norm();
-      }
+      if (c < best_cost) keepBest(q, e, c);
       if (e.head<3>().norm() <= tol_p && e.tail<3>().norm() <= tol_r) {
         result.status = IkStatus::Solved;
         return result;
@@ -251,10 +254,7 @@ IkResult IkSolver::solve(const Pose& target, const Eigen::VectorXd& seed, Rng& r
       if (!improved) break;  // stuck (a limit or a singularity): restart elsewhere
     }
     if (c < best_cost) {
-      best_cost = c;
-      result.positions = q;
-      result.position_error = e.head<3>().norm();
-      result.orientation_error = e.tail<3>().norm();
+      keepBest(q, e, c);
       if (e.head<3>().norm() <= tol_p && e.tail<3>().norm() <= tol_r) {
         result.status = IkStatus::Solved;
         return result;
