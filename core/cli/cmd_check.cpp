@@ -1,9 +1,7 @@
 // `refinery check CONFIG`: reads a run config, creates every plugin it names with its
 // settings (so each factory validates its own keys), and prints ok or the first error.
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "command.h"
 #include "refinery/collision_world.h"
@@ -51,10 +49,7 @@ std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader) {
                     config.collision_world ? config.collision_world->settings : world_settings);
   if (config.problem.settings.IsDefined() && !config.problem.settings.IsNull()) {
     const PickPlaceProblem problem = session.problem(config.seed);
-    std::ifstream in(config.domain);
-    std::stringstream domain;
-    domain << in.rdbuf();
-    pddl::Task::fromStrings(domain.str(), pickPlaceProblemPddl(problem, session.arms(), {}),
+    pddl::Task::fromStrings(session.domainText(), pickPlaceProblemPddl(problem, session.arms(), {}),
                             config.domain.string(),
                             "generated problem (" + problem.description + ")");
   }

@@ -61,6 +61,8 @@ class PickPlaceSession {
   const RunConfig& config() const { return config_; }
   const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
   const std::vector<ArmInfo>& arms() const { return arms_; }
+  /// The domain file's text, as read once at construction.
+  const std::string& domainText() const { return domain_text_; }
   /// The sampler serving each parameter type.
   const std::map<std::string, ParameterSampler*>& samplers() const { return samplers_by_type_; }
   /// Creates a collision world of the configured plugin (e.g. for validation).
