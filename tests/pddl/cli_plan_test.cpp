@@ -18,10 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
+  return test::readTextFile(path);
 }
 
 std::string quoted(const fs::path& p) {
@@ -29,11 +26,7 @@ std::string quoted(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("refinery-cli-plan-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::scratchDir("cli-plan", name);
 }
 
 /// The must-show domains: each problem is solved through `refinery plan --out`, and the

@@ -3,18 +3,28 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace refinery::test {
 
 /// The source tree (for examples/ and tests/ data files).
-inline std::filesystem::path sourceDir() { return REFINERY_SOURCE_DIR; }
+inline std::filesystem::path sourceDir() {
+  return REFINERY_SOURCE_DIR;
+}
 /// The build tree.
-inline std::filesystem::path binaryDir() { return REFINERY_BINARY_DIR; }
+inline std::filesystem::path binaryDir() {
+  return REFINERY_BINARY_DIR;
+}
 /// The refinery executable under test.
-inline std::filesystem::path cliPath() { return REFINERY_CLI; }
+inline std::filesystem::path cliPath() {
+  return REFINERY_CLI;
+}
 
 /// ../shared/data as named by REFINERY_SHARED_DATA, or empty when it is not set or missing.
 inline std::filesystem::path sharedDataDir() {
@@ -24,12 +34,30 @@ inline std::filesystem::path sharedDataDir() {
   return std::filesystem::is_directory(dir) ? dir : std::filesystem::path();
 }
 
+/// The whole content of a file ("" when it cannot be read).
+inline std::string readTextFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+/// A fresh, empty folder for one test: <tmp>/refinery-<suite>-<pid>-<name>.
+inline std::filesystem::path scratchDir(const std::string& suite, const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("refinery-" + suite + "-" + std::to_string(::getpid()) + "-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 }  // namespace refinery::test
 
 /// Skips the current test, with a message, when the shared test data is absent.
-#define REFINERY_REQUIRE_SHARED_DATA()                                                    \
-  do {                                                                                    \
-    if (::refinery::test::sharedDataDir().empty())                                        \
+#define REFINERY_REQUIRE_SHARED_DATA()                                                      \
+  do {                                                                                      \
+    if (::refinery::test::sharedDataDir().empty())                                          \
       GTEST_SKIP() << "REFINERY_SHARED_DATA is not set (point it at ../shared/data to run " \
-                      "the tests on real robots and IPC benchmarks)";                     \
+                      "the tests on real robots and IPC benchmarks)";                       \
   } while (0)
