@@ -16,6 +16,7 @@ namespace refinery {
 
 class Scene;
 class SceneState;
+struct PlanParameter;
 
 /// An axis-aligned box in the parameter's own coordinates.
 struct Bounds {
@@ -39,6 +40,14 @@ struct SampleContext {
   Pose frame = Pose::Identity();      ///< world pose of the frame the bounds are expressed in
   const Scene* scene = nullptr;       ///< may be null (unit tests)
   const SceneState* state = nullptr;  ///< may be null (unit tests)
+  /// The plan's parameters with their current values (features of the other parameters,
+  /// e.g. the grasp given the current putdown); `index` is this parameter's position in it.
+  /// May be null (unit tests).
+  const std::vector<PlanParameter>* parameters = nullptr;
+  int index = -1;
+  /// The symbolic plan's operators, e.g. "(grasp left can1 gp_can1_left bp_start)"; may be
+  /// null (unit tests).
+  const std::vector<std::string>* operators = nullptr;
 };
 
 /// Thread-safety: one instance serves one thread.
@@ -66,10 +75,12 @@ class LearnableSampler : public ParameterSampler {
 
   /// The reward earned by the most recent sample of this sampler.
   virtual void observe(double reward) = 0;
-  /// Ends an episode: one gradient step from the samples and rewards since the last one.
-  virtual void update() = 0;
-  /// The weights as YAML (features, theta); load() checks them against the configuration
-  /// and throws ConfigError naming `source` and what differs.
+  /// Ends an episode: one gradient step of size `step_size` (alpha) from the samples and
+  /// rewards since the last update, per parameter type this sampler serves.
+  virtual void update(double step_size) = 0;
+  /// The weights as YAML: {features: [names], theta: {<type>: [numbers]}} — one weight
+  /// vector per parameter type this sampler has served or loaded. load() checks them
+  /// against the configuration and throws ConfigError naming `source` and what differs.
   virtual YAML::Node save() const = 0;
   virtual void load(const YAML::Node& weights, const std::string& source) = 0;
 };

@@ -17,6 +17,7 @@
 ///       grasp_pose:   {plugin: uniform}
 ///   refinement: {algorithm: randomized, max_iterations: 100, max_replans: 5, time_limit: 60}
 ///   training:   {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05}
+///   weights: weights/scenario1.yaml   # trained by `refinery train`; optional
 
 #include <cstdint>
 #include <filesystem>
@@ -75,6 +76,9 @@ struct RunConfig {
   std::map<std::string, PluginSpec> samplers;  ///< by parameter type
   RefinementSettings refinement;
   TrainingSettings training;
+  /// The trained weights the learned samplers start from (`refinery train --out`); empty
+  /// for none (theta = 0: uniform). `refinery run --weights` replaces it.
+  std::filesystem::path weights;
 
   /// Reads and checks a config file. Throws ConfigError naming file, line and key.
   static RunConfig load(const std::filesystem::path& file);

@@ -47,6 +47,8 @@ RunConfig RunConfig::load(const fs::path& file) {
   config.domain = top.getPath("domain", config.dir);
   requireExisting(top, "domain", config.domain);
   config.seed = top.get<std::uint64_t>("seed", 1);
+  config.weights = top.getPath("weights", config.dir);
+  requireExisting(top, "weights", config.weights);
 
   if (top.has("problem")) {
     ConfigReader problem = top.childReader("problem");

@@ -122,6 +122,7 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
     }
   }
 
+  for (const auto& op : ops_) operator_names_.push_back(op->name());
   // Each parameter's feasibility is checked by the first operator that uses it.
   owner_.assign(params_.size(), -1);
   for (std::size_t op = 0; op < ops_.size(); ++op) {
@@ -185,6 +186,9 @@ SampleContext PickPlaceRefinement::sampleContext(int param) const {
   context.frame = p.frame;
   context.scene = problem_.scene.get();
   context.state = &initial_.scene;
+  context.parameters = &params_;
+  context.index = param;
+  context.operators = &operator_names_;
   return context;
 }
 

@@ -117,7 +117,8 @@ class PickPlaceRefinement final : public RefinementProblem {
   PickPlaceResources resources_;  ///< a copy: its IK Rng is this refinement's own
   std::vector<PlanParameter> params_;
   std::vector<std::unique_ptr<Operator>> ops_;
-  std::vector<int> owner_;  ///< the operator that checks a parameter's feasibility
+  std::vector<std::string> operator_names_;  ///< for samplers' plan features
+  std::vector<int> owner_;                   ///< the operator that checks a parameter's feasibility
   struct Cached;
   std::vector<std::unique_ptr<Cached>> cache_;
   std::uint64_t next_serial_ = 0;  ///< numbers each planned result (0: the initial state)
