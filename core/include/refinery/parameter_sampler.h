@@ -78,6 +78,9 @@ class LearnableSampler : public ParameterSampler {
   /// Ends an episode: one gradient step of size `step_size` (alpha) from the samples and
   /// rewards since the last update, per parameter type this sampler serves.
   virtual void update(double step_size) = 0;
+  /// The unnormalised log density log q(x) = theta_type . f(context, x) of a value inside
+  /// context.bounds (for plots and tests).
+  virtual double logDensity(const SampleContext& context, const Eigen::VectorXd& x) const = 0;
   /// The weights as YAML: {features: [names], theta: {<type>: [numbers]}} — one weight
   /// vector per parameter type this sampler has served or loaded. load() checks them
   /// against the configuration and throws ConfigError naming `source` and what differs.
