@@ -1,0 +1,149 @@
+// What the features need of a SampleContext: the target, the obstructions where they are
+// now, and the plan's partner poses. Computed once per sample() call.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "features/feature.h"
+#include "refinery/refinement/refinement_problem.h"
+#include "refinery/scene.h"
+
+namespace refinery::learned {
+
+namespace {
+
+/// "(grasp left can1 gp_can1_left bp_start)" -> {grasp, left, can1, gp_can1_left, bp_start}.
+std::vector<std::string> tokens(const std::string& op) {
+  std::string text = op;
+  std::replace(text.begin(), text.end(), '(', ' ');
+  std::replace(text.begin(), text.end(), ')', ' ');
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string word; in >> word;) out.push_back(word);
+  return out;
+}
+
+double horizontalRadius(const SceneBody& body) {
+  double radius = 0.0;
+  for (const auto& placed : body.shapes) {
+    const Shape& s = placed.shape;
+    double r = 0.0;
+    if (s.type == Shape::Type::Cylinder || s.type == Shape::Type::Sphere) r = s.radius;
+    if (s.type == Shape::Type::Box) r = 0.5 * std::max(s.box_size.x(), s.box_size.y());
+    radius = std::max(radius, r + placed.origin.translation().head<2>().norm());
+  }
+  return radius;
+}
+
+const PlanParameter* parameterNamed(const std::vector<PlanParameter>& params,
+                                    const std::string& name) {
+  for (const auto& p : params) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+/// Horizontal world direction from a grasp or putdown pre-pose to its target: the value is
+/// the pre-pose's offset from the target, so the approach is minus the value.
+std::optional<Eigen::Vector2d> approachOf(const PlanParameter& p) {
+  if (!p.assigned || p.value.values.size() < 2) return std::nullopt;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  offset.head(std::min<Eigen::Index>(3, p.value.values.size())) =
+      p.value.values.head(std::min<Eigen::Index>(3, p.value.values.size()));
+  const Eigen::Vector2d approach = -(p.frame.linear() * offset).head<2>();
+  if (approach.norm() < 1e-9) return std::nullopt;
+  return approach.normalized();
+}
+
+/// Reads the operators that use this parameter: the subject object, the partner pose and
+/// the base pose. Operator forms (examples/domains/pick_place.pddl):
+///   (grasp ARM OBJ GRASP BASE)   (putdown ARM OBJ PUTDOWN REGION BASE)
+void readPlan(const SampleContext& context, FeatureContext& out) {
+  if (context.operators == nullptr) return;
+  std::vector<std::vector<std::string>> ops;
+  for (const auto& op : *context.operators) ops.push_back(tokens(op));
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const auto& t = ops[i];
+    const bool grasp = t.size() == 5 && t[0] == "grasp" && t[3] == context.parameter;
+    const bool putdown = t.size() == 6 && t[0] == "putdown" && t[3] == context.parameter;
+    if (!grasp && !putdown) continue;
+    out.subject = t[2];
+    if (context.parameters == nullptr) return;
+    const auto& params = *context.parameters;
+    if (const PlanParameter* base = parameterNamed(params, t[grasp ? 4 : 5])) {
+      if (base->assigned && base->value.values.size() >= 2) {
+        out.base_position =
+            base->frame * Eigen::Vector3d(base->value.values[0], base->value.values[1], 0.0);
+      }
+    }
+    // The partner: the next putdown of the same object by the same arm after a grasp, the
+    // last grasp of it before a putdown.
+    const std::string& arm = t[1];
+    const std::string& object = t[2];
+    std::optional<std::string> partner;
+    if (grasp) {
+      for (std::size_t j = i + 1; j < ops.size() && !partner; ++j) {
+        if (ops[j].size() == 6 && ops[j][0] == "putdown" && ops[j][1] == arm && ops[j][2] == object)
+          partner = ops[j][3];
+      }
+    } else {
+      for (std::size_t j = i; j-- > 0 && !partner;) {
+        if (ops[j].size() == 5 && ops[j][0] == "grasp" && ops[j][1] == arm && ops[j][2] == object)
+          partner = ops[j][3];
+      }
+    }
+    if (partner) {
+      if (const PlanParameter* p = parameterNamed(params, *partner))
+        out.partner_approach = approachOf(*p);
+    }
+    return;
+  }
+}
+
+void readObstructions(const SampleContext& context, FeatureContext& out) {
+  if (context.scene == nullptr) return;
+  for (const SceneBody& body : context.scene->bodies()) {
+    if (body.kind != BodyKind::Movable || body.name == context.target || body.name == out.subject)
+      continue;
+    Obstruction o;
+    o.name = body.name;
+    o.radius = horizontalRadius(body);
+    o.position = body.pose.translation();
+    if (context.state != nullptr && &context.state->scene() == context.scene) {
+      if (context.state->attachment(body.name) != nullptr) continue;  // held: not in the way
+      o.position = context.state->pose(body.name).translation();
+    }
+    out.obstructions.push_back(o);
+  }
+}
+
+}  // namespace
+
+Eigen::Vector3d worldPosition(const Pose& frame, const Eigen::VectorXd& x) {
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();
+  const Eigen::Index n = std::min<Eigen::Index>(3, x.size());
+  local.head(n) = x.head(n);
+  return frame * local;
+}
+
+double horizontalCosine(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double na = a.norm();
+  const double nb = b.norm();
+  if (na < 1e-9 || nb < 1e-9) return 0.0;
+  return std::clamp(a.dot(b) / (na * nb), -1.0, 1.0);
+}
+
+FeatureContext makeFeatureContext(const SampleContext& context) {
+  FeatureContext out;
+  out.sample = &context;
+  out.dimension = context.bounds.dimension();
+  out.target = context.frame.translation();
+  out.subject = context.target;
+  readPlan(context, out);
+  readObstructions(context, out);
+  return out;
+}
+
+Feature::~Feature() = default;
+
+}  // namespace refinery::learned
