@@ -177,8 +177,9 @@ void LearnedSampler::load(const YAML::Node& weights, const std::string& source) 
     reader.failAt("features", "the weights' features " + joined(names) +
                                   " differ from the configured " + joined(configured) + what);
   }
-  const YAML::Node theta_node = reader.require<YAML::Node>("theta");
+  const YAML::Node theta_node = reader.child("theta");
   reader.finish();
+  if (!theta_node.IsDefined() || theta_node.IsNull()) reader.fail("missing required key 'theta'");
   if (!theta_node.IsMap()) reader.failAt("theta", "expected a mapping of parameter types to lists");
 
   std::map<std::string, Eigen::VectorXd> loaded;

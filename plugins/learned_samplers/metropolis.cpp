@@ -12,6 +12,7 @@ void reflectInto(const Bounds& bounds, Eigen::VectorXd& x) {
       x[a] = lo;
       continue;
     }
+    if (x[a] >= lo && x[a] <= bounds.upper[a]) continue;  // inside: exactly as proposed
     double y = std::fmod(x[a] - lo, 2.0 * width);
     if (y < 0.0) y += 2.0 * width;
     if (y > width) y = 2.0 * width - y;

@@ -1,0 +1,103 @@
+// The `learned` plugin as the run config creates it: strict settings, errors naming the
+// file, the line and the valid choices.
+#include <gtest/gtest.h>
+
+#include "refinery/error.h"
+#include "refinery/parameter_sampler.h"
+#include "refinery/plugin_loader.h"
+
+namespace refinery {
+namespace {
+
+PluginPtr<ParameterSampler> makeLearned(const std::string& yaml) {
+  PluginLoader::Options options;
+  options.paths = {REFINERY_PLUGIN_DIR};
+  options.use_environment = false;
+  options.use_default_paths = false;
+  PluginLoader loader(options);
+  PluginContext context;
+  context.config_file = "run.yaml";
+  context.key_path = "plugins.samplers.grasp_pose";
+  return loader.create<ParameterSampler>("learned", YAML::Load(yaml), context);
+}
+
+std::string configError(const std::string& yaml) {
+  try {
+    makeLearned(yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(LearnedConfig, TheLoadedPluginIsLearnableAndUsesTheConfiguredFeatures) {
+  auto sampler = makeLearned(
+      "plugin: learned\n"
+      "features: [target_distance, {obstruction_distance: {scale: 0.05}}, {rbf: {k: 2}}]\n"
+      "metropolis: {burn_in: 20, proposal_scale: 0.1, thin: 2}\n"
+      "expectation_samples: 8\n");
+  auto* learnable = dynamic_cast<LearnableSampler*>(sampler.get());
+  ASSERT_NE(learnable, nullptr);
+  const YAML::Node saved = learnable->save();
+  EXPECT_EQ(saved["features"].as<std::vector<std::string>>(),
+            (std::vector<std::string>{"target_distance", "obstruction_distance", "rbf"}));
+  EXPECT_EQ(saved["theta"].size(), 0u);
+}
+
+TEST(LearnedConfig, DefaultsNeedNoSettings) {
+  auto sampler = makeLearned("{plugin: learned}");
+  auto* learnable = dynamic_cast<LearnableSampler*>(sampler.get());
+  ASSERT_NE(learnable, nullptr);
+  EXPECT_EQ(learnable->save()["features"].as<std::vector<std::string>>(),
+            (std::vector<std::string>{"target_distance", "obstruction_distance",
+                                      "obstruction_approach", "height"}));
+}
+
+TEST(LearnedConfig, UnknownKeysNameFileLineAndValidKeys) {
+  const std::string top = configError("plugin: learned\nburnin: 5\n");
+  EXPECT_NE(top.find("run.yaml:2:1: plugins.samplers.grasp_pose: unknown key 'burnin'"),
+            std::string::npos)
+      << top;
+  EXPECT_NE(top.find("expectation_samples, features, metropolis, plugin"), std::string::npos)
+      << top;
+  const std::string nested = configError("plugin: learned\nmetropolis: {burn_in: 5, step: 1}\n");
+  EXPECT_NE(nested.find("run.yaml:2:"), std::string::npos) << nested;
+  EXPECT_NE(nested.find("plugins.samplers.grasp_pose.metropolis: unknown key 'step'"),
+            std::string::npos)
+      << nested;
+  EXPECT_NE(nested.find("burn_in, proposal_scale, thin"), std::string::npos) << nested;
+}
+
+TEST(LearnedConfig, UnknownFeatureNamesListTheValidOnes) {
+  const std::string message =
+      configError("plugin: learned\nfeatures:\n  - target_distance\n  - obstacle_distance\n");
+  EXPECT_NE(message.find("run.yaml:4:5: plugins.samplers.grasp_pose.features[1]: unknown feature "
+                         "'obstacle_distance'"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("valid features: target_distance, obstruction_distance"),
+            std::string::npos)
+      << message;
+}
+
+TEST(LearnedConfig, BadFeatureSettingsAndValuesAreLocated) {
+  const std::string rbf = configError("plugin: learned\nfeatures: [{rbf: {k: 3, size: 2}}]\n");
+  EXPECT_NE(rbf.find("features[0].rbf: unknown key 'size' (valid keys: k, width)"),
+            std::string::npos)
+      << rbf;
+  const std::string k = configError("plugin: learned\nfeatures: [{rbf: {k: 0}}]\n");
+  EXPECT_NE(k.find("run.yaml:2:"), std::string::npos) << k;
+  EXPECT_NE(k.find("features[0].rbf.k"), std::string::npos) << k;
+  EXPECT_NE(configError("plugin: learned\nmetropolis: {proposal_scale: -1}\n")
+                .find("metropolis.proposal_scale: must be a finite number > 0"),
+            std::string::npos);
+  EXPECT_NE(configError("plugin: learned\nexpectation_samples: 0\n").find("expectation_samples"),
+            std::string::npos);
+  EXPECT_NE(configError("plugin: learned\nfeatures: [height, height]\n").find("listed twice"),
+            std::string::npos);
+  EXPECT_NE(configError("plugin: learned\nfeatures: height\n").find("expected a list"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace refinery

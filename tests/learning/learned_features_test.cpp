@@ -1,0 +1,183 @@
+// The learned sampler's features on the paper's table (examples/scenes/paper_table.yaml:
+// can1 at (1.05, 0) with two obstructions on the robot's side, at x = 0.9), on hand-made
+// plans, and without a scene.
+#include <gtest/gtest.h>
+
+#include "feature_set.h"
+#include "learning_support.h"
+#include "refinery/refinement/refinement_problem.h"
+#include "refinery/scene.h"
+#include "test_support.h"
+
+namespace refinery::learned {
+namespace {
+
+using testing::cubeContext;
+using testing::vec;
+
+class LearnedFeatures : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene_ = Scene::load(test::sourceDir() / "examples/scenes/paper_table.yaml");
+    state_ = std::make_unique<SceneState>(scene_);
+  }
+
+  /// A grasp of can1 with the left arm, the bounds' frame at the can.
+  SampleContext graspContext() const {
+    SampleContext context = cubeContext("grasp_pose_left");
+    context.frame = Pose::Identity();
+    context.frame.translation() = state_->pose("can1").translation();
+    context.scene = scene_.get();
+    context.state = state_.get();
+    return context;
+  }
+
+  double feature(const std::string& name, const SampleContext& context,
+                 const Eigen::VectorXd& x) const {
+    const FeatureSet set = FeatureSet::named({name});
+    return set.evaluate(makeFeatureContext(context), x)[0];
+  }
+
+  std::shared_ptr<const Scene> scene_;
+  std::unique_ptr<SceneState> state_;
+};
+
+/// Points on a horizontal ring of radius r around the target, angle 0 = +x.
+Eigen::VectorXd ring(double angle, double r = 0.12) {
+  return Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), 0.0);
+}
+
+TEST_F(LearnedFeatures, ObstructionApproachIsLowestFromTheSideOppositeTheObstructions) {
+  const SampleContext context = graspContext();
+  const double opposite = feature("obstruction_approach", context, ring(0.0));
+  const double between = feature("obstruction_approach", context, ring(M_PI));
+  EXPECT_GT(between, 0.5);    // between the can and the obstructions (the robot's side)
+  EXPECT_LT(opposite, -0.5);  // behind the can, away from them
+  for (int k = 1; k < 16; ++k) {
+    const double value = feature("obstruction_approach", context, ring(2 * M_PI * k / 16));
+    EXPECT_GT(value, opposite) << "direction " << k;
+    EXPECT_LE(value, 1.0);
+    EXPECT_GE(value, -1.0);
+  }
+}
+
+TEST_F(LearnedFeatures, ObstructionDistanceIsHighNearObstructionsAndIgnoresTheTarget) {
+  const SampleContext context = graspContext();
+  const double near = feature("obstruction_distance", context, ring(M_PI));
+  const double far = feature("obstruction_distance", context, ring(0.0));
+  EXPECT_GT(near, 0.5);
+  EXPECT_LT(far, 0.2);
+  EXPECT_GT(far, 0.0);
+  // Without the obstructions (only can1, the target, would be left) it is 0.
+  const FeatureContext fc = makeFeatureContext(context);
+  ASSERT_EQ(fc.obstructions.size(), 2u);
+  EXPECT_EQ(fc.obstructions[0].name, "obstruction1");
+  EXPECT_NEAR(fc.obstructions[0].radius, 0.05, 1e-12);
+}
+
+TEST_F(LearnedFeatures, HeldObjectsAndTheObjectPutDownAreNotObstructions) {
+  // A putdown's target is the region; the operator names the object, which is no obstruction
+  // to its own putdown. A held object is not in the way either.
+  SampleContext context = graspContext();
+  context.parameter = "pd_putdown_left";
+  context.type = "putdown_pose_left";
+  context.target = "putdown";
+  const std::vector<std::string> ops{"(grasp left can1 gp_can1_left bp_start)",
+                                     "(putdown left can1 pd_putdown_left putdown bp_start)"};
+  context.operators = &ops;
+  state_->attach("obstruction2", "l_gripper_tool_frame", Pose::Identity());
+  const FeatureContext fc = makeFeatureContext(context);
+  EXPECT_EQ(fc.subject, "can1");
+  ASSERT_EQ(fc.obstructions.size(), 1u);
+  EXPECT_EQ(fc.obstructions[0].name, "obstruction1");
+}
+
+TEST_F(LearnedFeatures, TargetDistanceAndHeightAreNormalisedByTheBounds) {
+  const SampleContext context = graspContext();
+  EXPECT_EQ(feature("target_distance", context, vec({0, 0, 0})), 0.0);
+  EXPECT_NEAR(feature("target_distance", context, vec({0.15, -0.15, 0.15})), 1.0, 1e-12);
+  EXPECT_NEAR(feature("target_distance", context, vec({0.075, 0.075, -0.075})), 0.5, 1e-12);
+  EXPECT_NEAR(feature("height", context, vec({0.1, 0, 0.15})), 1.0, 1e-12);
+  EXPECT_NEAR(feature("height", context, vec({0, 0, -0.075})), -0.5, 1e-12);
+  SampleContext base;
+  base.type = "base_pose";
+  base.bounds.lower = Eigen::Vector2d(-0.5, -0.5);
+  base.bounds.upper = Eigen::Vector2d(0.5, 0.5);
+  EXPECT_EQ(feature("height", base, vec({0.3, 0.2})), 0.0);
+  EXPECT_NEAR(feature("target_distance", base, vec({0.3, 0.4})), 0.5 / std::sqrt(0.5), 1e-12);
+}
+
+TEST_F(LearnedFeatures, RbfHasOneBumpPerGridCellPeakingAtItsCentre) {
+  SampleContext context;
+  context.bounds.lower = Eigen::Vector2d(0.0, 0.0);
+  context.bounds.upper = Eigen::Vector2d(3.0, 6.0);
+  YAML::Node list = YAML::Load("[{rbf: {k: 3}}]");
+  const FeatureSet set = FeatureSet::fromYaml(list, "t.yaml", "features");
+  ASSERT_EQ(set.size(2), 9);
+  // Cell (1, 2) (first axis fastest: index 1 + 3·2 = 7) has its centre at (1.5, 5).
+  const Eigen::VectorXd f = set.evaluate(makeFeatureContext(context), vec({1.5, 5.0}));
+  EXPECT_NEAR(f[7], 1.0, 1e-12);
+  for (int j = 0; j < 9; ++j) {
+    if (j != 7) {
+      EXPECT_LT(f[j], f[7]);
+    }
+    EXPECT_GT(f[j], 0.0);
+  }
+  // One cell away along the first axis: exp(-½) (sigma = one cell).
+  EXPECT_NEAR(f[6], std::exp(-0.5), 1e-12);
+}
+
+TEST_F(LearnedFeatures, PutdownAlignmentComparesTheGraspWithThePlansCurrentPutdown) {
+  std::vector<PlanParameter> params(3);
+  params[0].name = "bp_start";
+  params[0].type = "base_pose";
+  params[0].fixed = params[0].assigned = true;
+  params[0].value.values = Eigen::Vector3d(0.0, 0.0, 0.0);
+  params[1].name = "gp_can1_left";
+  params[1].type = "grasp_pose_left";
+  params[2].name = "pd_putdown_left";
+  params[2].type = "putdown_pose_left";
+  params[2].value.values = Eigen::Vector3d(0.1, 0.0, 0.05);  // approaches along -x
+  const std::vector<std::string> ops{"(grasp left can1 gp_can1_left bp_start)",
+                                     "(putdown left can1 pd_putdown_left putdown bp_start)"};
+  SampleContext context = graspContext();
+  context.parameters = &params;
+  context.operators = &ops;
+  context.index = 1;
+  // Unassigned putdown: nothing to align with.
+  EXPECT_EQ(feature("putdown_alignment", context, ring(0.0)), 0.0);
+  params[2].assigned = true;
+  EXPECT_NEAR(feature("putdown_alignment", context, ring(0.0)), 1.0, 1e-12);
+  EXPECT_NEAR(feature("putdown_alignment", context, ring(M_PI)), -1.0, 1e-12);
+  EXPECT_NEAR(feature("putdown_alignment", context, ring(M_PI / 2)), 0.0, 1e-12);
+  // grasp_alignment is for putdowns: 0 on a grasp.
+  EXPECT_EQ(feature("grasp_alignment", context, ring(0.0)), 0.0);
+  // base_alignment: the robot stands at the origin, -x of the can; coming from its side is +1.
+  EXPECT_NEAR(feature("base_alignment", context, ring(M_PI)), 1.0, 1e-9);
+  EXPECT_NEAR(feature("base_alignment", context, ring(0.0)), -1.0, 1e-9);
+
+  // The putdown sees the grasp.
+  params[1].assigned = true;
+  params[1].value.values = Eigen::Vector3d(0.0, 0.1, 0.0);  // grasp approaches along -y
+  SampleContext putdown = graspContext();
+  putdown.parameter = "pd_putdown_left";
+  putdown.type = "putdown_pose_left";
+  putdown.target = "putdown";
+  putdown.parameters = &params;
+  putdown.operators = &ops;
+  putdown.index = 2;
+  EXPECT_NEAR(feature("grasp_alignment", putdown, ring(M_PI / 2)), 1.0, 1e-12);
+  EXPECT_EQ(feature("putdown_alignment", putdown, ring(M_PI / 2)), 0.0);
+}
+
+TEST_F(LearnedFeatures, WithoutSceneStateOrPlanTheContextFeaturesAreZero) {
+  const SampleContext context = cubeContext();
+  for (const char* name : {"obstruction_distance", "obstruction_approach", "putdown_alignment",
+                           "grasp_alignment", "base_alignment"}) {
+    EXPECT_EQ(feature(name, context, vec({0.1, -0.05, 0.02})), 0.0) << name;
+  }
+  EXPECT_GT(feature("target_distance", context, vec({0.1, -0.05, 0.02})), 0.0);
+}
+
+}  // namespace
+}  // namespace refinery::learned
