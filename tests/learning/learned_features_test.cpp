@@ -92,6 +92,24 @@ TEST_F(LearnedFeatures, HeldObjectsAndTheObjectPutDownAreNotObstructions) {
   EXPECT_EQ(fc.obstructions[0].name, "obstruction1");
 }
 
+TEST_F(LearnedFeatures, ABasePoseByARegionIsAboutTheObjectPutThere) {
+  SampleContext context;
+  context.parameter = "bp_putdown";
+  context.type = "base_pose";
+  context.target = "putdown";
+  context.bounds.lower = Eigen::Vector2d(-0.5, -0.5);
+  context.bounds.upper = Eigen::Vector2d(0.5, 0.5);
+  context.scene = scene_.get();  // no state: the scene's initial poses
+  const std::vector<std::string> ops{"(grasp left can1 gp_can1_left bp_start)",
+                                     "(move-base bp_start bp_putdown)",
+                                     "(putdown left can1 pd_putdown_left putdown bp_putdown)"};
+  context.operators = &ops;
+  const FeatureContext fc = makeFeatureContext(context);
+  EXPECT_EQ(fc.subject, "can1");
+  EXPECT_EQ(fc.obstructions.size(), 2u);
+  EXPECT_FALSE(fc.base_position.has_value());
+}
+
 TEST_F(LearnedFeatures, TargetDistanceAndHeightAreNormalisedByTheBounds) {
   const SampleContext context = graspContext();
   EXPECT_EQ(feature("target_distance", context, vec({0, 0, 0})), 0.0);

@@ -29,8 +29,9 @@ struct FeatureContext {
   const SampleContext* sample = nullptr;
   int dimension = 0;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< the bounds' frame origin (world)
-  /// The object the parameter is about: context.target for grasps and base poses, the held
-  /// object for putdowns (their target is a region); "" when unknown.
+  /// The object the parameter is about (never an obstruction): context.target, or the object
+  /// the plan's grasp or putdown using the parameter moves (a putdown's target, and that of
+  /// a base pose next to a region, is the region).
   std::string subject;
   std::vector<Obstruction> obstructions;  ///< empty without a scene
   /// Horizontal world direction the plan's partner pose approaches its target from

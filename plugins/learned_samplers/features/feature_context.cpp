@@ -62,6 +62,14 @@ void readPlan(const SampleContext& context, FeatureContext& out) {
   if (context.operators == nullptr) return;
   std::vector<std::vector<std::string>> ops;
   for (const auto& op : *context.operators) ops.push_back(tokens(op));
+  // A base pose is about the object its grasp or putdown moves.
+  for (const auto& t : ops) {
+    if ((t.size() == 5 && t[0] == "grasp" && t[4] == context.parameter) ||
+        (t.size() == 6 && t[0] == "putdown" && t[5] == context.parameter)) {
+      out.subject = t[2];
+      break;
+    }
+  }
   for (std::size_t i = 0; i < ops.size(); ++i) {
     const auto& t = ops[i];
     const bool grasp = t.size() == 5 && t[0] == "grasp" && t[3] == context.parameter;
@@ -101,17 +109,20 @@ void readPlan(const SampleContext& context, FeatureContext& out) {
 }
 
 void readObstructions(const SampleContext& context, FeatureContext& out) {
-  if (context.scene == nullptr) return;
-  for (const SceneBody& body : context.scene->bodies()) {
+  const SceneState* state = context.state;
+  const Scene* scene =
+      context.scene != nullptr ? context.scene : (state != nullptr ? &state->scene() : nullptr);
+  if (scene == nullptr) return;
+  for (const SceneBody& body : scene->bodies()) {
     if (body.kind != BodyKind::Movable || body.name == context.target || body.name == out.subject)
       continue;
     Obstruction o;
     o.name = body.name;
     o.radius = horizontalRadius(body);
-    o.position = body.pose.translation();
-    if (context.state != nullptr && &context.state->scene() == context.scene) {
-      if (context.state->attachment(body.name) != nullptr) continue;  // held: not in the way
-      o.position = context.state->pose(body.name).translation();
+    o.position = body.pose.translation();  // the initial pose, unless the state knows better
+    if (state != nullptr && state->scene().bodyIndex(body.name) >= 0) {
+      if (state->attachment(body.name) != nullptr) continue;  // held: not in the way
+      o.position = state->pose(body.name).translation();
     }
     out.obstructions.push_back(o);
   }
