@@ -188,6 +188,23 @@ TEST_F(LearnedFeatures, PutdownAlignmentComparesTheGraspWithThePlansCurrentPutdo
   EXPECT_EQ(feature("putdown_alignment", putdown, ring(M_PI / 2)), 0.0);
 }
 
+TEST_F(LearnedFeatures, ANegativeApproachWeightSamplesAwayFromTheObstructions) {
+  // The obstructions are on the -x side of can1: with θ_approach = -4 most grasps come from +x.
+  const auto sampler = testing::makeLearned("{features: [obstruction_approach]}");
+  const SampleContext context = graspContext();
+  Rng rng(31);
+  const auto fractionFromTheFront = [&] {
+    int front = 0;
+    for (int i = 0; i < 400; ++i) front += sampler->sample(context, rng).values[0] < 0.0 ? 1 : 0;
+    return front / 400.0;
+  };
+  const double uniform = fractionFromTheFront();
+  sampler->setTheta(context.type, vec({-4.0}));
+  const double learned = fractionFromTheFront();
+  EXPECT_NEAR(uniform, 0.5, 0.1);
+  EXPECT_LT(learned, 0.25);
+}
+
 TEST_F(LearnedFeatures, WithoutSceneStateOrPlanTheContextFeaturesAreZero) {
   const SampleContext context = cubeContext();
   for (const char* name : {"obstruction_distance", "obstruction_approach", "putdown_alignment",
