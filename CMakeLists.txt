@@ -20,6 +20,9 @@ option(REFINERY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 # loader looks in ../lib/refinery/plugins relative to the executable, so the build tree
 # and an installed prefix have the same shape and need no environment variable.
 include(GNUInstallDirs)
+# Bumped whenever an interface, a value type passed across the plugin boundary, or the
+# registration scheme changes (core/version.h and RefineryConfig.cmake carry it).
+set(REFINERY_PLUGIN_ABI_VERSION 1)
 set(REFINERY_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/refinery/plugins")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

@@ -15,16 +15,26 @@ target_include_directories(refinery_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Consumers of the installed package compile its headers as C++17 too.
+target_compile_features(refinery_core PUBLIC cxx_std_17)
 target_link_libraries(refinery_core
   PUBLIC Eigen3::Eigen yaml-cpp Boost::headers Boost::filesystem
   PRIVATE fmt::fmt spdlog::spdlog ${CMAKE_DL_LIBS} Threads::Threads
           urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 assimp::assimp)
 target_compile_definitions(refinery_core PRIVATE
   REFINERY_PLUGIN_SUBDIR="${REFINERY_PLUGIN_SUBDIR}"
-  REFINERY_BUILD_PLUGIN_DIR="${REFINERY_PLUGIN_OUTPUT_DIR}"
   REFINERY_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${REFINERY_PLUGIN_SUBDIR}")
 refinery_set_warnings(refinery_core)
 
 configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/refinery/version.h" @ONLY)
 
 add_subdirectory(cli)
+
+# Installed as <prefix>/lib/librefinery_core.so with its headers (and the generated
+# version.h) under <prefix>/include; exported as refinery::core (see sdk/CMakeLists.txt).
+install(TARGETS refinery_core EXPORT RefineryTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ "${CMAKE_CURRENT_BINARY_DIR}/include/"
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")

@@ -5,3 +5,7 @@ add_executable(refinery ${REFINERY_CLI_SOURCES})
 target_link_libraries(refinery PRIVATE refinery::core CLI11::CLI11 fmt::fmt spdlog::spdlog
   nlohmann_json::nlohmann_json)
 refinery_set_warnings(refinery)
+# Installed as <prefix>/bin/refinery; it finds <prefix>/lib/librefinery_core.so through its
+# RPATH relative to itself, so the prefix may be moved.
+set_target_properties(refinery PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS refinery RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

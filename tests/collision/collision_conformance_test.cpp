@@ -1,7 +1,7 @@
 // Both collision plugins, loaded as a run loads them, pass the SDK's conformance suite;
 // FCL also with meshes as triangle surfaces.
 #include "plugin_worlds.h"
-#include "refinery/sdk/testing/collision_world_conformance.h"
+#include "refinery/sdk/conformance/collision_world.h"
 
 namespace {
 

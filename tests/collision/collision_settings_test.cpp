@@ -10,7 +10,7 @@
 #include "plugin_worlds.h"
 #include "refinery/error.h"
 #include "refinery/robot_state.h"
-#include "refinery/sdk/testing/collision_test_helpers.h"
+#include "refinery/sdk/conformance/collision_test_helpers.h"
 
 namespace refinery {
 namespace {

@@ -58,7 +58,9 @@ std::vector<fs::path> defaultPluginDirs() {
   if (!ec) {
     dirs.push_back(fs::path(program.parent_path().string()) / ".." / REFINERY_PLUGIN_SUBDIR);
   }
-  dirs.emplace_back(REFINERY_BUILD_PLUGIN_DIR);
+  // The prefix configured at build time, for a library copied away from its plugins. The
+  // build tree is deliberately not compiled in: it is covered by the folder beside the core
+  // library, and an installed library must not point back into a build tree.
   dirs.emplace_back(REFINERY_INSTALL_PLUGIN_DIR);
   return dirs;
 }

@@ -6,7 +6,7 @@
 ///
 /// Use it from ONE test source of your project (it defines the tests):
 ///
-///     #include <refinery/sdk/testing/collision_world_conformance.h>
+///     #include <refinery/sdk/conformance/collision_world.h>
 ///     using refinery::testing::CollisionWorldConformance;   // the fixture
 ///     INSTANTIATE_TEST_SUITE_P(MyPlugin, CollisionWorldConformance,
 ///         ::testing::Values(refinery::testing::CollisionWorldFactoryParam{
@@ -44,7 +44,7 @@
 #include "refinery/geometry.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
-#include "refinery/sdk/testing/collision_test_helpers.h"
+#include "refinery/sdk/conformance/collision_test_helpers.h"
 
 namespace refinery::testing {
 

@@ -1,0 +1,129 @@
+# The install test (ctest: sdk_install_test), run as `cmake -P` with
+#   BUILD_DIR  Refinery's build tree (already built)
+#   WORK_DIR   a scratch folder, emptied first
+#   GENERATOR  the CMake generator for the template's build
+#   TEMPLATE_CMAKE_ARGS  extra configure arguments for the template (;-list), e.g. ccache
+# It installs Refinery into WORK_DIR/prefix, checks that nothing installed names the build
+# tree, copies the installed plugin template (as a user would) and builds it against the
+# prefix with nothing but find_package(Refinery), runs its conformance test, and runs the
+# INSTALLED `refinery check` and `refinery run` on the template's config, which loads the
+# template's plugin from the template's own build folder.
+cmake_minimum_required(VERSION 3.25)
+foreach(var BUILD_DIR WORK_DIR GENERATOR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "install_test.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+
+function(step name)
+  cmake_parse_arguments(ARG "" "WORKING_DIRECTORY;OUTPUT" "COMMAND" ${ARGN})
+  message(STATUS "[${name}] ${ARG_COMMAND}")
+  if(NOT ARG_WORKING_DIRECTORY)
+    set(ARG_WORKING_DIRECTORY "${WORK_DIR}")
+  endif()
+  # REFINERY_PLUGIN_PATH would add plugin folders behind the test's back.
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=REFINERY_PLUGIN_PATH ${ARG_COMMAND}
+    WORKING_DIRECTORY "${ARG_WORKING_DIRECTORY}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "[${name}] failed (exit ${rc}):\n${out}\n${err}")
+  endif()
+  if(ARG_OUTPUT)
+    set(${ARG_OUTPUT} "${out}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+
+# 1. Install.
+step(install COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
+foreach(f bin/refinery lib/cmake/Refinery/RefineryConfig.cmake
+          lib/cmake/Refinery/RefineryConfigVersion.cmake lib/cmake/Refinery/RefineryTargets.cmake
+          lib/cmake/Refinery/RefineryPlugin.cmake lib/cmake/Refinery/plugin_abi.cpp
+          include/refinery/version.h include/refinery/plugin_loader.h
+          include/refinery/sdk/register.h include/refinery/sdk/conformance/sampler.h
+          lib/refinery/plugins/librefinery_bullet_collision.so
+          lib/refinery/plugins/librefinery_baseline_samplers.so
+          share/refinery/examples/models/pr2_lite/pr2_lite.urdf
+          share/refinery/sdk-template/CMakeLists.txt)
+  if(NOT EXISTS "${prefix}/${f}")
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+file(GLOB core_libs "${prefix}/lib/librefinery_core.so*")
+if(NOT core_libs)
+  message(FATAL_ERROR "not installed: lib/librefinery_core.so")
+endif()
+
+# 2. Relocatable: no installed file (text or binary: RPATHs, compiled-in strings) names the
+# build tree.
+string(REGEX REPLACE "([][+.*()^$?|\\])" "\\\\\\1" build_dir_regex "${BUILD_DIR}")
+file(GLOB_RECURSE installed LIST_DIRECTORIES false "${prefix}/*")
+foreach(f IN LISTS installed)
+  file(STRINGS "${f}" hits REGEX "${build_dir_regex}")
+  if(hits)
+    message(FATAL_ERROR "${f} names the build tree ${BUILD_DIR}:\n${hits}")
+  endif()
+endforeach()
+
+# 3. The installed CLI finds its own library and plugins (the prefix is not the configured
+# CMAKE_INSTALL_PREFIX, so this also shows the prefix can be anywhere).
+step(plugins COMMAND "${prefix}/bin/refinery" plugins --json OUTPUT plugins_json)
+string(JSON n LENGTH "${plugins_json}")
+if(n LESS 5)
+  message(FATAL_ERROR "the installed refinery lists ${n} plugins:\n${plugins_json}")
+endif()
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+  string(JSON library GET "${plugins_json}" ${i} library)
+  cmake_path(IS_PREFIX prefix "${library}" NORMALIZE inside)
+  if(NOT inside)
+    message(FATAL_ERROR "the installed refinery loaded ${library}, outside ${prefix}")
+  endif()
+endforeach()
+
+# 4. A user copies the installed template and builds it against the prefix.
+file(COPY "${prefix}/share/refinery/sdk-template/" DESTINATION "${WORK_DIR}/ring_plugin")
+set(tbuild "${WORK_DIR}/ring_plugin/build")
+step(configure COMMAND "${CMAKE_COMMAND}" -S "${WORK_DIR}/ring_plugin" -B "${tbuild}"
+  -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+  ${TEMPLATE_CMAKE_ARGS})
+step(build COMMAND "${CMAKE_COMMAND}" --build "${tbuild}")
+if(NOT EXISTS "${tbuild}/librefinery_ring.so")
+  message(FATAL_ERROR "the template did not build ${tbuild}/librefinery_ring.so")
+endif()
+step(template_tests COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${tbuild}" --output-on-failure
+  OUTPUT ctest_out)
+if(NOT ctest_out MATCHES "100% tests passed")
+  message(FATAL_ERROR "the template's tests:\n${ctest_out}")
+endif()
+
+# 5. The installed CLI runs scenario 1 with the template's plugin, from its build folder.
+step(plugins_ring COMMAND "${prefix}/bin/refinery" plugins --path "${tbuild}" --json
+  OUTPUT ring_json)
+string(JSON n LENGTH "${ring_json}")
+math(EXPR last "${n} - 1")
+set(ring_library "")
+foreach(i RANGE ${last})
+  string(JSON name GET "${ring_json}" ${i} name)
+  if(name STREQUAL "ring")
+    string(JSON ring_library GET "${ring_json}" ${i} library)
+  endif()
+endforeach()
+if(NOT ring_library STREQUAL "${tbuild}/librefinery_ring.so")
+  message(FATAL_ERROR "the installed refinery does not find ring in ${tbuild}:\n${ring_json}")
+endif()
+# check creates every plugin the config names (ring only exists in the template's build).
+set(config "${tbuild}/scenario1_ring.yaml")
+step(check COMMAND "${prefix}/bin/refinery" check "${config}")
+step(run COMMAND "${prefix}/bin/refinery" run "${config}" --json "${WORK_DIR}/run.json"
+  OUTPUT run_out)
+message(STATUS "${run_out}")
+file(READ "${WORK_DIR}/run.json" run_json)
+string(JSON solved GET "${run_json}" solved)
+if(NOT solved)
+  message(FATAL_ERROR "scenario 1 with the ring sampler was not solved:\n${run_out}")
+endif()
+message(STATUS "installed, built the template against ${prefix}, and solved scenario 1 with it")
