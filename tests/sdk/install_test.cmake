@@ -100,6 +100,36 @@ if(NOT ctest_out MATCHES "100% tests passed")
   message(FATAL_ERROR "the template's tests:\n${ctest_out}")
 endif()
 
+# 4b. The same plugin built out of tree for another plugin ABI: the installed loader
+# refuses it, naming both versions.
+set(other_src "${WORK_DIR}/other_abi")
+file(MAKE_DIRECTORY "${other_src}")
+file(WRITE "${other_src}/CMakeLists.txt" "cmake_minimum_required(VERSION 3.25)
+project(other_abi LANGUAGES CXX)
+find_package(Refinery REQUIRED)
+math(EXPR other_abi \"\${Refinery_PLUGIN_ABI_VERSION} + 1\")
+refinery_add_plugin(ring_other_abi SOURCES \"${WORK_DIR}/ring_plugin/ring_sampler.cpp\"
+  ABI_VERSION \${other_abi})
+file(WRITE \"\${CMAKE_BINARY_DIR}/abi.txt\" \"\${Refinery_PLUGIN_ABI_VERSION};\${other_abi}\")
+")
+set(obuild "${other_src}/build")
+step(configure_other_abi COMMAND "${CMAKE_COMMAND}" -S "${other_src}" -B "${obuild}"
+  -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+  ${TEMPLATE_CMAKE_ARGS})
+step(build_other_abi COMMAND "${CMAKE_COMMAND}" --build "${obuild}")
+file(READ "${obuild}/abi.txt" abis)
+list(GET abis 0 abi_ours)
+list(GET abis 1 abi_other)
+step(plugins_other_abi COMMAND "${prefix}/bin/refinery" plugins --verbose --path "${obuild}"
+  OUTPUT verbose_out)
+string(REGEX MATCH "[^\n]*librefinery_ring_other_abi\\.so[^\n]*" refused_line "${verbose_out}")
+if(NOT refused_line MATCHES "refused" OR NOT refused_line MATCHES "ABI version ${abi_other}"
+   OR NOT refused_line MATCHES "ABI version ${abi_ours}")
+  message(FATAL_ERROR "the plugin built for ABI ${abi_other} is not refused naming ABI "
+                      "${abi_ours} and ${abi_other}:\n${verbose_out}")
+endif()
+message(STATUS "${refused_line}")
+
 # 5. The installed CLI runs scenario 1 with the template's plugin, from its build folder.
 step(plugins_ring COMMAND "${prefix}/bin/refinery" plugins --path "${tbuild}" --json
   OUTPUT ring_json)
