@@ -37,8 +37,10 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 
-# 1. Install.
-step(install COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
+# 1. Install, then move the prefix elsewhere: everything below uses the moved copy, so it
+# also shows that nothing in the package depends on where it was installed.
+step(install COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK_DIR}/staging")
+file(RENAME "${WORK_DIR}/staging" "${prefix}")
 foreach(f bin/refinery lib/cmake/Refinery/RefineryConfig.cmake
           lib/cmake/Refinery/RefineryConfigVersion.cmake lib/cmake/Refinery/RefineryTargets.cmake
           lib/cmake/Refinery/RefineryPlugin.cmake lib/cmake/Refinery/plugin_abi.cpp
@@ -58,7 +60,7 @@ if(NOT core_libs)
 endif()
 
 # 2. Relocatable: no installed file (text or binary: RPATHs, compiled-in strings) names the
-# build tree.
+# build tree (nor the folder it was installed to, which lies inside the build tree).
 string(REGEX REPLACE "([][+.*()^$?|\\])" "\\\\\\1" build_dir_regex "${BUILD_DIR}")
 file(GLOB_RECURSE installed LIST_DIRECTORIES false "${prefix}/*")
 foreach(f IN LISTS installed)
@@ -93,6 +95,16 @@ step(configure COMMAND "${CMAKE_COMMAND}" -S "${WORK_DIR}/ring_plugin" -B "${tbu
 step(build COMMAND "${CMAKE_COMMAND}" --build "${tbuild}")
 if(NOT EXISTS "${tbuild}/librefinery_ring.so")
   message(FATAL_ERROR "the template did not build ${tbuild}/librefinery_ring.so")
+endif()
+# Hidden visibility: the library exports its ABI symbol and registrations, not its classes.
+find_program(NM nm)
+if(NM)
+  step(exports COMMAND "${NM}" -D -C --defined-only "${tbuild}/librefinery_ring.so" OUTPUT exports)
+  if(NOT exports MATCHES "refinery_plugin_abi_version"
+     OR NOT exports MATCHES "refinery_plugin_RingSamplerFactory"
+     OR exports MATCHES "ring_sampler::")
+    message(FATAL_ERROR "librefinery_ring.so exports the wrong symbols:\n${exports}")
+  endif()
 endif()
 step(template_tests COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${tbuild}" --output-on-failure
   OUTPUT ctest_out)
