@@ -31,7 +31,8 @@ function(refinery_add_plugin name)
   if(DEFINED ARG_ABI_VERSION)
     # A per-target wrapper, so the override cannot leak into other plugins of this folder.
     set(abi_source "${CMAKE_CURRENT_BINARY_DIR}/${name}_plugin_abi.cpp")
-    file(WRITE "${abi_source}"
+    # file(CONFIGURE) rewrites it only when it changes, so a re-configure rebuilds nothing.
+    file(CONFIGURE OUTPUT "${abi_source}" CONTENT
       "#define REFINERY_PLUGIN_ABI_OVERRIDE ${ARG_ABI_VERSION}\n#include \"${sdk_abi_source}\"\n")
   endif()
   add_library(${name} MODULE ${ARG_SOURCES} "${abi_source}")
