@@ -6,6 +6,12 @@ refinery_add_test(sdk_conformance_test
   LINK_LIBRARIES refinery::sdk)
 add_dependencies(sdk_conformance_test baseline_samplers ompl_motion bullet_collision
   fcl_collision ff_task)
+# The `learned` sampler ([F5], plugins/learned_samplers) runs both sampler suites once it is
+# in the tree.
+if(TARGET learned_samplers)
+  target_compile_definitions(sdk_conformance_test PRIVATE REFINERY_TEST_LEARNED_SAMPLER=1)
+  add_dependencies(sdk_conformance_test learned_samplers)
+endif()
 
 # Builds a copy of sdk/template (one plugin source and one test) against a fresh install:
 # a minute or so on two busy cores, most of it compiling the template.

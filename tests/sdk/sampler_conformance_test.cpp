@@ -1,6 +1,6 @@
-// The SDK's sampler conformance suite on the in-tree samplers (`uniform`, `baseline`,
-// loaded from the build's plugin folder) and on a toy LearnableSampler, so that the
-// learnable checks run here too.
+// The SDK's sampler conformance suite on the in-tree samplers (`uniform`, `baseline`, and
+// `learned` when it is built, loaded from the build's plugin folder) and on a toy
+// LearnableSampler, so that the learnable checks run even without a learned plugin.
 #include "plugin_factories.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/sdk/conformance/sampler.h"
@@ -40,3 +40,10 @@ INSTANTIATE_TEST_SUITE_P(Plugins, SamplerConformance,
 
 INSTANTIATE_TEST_SUITE_P(Toy, LearnableSamplerConformance, ::testing::Values(kToyLearnable),
                          SamplerFactoryParam::name);
+
+#ifdef REFINERY_TEST_LEARNED_SAMPLER  // set by CMake when plugins/learned_samplers is built
+INSTANTIATE_TEST_SUITE_P(Learned, SamplerConformance, ::testing::Values(plugin("learned")),
+                         SamplerFactoryParam::name);
+INSTANTIATE_TEST_SUITE_P(Learned, LearnableSamplerConformance, ::testing::Values(plugin("learned")),
+                         SamplerFactoryParam::name);
+#endif
