@@ -113,7 +113,7 @@ if(NOT ctest_out MATCHES "100% tests passed")
 endif()
 
 # 4b. The same plugin built out of tree for another plugin ABI: the installed loader
-# refuses it, naming both versions.
+# refuses it, naming both versions. The same project compiles every installed header.
 set(other_src "${WORK_DIR}/other_abi")
 file(MAKE_DIRECTORY "${other_src}")
 file(WRITE "${other_src}/CMakeLists.txt" "cmake_minimum_required(VERSION 3.25)
@@ -123,7 +123,22 @@ math(EXPR other_abi \"\${Refinery_PLUGIN_ABI_VERSION} + 1\")
 refinery_add_plugin(ring_other_abi SOURCES \"${WORK_DIR}/ring_plugin/ring_sampler.cpp\"
   ABI_VERSION \${other_abi})
 file(WRITE \"\${CMAKE_BINARY_DIR}/abi.txt\" \"\${Refinery_PLUGIN_ABI_VERSION};\${other_abi}\")
+# Every installed header compiles on its own usage requirements (refinery::sdk, GoogleTest
+# for the conformance suites): no public header needs a file that is not installed.
+find_package(GTest REQUIRED)
+add_library(all_headers OBJECT all_headers.cpp)
+target_link_libraries(all_headers PRIVATE refinery::sdk GTest::gtest)
 ")
+file(GLOB_RECURSE headers RELATIVE "${prefix}/include" "${prefix}/include/refinery/*.h")
+list(LENGTH headers header_count)
+if(header_count LESS 30)
+  message(FATAL_ERROR "only ${header_count} headers installed: ${headers}")
+endif()
+set(includes "")
+foreach(h IN LISTS headers)
+  string(APPEND includes "#include <${h}>\n")
+endforeach()
+file(WRITE "${other_src}/all_headers.cpp" "${includes}")
 set(obuild "${other_src}/build")
 step(configure_other_abi COMMAND "${CMAKE_COMMAND}" -S "${other_src}" -B "${obuild}"
   -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
