@@ -1,5 +1,5 @@
 // `refinery run CONFIG [--seed N] [--json FILE] [--validate-with PLUGIN] [--svg FILE]
-//  [--time-limit S]`: one pick-and-place run of the TAMP loop.
+//  [--time-limit S] [--weights WEIGHTS]`: one pick-and-place run of the TAMP loop.
 #include <iostream>
 #include <memory>
 
@@ -22,10 +22,13 @@ struct RunOptions {
   std::string validate_with;
   std::string svg;
   double time_limit = 0.0;
+  std::string weights;
 };
 
 int runRun(const RunOptions& options) {
-  const RunConfig config = RunConfig::load(options.config);
+  RunConfig config =
+      RunConfig::load(options.config, /*weights_must_exist=*/options.weights.empty());
+  if (!options.weights.empty()) config.weights = options.weights;
   PluginLoader::Options loader_options;
   loader_options.paths = config.plugin_paths;
   PluginLoader loader(loader_options);
@@ -84,6 +87,10 @@ const RegisterCommand registration(40, [](CLI::App& root) {
   app->add_option("--time-limit", options->time_limit,
                   "Bound the whole run, in seconds (default: the config's)")
       ->check(CLI::NonNegativeNumber);
+  app->add_option("--weights", options->weights,
+                  "Trained weights for the learned samplers (`refinery train --out`), in place "
+                  "of the config's `weights:`")
+      ->check(CLI::ExistingFile);
   return Command{app, [options] { return runRun(*options); }};
 });
 

@@ -16,7 +16,9 @@
 ///     samplers:
 ///       grasp_pose:   {plugin: uniform}
 ///   refinement: {algorithm: randomized, max_iterations: 100, max_replans: 5, time_limit: 60}
-///   training:   {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05}
+///   training:   {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05,
+///                rewards: {ik_infeasible: -1, ik_feasible: 3, motion_failure: -3, motion_success:
+///                5}}
 ///   weights: weights/scenario1.yaml   # trained by `refinery train`; optional
 
 #include <cstdint>
@@ -55,11 +57,20 @@ struct RefinementSettings {
   double time_limit_s = 60.0;            ///< whole run
 };
 
+/// The rewards of PAPER.md Section V-A (`training: {rewards: {...}}`).
+struct RewardSettings {
+  double ik_infeasible = -1.0;   ///< a sample that has no IK solution
+  double ik_feasible = 3.0;      ///< a sample that has one
+  double motion_failure = -3.0;  ///< a motion-planning failure or precondition violation
+  double motion_success = 5.0;   ///< a successful motion-planning call
+};
+
 struct TrainingSettings {
   int problems = 20;             ///< N
   int samples_per_problem = 16;  ///< L
   int episode_length = 4;        ///< epsilon
   double step_size = 0.05;       ///< alpha
+  RewardSettings rewards;
 };
 
 struct RunConfig {
@@ -82,6 +93,9 @@ struct RunConfig {
 
   /// Reads and checks a config file. Throws ConfigError naming file, line and key.
   static RunConfig load(const std::filesystem::path& file);
+  /// As load(file), but a `weights:` file that does not exist yet is accepted when
+  /// `weights_must_exist` is false (`refinery train` writes it).
+  static RunConfig load(const std::filesystem::path& file, bool weights_must_exist);
   /// Every plugin the config names, in a fixed order (task planner, motion planner,
   /// collision world, samplers by type).
   std::vector<PluginSpec> pluginSpecs() const;

@@ -33,6 +33,10 @@ void requireExisting(ConfigReader& reader, const std::string& key, const fs::pat
 }  // namespace
 
 RunConfig RunConfig::load(const fs::path& file) {
+  return load(file, true);
+}
+
+RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
   RunConfig config;
   config.file = file;
   config.dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
@@ -48,7 +52,7 @@ RunConfig RunConfig::load(const fs::path& file) {
   requireExisting(top, "domain", config.domain);
   config.seed = top.get<std::uint64_t>("seed", 1);
   config.weights = top.getPath("weights", config.dir);
-  requireExisting(top, "weights", config.weights);
+  if (weights_must_exist) requireExisting(top, "weights", config.weights);
 
   if (top.has("problem")) {
     ConfigReader problem = top.childReader("problem");
@@ -112,6 +116,15 @@ RunConfig RunConfig::load(const fs::path& file) {
     t.episode_length =
         static_cast<int>(training.getInt("episode_length", t.episode_length, 1, 1000000));
     t.step_size = training.getPositive("step_size", t.step_size);
+    if (training.has("rewards")) {
+      ConfigReader rewards = training.childReader("rewards");
+      auto& r = t.rewards;
+      r.ik_infeasible = rewards.get<double>("ik_infeasible", r.ik_infeasible);
+      r.ik_feasible = rewards.get<double>("ik_feasible", r.ik_feasible);
+      r.motion_failure = rewards.get<double>("motion_failure", r.motion_failure);
+      r.motion_success = rewards.get<double>("motion_success", r.motion_success);
+      rewards.finish();
+    }
     training.finish();
   }
 

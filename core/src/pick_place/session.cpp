@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "refinery/error.h"
+#include "refinery/learning/weights_file.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pick_place/scenarios.h"
 #include "refinery/pick_place/symbols.h"
@@ -64,7 +65,7 @@ PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader
   motion_planner_ = makeMotionPlanner(config_.seed);
   // One sampler per configured entry; a type without its own entry is served by the entry
   // of its family ("grasp_pose" serves grasp_pose_left and grasp_pose_right).
-  std::map<std::string, ParameterSampler*> by_key;
+  std::map<std::string, ParameterSampler*>& by_key = samplers_by_key_;
   for (const auto& [key, spec] : config_.samplers) {
     samplers_.push_back(
         loader_.create<ParameterSampler>(spec.plugin, spec.settings, context(spec.key_path)));
@@ -82,6 +83,9 @@ PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader
       it = by_key.find(family);
     }
     if (it != by_key.end()) samplers_by_type_[type] = it->second;
+  }
+  if (!config_.weights.empty()) {
+    loadWeights(WeightsFile::read(config_.weights), config_.weights.string(), samplers_by_key_);
   }
 
   IkOptions options;
@@ -130,6 +134,57 @@ PluginPtr<CollisionWorld> PickPlaceSession::makeWorld(const std::string& plugin,
 
 RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t seed,
                                  Deadline deadline, RefinementObserver* observer) {
+  return run(problem, seed, deadline, observer, SessionRunOptions{});
+}
+
+PickPlaceResources PickPlaceSession::resourcesFor(CollisionWorld& world, MotionPlanner& planner,
+                                                  Deadline deadline) {
+  PickPlaceResources resources;
+  resources.robot = robot_;
+  resources.arms = arms_;
+  resources.world = &world;
+  resources.motion_planner = &planner;
+  resources.samplers = samplers_by_type_;
+  resources.deadline = deadline;
+  resources.ik = [this, deadline](const RobotState& state, const ArmInfo& arm, const Pose& target,
+                                  Rng& ik_rng) -> std::optional<Eigen::VectorXd> {
+    const IkResult result = ik_.at(arm.group).solve(target, state.positions(), ik_rng, deadline);
+    if (!result.solved()) return std::nullopt;
+    RobotState solved = state;
+    solved.setPositions(result.positions);
+    return solved.groupPositions(state.model().group(arm.group));
+  };
+  return resources;
+}
+
+BoundPlan PickPlaceSession::bindFirstPlan(const PickPlaceProblem& problem, std::uint64_t seed,
+                                          Deadline deadline) {
+  BoundPlan bound;
+  bound.initial = std::make_unique<GeometricState>(initialState(problem, robot_));
+  const std::string problem_text = pickPlaceProblemPddl(problem, arms_, {});
+  const pddl::Task task =
+      pddl::Task::fromStrings(domain_text_, problem_text, config_.domain.string(),
+                              "generated problem (" + problem.description + ")");
+  const TaskPlanResult plan = task_planner_->plan(task, deadline);
+  if (!plan.solved()) {
+    throw Error("no symbolic plan for " + problem.description + ": " + toString(plan.status) + " " +
+                plan.message);
+  }
+  bound.plan = plan.plan;
+  bound.world = makeWorld(config_.collision_world ? config_.collision_world->plugin : "bullet",
+                          pluginSettings(config_.collision_world, "bullet"));
+  populateCollisionWorld(bound.initial->scene, *bound.world);
+  bound.motion_planner = makeMotionPlanner(seed);
+  PickPlaceResources resources = resourcesFor(*bound.world, *bound.motion_planner, deadline);
+  resources.rng = Rng(seed).fork("ik");
+  bound.refinement =
+      std::make_unique<PickPlaceRefinement>(problem, bound.plan, *bound.initial, resources);
+  return bound;
+}
+
+RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t seed,
+                                 Deadline deadline, RefinementObserver* observer,
+                                 const SessionRunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   deadline = deadline.capped(config_.refinement.time_limit_s);
   RunOutcome outcome;
@@ -143,22 +198,8 @@ RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t 
                 pluginSettings(config_.collision_world, "bullet"));
   populateCollisionWorld(initial.scene, *world);
 
-  PickPlaceResources resources;
-  resources.robot = robot_;
-  resources.arms = arms_;
-  resources.world = world.get();
   const PluginPtr<MotionPlanner> motion_planner = makeMotionPlanner(seed);
-  resources.motion_planner = motion_planner.get();
-  resources.samplers = samplers_by_type_;
-  resources.deadline = deadline;
-  resources.ik = [this, deadline](const RobotState& state, const ArmInfo& arm, const Pose& target,
-                                  Rng& ik_rng) -> std::optional<Eigen::VectorXd> {
-    const IkResult result = ik_.at(arm.group).solve(target, state.positions(), ik_rng, deadline);
-    if (!result.solved()) return std::nullopt;
-    RobotState solved = state;
-    solved.setPositions(result.positions);
-    return solved.groupPositions(state.model().group(arm.group));
-  };
+  PickPlaceResources resources = resourcesFor(*world, *motion_planner, deadline);
 
   auto finish = [&](const std::string& status, std::string message) {
     outcome.status = status;
@@ -168,7 +209,9 @@ RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t 
     return std::move(outcome);
   };
 
-  for (int attempt = 0; attempt <= config_.refinement.max_replans; ++attempt) {
+  const bool training = options.training_resamples > 0;
+  const int max_replans = training ? 0 : config_.refinement.max_replans;
+  for (int attempt = 0; attempt <= max_replans; ++attempt) {
     if (deadline.expired()) return finish("timeout", "the time limit passed");
     const std::string problem_text = pickPlaceProblemPddl(problem, arms_, outcome.facts);
     const pddl::Task task =
@@ -189,7 +232,14 @@ RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t 
     refinement.setObserver(observer);
     Rng refine_rng = rng.fork("refine").fork(static_cast<std::uint64_t>(attempt));
     RefinementResult result;
-    if (config_.refinement.algorithm == "backtracking") {
+    if (training) {
+      RandomizedRefinementSettings settings;
+      settings.continue_after_success = true;
+      settings.max_resamples = options.training_resamples;
+      // Every iteration but the last ends in a resample: L + 1 iterations spend the budget.
+      settings.max_iterations = options.training_resamples + 1;
+      result = refineRandomized(refinement, settings, refine_rng, deadline);
+    } else if (config_.refinement.algorithm == "backtracking") {
       BacktrackingSettings settings;
       settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
       result = refineBacktracking(refinement, settings, deadline);

@@ -111,6 +111,7 @@ class Backtracker {
 
 RefinementResult refineBacktracking(RefinementProblem& problem,
                                     const BacktrackingSettings& settings, Deadline deadline) {
+  if (problem.observer() != nullptr) problem.observer()->onStart(problem);
   return Backtracker(problem, settings, deadline).run();
 }
 

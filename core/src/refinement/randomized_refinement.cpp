@@ -58,6 +58,7 @@ RefinementResult refineRandomized(RefinementProblem& problem,
   RefinementResult result;
   auto& params = problem.parameters();
   RefinementStats& stats = problem.stats();
+  if (problem.observer() != nullptr) problem.observer()->onStart(problem);
 
   // Line 2: every parameter starts with an IK-feasible value (where one can be found).
   for (std::size_t p = 0; p < params.size(); ++p) {

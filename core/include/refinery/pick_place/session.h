@@ -45,6 +45,24 @@ struct RunOutcome {
   std::unique_ptr<GeometricState> final_state;  ///< valid when solved
 };
 
+/// How run() refines, beyond the config.
+struct SessionRunOptions {
+  /// Training (PAPER.md, Section V-B) when > 0: refine the first symbolic plan only, by
+  /// randomized refinement that goes on after a valid refinement (one parameter forcibly
+  /// resampled) until this many resamples (L) are spent.
+  std::size_t training_resamples = 0;
+};
+
+/// A symbolic plan bound to operators, with the world and planner its refinement uses
+/// (for looking at samplers in their real contexts, e.g. `refinery plot-sampler`).
+struct BoundPlan {
+  std::vector<PlanStep> plan;
+  PluginPtr<CollisionWorld> world;
+  PluginPtr<MotionPlanner> motion_planner;
+  std::unique_ptr<GeometricState> initial;
+  std::unique_ptr<PickPlaceRefinement> refinement;  ///< refers to the problem and the above
+};
+
 class PickPlaceSession {
  public:
   /// Loads everything the config names. Throws ConfigError/ModelError/PddlError/PluginError.
@@ -57,6 +75,11 @@ class PickPlaceSession {
   /// motion-planning outcome (learning).
   RunOutcome run(const PickPlaceProblem& problem, std::uint64_t seed, Deadline deadline,
                  RefinementObserver* observer = nullptr);
+  RunOutcome run(const PickPlaceProblem& problem, std::uint64_t seed, Deadline deadline,
+                 RefinementObserver* observer, const SessionRunOptions& options);
+  /// Plans `problem` symbolically (no failure facts) and binds the plan to operators.
+  /// `problem` must outlive the result. Throws Error when there is no symbolic plan.
+  BoundPlan bindFirstPlan(const PickPlaceProblem& problem, std::uint64_t seed, Deadline deadline);
 
   const RunConfig& config() const { return config_; }
   const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
@@ -65,6 +88,9 @@ class PickPlaceSession {
   const std::string& domainText() const { return domain_text_; }
   /// The sampler serving each parameter type.
   const std::map<std::string, ParameterSampler*>& samplers() const { return samplers_by_type_; }
+  /// The samplers by the config's key under `samplers:` (e.g. "grasp_pose"); the config's
+  /// `weights:` file has been loaded into the learnable ones.
+  const std::map<std::string, ParameterSampler*>& samplersByKey() const { return samplers_by_key_; }
   /// Creates a collision world of the configured plugin (e.g. for validation).
   PluginPtr<CollisionWorld> makeWorld(const std::string& plugin, const YAML::Node& settings) const;
   /// Creates the configured motion planner, seeded with `seed`.
@@ -80,7 +106,10 @@ class PickPlaceSession {
   PluginPtr<MotionPlanner> motion_planner_;
   std::vector<PluginPtr<ParameterSampler>> samplers_;
   std::map<std::string, ParameterSampler*> samplers_by_type_;
+  std::map<std::string, ParameterSampler*> samplers_by_key_;
   std::map<std::string, IkSolver> ik_;
+
+  PickPlaceResources resourcesFor(CollisionWorld& world, MotionPlanner& planner, Deadline deadline);
 };
 
 /// The state a problem starts in: the robot as the scene's robot section sets it.

@@ -56,11 +56,16 @@ struct RefinementStats {
   void add(const RefinementStats& other);
 };
 
+class RefinementProblem;
+
 /// Hooks for learning (PAPER.md, Section V-A): every sample and every motion-planning
 /// outcome, in the order they happen.
 class RefinementObserver {
  public:
   virtual ~RefinementObserver();
+  /// A refiner starts on `problem` (its parameters and operators are valid until the
+  /// refiner returns); the indices of the other hooks refer to it.
+  virtual void onStart(const RefinementProblem& /*problem*/) {}
   /// A value was drawn for parameter `param` and checked for IK feasibility.
   virtual void onSample(int /*param*/, bool /*ik_feasible*/) {}
   /// Motion planning of operator `op` was attempted (a real call, not a cached result).
