@@ -81,6 +81,8 @@ DensityGrid evaluateDensity(const LearnableSampler& sampler, const SampleContext
   grid.log_max = log_values.maxCoeff();
   grid.log_min = log_values.minCoeff();
   grid.values = (log_values.array() - grid.log_max).exp().matrix();
+  // A flat density (theta = 0) has no maximum to speak of: draw it in the middle colour.
+  if (grid.log_max - grid.log_min < 1e-9) grid.values.setConstant(0.5);
   return grid;
 }
 

@@ -148,6 +148,7 @@ WeightsFile WeightsFile::read(const std::filesystem::path& path) {
 
 std::string WeightsFile::toYaml() const {
   YAML::Emitter out;
+  out.SetDoublePrecision(17);  // theta round-trips exactly
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kFormat;
   out << YAML::Key << "version" << YAML::Value << kVersion;

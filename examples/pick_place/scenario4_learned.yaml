@@ -1,0 +1,24 @@
+# Paper scenario 4 (one obstruction; the putdown square blocked in the four cardinal directions by fixed posts), with learned samplers (L), randomized refinement.
+# Train: refinery train examples/pick_place/scenario4_learned.yaml --out examples/pick_place/weights/scenario4.yaml
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: ../domains/pick_place.pddl
+problem: {scenario: paper, number: 4}
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, time_limit: 1.0}
+  collision_world: {plugin: bullet, padding: 0.004}  # plans keep 4 mm clear; validation uses none
+  samplers:
+    grasp_pose:
+      plugin: learned
+      features: [target_distance, obstruction_distance, obstruction_approach, height, rbf, putdown_alignment]
+    putdown_pose:
+      plugin: learned
+      features: [target_distance, obstruction_distance, obstruction_approach, height, rbf, grasp_alignment]
+    base_pose:
+      plugin: learned
+      features: [target_distance, obstruction_distance, obstruction_approach, rbf, base_alignment]
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 5, time_limit: 120}
+# PAPER.md Section VI-A: N = 20, L = 16, epsilon = 4 (scenarios 1-4); N = 60, L = 100, epsilon = 20 (5).
+training: {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05}
+weights: weights/scenario4.yaml
