@@ -130,6 +130,9 @@ TrainingResult Trainer::train(std::uint64_t seed, Deadline deadline,
 
 double Trainer::evaluate(std::uint64_t seed, int problems, Deadline deadline) {
   const TrainingSettings& settings = session_.config().training;
+  // The samplers collect their episode's samples and rewards as they go; without update()
+  // that would leak into the next training episode, so they are reloaded afterwards.
+  const std::map<std::string, YAML::Node> saved = saveAll();
   EpisodeLearner learner(session_.samplers(), settings, /*learn=*/false);
   SessionRunOptions options;
   options.training_resamples = static_cast<std::size_t>(settings.samples_per_problem);
@@ -140,6 +143,8 @@ double Trainer::evaluate(std::uint64_t seed, int problems, Deadline deadline) {
     session_.run(problem, problem_seed, deadline, &learner, options);
     learner.endEpisode();
   }
+  for (const auto& [key, sampler] : by_key_)
+    sampler->load(saved.at(key), "the weights before evaluation");
   return learner.rewardCount() == 0
              ? 0.0
              : learner.totalReward() / static_cast<double>(learner.rewardCount());

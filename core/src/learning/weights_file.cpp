@@ -188,7 +188,8 @@ void loadWeights(const WeightsFile& weights, const std::string& source,
       throw ConfigError(source + ": samplers." + key +
                         ": the config's sampler for it is not learnable (not a learned sampler)");
     }
-    learnable->load(node, source + ": samplers." + key);
+    // The sampler names lines of `source`, the file the nodes come from.
+    learnable->load(node, source);
   }
   for (const auto& [key, sampler] : samplers_by_key) {
     if (dynamic_cast<LearnableSampler*>(sampler) != nullptr && !weights.samplers.count(key)) {

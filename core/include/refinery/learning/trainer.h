@@ -123,7 +123,8 @@ class Trainer {
 
   /// The same bookkeeping without updates, on `problems` problems with seeds derived from
   /// `seed`: the mean reward per reward event with the current weights (held-out
-  /// evaluation).
+  /// evaluation). The samplers' weights are as before afterwards (reloaded, which also
+  /// drops the samples and rewards they collected).
   double evaluate(std::uint64_t seed, int problems, Deadline deadline);
 
   /// The seed of training problem `index` for training seed `seed`.

@@ -1,0 +1,11 @@
+# Training of learned samplers (core's Trainer, the weights file, the CLI).
+refinery_add_test(trainer_test SOURCES trainer_test.cpp)
+add_dependencies(trainer_test ff_task ompl_motion bullet_collision baseline_samplers)
+refinery_add_test(weights_file_test SOURCES weights_file_test.cpp)
+add_dependencies(weights_file_test learned_samplers)
+# These run real scenarios: the executable and its plugins must be built.
+refinery_add_test(cli_learning_test SOURCES cli_learning_test.cpp)
+add_dependencies(cli_learning_test refinery ff_task ompl_motion bullet_collision baseline_samplers
+  learned_samplers)
+refinery_add_test(training_improves_test SOURCES training_improves_test.cpp)
+add_dependencies(training_improves_test ff_task ompl_motion bullet_collision learned_samplers)

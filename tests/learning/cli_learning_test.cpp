@@ -1,0 +1,150 @@
+// `refinery train`, `refinery run --weights` and `refinery plot-sampler` end to end on a
+// small training config (scenario 1, 3 problems): exit codes, the weights file, the SVG.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "refinery/learning/weights_file.h"
+#include "run_command.h"
+#include "test_support.h"
+
+namespace refinery {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Scenario 1 with learned grasp and putdown samplers and a short training.
+fs::path writeConfig(const fs::path& dir, const std::string& extra = "") {
+  const fs::path examples = test::sourceDir() / "examples";
+  const fs::path config = dir / "learned.yaml";
+  std::ofstream(config)
+      << "robot: " << (examples / "models/pr2_lite/pr2_lite.urdf").string() << "\n"
+      << "domain: " << (examples / "domains/pick_place.pddl").string() << "\n"
+      << "problem: {scenario: paper, number: 1}\n"
+      << "plugin_paths: [" << REFINERY_PLUGIN_DIR << "]\n"
+      << "plugins:\n"
+      << "  motion_planner: {plugin: ompl, planner: RRTConnect, time_limit: 1.0}\n"
+      << "  collision_world: {plugin: bullet, padding: 0.004}\n"
+      << "  samplers:\n"
+      << "    grasp_pose: {plugin: learned, features: [target_distance, "
+         "obstruction_distance, height]}\n"
+      << "    putdown_pose: {plugin: learned, features: [target_distance, height]}\n"
+      << "    base_pose: {plugin: baseline}\n"
+      << "training: {problems: 3, samples_per_problem: 8, episode_length: 4}\n"
+      << extra;
+  return config;
+}
+
+std::string cli() {
+  return test::cliPath().string();
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(CliLearning, TrainRunWithWeightsAndPlotTheHistory) {
+  const fs::path dir = test::scratchDir("cli-learning", "train");
+  const fs::path config = writeConfig(dir);
+  const fs::path weights = dir / "w.yaml";
+  const auto train = test::runCommand(cli() + " train '" + config.string() + "' --out '" +
+                                      weights.string() + "' --seed 5");
+  ASSERT_EQ(train.exit_code, 0) << train.output;
+  EXPECT_NE(train.output.find("problems:   3/3"), std::string::npos) << train.output;
+  EXPECT_NE(train.output.find("3/3"), std::string::npos) << train.output;  // the progress bar
+  EXPECT_NE(train.output.find("weights:    " + weights.string()), std::string::npos);
+  const WeightsFile w = WeightsFile::read(weights);
+  EXPECT_EQ(w.seed, 5u);
+  EXPECT_EQ(w.training.problems, 3);
+  EXPECT_EQ(w.samplers.count("grasp_pose"), 1u);
+  EXPECT_EQ(w.samplers.count("base_pose"), 0u);  // not learnable
+  ASSERT_GE(w.history.size(), 2u);
+  EXPECT_EQ(w.history.front().problems_done, 0);
+  EXPECT_EQ(w.history.back().problems_done, 3);
+  // Trained: some theta of the grasp sampler is no longer zero.
+  bool moved = false;
+  for (const auto& entry : w.samplers.at("grasp_pose")["theta"])
+    for (const auto& x : entry.second) moved = moved || x.as<double>() != 0.0;
+  EXPECT_TRUE(moved);
+
+  const auto run = test::runCommand(cli() + " run '" + config.string() + "' --weights '" +
+                                    weights.string() + "' --seed 2");
+  EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1) << run.output;
+  EXPECT_NE(run.output.find("final refinement"), std::string::npos) << run.output;
+
+  const fs::path svg = dir / "history.svg";
+  const auto plot = test::runCommand(cli() + " plot-sampler '" + config.string() + "' --weights '" +
+                                     weights.string() + "' --parameter grasp_pose_left --svg '" +
+                                     svg.string() + "' --history --cells 8");
+  ASSERT_EQ(plot.exit_code, 0) << plot.output;
+  const std::string text = test::readTextFile(svg);
+  EXPECT_EQ(count(text, "class=\"panel\""), w.history.size());
+  EXPECT_EQ(count(text, "class=\"cell\""), 64u * w.history.size());
+  EXPECT_NE(text.find("data-name=\"can1\""), std::string::npos);  // the target is drawn
+  EXPECT_NE(text.find("movable obstruction"), std::string::npos);
+  EXPECT_NE(text.find("class=\"table\""), std::string::npos);
+
+  const fs::path one = dir / "one.svg";
+  const auto single = test::runCommand(
+      cli() + " plot-sampler '" + config.string() + "' --weights '" + weights.string() +
+      "' --parameter putdown_pose_left --svg '" + one.string() + "' --cells 8");
+  ASSERT_EQ(single.exit_code, 0) << single.output;
+  EXPECT_EQ(count(test::readTextFile(one), "class=\"panel\""), 1u);
+
+  const auto unknown = test::runCommand(
+      cli() + " plot-sampler '" + config.string() + "' --weights '" + weights.string() +
+      "' --parameter elbow --svg '" + (dir / "x.svg").string() + "'");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("grasp_pose_left"), std::string::npos) << unknown.output;
+  EXPECT_NE(unknown.output.find("putdown_pose_left"), std::string::npos) << unknown.output;
+  EXPECT_FALSE(fs::exists(dir / "x.svg"));
+
+  const auto hand_coded = test::runCommand(
+      cli() + " plot-sampler '" + config.string() + "' --weights '" + weights.string() +
+      "' --parameter base_pose --svg '" + (dir / "y.svg").string() + "'");
+  EXPECT_EQ(hand_coded.exit_code, 2) << hand_coded.output;
+}
+
+TEST(CliLearning, BadInputExitsWithTwo) {
+  const fs::path dir = test::scratchDir("cli-learning", "bad");
+  const fs::path config = writeConfig(dir);
+  const fs::path baseline = test::sourceDir() / "examples/pick_place/scenario1.yaml";
+  const auto no_learnable = test::runCommand(cli() + " train '" + baseline.string() + "' --out '" +
+                                             (dir / "w.yaml").string() + "' --quiet");
+  EXPECT_EQ(no_learnable.exit_code, 2) << no_learnable.output;
+  EXPECT_NE(no_learnable.output.find("learnable"), std::string::npos) << no_learnable.output;
+  EXPECT_FALSE(fs::exists(dir / "w.yaml"));
+
+  const auto no_out = test::runCommand(cli() + " train '" + config.string() + "'");
+  EXPECT_EQ(no_out.exit_code, 2) << no_out.output;
+
+  const fs::path bad = dir / "bad.yaml";
+  std::ofstream(bad) << "format: refinery-weights\nversion: 7\n";
+  const auto run =
+      test::runCommand(cli() + " run '" + config.string() + "' --weights '" + bad.string() + "'");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("version 7"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(bad.string()), std::string::npos) << run.output;
+
+  // A config naming a weights file with other features: the run refuses it.
+  const fs::path other = writeConfig(test::scratchDir("cli-learning", "other"));
+  std::string text = test::readTextFile(other);
+  text.replace(text.find("features: [target_distance, height]"),
+               std::string("features: [target_distance, height]").size(), "features: [height]");
+  std::ofstream(other) << text;
+  const fs::path weights = dir / "trained.yaml";
+  ASSERT_EQ(test::runCommand(cli() + " train '" + config.string() + "' --out '" + weights.string() +
+                             "' --quiet")
+                .exit_code,
+            0);
+  const auto mismatch = test::runCommand(cli() + " run '" + other.string() + "' --weights '" +
+                                         weights.string() + "'");
+  EXPECT_EQ(mismatch.exit_code, 2) << mismatch.output;
+  EXPECT_NE(mismatch.output.find("only in the file: [target_distance]"), std::string::npos)
+      << mismatch.output;
+}
+
+}  // namespace
+}  // namespace refinery

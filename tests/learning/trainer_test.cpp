@@ -1,0 +1,201 @@
+// The trainer's bookkeeping on a hand-made RefinementProblem: every sample and every
+// motion-planning outcome earns exactly the configured reward for the learnable sampler
+// of the parameters concerned, and every ε resamples all learnable samplers are updated.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <numeric>
+
+#include "fake_learnable.h"
+#include "refinery/learning/trainer.h"
+#include "refinery/pick_place/session.h"
+#include "refinery/plugin_loader.h"
+#include "test_support.h"
+
+namespace refinery {
+namespace {
+
+/// Parameters in [0, 1]: p0 (type "a", learnable), p1 (type "b", hand-coded), p2 (type
+/// "a", fixed). op0 uses p0 and p2, op1 uses p0 and p1.
+class TwoStepProblem : public RefinementProblem {
+ public:
+  explicit TwoStepProblem(std::map<std::string, ParameterSampler*> samplers)
+      : samplers_(std::move(samplers)) {
+    for (const char* type : {"a", "b", "a"}) {
+      PlanParameter p;
+      p.name = "p" + std::to_string(params_.size());
+      p.type = type;
+      p.bounds.lower = Eigen::VectorXd::Zero(1);
+      p.bounds.upper = Eigen::VectorXd::Ones(1);
+      params_.push_back(p);
+    }
+    params_[2].fixed = true;
+    params_[2].assigned = true;
+    params_[2].value.values = Eigen::VectorXd::Constant(1, 0.5);
+  }
+  std::size_t operatorCount() const override { return 2; }
+  std::string operatorName(std::size_t op) const override {
+    return "(op" + std::to_string(op) + ")";
+  }
+  std::vector<PlanParameter>& parameters() override { return params_; }
+  const std::vector<PlanParameter>& parameters() const override { return params_; }
+  std::vector<int> operatorParameters(std::size_t op) const override {
+    return op == 0 ? std::vector<int>{0, 2} : std::vector<int>{0, 1};
+  }
+  bool sample(int param, Rng& rng) override {
+    ++stats_.samples;
+    SampleContext context;
+    context.bounds = params_[param].bounds;
+    return assign(param, samplers_.at(params_[param].type)->sample(context, rng));
+  }
+  bool canEnumerate(int) const override { return false; }
+  std::vector<ParameterValue> enumerate(int) const override { return {}; }
+  bool assign(int param, const ParameterValue& value) override {
+    params_[param].value = value;
+    params_[param].assigned = true;
+    const bool ok = value.values[0] > 0.3;  // "IK-feasible"
+    if (observer_ != nullptr) observer_->onSample(param, ok);
+    return ok;
+  }
+  StepOutcome motionPlan(std::size_t op) override {
+    ++stats_.mp_calls;
+    StepOutcome out;
+    const double v = params_[op == 0 ? 0 : 1].value.values[0];
+    if (v < 0.6) out.kind = StepOutcome::Kind::MotionFailure;
+    if (observer_ != nullptr) observer_->onMotion(static_cast<int>(op), out);
+    return out;
+  }
+
+ private:
+  std::map<std::string, ParameterSampler*> samplers_;
+  std::vector<PlanParameter> params_;
+};
+
+/// What happened, recorded independently of the learner's bookkeeping.
+class Recording : public EpisodeLearner {
+ public:
+  using EpisodeLearner::EpisodeLearner;
+  void onSample(int param, bool ok) override {
+    events.push_back({'s', param, ok});
+    EpisodeLearner::onSample(param, ok);
+  }
+  void onMotion(int op, const StepOutcome& outcome) override {
+    events.push_back({'m', op, outcome.ok()});
+    EpisodeLearner::onMotion(op, outcome);
+  }
+  void onResample(int param) override {
+    events.push_back({'r', param, true});
+    EpisodeLearner::onResample(param);
+  }
+  struct Event {
+    char kind;
+    int index;
+    bool ok;
+  };
+  std::vector<Event> events;
+};
+
+TrainingSettings oddSettings() {
+  TrainingSettings t;
+  t.samples_per_problem = 12;
+  t.episode_length = 5;
+  t.step_size = 0.25;
+  t.rewards = {-2.0, 7.0, -11.0, 13.0};  // distinct, so that a mix-up shows
+  return t;
+}
+
+TEST(TrainerBookkeeping, EveryEventEarnsItsRewardAndEpisodesHaveEpsilonResamples) {
+  test::FakeLearnable learnable;
+  test::FakePlain plain;
+  const std::map<std::string, ParameterSampler*> samplers{{"a", &learnable}, {"b", &plain}};
+  TwoStepProblem problem(samplers);
+  const TrainingSettings settings = oddSettings();
+  Recording learner(samplers, settings);
+  learner.beginProblem(0);
+  Rng rng(42);
+  const RefinementStats stats = trainOnProblem(problem, learner, settings, rng, Deadline::never());
+
+  // The expected rewards of sampler "a", from the recorded events alone.
+  std::vector<double> expected;
+  std::vector<std::vector<double>> expected_episodes(1);
+  int resamples_in_episode = 0;
+  for (const auto& e : learner.events) {
+    if (e.kind == 's' && e.index == 0) expected.push_back(e.ok ? 7.0 : -2.0);
+    if (e.kind == 'm') expected.push_back(e.ok ? 13.0 : -11.0);  // p0 is in both operators
+    if (e.kind == 'r') {
+      if (resamples_in_episode == settings.episode_length) {
+        expected_episodes.emplace_back();
+        resamples_in_episode = 0;
+      }
+      ++resamples_in_episode;
+    }
+    if ((e.kind == 's' && e.index == 0) || e.kind == 'm')
+      expected_episodes.back().push_back(expected.back());
+  }
+  EXPECT_EQ(learnable.rewards, expected);
+  EXPECT_EQ(stats.resamples, 12u);
+  EXPECT_EQ(learner.resamples(), 12u);
+  // 12 resamples, ε = 5: episodes of 5, 5 and 2 resamples, one update each.
+  ASSERT_EQ(learner.episodes().size(), 3u);
+  EXPECT_EQ(learner.episodes()[0].resamples, 5u);
+  EXPECT_EQ(learner.episodes()[1].resamples, 5u);
+  EXPECT_EQ(learner.episodes()[2].resamples, 2u);
+  EXPECT_EQ(learnable.episodes, expected_episodes);
+  EXPECT_EQ(learnable.steps, std::vector<double>(3, 0.25));
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& rewards = learnable.episodes[i];
+    EXPECT_DOUBLE_EQ(learner.episodes()[i].reward,
+                     std::accumulate(rewards.begin(), rewards.end(), 0.0));
+  }
+  EXPECT_DOUBLE_EQ(learner.totalReward(), std::accumulate(expected.begin(), expected.end(), 0.0));
+}
+
+TEST(TrainerBookkeeping, EvaluationGivesRewardsButNeverUpdates) {
+  test::FakeLearnable learnable;
+  test::FakePlain plain;
+  const std::map<std::string, ParameterSampler*> samplers{{"a", &learnable}, {"b", &plain}};
+  TwoStepProblem problem(samplers);
+  const TrainingSettings settings = oddSettings();
+  EpisodeLearner learner(samplers, settings, /*learn=*/false);
+  Rng rng(7);
+  trainOnProblem(problem, learner, settings, rng, Deadline::never());
+  EXPECT_FALSE(learnable.rewards.empty());
+  EXPECT_TRUE(learnable.steps.empty());
+  EXPECT_EQ(learner.updates(), 0u);
+  EXPECT_EQ(learner.episodes().size(), 3u);
+}
+
+TEST(TrainerBookkeeping, ASamplerServingTwoTypesIsUpdatedOncePerEpisode) {
+  test::FakeLearnable learnable;
+  const std::map<std::string, ParameterSampler*> samplers{{"a", &learnable}, {"b", &learnable}};
+  TwoStepProblem problem(samplers);
+  const TrainingSettings settings = oddSettings();
+  EpisodeLearner learner(samplers, settings);
+  ASSERT_EQ(learner.learnables().size(), 1u);
+  Rng rng(3);
+  trainOnProblem(problem, learner, settings, rng, Deadline::never());
+  EXPECT_EQ(learnable.steps.size(), learner.episodes().size());
+}
+
+TEST(Trainer, RefusesAConfigWithoutALearnableSampler) {
+  const RunConfig config =
+      RunConfig::load(test::sourceDir() / "examples/pick_place/scenario1.yaml");
+  PluginLoader::Options options;
+  options.paths = {REFINERY_PLUGIN_DIR};
+  options.use_environment = false;
+  options.use_default_paths = false;
+  PluginLoader loader(options);
+  PickPlaceSession session(config, loader);
+  try {
+    Trainer trainer(session);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("scenario1.yaml"), std::string::npos) << message;
+    EXPECT_NE(message.find("learnable"), std::string::npos) << message;
+    EXPECT_NE(message.find("grasp_pose (baseline)"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace refinery
