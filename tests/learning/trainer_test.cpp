@@ -177,6 +177,31 @@ TEST(TrainerBookkeeping, ASamplerServingTwoTypesIsUpdatedOncePerEpisode) {
   EXPECT_EQ(learnable.steps.size(), learner.episodes().size());
 }
 
+TEST(TrainerBookkeeping, WithABaselineEachRewardLosesTheMeanOfThoseBefore) {
+  test::FakeLearnable plain_run;
+  test::FakeLearnable baseline_run;
+  TrainingSettings settings = oddSettings();
+  std::vector<double> raw;
+  for (test::FakeLearnable* sampler : {&plain_run, &baseline_run}) {
+    settings.reward_baseline = sampler == &baseline_run;
+    test::FakePlain plain;
+    const std::map<std::string, ParameterSampler*> samplers{{"a", sampler}, {"b", &plain}};
+    TwoStepProblem problem(samplers);
+    EpisodeLearner learner(samplers, settings);
+    Rng rng(11);  // the same draws: the same events in both runs
+    trainOnProblem(problem, learner, settings, rng, Deadline::never());
+  }
+  const auto& r = plain_run.rewards;
+  ASSERT_EQ(baseline_run.rewards.size(), r.size());
+  ASSERT_GT(r.size(), 3u);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    EXPECT_DOUBLE_EQ(baseline_run.rewards[i], i == 0 ? 0.0 : r[i] - sum / static_cast<double>(i))
+        << i;
+    sum += r[i];
+  }
+}
+
 TEST(Trainer, RefusesAConfigWithoutALearnableSampler) {
   const RunConfig config =
       RunConfig::load(test::sourceDir() / "examples/pick_place/scenario1.yaml");

@@ -71,6 +71,11 @@ struct TrainingSettings {
   int episode_length = 4;        ///< epsilon
   double step_size = 0.05;       ///< alpha
   RewardSettings rewards;
+  /// Not in the paper: hand the samplers each reward minus the running mean of the rewards
+  /// that sampler has had (a baseline, the usual variance reduction of REINFORCE), so that
+  /// a constant reward (e.g. every putdown failing) no longer makes theta a random walk.
+  /// The recorded episode rewards stay the raw ones.
+  bool reward_baseline = false;
 };
 
 struct RunConfig {

@@ -116,6 +116,7 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
     t.episode_length =
         static_cast<int>(training.getInt("episode_length", t.episode_length, 1, 1000000));
     t.step_size = training.getPositive("step_size", t.step_size);
+    t.reward_baseline = training.get<bool>("reward_baseline", t.reward_baseline);
     if (training.has("rewards")) {
       ConfigReader rewards = training.childReader("rewards");
       auto& r = t.rewards;

@@ -47,7 +47,14 @@ void EpisodeLearner::give(int param, double reward) {
   if (param < 0 || static_cast<std::size_t>(param) >= params.size()) return;
   const auto it = by_type_.find(params[param].type);
   if (it == by_type_.end()) return;  // a hand-coded sampler: nothing learns from it
-  it->second->observe(reward);
+  if (settings_.reward_baseline) {
+    Baseline& b = baselines_[it->second];
+    it->second->observe(b.count == 0 ? 0.0 : reward - b.sum / static_cast<double>(b.count));
+    b.sum += reward;
+    ++b.count;
+  } else {
+    it->second->observe(reward);
+  }
   current_.reward += reward;
   ++current_.rewards;
   total_reward_ += reward;

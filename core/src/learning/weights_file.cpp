@@ -67,6 +67,7 @@ YAML::Node trainingNode(const TrainingSettings& t) {
   node["samples_per_problem"] = t.samples_per_problem;
   node["episode_length"] = t.episode_length;
   node["step_size"] = t.step_size;
+  node["reward_baseline"] = t.reward_baseline;
   YAML::Node rewards(YAML::NodeType::Map);
   rewards["ik_infeasible"] = t.rewards.ik_infeasible;
   rewards["ik_feasible"] = t.rewards.ik_feasible;
@@ -113,6 +114,7 @@ WeightsFile WeightsFile::read(const std::filesystem::path& path) {
     t.episode_length =
         static_cast<int>(training.getInt("episode_length", t.episode_length, 1, 1000000));
     t.step_size = training.getPositive("step_size", t.step_size);
+    t.reward_baseline = training.get<bool>("reward_baseline", t.reward_baseline);
     if (training.has("rewards")) {
       ConfigReader rewards = training.childReader("rewards");
       auto& r = t.rewards;

@@ -65,7 +65,12 @@ class EpisodeLearner : public RefinementObserver {
  private:
   void give(int param, double reward);
 
+  struct Baseline {
+    double sum = 0.0;
+    std::size_t count = 0;
+  };
   std::map<std::string, LearnableSampler*> by_type_;
+  std::map<const LearnableSampler*, Baseline> baselines_;  ///< with settings.reward_baseline
   std::vector<LearnableSampler*> learnables_;
   TrainingSettings settings_;
   bool learn_;
