@@ -21,3 +21,7 @@ add_dependencies(cli_learning_test refinery ff_task ompl_motion bullet_collision
   learned_samplers)
 refinery_add_test(training_improves_test SOURCES training_improves_test.cpp)
 add_dependencies(training_improves_test ff_task ompl_motion bullet_collision learned_samplers)
+# The CLI's progress bar (core/cli is an executable, so its source is compiled in).
+refinery_add_test(progress_bar_test SOURCES progress_bar_test.cpp
+  "${PROJECT_SOURCE_DIR}/core/cli/progress_bar.cpp")
+target_include_directories(progress_bar_test PRIVATE "${PROJECT_SOURCE_DIR}/core/cli")

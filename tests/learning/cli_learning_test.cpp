@@ -107,6 +107,20 @@ TEST(CliLearning, TrainRunWithWeightsAndPlotTheHistory) {
   EXPECT_EQ(hand_coded.exit_code, 2) << hand_coded.output;
 }
 
+TEST(CliLearning, TimeLimitStopsTrainingAndStillWritesTheWeights) {
+  const fs::path dir = test::scratchDir("cli-learning", "time-limit");
+  const fs::path config = writeConfig(dir);
+  const fs::path weights = dir / "w.yaml";
+  const auto train = test::runCommand(cli() + " train '" + config.string() + "' --out '" +
+                                      weights.string() + "' --time-limit 0.001 --quiet");
+  ASSERT_EQ(train.exit_code, 0) << train.output;
+  EXPECT_NE(train.output.find("stopped by --time-limit"), std::string::npos) << train.output;
+  EXPECT_EQ(train.output.find("3/3"), std::string::npos) << train.output;  // neither done nor a bar
+  const WeightsFile w = WeightsFile::read(weights);
+  ASSERT_FALSE(w.history.empty());
+  EXPECT_LT(w.history.back().problems_done, 3);
+}
+
 TEST(CliLearning, BadInputExitsWithTwo) {
   const fs::path dir = test::scratchDir("cli-learning", "bad");
   const fs::path config = writeConfig(dir);
