@@ -120,7 +120,9 @@ class Trainer {
   /// learnable.
   explicit Trainer(PickPlaceSession& session);
 
-  /// Trains on N problems (the config's training settings) whose seeds are derived from
+  /// Trains the samplers from the weights they have now (those of the config's `weights:`
+  /// file when the session loaded one; `refinery train` starts from theta = 0) on N
+  /// problems (the config's training settings) whose seeds are derived from
   /// `seed` (Rng(seed).fork("training problem").fork(i)). `snapshots`: how many history
   /// snapshots in all (at least the initial and the final weights).
   TrainingResult train(std::uint64_t seed, Deadline deadline,
