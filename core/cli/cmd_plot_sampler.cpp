@@ -37,8 +37,14 @@ std::string fixed(double value) {
 
 int runPlot(const PlotOptions& options) {
   RunConfig config = RunConfig::load(options.config, /*weights_must_exist=*/false);
-  config.weights = options.weights;
-  const WeightsFile weights = WeightsFile::read(options.weights);
+  // Without --weights, the file the config names (what `refinery run` would use).
+  if (!options.weights.empty()) config.weights = options.weights;
+  if (config.weights.empty()) {
+    throw ConfigError(options.config +
+                      ": names no weights file; give one with --weights (`refinery train --out`)");
+  }
+  const std::string weights_path = config.weights.string();
+  const WeightsFile weights = WeightsFile::read(weights_path);
   PluginLoader::Options loader_options;
   loader_options.paths = config.plugin_paths;
   PluginLoader loader(loader_options);
@@ -80,13 +86,12 @@ int runPlot(const PlotOptions& options) {
 
   std::vector<DensityPanel> panels;
   if (options.history) {
-    if (weights.history.empty()) throw ConfigError(options.weights + ": history: no snapshots");
+    if (weights.history.empty()) throw ConfigError(weights_path + ": history: no snapshots");
     for (const auto& snapshot : weights.history) {
       WeightsFile at = weights;
       at.samplers = snapshot.samplers;
       loadWeights(
-          at,
-          options.weights + " (history, " + std::to_string(snapshot.problems_done) + " problems)",
+          at, weights_path + " (history, " + std::to_string(snapshot.problems_done) + " problems)",
           session.samplersByKey());
       DensityPanel panel;
       panel.title = "after " + std::to_string(snapshot.problems_done) + " problem" +
@@ -100,7 +105,7 @@ int runPlot(const PlotOptions& options) {
   } else {
     DensityPanel panel;
     panel.title = "trained (" + std::to_string(weights.training.problems) + " problems)";
-    panel.note = options.weights;
+    panel.note = weights_path;
     panel.grid = evaluateDensity(*sampler, context, options.cells);
     panels.push_back(std::move(panel));
   }
@@ -120,8 +125,8 @@ const RegisterCommand registration(47, [](CLI::App& root) {
   auto* app = root.add_subcommand(
       "plot-sampler", "Draw a learned sampler's density over its bounds, from above, as SVG");
   app->add_option("config", options->config, "Run config (YAML) with learned samplers")->required();
-  app->add_option("--weights", options->weights, "Weights file (`refinery train --out`)")
-      ->required()
+  app->add_option("--weights", options->weights,
+                  "Weights file (`refinery train --out`; default: the config's `weights:`)")
       ->check(CLI::ExistingFile);
   app->add_option("--parameter", options->parameter, "Parameter type to draw, e.g. grasp_pose_left")
       ->required();

@@ -160,5 +160,28 @@ TEST(CliLearning, BadInputExitsWithTwo) {
       << mismatch.output;
 }
 
+TEST(CliLearning, PlotSamplerDefaultsToTheConfigsWeights) {
+  const fs::path dir = test::scratchDir("cli-learning", "plot-default");
+  const fs::path weights = dir / "trained.yaml";
+  const fs::path trained_config = writeConfig(dir, "weights: trained.yaml\n");
+  const fs::path plain_config = writeConfig(test::scratchDir("cli-learning", "plot-none"));
+  ASSERT_EQ(test::runCommand(cli() + " train '" + plain_config.string() + "' --out '" +
+                             weights.string() + "' --quiet")
+                .exit_code,
+            0);
+  const auto plot =
+      test::runCommand(cli() + " plot-sampler '" + trained_config.string() +
+                       "' --parameter grasp_pose_left --svg '" + (dir / "p.svg").string() + "'");
+  EXPECT_EQ(plot.exit_code, 0) << plot.output;
+  EXPECT_NE(test::readTextFile(dir / "p.svg").find("trained.yaml"), std::string::npos);
+
+  const auto none =
+      test::runCommand(cli() + " plot-sampler '" + plain_config.string() +
+                       "' --parameter grasp_pose_left --svg '" + (dir / "q.svg").string() + "'");
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find("names no weights file"), std::string::npos) << none.output;
+  EXPECT_FALSE(fs::exists(dir / "q.svg"));
+}
+
 }  // namespace
 }  // namespace refinery

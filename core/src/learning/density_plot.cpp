@@ -111,8 +111,10 @@ std::string renderDensitySvg(const SampleContext& context, const std::vector<Den
   const double header = options.subtitle.empty() ? 40.0 : 58.0;
   const double panel_header = 40.0;
   const double gap = 16.0;
-  const double width = panels.size() * (options.panel_px + gap) + gap;
-  const double height = header + panel_header + options.panel_px + gap + 24.0;
+  // Wide enough for the title and the colour key even with a single panel.
+  const double width = std::max(560.0, panels.size() * (options.panel_px + gap) + gap);
+  const double legend = 22.0;  // the colour key under the panels
+  const double height = header + panel_header + options.panel_px + gap + 24.0 + legend;
 
   SvgWriter svg;
   svg.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -266,6 +268,23 @@ std::string renderDensitySvg(const SampleContext& context, const std::vector<Den
         "10 cm   (log-density range " + svgNumber(panel.grid.log_max - panel.grid.log_min) + ")");
     svg.close();  // panel
   }
+  // Colour key: what the heat ramp means (each panel is scaled to its own maximum).
+  const double key_y = height - legend;
+  svg.leaf("text", {{"x", svgNumber(gap)}, {"y", svgNumber(key_y + 11)}, {"font-size", "11"}},
+           "less likely");
+  for (int k = 0; k < 8; ++k) {
+    svg.leaf("rect", {{"class", "key"},
+                      {"x", svgNumber(gap + 62 + 14 * k)},
+                      {"y", svgNumber(key_y)},
+                      {"width", "14"},
+                      {"height", "14"},
+                      {"fill", heatColour(k / 7.0)},
+                      {"fill-opacity", "0.85"}});
+  }
+  svg.leaf(
+      "text",
+      {{"x", svgNumber(gap + 62 + 14 * 8 + 6)}, {"y", svgNumber(key_y + 11)}, {"font-size", "11"}},
+      "more likely (each panel scaled to its own maximum)");
   svg.close();
   return svg.str();
 }
