@@ -1,10 +1,17 @@
 #include "sexpr.h"
 
 #include <cctype>
+#include <string>
 
 #include "refinery/error.h"
 
 namespace refinery::pddl::detail {
+
+namespace {
+// Real domains nest a few dozen levels; the parser and SNode's destructor recurse once per
+// level, so hostile input must be refused before it can exhaust the stack.
+constexpr std::size_t kMaxNesting = 500;
+}  // namespace
 
 void fail(const Location& where, const std::string& message) {
   throw PddlError(where.str() + ": " + message);
@@ -39,6 +46,10 @@ std::vector<SNode> readSExpressions(const std::string& text, const std::string& 
     } else if (std::isspace(static_cast<unsigned char>(c))) {
       advance(c);
     } else if (c == '(') {
+      if (open.size() >= kMaxNesting) {
+        fail(Location{file, line, column},
+             "parentheses nest deeper than " + std::to_string(kMaxNesting) + " levels");
+      }
       SNode list;
       list.is_list = true;
       list.line = line;
