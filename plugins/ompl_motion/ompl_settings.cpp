@@ -75,12 +75,11 @@ OmplSettings parseOmplSettings(const YAML::Node& config, const PluginContext& co
   const YAML::Node params = reader.child("planner_params");
   if (params.IsDefined() && !params.IsNull()) {
     if (!params.IsMap()) reader.failAt("planner_params", "expected a mapping of names to values");
+    ConfigReader params_reader = reader.childReader("planner_params");
     for (const auto& item : params) {
-      if (!item.second.IsScalar()) {
-        reader.childReader("planner_params")
-            .failAt(item.first.as<std::string>(), "expected a scalar value");
-      }
-      s.planner_params[item.first.as<std::string>()] = item.second.Scalar();
+      const std::string name = params_reader.keyText(item.first);
+      if (!item.second.IsScalar()) params_reader.failAt(name, "expected a scalar value");
+      s.planner_params[name] = item.second.Scalar();
     }
   }
 
@@ -89,7 +88,7 @@ OmplSettings parseOmplSettings(const YAML::Node& config, const PluginContext& co
   s.direct_first = reader.get<bool>("direct_first", s.direct_first);
   s.simplify = reader.get<bool>("simplify", s.simplify);
   s.smooth = reader.get<bool>("smooth", s.smooth);
-  s.simplify_time = reader.getPositive("simplify_time", s.simplify_time);
+  s.simplify_time = reader.getPositive("simplify_time", s.simplify_time, /*allow_zero=*/true);
   s.interpolate = reader.get<bool>("interpolate", s.interpolate);
   s.max_waypoints = static_cast<int>(reader.getInt("max_waypoints", s.max_waypoints, 2, 1000000));
   s.base_margin = reader.getPositive("base_margin", s.base_margin, /*allow_zero=*/true);

@@ -71,6 +71,11 @@ class ConfigReader {
   /// Throws ConfigError for the first key that was never read or allowed, listing the valid keys.
   void finish() const;
 
+  /// The text of a key of this mapping (e.g. `item.first` while iterating over node()); a
+  /// key that is not a plain scalar (YAML allows lists and mappings as keys) is a
+  /// ConfigError located at it.
+  std::string keyText(const YAML::Node& key) const;
+
   /// Throws ConfigError located at this mapping.
   [[noreturn]] void fail(const std::string& message) const;
   /// Throws ConfigError located at the value of `key`.

@@ -1,18 +1,29 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <yaml-cpp/depthguard.h>
 
 #include "refinery/config.h"
 
 namespace refinery {
 
 YAML::Node loadYamlFile(const std::filesystem::path& file) {
+  // A folder opens as a stream that reads nothing: it would pass for an empty file.
+  if (std::filesystem::is_directory(file))
+    throw ConfigError(file.string() + ": is a folder, not a YAML file");
   std::ifstream in(file);
   if (!in) throw ConfigError(file.string() + ": cannot read the file (missing or not readable)");
   std::stringstream text;
   text << in.rdbuf();
   try {
     return YAML::Load(text.str());
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own text for this is "bad file".
+    throw ConfigError(formatLocation(file.string(), e.mark.line + 1, e.mark.column + 1) +
+                      ": malformed YAML: nested " + std::to_string(e.depth()) +
+                      " levels deep, too deep to read");
   } catch (const YAML::ParserException& e) {
     throw ConfigError(formatLocation(file.string(), e.mark.line + 1, e.mark.column + 1) +
                       ": malformed YAML: " + e.msg);
@@ -110,10 +121,19 @@ ConfigReader ConfigReader::childReader(const std::string& key) {
   return ConfigReader(value, file_, qualified(key));
 }
 
+std::string ConfigReader::keyText(const YAML::Node& key) const {
+  if (!key.IsScalar()) {
+    const std::string where = key_path_.empty() ? "" : key_path_ + ": ";
+    throw ConfigError(nodeLocation(file_, key) + ": " + where + "expected a key name, got " +
+                      (key.IsDefined() && !key.IsNull() ? describe(key) : "an empty key"));
+  }
+  return key.Scalar();
+}
+
 void ConfigReader::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = keyText(item.first);
     if (known_.count(key) != 0) continue;
     std::string valid;
     for (const auto& k : known_) valid += (valid.empty() ? "" : ", ") + k;

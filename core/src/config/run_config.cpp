@@ -84,7 +84,7 @@ RunConfig RunConfig::load(const fs::path& file) {
     if (plugins.has("samplers")) {
       ConfigReader samplers = plugins.childReader("samplers");
       for (const auto& item : samplers.node()) {
-        const std::string type = item.first.as<std::string>();
+        const std::string type = samplers.keyText(item.first);
         config.samplers.emplace(type, readPluginSpec(samplers, type, PluginInterface::Sampler));
       }
       samplers.finish();

@@ -14,6 +14,9 @@ namespace refinery::pddl {
 namespace {
 
 std::string readFile(const std::filesystem::path& path) {
+  // A folder opens as a stream that reads nothing: it would pass for an empty file.
+  if (std::filesystem::is_directory(path))
+    throw PddlError(path.string() + ": is a folder, not a PDDL file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw PddlError(path.string() + ": cannot read the file");
   std::ostringstream buffer;

@@ -94,6 +94,11 @@ class UrdfLoader {
 
     impl_ = std::make_unique<RobotModel::Impl>();
     impl_->name = model_->getName();
+    // An SRDF written for another robot would be applied to whatever names happen to match.
+    if (!srdf.robot_name.empty() && srdf.robot_name != impl_->name)
+      throw ModelError(formatLocation(srdf.source, srdf.robot_line) + ": the SRDF is for robot '" +
+                       srdf.robot_name + "' but " + file_ + " describes robot '" + impl_->name +
+                       "'");
     const SrdfVirtualJoint* virtual_joint = nullptr;
     if (srdf.virtual_joints.size() > 1)
       throw ModelError(formatLocation(srdf.source, srdf.virtual_joints[1].line) +
@@ -386,6 +391,8 @@ class UrdfLoader {
 
 std::unique_ptr<RobotModel::Impl> loadRobotImpl(const std::filesystem::path& urdf,
                                                 const RobotLoadOptions& options) {
+  if (std::filesystem::is_directory(urdf))
+    throw ModelError(urdf.string() + ": is a folder, not a URDF file");
   if (!std::filesystem::is_regular_file(urdf))
     throw ModelError(urdf.string() + ": URDF file not found");
   SrdfDocument srdf;

@@ -231,14 +231,14 @@ SceneRobotInit readRobot(ConfigReader reader) {
   ConfigReader states = reader.childReader("group_states");
   if (states.node().IsMap()) {
     for (const auto& item : states.node()) {
-      const std::string group = item.first.as<std::string>();
+      const std::string group = states.keyText(item.first);
       init.group_states.emplace_back(group, states.get<std::string>(group, ""));
     }
   }
   ConfigReader joints = reader.childReader("joints");
   if (joints.node().IsMap()) {
     for (const auto& item : joints.node()) {
-      const std::string joint = item.first.as<std::string>();
+      const std::string joint = joints.keyText(item.first);
       const double value = joints.get<double>(joint, 0.0);
       if (!std::isfinite(value)) joints.failAt(joint, "must be a finite number");
       init.joints.emplace_back(joint, value);
