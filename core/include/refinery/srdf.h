@@ -47,6 +47,7 @@ struct SrdfDisabledPair {
   std::string link1;
   std::string link2;
   std::string reason;  ///< "Adjacent", "Default", "Always", "Never", "User", ...
+  int line = 0;        ///< where it was read, for messages (0: built in code)
 };
 
 struct SrdfDocument {
@@ -55,6 +56,10 @@ struct SrdfDocument {
   std::vector<SrdfGroup> groups;
   std::vector<SrdfGroupState> group_states;
   std::vector<EndEffector> end_effectors;
+  /// The line each of end_effectors was read from, for messages (may be shorter: 0).
+  std::vector<int> end_effector_lines;
+  /// The line of the <robot> element, for messages.
+  int robot_line = 0;
   std::vector<std::string> passive_joints;
   std::vector<SrdfDisabledPair> disabled_pairs;
   /// The file it was read from ("" when built in code), for messages.

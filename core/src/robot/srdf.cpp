@@ -1,6 +1,7 @@
 // SRDF reading and writing with tinyxml2.
 #include "refinery/srdf.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -71,9 +72,10 @@ class SrdfReader {
         try {
           std::size_t used = 0;
           values.push_back(std::stod(token, &used));
-          if (used != token.size()) throw std::invalid_argument(token);
+          if (used != token.size() || !std::isfinite(values.back()))
+            throw std::invalid_argument(token);
         } catch (const std::exception&) {
-          fail(*c, "group_state '" + s.name + "': value '" + token + "' is not a number");
+          fail(*c, "group_state '" + s.name + "': value '" + token + "' is not a finite number");
         }
       }
       if (values.empty()) fail(*c, "group_state '" + s.name + "': empty value");
@@ -100,6 +102,7 @@ SrdfDocument parseSrdf(const std::string& xml, const std::string& source) {
   SrdfDocument out;
   out.source = source;
   out.robot_name = reader.optional(*root, "name");
+  out.robot_line = root->GetLineNum();
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     if (tag == "group") {
@@ -113,6 +116,8 @@ SrdfDocument parseSrdf(const std::string& xml, const std::string& source) {
       ee.group = reader.required(*e, "group");
       ee.parent_group = reader.optional(*e, "parent_group");
       out.end_effectors.push_back(ee);
+      out.end_effector_lines.resize(out.end_effectors.size() - 1);
+      out.end_effector_lines.push_back(e->GetLineNum());
     } else if (tag == "virtual_joint") {
       SrdfVirtualJoint vj;
       vj.name = reader.required(*e, "name");
@@ -128,7 +133,7 @@ SrdfDocument parseSrdf(const std::string& xml, const std::string& source) {
       out.passive_joints.push_back(reader.required(*e, "name"));
     } else if (tag == "disable_collisions") {
       out.disabled_pairs.push_back({reader.required(*e, "link1"), reader.required(*e, "link2"),
-                                    reader.optional(*e, "reason")});
+                                    reader.optional(*e, "reason"), e->GetLineNum()});
     }
     // Other elements (link_sphere_approximation, enable_collisions, ...) are not used.
   }

@@ -24,13 +24,15 @@ class SrdfApplier {
   }
 
   void endEffectors() {
-    for (const auto& ee : srdf_.end_effectors) {
+    for (std::size_t i = 0; i < srdf_.end_effectors.size(); ++i) {
+      const EndEffector& ee = srdf_.end_effectors[i];
+      const int line = i < srdf_.end_effector_lines.size() ? srdf_.end_effector_lines[i] : 0;
       const std::string at = "end_effector '" + ee.name + "'";
       if (impl_.link_index.count(ee.parent_link) == 0)
-        fail(0, at + ": parent_link '" + ee.parent_link + "' is not a link");
-      if (!hasGroup(ee.group)) fail(0, at + ": group '" + ee.group + "' is not defined");
+        fail(line, at + ": parent_link '" + ee.parent_link + "' is not a link");
+      if (!hasGroup(ee.group)) fail(line, at + ": group '" + ee.group + "' is not defined");
       if (!ee.parent_group.empty() && !hasGroup(ee.parent_group))
-        fail(0, at + ": parent_group '" + ee.parent_group + "' is not defined");
+        fail(line, at + ": parent_group '" + ee.parent_group + "' is not defined");
       impl_.end_effectors.push_back(ee);
     }
   }
@@ -128,8 +130,8 @@ class SrdfApplier {
       const auto a = impl_.link_index.find(p.link1);
       const auto b = impl_.link_index.find(p.link2);
       if (a == impl_.link_index.end() || b == impl_.link_index.end())
-        fail(0, "disable_collisions " + p.link1 + " / " + p.link2 + ": '" +
-                    (a == impl_.link_index.end() ? p.link1 : p.link2) + "' is not a link");
+        fail(p.line, "disable_collisions " + p.link1 + " / " + p.link2 + ": '" +
+                         (a == impl_.link_index.end() ? p.link1 : p.link2) + "' is not a link");
       if (a->second == b->second) continue;
       disabled.insert(std::minmax(a->second, b->second));
     }
