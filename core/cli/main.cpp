@@ -2,6 +2,8 @@
 // line and exit 2; "no solution within the limits" is exit 1, decided by each subcommand.
 #include <algorithm>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -20,12 +22,31 @@ RegisterCommand::RegisterCommand(int order, CommandSetup setup) {
   commandRegistry().push_back({order, std::move(setup)});
 }
 
+namespace {
+
+/// The message on one line: a library's or a plugin's text may span several, but the
+/// CLI promises one error line (scripts grep it). Line breaks become " / ".
+std::string oneLine(const std::string& message) {
+  std::string out;
+  std::istringstream in(message);
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    const auto last = line.find_last_not_of(" \t\r");
+    out += (out.empty() ? "" : " / ") + line.substr(first, last - first + 1);
+  }
+  return out;
+}
+
+}  // namespace
+
 }  // namespace refinery::cli
 
 int main(int argc, char** argv) {
   using namespace refinery::cli;
-  CLI::App app{"Refinery: task and motion planning by plan refinement with learned proposal "
-               "distributions"};
+  CLI::App app{
+      "Refinery: task and motion planning by plan refinement with learned proposal "
+      "distributions"};
   app.set_version_flag("--version", std::string("refinery ") + REFINERY_VERSION_STRING +
                                         " (plugin ABI " +
                                         std::to_string(REFINERY_PLUGIN_ABI_VERSION) + ")");
@@ -51,10 +72,10 @@ int main(int argc, char** argv) {
       if (command.app != nullptr && command.app->parsed()) return command.run();
     }
   } catch (const refinery::Error& e) {
-    std::cerr << "refinery: error: " << e.what() << "\n";
+    std::cerr << "refinery: error: " << oneLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "refinery: internal error: " << e.what() << "\n";
+    std::cerr << "refinery: internal error: " << oneLine(e.what()) << "\n";
     return kExitBadInput;
   }
   return kExitOk;
