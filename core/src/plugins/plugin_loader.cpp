@@ -218,7 +218,11 @@ PluginLoader::Created PluginLoader::createErased(PluginInterface interface,
   const auto it = std::find_if(found_.begin(), found_.end(), [&](const Found& f) {
     return f.info.interface == interface && f.info.name == plugin_name;
   });
-  const std::string where = context.key_path.empty() ? "" : context.key_path + ": ";
+  // Every message names the config (file:line of the plugin's entry) when there is one.
+  std::string where = context.config_file.empty()
+                          ? std::string()
+                          : nodeLocation(context.config_file, config) + ": ";
+  if (!context.key_path.empty()) where += context.key_path + ": ";
   if (it == found_.end()) {
     std::string known;
     for (const auto& f : found_) {
@@ -248,7 +252,9 @@ PluginLoader::Created PluginLoader::createErased(PluginInterface interface,
   } catch (const Error&) {
     throw;  // already a core error, with its own location
   } catch (const YAML::Exception& e) {
-    throw ConfigError(nodeLocation(context.config_file, config) + ": " + where + e.what());
+    throw ConfigError(
+        (context.config_file.empty() ? nodeLocation(context.config_file, config) + ": " : "") +
+        where + e.what());
   } catch (const std::exception& e) {
     throw PluginError(where + "plugin '" + plugin_name + "' (" + library_name +
                       ") failed to create its object: " + e.what());
