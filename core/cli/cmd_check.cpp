@@ -49,6 +49,8 @@ std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader) {
                     config.collision_world ? config.collision_world->settings : world_settings);
   if (config.problem.settings.IsDefined() && !config.problem.settings.IsNull()) {
     const PickPlaceProblem problem = session.problem(config.seed);
+    // The scene's robot section (group states, joints) names parts of the robot model.
+    initialState(problem, session.robot());
     pddl::Task::fromStrings(session.domainText(), pickPlaceProblemPddl(problem, session.arms(), {}),
                             config.domain.string(),
                             "generated problem (" + problem.description + ")");

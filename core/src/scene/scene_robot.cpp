@@ -1,4 +1,7 @@
 // The parts of Scene and SceneState that read the robot model.
+#include <filesystem>
+#include <string>
+
 #include "refinery/error.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
@@ -6,13 +9,39 @@
 
 namespace refinery {
 
+namespace {
+
+/// Runs `apply`; a robot-model error (unknown group, state or joint) is the scene's fault:
+/// rethrown naming the scene file and the key that asked for it.
+template <class Apply>
+void asSceneKey(const std::filesystem::path& scene, const std::string& key, Apply&& apply) {
+  try {
+    apply();
+  } catch (const ModelError& e) {
+    throw ConfigError((scene.empty() ? std::string("scene") : scene.string()) + ": " + key + ": " +
+                      e.what());
+  }
+}
+
+}  // namespace
+
 void Scene::applyRobotInit(RobotState& state) const {
   const RobotModel& model = state.model();
-  for (const auto& [group, name] : robot_.group_states)
-    for (const auto& [variable, value] : model.groupState(group, name))
-      state.setPosition(variable, value);
-  for (const auto& [variable, value] : robot_.joints) state.setPosition(variable, value);
-  if (robot_.torso) state.setPosition(robot_.torso_joint, *robot_.torso);
+  // (C++17 lambdas cannot capture structured bindings: plain pairs here.)
+  for (const auto& entry : robot_.group_states) {
+    asSceneKey(source_, "robot.group_states." + entry.first, [&] {
+      for (const auto& [variable, value] : model.groupState(entry.first, entry.second))
+        state.setPosition(variable, value);
+    });
+  }
+  for (const auto& entry : robot_.joints) {
+    asSceneKey(source_, "robot.joints." + entry.first,
+               [&] { state.setPosition(entry.first, entry.second); });
+  }
+  if (robot_.torso) {
+    asSceneKey(source_, "robot.torso",
+               [&] { state.setPosition(robot_.torso_joint, *robot_.torso); });
+  }
   if (robot_.base) {
     for (const RobotJoint& joint : model.joints()) {
       if (joint.type != JointType::Planar || joint.first_variable < 0) continue;
