@@ -252,8 +252,9 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       if (settings_.simplify) {
         unsimplified = path;
         SeededSimplifier simplifier(si, simplifier_seed);
-        simplifyPath(simplifier, path, untilDeadline(deadline.capped(settings_.simplify_time)),
-                     settings_.smooth);
+        const Deadline simplify_deadline =
+            settings_.simplify_time > 0.0 ? deadline.capped(settings_.simplify_time) : deadline;
+        simplifyPath(simplifier, path, untilDeadline(simplify_deadline), settings_.smooth);
       }
     }
     const auto densify = [&](og::PathGeometric& p) {

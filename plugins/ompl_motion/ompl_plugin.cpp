@@ -20,7 +20,8 @@
 //   simplify: true         shorten the path (OMPL PathSimplifier: vertex reduction, close
 //                          vertex collapsing, shortcutting) ...
 //   smooth: false          ... then smooth it with B-splines (costly, many more waypoints) ...
-//   simplify_time: 0.1     ... for at most this many seconds (and within the Deadline).
+//   simplify_time: 0       ... for at most this many seconds; 0: only the Deadline bounds it
+//                          (the work is bounded anyway; a limit that bites costs reproducibility).
 //   interpolate: false     hand back the path densified at the checking resolution ...
 //   max_waypoints: 100     ... with at most this many waypoints (spread evenly when capped).
 //   base_bounds: none      [xmin, xmax, ymin, ymax] of a planar base group (SE2);
@@ -33,11 +34,11 @@
 // Reproducibility: every OMPL random stream the plugin uses (planner, state samplers,
 // simplifier) is seeded locally from `seed`, never through the process-global
 // ompl::RNG::setSeed. With a planner that stops at its first solution (RRTConnect, RRT,
-// BiTRRT, TRRT, LazyRRT, BiEST, EST, LazyPRM) and simplification that finishes within
-// simplify_time, the same settings and seed give the same paths call for call. Not
-// reproducible: PRM and PRMstar (a second thread checks for solutions while the roadmap
-// grows), and the optimizing planners (RRTstar, PRMstar, LazyPRMstar), which refine until
-// time_limit and so depend on the clock.
+// BiTRRT, TRRT, LazyRRT, BiEST, EST, LazyPRM) and simplification that is not cut short
+// (simplify_time 0, the default, or one that does not bite), the same settings and seed give the
+// same paths call for call. Not reproducible: PRM and PRMstar (a second thread checks for solutions
+// while the roadmap grows), and the optimizing planners (RRTstar, PRMstar, LazyPRMstar), which
+// refine until time_limit and so depend on the clock.
 #include <ompl/util/Console.h>
 
 #include "ompl_motion_planner.h"

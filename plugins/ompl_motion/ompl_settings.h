@@ -23,8 +23,11 @@ struct OmplSettings {
   double resolution = 0.02;  ///< longest step between checked states, in the space's metric
   bool direct_first = true;  ///< try the straight motion before searching
   bool simplify = true;
-  bool smooth = false;         ///< B-spline smoothing after shortcutting
-  double simplify_time = 0.1;  ///< seconds, at most, spent simplifying
+  bool smooth = false;  ///< B-spline smoothing after shortcutting
+  /// Seconds, at most, spent simplifying; 0: no limit of its own (only the call's Deadline).
+  /// Simplification is bounded work anyway; a time limit that bites makes the path depend on
+  /// the machine's speed, so the same seed would no longer give the same run.
+  double simplify_time = 0.0;
   bool interpolate = false;
   int max_waypoints = 100;
   std::optional<std::vector<double>> base_bounds;  ///< xmin, xmax, ymin, ymax

@@ -366,7 +366,7 @@ TEST(OmplSettings, UnknownKeysAreRefusedByName) {
 TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{time_limit: -1}").find("time_limit"), std::string::npos);
   EXPECT_NE(configError("{resolution: 0}").find("resolution"), std::string::npos);
-  EXPECT_NE(configError("{simplify_time: 0}").find("simplify_time"), std::string::npos);
+  EXPECT_NE(configError("{simplify_time: -0.5}").find("simplify_time"), std::string::npos);
   EXPECT_NE(configError("{simplify: maybe}").find("simplify"), std::string::npos);
   EXPECT_NE(configError("{max_waypoints: 1}").find("max_waypoints"), std::string::npos);
   EXPECT_NE(configError("{base_bounds: [1, 0, 0, 1]}").find("base_bounds"), std::string::npos);
