@@ -25,6 +25,9 @@ struct RunOptions {
 };
 
 int runRun(const RunOptions& options) {
+  // --time-limit bounds the whole command: loading the robot, the plugins and the problem
+  // count against it too.
+  const Deadline deadline = Deadline::in(options.time_limit);
   const RunConfig config = RunConfig::load(options.config);
   PluginLoader::Options loader_options;
   loader_options.paths = config.plugin_paths;
@@ -32,7 +35,7 @@ int runRun(const RunOptions& options) {
   PickPlaceSession session(config, loader);
   const std::uint64_t seed = options.seed.value_or(config.seed);
   const PickPlaceProblem problem = session.problem(seed);
-  const RunOutcome outcome = session.run(problem, seed, Deadline::in(options.time_limit));
+  const RunOutcome outcome = session.run(problem, seed, deadline);
   printRun(std::cout, outcome);
 
   nlohmann::json json = runJson(outcome, seed);

@@ -2,12 +2,17 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <set>
 #include <sstream>
 
+#include "refinery/config.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pick_place/scenarios.h"
 #include "refinery/pick_place/symbols.h"
+#include "world_sync.h"
 
 namespace refinery {
 
@@ -74,6 +79,17 @@ PickPlaceSession::PickPlaceSession(const RunConfig& config, PluginLoader& loader
   for (const auto& arm : arms_) {
     types.push_back("grasp_pose_" + arm.name);
     types.push_back("putdown_pose_" + arm.name);
+  }
+  // A sampler for a type no parameter has (a typo such as grasp_poses) would be ignored
+  // silently and the type it was meant for served by nothing.
+  std::set<std::string> known{"grasp_pose", "putdown_pose"};
+  known.insert(types.begin(), types.end());
+  for (const auto& [key, spec] : config_.samplers) {
+    if (known.count(key) != 0) continue;
+    std::string valid;
+    for (const auto& k : known) valid += (valid.empty() ? "" : ", ") + k;
+    throw ConfigError(nodeLocation(config_.file.string(), spec.settings) + ": " + spec.key_path +
+                      ": no parameter has type '" + key + "' (valid: " + valid + ")");
   }
   for (const auto& type : types) {
     auto it = by_key.find(type);
@@ -167,6 +183,23 @@ RunOutcome PickPlaceSession::run(const PickPlaceProblem& problem, std::uint64_t 
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return std::move(outcome);
   };
+
+  {
+    // A robot that starts in collision cannot make any first motion: refinement would
+    // resample until its limits. Said at once, with the pairs, it is a clear status.
+    const std::unique_ptr<CollisionWorld> probe = world->clone();
+    std::map<std::string, std::string> attached;
+    detail::syncWorld(*probe, attached, initial, arms_);
+    CollisionReport report;
+    if (probe->inCollision(&report)) {
+      std::string pairs;
+      for (const Contact& c : report.contacts)
+        pairs += (pairs.empty() ? "" : ", ") + c.body_a + " <-> " + c.body_b;
+      return finish("start_in_collision",
+                    "the robot is in collision at its start state: " +
+                        (pairs.empty() ? std::string("no pair reported") : pairs));
+    }
+  }
 
   for (int attempt = 0; attempt <= config_.refinement.max_replans; ++attempt) {
     if (deadline.expired()) return finish("timeout", "the time limit passed");

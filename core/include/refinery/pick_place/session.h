@@ -29,7 +29,9 @@ namespace refinery {
 /// What one run produced.
 struct RunOutcome {
   bool solved = false;
-  /// "solved", "refinement_failed" (replans used up), "task_planning_failed", "timeout"
+  /// "solved", "refinement_failed" (replans used up), "task_planning_failed", "timeout",
+  /// "start_in_collision" (the initial state collides: nothing was planned; message names
+  /// the pairs)
   std::string status;
   std::string message;
   std::vector<PlanStep> plan;  ///< the last symbolic plan (the one refined last)
