@@ -6,9 +6,12 @@ include(GoogleTest)
 # .ci/run sets it. Without it they skip with a message.
 set(REFINERY_SHARED_DATA "$ENV{REFINERY_SHARED_DATA}" CACHE PATH "Folder with shared test data (robots/, pddl/)")
 
-# refinery_add_test(NAME SOURCES src... [LINK_LIBRARIES lib...])
+# refinery_add_test(NAME SOURCES src... [LINK_LIBRARIES lib...] [LABELS label...]
+#                   [TIMEOUT seconds])
+# LABELS select tests with `ctest -L` (the CI's sanitizer run takes label `sanitize`);
+# TIMEOUT is ctest's per-test limit, for tests that run the CLI on pathological input.
 function(refinery_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LINK_LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LINK_LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE refinery::core GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json ${ARG_LINK_LIBRARIES})
@@ -21,10 +24,19 @@ function(refinery_add_test name)
     REFINERY_CLI="$<TARGET_FILE:refinery>")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
   refinery_set_warnings(${name})
+  set(properties "")
   # Only pass a configured value: an empty one would hide the variable of the environment.
   if(REFINERY_SHARED_DATA)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "REFINERY_SHARED_DATA=${REFINERY_SHARED_DATA}")
+    list(APPEND properties ENVIRONMENT "REFINERY_SHARED_DATA=${REFINERY_SHARED_DATA}")
+  endif()
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_TIMEOUT)
+    list(APPEND properties TIMEOUT "${ARG_TIMEOUT}")
+  endif()
+  if(properties)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()

@@ -1,1 +1,1 @@
-refinery_add_test(refiner_test SOURCES refiner_test.cpp)
+refinery_add_test(refiner_test LABELS sanitize SOURCES refiner_test.cpp)

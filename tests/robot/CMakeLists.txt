@@ -1,5 +1,5 @@
 refinery_add_test(robot_model_test SOURCES robot_model_test.cpp)
-refinery_add_test(robot_errors_test SOURCES robot_errors_test.cpp)
+refinery_add_test(robot_errors_test LABELS sanitize SOURCES robot_errors_test.cpp)
 refinery_add_test(robot_shared_data_test SOURCES robot_shared_data_test.cpp)
 refinery_add_test(inverse_kinematics_test SOURCES inverse_kinematics_test.cpp)
 refinery_add_test(disabled_pairs_test SOURCES disabled_pairs_test.cpp)

@@ -1,0 +1,6 @@
+robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
+domain: ../../../examples/domains/pick_place.pddl
+problem: {scenario: paper, number: 1}
+plugins:
+  samplers:
+    {grasp_pose: 1}: {plugin: baseline}

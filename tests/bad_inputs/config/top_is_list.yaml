@@ -1,0 +1,2 @@
+- robot: a.urdf
+- domain: b.pddl

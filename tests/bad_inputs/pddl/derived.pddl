@@ -1,0 +1,3 @@
+(define (domain tiny)
+  (:predicates (p))
+  (:derived (p) (p)))

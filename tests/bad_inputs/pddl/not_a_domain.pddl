@@ -1,0 +1,1 @@
+(define (problem tiny) (:domain tiny) (:init) (:goal (p)))

@@ -1,0 +1,3 @@
+(define (problem p) (:domain tiny)
+  (:objects a - room)
+  (:init (at-robby a)))

@@ -1,0 +1,3 @@
+(define (domain tiny)
+  (:predicates (p ?a)
+  (:action a :parameters (?a) :effect (p ?a))

@@ -1,0 +1,3 @@
+(define (domain tiny) ; comment
+  (:predicates (p ?a
+  #%$@! ))))))

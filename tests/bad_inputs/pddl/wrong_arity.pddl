@@ -1,0 +1,4 @@
+(define (domain tiny)
+  (:predicates (p ?a))
+  (:action a :parameters (?a ?b)
+    :effect (p ?a ?b)))

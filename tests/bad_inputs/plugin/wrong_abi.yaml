@@ -1,0 +1,4 @@
+# Only a sampler: `refinery check` creates it with its settings.
+plugins:
+  samplers:
+    grasp_pose: {plugin: bad_wrong_abi}

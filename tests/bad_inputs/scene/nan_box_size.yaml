@@ -1,0 +1,9 @@
+tables:
+  - {name: table, position: [1.0, 0.0], top: [0.65, 1.5], thickness: 0.2, height: 0.6}
+objects:
+  - name: can1
+    shape: {type: box, size: [0.1, .nan, 0.1]}
+    on: table
+    position: [0.85, 0.0]
+regions:
+  - {name: target, on: table, position: [0.8, -0.3], size: [0.12, 0.12]}
