@@ -1,0 +1,17 @@
+# The robot starts inside a fixed block: every motion from the start state is invalid.
+tables:
+  - {name: table, position: [1.0, 0.0], top: [0.65, 1.5], thickness: 0.2, height: 0.6}
+objects:
+  - name: can1
+    shape: {type: cylinder, radius: 0.05, height: 0.25}
+    on: table
+    position: [0.85, 0.0]
+obstacles:
+  - name: block
+    shape: {type: box, size: [0.6, 1.2, 0.4]}
+    position: [0.2, 0.0, 1.0]
+regions:
+  - {name: target, on: table, position: [0.8, -0.3], size: [0.12, 0.12]}
+robot:
+  torso: 0.3
+  group_states: {left_arm: untucked, right_arm: untucked}

@@ -1,0 +1,3 @@
+(define (problem never) (:domain switches)
+  (:init (token))
+  (:goal (and (a) (b) (on0))))

@@ -1,0 +1,12 @@
+# A can floating 2.5 m above the floor, out of reach of either arm from any base pose.
+tables:
+  - {name: table, position: [1.0, 0.0], top: [0.65, 1.5], thickness: 0.2, height: 0.6}
+objects:
+  - name: can1
+    shape: {type: cylinder, radius: 0.05, height: 0.25}
+    position: [1.0, 0.0, 2.5]
+regions:
+  - {name: target, on: table, position: [0.8, -0.3], size: [0.12, 0.12]}
+robot:
+  torso: 0.3
+  group_states: {left_arm: untucked, right_arm: untucked}
