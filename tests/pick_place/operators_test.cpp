@@ -8,6 +8,7 @@
 #include "pick_place_fixture.h"
 #include "refinery/error.h"
 #include "refinery/pick_place/scenarios.h"
+#include "refinery/pick_place/validation.h"
 #include "refinery/refinement/refiner.h"
 
 namespace refinery {
@@ -99,6 +100,13 @@ TEST(PickPlaceOperators, ClearPickAndPlaceRefinesAndLeavesTheCanInTheTarget) {
                 1e-6)
           << trajectories[i].phase;
     }
+    // Planned in bullet; the other collision plugin must agree that the motion is free.
+    auto fcl = test::makePlugin<CollisionWorld>(rig.loader(), "fcl", "{}", rig.robot(),
+                                                "plugins.collision_world", seed);
+    populateCollisionWorld(rig.initial().scene, *fcl);
+    const TrajectoryValidation validation = validateTrajectories(trajectories, *fcl, rig.arms());
+    EXPECT_TRUE(validation.valid) << "seed " << seed << ": " << validation.first_failure;
+    EXPECT_GT(validation.states_checked, 0u);
   }
 }
 

@@ -34,8 +34,9 @@ TEST(CliRunSvg, WritesThePictureOfTheRun) {
   const fs::path svg = dir / "run.svg";
   const fs::path json = dir / "run.json";
   const fs::path config = test::sourceDir() / "examples/pick_place/scenario1.yaml";
-  const auto r = test::runCommand(test::cliPath().string() + " run '" + config.string() +
-                                  "' --svg '" + svg.string() + "' --json '" + json.string() + "'");
+  const auto r =
+      test::runCommand(test::cliPath().string() + " run '" + config.string() + "' --svg '" +
+                       svg.string() + "' --json '" + json.string() + "' --validate-with fcl");
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
   ASSERT_TRUE(fs::exists(svg)) << r.output;
   const nlohmann::json run = nlohmann::json::parse(readFile(json));
@@ -59,6 +60,8 @@ TEST(CliRunSvg, WritesThePictureOfTheRun) {
   EXPECT_EQ(test::byTagAndClass(root, "path", "ee-path").size(), arm_trajectories);
   if (run["solved"].get<bool>()) {
     EXPECT_GT(arm_trajectories, 0u);
+    // Planned in bullet, re-checked in fcl: a disagreement fails the test.
+    EXPECT_EQ(run["validated"], true) << run["validation"];
   }
   EXPECT_NE(test::textOf(root).find(run["status"].get<std::string>()), std::string::npos);
   fs::remove_all(dir);
