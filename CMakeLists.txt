@@ -15,6 +15,7 @@ option(REFINERY_WERROR "Treat warnings in Refinery's own code as errors (CI buil
 option(REFINERY_BUILD_TESTS "Build the test suite" ON)
 option(REFINERY_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
 option(REFINERY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REFINERY_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only) instead of the tests" OFF)
 
 # The executable lands in build/bin, the plugins in build/lib/refinery/plugins: the
 # loader looks in ../lib/refinery/plugins relative to the executable, so the build tree
@@ -40,12 +41,25 @@ if(REFINERY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(REFINERY_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "REFINERY_BUILD_FUZZERS needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  # Everything is instrumented for coverage and checked by ASan+UBSan; only the fuzz
+  # targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(sdk)
 add_subdirectory(plugins)
 
-if(REFINERY_BUILD_TESTS)
+if(REFINERY_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+elseif(REFINERY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
