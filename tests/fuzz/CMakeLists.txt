@@ -1,6 +1,6 @@
 # libFuzzer targets (clang only): REFINERY_BUILD_FUZZERS=ON, the `fuzz` preset, build-fuzz/.
 # Each target gets a seed corpus (examples/ and tests/bad_inputs/) in build-fuzz/fuzz/seeds/
-# and a ctest, fuzz_<name>, that fuzzes for REFINERY_FUZZ_SECONDS (label `fuzz`); a crash,
+# and a ctest of the same name that fuzzes for REFINERY_FUZZ_SECONDS (label `fuzz`); a crash,
 # a leak, a sanitizer report or an exception other than refinery::Error fails it, and
 # libFuzzer writes the input to build-fuzz/fuzz/artifacts/.
 if(NOT REFINERY_BUILD_FUZZERS)
@@ -26,13 +26,13 @@ function(refinery_add_fuzzer name)
   file(MAKE_DIRECTORY "${seeds}" "${fuzz_dir}/corpus/${name}")
   file(COPY ${ARG_SEEDS} DESTINATION "${seeds}")
   # New inputs go to corpus/<name> (kept between runs); the seeds are only read.
-  add_test(NAME fuzz_${name}
+  add_test(NAME ${name}
     COMMAND ${name} -max_total_time=${REFINERY_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=2048
             -print_final_stats=1 "-artifact_prefix=${fuzz_dir}/artifacts/${name}-"
             "${fuzz_dir}/corpus/${name}" "${seeds}"
     WORKING_DIRECTORY "${fuzz_dir}")
   math(EXPR limit "${REFINERY_FUZZ_SECONDS} * 3 + 120")
-  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT ${limit}
+  set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT ${limit}
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endfunction()
 
