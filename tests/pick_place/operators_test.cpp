@@ -59,7 +59,8 @@ TEST(PickPlaceOperators, ClearPickAndPlaceRefinesAndLeavesTheCanInTheTarget) {
     EXPECT_EQ(refinement.operatorName(0), "(grasp left can1 gp_can1_left bp_start)");
     Rng rng(seed);
     RandomizedRefinementSettings settings;
-    const RefinementResult result = refineRandomized(refinement, settings, rng, Deadline::in(60.0));
+    // Bounded by max_iterations; a wall-clock deadline would make it depend on the load.
+    const RefinementResult result = refineRandomized(refinement, settings, rng, Deadline::never());
     ASSERT_TRUE(result.solved) << "seed " << seed << ": " << result.message;
     EXPECT_GE(refinement.stats().mp_calls, 2u);
 

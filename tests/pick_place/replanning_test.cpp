@@ -30,7 +30,9 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
   PluginLoader loader(test::buildTreePlugins());
   PickPlaceSession session(config, loader);
   const PickPlaceProblem problem = session.problem(seed);
-  const RunOutcome outcome = session.run(problem, seed, Deadline::in(60.0));
+  // No deadline of the test's own: the config's refinement.time_limit bounds the run, and a
+  // tighter one made the result depend on the machine's load (72 s under ASan on a busy box).
+  const RunOutcome outcome = session.run(problem, seed, Deadline::never());
   ASSERT_TRUE(outcome.solved) << outcome.status << ": " << outcome.message;
   EXPECT_EQ(outcome.status, "solved");
   EXPECT_GE(outcome.task_plans, 2);  // the first plan grasps can1 straight away and fails
@@ -92,7 +94,7 @@ TEST(PickPlaceValidation, FindsACollisionThatWasNotPlannedAround) {
   PluginLoader loader(test::buildTreePlugins());
   PickPlaceSession session(config, loader);
   const PickPlaceProblem problem = session.problem(1);
-  const RunOutcome outcome = session.run(problem, 1, Deadline::in(60.0));
+  const RunOutcome outcome = session.run(problem, 1, Deadline::never());
   ASSERT_TRUE(outcome.solved) << outcome.message;
   // Drop the pieces that move can2 away: can1's grasp then runs into it.
   std::vector<Trajectory> skipped;
