@@ -18,8 +18,8 @@ void asSceneKey(const std::filesystem::path& scene, const std::string& key, Appl
   try {
     apply();
   } catch (const ModelError& e) {
-    throw ConfigError((scene.empty() ? std::string("scene") : scene.string()) + ": " + key + ": " +
-                      e.what());
+    throw ModelError((scene.empty() ? std::string("scene") : scene.string()) + ": " + key + ": " +
+                     e.what());
   }
 }
 
