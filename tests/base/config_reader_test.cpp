@@ -32,6 +32,22 @@ TEST(ConfigReader, UnknownKeyNamesFileLineColumnPathAndValidKeys) {
   EXPECT_EQ(message, "run.yaml:3:1: plugins.x: unknown key 'beta' (valid keys: alpha, gamma)");
 }
 
+TEST(ConfigReader, KeysThatAreNotNamesAreLocatedErrors) {
+  // YAML allows lists and mappings as keys; a reader must refuse them, not let yaml-cpp's
+  // conversion error escape (found by fuzz_scene).
+  ConfigReader reader(YAML::Load("alpha: 1\n[0.8, -0.3]: 2\n"), "run.yaml", "tables[0]");
+  reader.get<int>("alpha", 0);
+  EXPECT_EQ(errorOf([&] { reader.finish(); }),
+            "run.yaml:2:1: tables[0]: expected a key name, got a list");
+  const YAML::Node root = YAML::Load("{a: 1}: x\nb: y\n");
+  ConfigReader keys(root, "run.yaml", "");
+  auto it = root.begin();
+  EXPECT_EQ(errorOf([&] { keys.keyText(it->first); }),
+            "run.yaml:1:1: expected a key name, got a mapping");
+  ++it;
+  EXPECT_EQ(keys.keyText(it->first), "b");
+}
+
 TEST(ConfigReader, WrongTypeNamesTheKeyAndValue) {
   ConfigReader reader(YAML::Load("steps: many\n"), "run.yaml", "training");
   const std::string message = errorOf([&] { reader.get<int>("steps", 1); });
