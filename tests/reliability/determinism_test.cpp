@@ -87,18 +87,19 @@ TEST_P(Determinism, SameConfigAndSeedGiveTheSameRun) {
 }
 
 // Backtracking (the hand-coded samplers, B) and randomized refinement (baseline and uniform
-// samplers), over scenarios with one to three obstructions.
-INSTANTIATE_TEST_SUITE_P(Runs, Determinism,
-                         ::testing::Values(RunCase{"scenario1.yaml", 1},
-                                           RunCase{"scenario2.yaml", 3},
-                                           RunCase{"scenario1_randomized.yaml", 1},
-                                           RunCase{"scenario3_randomized.yaml", 2},
-                                           RunCase{"scenario2_uniform.yaml", 4}),
-                         [](const ::testing::TestParamInfo<RunCase>& info) {
-                           std::string name =
-                               info.param.config.substr(0, info.param.config.find('.'));
-                           return name + "_seed" + std::to_string(info.param.seed);
-                         });
+// samplers), over scenarios with one to three obstructions, one where the base must move,
+// and the blocked can that needs replanning.
+INSTANTIATE_TEST_SUITE_P(
+    Runs, Determinism,
+    ::testing::Values(RunCase{"scenario1.yaml", 1}, RunCase{"scenario2.yaml", 3},
+                      RunCase{"scenario1_randomized.yaml", 1},
+                      RunCase{"scenario3_randomized.yaml", 2}, RunCase{"scenario2_uniform.yaml", 4},
+                      RunCase{"scenario5_randomized.yaml", 2},  // the base moves
+                      RunCase{"blocked_can.yaml", 3}),          // replanning: 3 plans
+    [](const ::testing::TestParamInfo<RunCase>& info) {
+      std::string name = info.param.config.substr(0, info.param.config.find('.'));
+      return name + "_seed" + std::to_string(info.param.seed);
+    });
 
 }  // namespace
 }  // namespace refinery
