@@ -8,6 +8,7 @@
 #include "pick_place_fixture.h"
 #include "refinery/error.h"
 #include "refinery/pick_place/scenarios.h"
+#include "refinery/pick_place/validation.h"
 #include "refinery/refinement/refiner.h"
 
 namespace refinery {
@@ -58,7 +59,8 @@ TEST(PickPlaceOperators, ClearPickAndPlaceRefinesAndLeavesTheCanInTheTarget) {
     EXPECT_EQ(refinement.operatorName(0), "(grasp left can1 gp_can1_left bp_start)");
     Rng rng(seed);
     RandomizedRefinementSettings settings;
-    const RefinementResult result = refineRandomized(refinement, settings, rng, Deadline::in(60.0));
+    // Bounded by max_iterations; a wall-clock deadline would make it depend on the load.
+    const RefinementResult result = refineRandomized(refinement, settings, rng, Deadline::never());
     ASSERT_TRUE(result.solved) << "seed " << seed << ": " << result.message;
     EXPECT_GE(refinement.stats().mp_calls, 2u);
 
@@ -99,6 +101,13 @@ TEST(PickPlaceOperators, ClearPickAndPlaceRefinesAndLeavesTheCanInTheTarget) {
                 1e-6)
           << trajectories[i].phase;
     }
+    // Planned in bullet; the other collision plugin must agree that the motion is free.
+    auto fcl = test::makePlugin<CollisionWorld>(rig.loader(), "fcl", "{}", rig.robot(),
+                                                "plugins.collision_world", seed);
+    populateCollisionWorld(rig.initial().scene, *fcl);
+    const TrajectoryValidation validation = validateTrajectories(trajectories, *fcl, rig.arms());
+    EXPECT_TRUE(validation.valid) << "seed " << seed << ": " << validation.first_failure;
+    EXPECT_GT(validation.states_checked, 0u);
   }
 }
 
