@@ -15,4 +15,8 @@ target_compile_definitions(bad_inputs_test PRIVATE TEST_PLUGIN_ROOT="${bad_plugi
 # GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex> with -fsanitize.
 target_compile_options(bad_inputs_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 add_dependencies(bad_inputs_test refinery bad_throwing bad_wrong_abi bad_not_a_plugin
-  ff_task ompl_motion bullet_collision fcl_collision baseline_samplers)
+  ff_task ompl_motion bullet_collision fcl_collision baseline_samplers learned_samplers)
+# The cases are listed at build time (test discovery): a new case in cases.yaml rebuilds
+# the test so that ctest sees it.
+set_property(SOURCE bad_inputs_test.cpp APPEND PROPERTY OBJECT_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/cases.yaml")

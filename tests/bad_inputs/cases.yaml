@@ -370,8 +370,55 @@ cases:
     error: 'plugin/wrong_interface\.yaml:4:\d+.*ff'
 
   # --- weights ---------------------------------------------------------------
-  # WEIGHTS FILES: the lead adds the cases of the weights loader here after the merge
-  # (truncated, wrong format/version, wrong feature set, NaN); see weights/README.md.
+  # The weights loader (refinery train --out): each broken file given to `run --weights`.
+  - name: weights_truncated
+    args: 'run weights/learned.yaml --weights weights/truncated.yaml'
+    error: 'weights/truncated\.yaml:\d+:\d+: malformed YAML'
+  - name: weights_wrong_format
+    args: 'run weights/learned.yaml --weights weights/wrong_format.yaml'
+    error: 'weights/wrong_format\.yaml:1:\d+: format: not a weights file.*pytorch-state-dict'
+  - name: weights_wrong_version
+    args: 'run weights/learned.yaml --weights weights/wrong_version.yaml'
+    error: 'weights/wrong_version\.yaml:2:\d+: version: weights file format version 3, but this Refinery reads version 1'
+  - name: weights_wrong_features
+    args: 'run weights/learned.yaml --weights weights/wrong_features.yaml'
+    error: 'weights/wrong_features\.yaml:\d+:\d+: features: .*only in the file: \[obstruction_distance\]; only in the config: \[height\]'
+  - name: weights_nan_theta
+    args: 'run weights/learned.yaml --weights weights/nan_theta.yaml'
+    error: 'weights/nan_theta\.yaml:10:\d+: samplers\.grasp_pose\.theta\.grasp_pose_left: weights must be finite'
+  - name: weights_inf_theta
+    args: 'run weights/learned.yaml --weights weights/inf_theta.yaml'
+    error: 'weights/inf_theta\.yaml:14:\d+: samplers\.putdown_pose\.theta\.putdown_pose_left: weights must be finite'
+  - name: weights_wrong_length
+    args: 'run weights/learned.yaml --weights weights/wrong_length.yaml'
+    error: 'weights/wrong_length\.yaml:10:\d+: theta\.grasp_pose_left: has 3 numbers, but the features .* give 2'
+  - name: weights_missing_samplers
+    args: 'run weights/learned.yaml --weights weights/missing_samplers.yaml'
+    error: 'weights/missing_samplers\.yaml:\d+:\d+: missing required key ''samplers'''
+  - name: weights_unknown_sampler
+    args: 'run weights/learned.yaml --weights weights/unknown_sampler.yaml'
+    error: 'weights/unknown_sampler\.yaml: samplers\.place_pose: the config has no sampler of that name'
+  - name: weights_missing_sampler_entry
+    args: 'run weights/learned.yaml --weights weights/missing_sampler_entry.yaml'
+    error: 'weights/missing_sampler_entry\.yaml: samplers: missing required key ''putdown_pose'''
+  - name: weights_not_a_mapping
+    args: 'run weights/learned.yaml --weights weights/not_a_mapping.yaml'
+    error: 'weights/not_a_mapping\.yaml:1:1: expected a mapping'
+  - name: weights_empty
+    args: 'run weights/learned.yaml --weights weights/empty.yaml'
+    error: 'weights/empty\.yaml: the weights file is empty'
+  - name: weights_theta_not_numbers
+    args: 'run weights/learned.yaml --weights weights/theta_not_numbers.yaml'
+    error: 'weights/theta_not_numbers\.yaml:10:\d+: .*expected a number, got ''lots'''
+  - name: weights_unknown_key
+    args: 'run weights/learned.yaml --weights weights/unknown_key.yaml'
+    error: 'weights/unknown_key\.yaml:5:1: unknown key ''learning_rate'''
+  - name: weights_version_not_a_number
+    args: 'run weights/learned.yaml --weights weights/version_not_a_number.yaml'
+    error: 'weights/version_not_a_number\.yaml:2:\d+: version: expected an integer'
+  - name: weights_binary
+    args: 'run weights/learned.yaml --weights weights/binary.yaml'
+    error: 'weights/binary\.yaml:1:1: expected a mapping'
   - name: weights_missing_file
     args: 'check weights/missing_weights.yaml'
     error: 'weights/missing_weights\.yaml:4:\d+.*no_such_weights\.yaml'

@@ -61,9 +61,8 @@ file(GLOB scene_seeds "${src}/examples/scenes/*.yaml" "${src}/tests/bad_inputs/s
 list(FILTER scene_seeds EXCLUDE REGEX "/run_[^/]*$")
 refinery_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cpp SEEDS ${scene_seeds})
 
-# WEIGHTS LOADER: add the fuzz target of the learned samplers' weights files here once the
-# loader is merged (the lead), following the pattern above:
-#   file(GLOB weights_seeds "${src}/examples/weights/*.yaml" "${src}/tests/bad_inputs/weights/*.yaml")
-#   refinery_add_fuzzer(fuzz_weights SOURCES fuzz_weights.cpp SEEDS ${weights_seeds})
-# with fuzz_weights.cpp writing the input to a file (writeInput) and loading it inside
-# expectOnlyRefineryErrors, as fuzz_scene.cpp does.
+file(GLOB weights_seeds "${src}/examples/pick_place/weights/*.yaml"
+     "${src}/tests/bad_inputs/weights/*.yaml")
+refinery_add_fuzzer(fuzz_weights SOURCES fuzz_weights.cpp SEEDS ${weights_seeds})
+# The learned sampler's load() is fuzzed too: link its objects (not the plugin module).
+target_link_libraries(fuzz_weights PRIVATE learned_samplers_objects)

@@ -145,7 +145,21 @@ void ConfigReader::finish() const {
 
 std::string ConfigReader::describe(const YAML::Node& value) {
   if (!value.IsDefined()) return "nothing";
-  if (value.IsScalar()) return value.Scalar();
+  if (value.IsScalar()) {
+    // Quoted in one-line errors: a long or binary value is cut and its control characters
+    // shown as '?', so that the message stays one readable line.
+    constexpr std::size_t kMaxShown = 40;
+    std::string text = value.Scalar();
+    if (text.size() > kMaxShown) {
+      std::size_t cut = kMaxShown;  // not inside a UTF-8 sequence
+      while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+      text = text.substr(0, cut) + "...";
+    }
+    for (char& c : text) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    }
+    return text;
+  }
   if (value.IsSequence()) return "a list";
   if (value.IsMap()) return "a mapping";
   return "null";

@@ -1,0 +1,5 @@
+format: refinery-weights
+version: 1
+config: learned.yaml
+seed: 1
+training: {problems: 2, samples_per_problem: 4, episode_length: 2, step_size: 0.050000000000000003, reward_baseline: false, rewards: {ik_infeasible: -1, ik_feasible: 3, motion_failure: -3, motion_success: 5}}

@@ -1,0 +1,2 @@
+- format: refinery-weights
+- version: 1
