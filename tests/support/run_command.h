@@ -1,17 +1,17 @@
 #pragma once
 // Runs a command line and captures its exit code and output, for CLI tests.
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace refinery::test {
 
 struct CommandResult {
-  int exit_code = -1;   ///< -1 when the process did not exit normally (signal)
-  int signal = 0;       ///< the terminating signal, if any
-  std::string output;   ///< stdout and stderr, interleaved
+  int exit_code = -1;  ///< -1 when the process did not exit normally (signal)
+  int signal = 0;      ///< the terminating signal, if any
+  std::string output;  ///< stdout and stderr, interleaved
 };
 
 /// Runs `command` through /bin/sh with stderr folded into stdout.
@@ -21,7 +21,8 @@ inline CommandResult runCommand(const std::string& command) {
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
   size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
   const int status = pclose(pipe);
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);

@@ -28,9 +28,8 @@ bool Bounds::contains(const Eigen::VectorXd& x) const {
 }
 
 bool CollisionReport::involves(const std::string& body) const {
-  return std::any_of(contacts.begin(), contacts.end(), [&](const Contact& c) {
-    return c.body_a == body || c.body_b == body;
-  });
+  return std::any_of(contacts.begin(), contacts.end(),
+                     [&](const Contact& c) { return c.body_a == body || c.body_b == body; });
 }
 
 std::string PlanStep::toString() const {

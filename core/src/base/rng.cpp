@@ -21,8 +21,8 @@ double Rng::uniform01() {
 std::uint64_t Rng::index(std::uint64_t n) {
   if (n <= 1) return 0;
   // Rejection sampling removes the modulo bias.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % n;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
   std::uint64_t value = engine_();
   while (value >= limit) value = engine_();
   return value % n;

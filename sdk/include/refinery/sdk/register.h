@@ -19,18 +19,18 @@
 #include "refinery/plugin.h"
 #include "refinery/task_planner.h"
 
-#define REFINERY_DETAIL_REGISTER(Interface, FactoryType, NameString)                          \
-  namespace refinery_plugin_detail_##FactoryType {                                            \
-    static_assert(std::is_base_of_v<::refinery::PluginFactory<Interface>, FactoryType>,       \
-                  #FactoryType " must derive from refinery::PluginFactory<" #Interface ">");  \
-    const ::refinery::PluginEntry& entry() {                                                  \
-      static const FactoryType factory{};                                                     \
-      static const ::refinery::PluginEntry registration{                                      \
-          ::refinery::PluginInterfaceOf<Interface>::value, NameString, &factory};             \
-      return registration;                                                                    \
-    }                                                                                         \
-  }                                                                                           \
-  BOOST_DLL_ALIAS_SECTIONED(refinery_plugin_detail_##FactoryType::entry,                      \
+#define REFINERY_DETAIL_REGISTER(Interface, FactoryType, NameString)                         \
+  namespace refinery_plugin_detail_##FactoryType {                                           \
+    static_assert(std::is_base_of_v<::refinery::PluginFactory<Interface>, FactoryType>,      \
+                  #FactoryType " must derive from refinery::PluginFactory<" #Interface ">"); \
+    const ::refinery::PluginEntry& entry() {                                                 \
+      static const FactoryType factory{};                                                    \
+      static const ::refinery::PluginEntry registration{                                     \
+          ::refinery::PluginInterfaceOf<Interface>::value, NameString, &factory};            \
+      return registration;                                                                   \
+    }                                                                                        \
+  }                                                                                          \
+  BOOST_DLL_ALIAS_SECTIONED(refinery_plugin_detail_##FactoryType::entry,                     \
                             refinery_plugin_##FactoryType, refinery)
 
 /// Registers a TaskPlannerFactory under `NameString` (the config's `plugin:` value).
