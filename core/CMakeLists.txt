@@ -19,7 +19,7 @@ target_include_directories(refinery_core PUBLIC
 target_compile_features(refinery_core PUBLIC cxx_std_17)
 target_link_libraries(refinery_core
   PUBLIC Eigen3::Eigen yaml-cpp Boost::headers Boost::filesystem
-  PRIVATE fmt::fmt spdlog::spdlog ${CMAKE_DL_LIBS} Threads::Threads
+  PRIVATE fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads
           urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 assimp::assimp)
 target_compile_definitions(refinery_core PRIVATE
   REFINERY_PLUGIN_SUBDIR="${REFINERY_PLUGIN_SUBDIR}"

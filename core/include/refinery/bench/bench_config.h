@@ -1,0 +1,72 @@
+#pragma once
+/// @file
+/// The config of `refinery bench` (PAPER.md Section VI-A, Table I): which systems run on
+/// which scenarios, how many test environments, in batches of how many, and the smaller
+/// numbers of --quick. Read strictly: an unknown or malformed key is a ConfigError naming
+/// file:line and the key.
+///
+///   seed: 1                      # environment and training seeds derive from it
+///   scenarios: [1, 2, 3, 4, 5]
+///   environments: 50             # test environments per scenario
+///   batch_size: 5                # a learning system trains once per batch, from theta = 0
+///   compare: [B, L]              # averages over environments all of these solve
+///   systems:
+///     - {name: B, config: "../pick_place/scenario{N}.yaml"}
+///     - {name: L, config: "../pick_place/scenario{N}_learned.yaml", train: true}
+///   quick: {environments: 2, training_problems: 3, samples_per_problem: 8}
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "refinery/run_config.h"
+
+namespace refinery {
+
+/// One system of the comparison (a row group of Table I).
+struct BenchSystem {
+  std::string name;    ///< e.g. "B", "L", "B+R"
+  std::string config;  ///< the run config, "{N}" standing for the scenario number
+  /// Trains the config's learnable samplers per batch (from theta = 0, the config's
+  /// `training:` settings) before evaluating the batch's environments.
+  bool train = false;
+};
+
+/// The numbers --quick uses instead (an integration test, not the protocol).
+struct BenchQuick {
+  int environments = 2;         ///< per scenario (one batch when <= batch_size)
+  int training_problems = 3;    ///< caps the config's N
+  int samples_per_problem = 8;  ///< caps the config's L (and epsilon)
+};
+
+struct BenchConfig {
+  std::filesystem::path file;
+  std::filesystem::path dir;
+  std::uint64_t seed = 1;
+  std::vector<int> scenarios;
+  int environments = 50;
+  int batch_size = 5;
+  std::vector<std::string> compare;  ///< system names; empty: each system's own successes
+  std::vector<BenchSystem> systems;
+  BenchQuick quick;
+
+  /// Reads and checks the file, and every system's run config for every scenario (so a
+  /// bad one fails before any work). Throws ConfigError naming file:line:key.
+  static BenchConfig load(const std::filesystem::path& file);
+
+  /// Set by quickVersion(): systemConfig() then caps the training settings.
+  bool quick_mode = false;
+
+  /// The same bench with --quick's numbers.
+  BenchConfig quickVersion() const;
+
+  /// The run config file of `system` for `scenario` ("{N}" replaced, resolved against dir).
+  std::filesystem::path systemConfigPath(const BenchSystem& system, int scenario) const;
+  /// That run config, loaded, with --quick's training caps applied.
+  RunConfig systemConfig(const BenchSystem& system, int scenario) const;
+  /// Number of batches per scenario.
+  int batches() const { return (environments + batch_size - 1) / batch_size; }
+};
+
+}  // namespace refinery

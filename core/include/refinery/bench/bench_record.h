@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// What `refinery bench` records of one run (a line of runs.jsonl) and of one training batch.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace refinery {
+
+/// One system on one test environment. The counts are those of the final refinement
+/// (RunOutcome::final_refinement, as Table I measures).
+struct BenchRunRecord {
+  std::string system;
+  std::size_t system_index = 0;  ///< order of the system in the bench config
+  int scenario = 0;
+  int environment = 0;  ///< 0-based index within the scenario
+  std::uint64_t env_seed = 0;
+  int batch = 0;
+  /// The session's status ("solved", "refinement_failed", "task_planning_failed",
+  /// "timeout") or "not_run": interrupted, or cut by --time-limit, before it finished.
+  std::string status = "not_run";
+  bool solved = false;
+  std::size_t mp_calls = 0;
+  double mp_time_s = 0.0;
+  double wall_time_s = 0.0;
+  int task_plans = 0;
+
+  bool ran() const { return status != "not_run"; }
+  /// One line of JSON (no newline): system, scenario, env, env_seed, batch, status, solved,
+  /// mp_calls, mp_time_s, wall_time_s, task_plans.
+  std::string jsonLine() const;
+};
+
+/// Sorts by system order, scenario, environment: the order of every output file.
+void sortBenchRuns(std::vector<BenchRunRecord>& runs);
+
+/// One training batch of a learning system.
+struct BenchTrainingRecord {
+  std::string system;
+  int scenario = 0;
+  int batch = 0;
+  std::uint64_t seed = 0;
+  int problems_done = 0;
+  int problems = 0;
+  bool finished = false;  ///< false when interrupted or cut by --time-limit
+  double wall_time_s = 0.0;
+  std::string weights_file;  ///< where its weights were written ("" when not finished)
+};
+
+}  // namespace refinery
