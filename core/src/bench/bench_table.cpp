@@ -63,6 +63,7 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
       row.system = system.name;
       row.scenario = scenario;
       std::vector<double> walls, calls, times;
+      double own_calls = 0.0;
       for (const BenchRunRecord& run : runs) {
         if (run.system != system.name || run.scenario != scenario) continue;
         if (!run.ran()) {
@@ -73,6 +74,7 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
         walls.push_back(run.wall_time_s);
         if (!run.solved) continue;
         ++row.solved;
+        own_calls += static_cast<double>(run.mp_calls);
         if (!solvedByCompare(scenario, run.environment)) continue;
         calls.push_back(static_cast<double>(run.mp_calls));
         times.push_back(run.mp_time_s);
@@ -96,6 +98,7 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
         }
       }
       if (!walls.empty()) row.median_wall_s = median(walls);
+      if (row.solved > 0) row.own_mp_calls = own_calls / row.solved;
       rows.push_back(row);
     }
   }
@@ -117,8 +120,8 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
                                const std::vector<std::string>& notes) {
   std::ostringstream md;
   md << "| System | Scenario | % Solved | Avg MP Time (s) | Avg # MP Calls | 95% CI MP calls | "
-        "averaged over | Median wall (s) | envs run |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+        "averaged over | Median wall (s) | envs run | Avg # MP calls, all own successes |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   auto dash = [](const std::string& text) { return text.empty() ? std::string("–") : text; };
   for (int scenario : config.scenarios) {
     for (const BenchTableRow& row : rows) {
@@ -139,7 +142,8 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
   md << "MP time and calls are of the final refinement, averaged over the environments that "
      << (compare.empty() ? std::string("the system") : compare + " and the row's system")
      << " solve (\"averaged over\"); the 95% confidence interval of the mean MP calls uses "
-        "Student's t. % solved is over the environments run.\n";
+        "Student's t. % solved is over the environments run. The last column averages the MP "
+        "calls over every environment the row's system solves, whoever else fails it.\n";
   for (const std::string& note : notes) md << "\n" << note << "\n";
   return md.str();
 }

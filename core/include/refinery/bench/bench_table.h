@@ -28,6 +28,9 @@ struct BenchTableRow {
   /// Half width of the 95% confidence interval of avg_mp_calls (Student's t; needs 2+).
   std::optional<double> ci95_mp_calls;
   std::optional<double> median_wall_s;  ///< over every finished run of the row
+  /// Mean MP calls over all of this row's own successes (table1.md only): the only
+  /// average left where a compare system solves nothing (our B in scenario 4).
+  std::optional<double> own_mp_calls;
 };
 
 /// The rows, in the config's system order, then by scenario (the paper's order is by

@@ -1,0 +1,196 @@
+// `refinery bench` end to end: --quick on the example config writes every file, with the
+// CSV's exact header, and gives the same runs with --jobs 1 and --jobs 2 ([F8]); a bad
+// bench config exits 2 with a located message; --time-limit and Ctrl-C keep what finished.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.h"
+#include "test_support.h"
+
+namespace refinery {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string cli() {
+  return test::cliPath().string();
+}
+
+std::string exampleConfig() {
+  return (test::sourceDir() / "examples/bench/table1.yaml").string();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+/// runs.jsonl without the clock's fields (MP time and wall time vary from run to run).
+std::vector<nlohmann::json> runsWithoutTimes(const fs::path& dir) {
+  std::vector<nlohmann::json> runs;
+  for (const std::string& line : lines(test::readTextFile(dir / "runs.jsonl"))) {
+    nlohmann::json json = nlohmann::json::parse(line);
+    json.erase("mp_time_s");
+    json.erase("wall_time_s");
+    runs.push_back(json);
+  }
+  return runs;
+}
+
+/// table1.csv's system, scenario, solved_pct, avg_mp_calls and n_envs columns.
+std::vector<std::string> csvWithoutTimes(const fs::path& dir) {
+  std::vector<std::string> rows;
+  for (const std::string& line : lines(test::readTextFile(dir / "table1.csv"))) {
+    std::vector<std::string> fields;
+    std::stringstream in(line);
+    for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+    if (line.back() == ',') fields.emplace_back();
+    if (fields.size() != 7) return {"bad line: " + line};
+    rows.push_back(fields[0] + "," + fields[1] + "," + fields[2] + "," + fields[4] + "," +
+                   fields[6]);
+  }
+  return rows;
+}
+
+TEST(CliBench, QuickWritesEveryFileAndTheSameRunsWithOneOrTwoJobs) {
+  const fs::path one = test::scratchDir("cli-bench", "jobs1");
+  const fs::path two = test::scratchDir("cli-bench", "jobs2");
+  const auto r1 = test::runCommand(cli() + " bench " + exampleConfig() +
+                                   " --quick --jobs 1 --out " + one.string());
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  const auto r2 = test::runCommand(cli() + " bench " + exampleConfig() +
+                                   " --quick --jobs 2 --out " + two.string());
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_NE(r2.output.find("40/40"), std::string::npos) << r2.output;  // the progress bar
+
+  for (const fs::path& dir : {one, two}) {
+    for (const char* file : {"table1.md", "table1.csv", "table1.svg", "runs.jsonl"}) {
+      EXPECT_TRUE(fs::is_regular_file(dir / file)) << (dir / file);
+    }
+    const auto csv = lines(test::readTextFile(dir / "table1.csv"));
+    ASSERT_EQ(csv.size(), 1u + 4u * 5u);
+    EXPECT_EQ(csv[0], "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs");
+    EXPECT_EQ(csv[1].rfind("B,1,", 0), 0u);
+    const std::string md = test::readTextFile(dir / "table1.md");
+    EXPECT_NE(md.find("| System | Scenario | % Solved | Avg MP Time (s) | Avg # MP Calls |"),
+              std::string::npos);
+    EXPECT_NE(md.find("| L | 4 |"), std::string::npos);
+    EXPECT_NE(test::readTextFile(dir / "table1.svg").find("class=\"bar\""), std::string::npos);
+    for (int scenario = 1; scenario <= 5; ++scenario) {
+      EXPECT_TRUE(fs::is_regular_file(dir / "weights" /
+                                      ("L_scenario" + std::to_string(scenario) + "_batch0.yaml")));
+    }
+  }
+
+  const auto runs1 = runsWithoutTimes(one);
+  const auto runs2 = runsWithoutTimes(two);
+  ASSERT_EQ(runs1.size(), 40u);
+  ASSERT_EQ(runs2.size(), 40u);
+  for (std::size_t i = 0; i < runs1.size(); ++i) EXPECT_EQ(runs1[i], runs2[i]) << "run " << i;
+  for (const auto& run : runs1) {
+    for (const char* key :
+         {"system", "scenario", "env", "env_seed", "solved", "mp_calls", "task_plans", "status"}) {
+      EXPECT_TRUE(run.contains(key)) << key;
+    }
+    EXPECT_NE(run["status"], "not_run");
+  }
+  // Environment seeds are shared by the systems: B's first run is L's first run's problem.
+  EXPECT_EQ(runs1[0]["env_seed"], runs1[10]["env_seed"]);
+  EXPECT_EQ(runs1[10]["system"], "L");
+  EXPECT_EQ(csvWithoutTimes(one), csvWithoutTimes(two));
+}
+
+TEST(CliBench, ABadConfigExitsWithTwoAndALocatedMessage) {
+  const fs::path dir = test::scratchDir("cli-bench", "bad");
+  const std::string systems =
+      "systems:\n  - {name: B, config: \"" +
+      (test::sourceDir() / "examples/pick_place/scenario{N}.yaml").string() + "\"}\n";
+  {
+    std::ofstream(dir / "unknown.yaml") << "scenarios: [1]\n" << systems << "enviroments: 3\n";
+    const auto result = test::runCommand(cli() + " bench " + (dir / "unknown.yaml").string() +
+                                         " --out " + (dir / "out").string());
+    EXPECT_EQ(result.exit_code, 2) << result.output;
+    EXPECT_NE(result.output.find("unknown.yaml:4:"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("enviroments"), std::string::npos) << result.output;
+  }
+  {
+    std::ofstream(dir / "missing.yaml") << "scenarios: [1, 9]\n" << systems;
+    const auto result = test::runCommand(cli() + " bench " + (dir / "missing.yaml").string() +
+                                         " --out " + (dir / "out").string());
+    EXPECT_EQ(result.exit_code, 2) << result.output;
+    EXPECT_NE(result.output.find("missing.yaml:3:"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("scenario9.yaml"), std::string::npos) << result.output;
+  }
+  {
+    std::ofstream(dir / "compare.yaml") << "scenarios: [1]\n" << systems << "compare: [B, L]\n";
+    const auto result = test::runCommand(cli() + " bench " + (dir / "compare.yaml").string() +
+                                         " --out " + (dir / "out").string());
+    EXPECT_EQ(result.exit_code, 2) << result.output;
+    EXPECT_NE(result.output.find("compare.yaml:4:"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("no system named 'L'"), std::string::npos) << result.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out" / "table1.csv"));
+}
+
+/// B and B+R on scenarios 1 and 4: B's scenario 1 runs are done in well under a second,
+/// the rest takes over a minute on 2 cores (B+R fails scenario 4 slowly), so an early stop
+/// always finds some runs finished and many not.
+fs::path writeLongConfig(const fs::path& dir) {
+  const fs::path examples = test::sourceDir() / "examples/pick_place";
+  const fs::path config = dir / "long.yaml";
+  std::ofstream(config) << "scenarios: [1, 4]\nenvironments: 50\nsystems:\n"
+                        << "  - {name: B, config: \"" << (examples / "scenario{N}.yaml").string()
+                        << "\"}\n"
+                        << "  - {name: B+R, config: \""
+                        << (examples / "scenario{N}_randomized.yaml").string() << "\"}\n";
+  return config;
+}
+
+std::size_t finishedRuns(const std::vector<std::string>& runs) {
+  std::size_t finished = 0;
+  for (const std::string& line : runs) finished += line.find("\"not_run\"") == std::string::npos;
+  return finished;
+}
+
+TEST(CliBench, TimeLimitReportsTheUnfinishedRunsAsNotRun) {
+  const fs::path dir = test::scratchDir("cli-bench", "time-limit");
+  const auto result =
+      test::runCommand(cli() + " bench " + writeLongConfig(dir).string() +
+                       " --jobs 2 --quiet --time-limit 3 --out " + (dir / "out").string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("runs not run"), std::string::npos) << result.output;
+  const auto runs = lines(test::readTextFile(dir / "out/runs.jsonl"));
+  EXPECT_EQ(runs.size(), 200u);  // every run of the plan, finished or not
+  EXPECT_GT(finishedRuns(runs), 0u);
+  EXPECT_LT(finishedRuns(runs), 200u);
+  const std::string md = test::readTextFile(dir / "out/table1.md");
+  EXPECT_NE(md.find("Cut by --time-limit"), std::string::npos);
+  EXPECT_NE(md.find("not run)"), std::string::npos) << md;
+  EXPECT_EQ(lines(test::readTextFile(dir / "out/table1.csv")).size(), 5u);
+}
+
+TEST(CliBench, CtrlCKeepsTheFinishedRunsAndWritesTheTables) {
+  const fs::path dir = test::scratchDir("cli-bench", "sigint");
+  // The shell runs bench in the background, interrupts it after a while, and reports its
+  // exit code. What finished by then is kept; the rest is "not_run".
+  const auto result = test::runCommand(
+      cli() + " bench " + writeLongConfig(dir).string() + " --jobs 2 --out " +
+      (dir / "out").string() + " & pid=$!; sleep 3; kill -INT $pid; wait $pid; echo exit=$?");
+  EXPECT_NE(result.output.find("exit=130"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("interrupted:"), std::string::npos) << result.output;
+  EXPECT_NE(test::readTextFile(dir / "out/table1.md").find("Interrupted (Ctrl-C)"),
+            std::string::npos);
+  const auto runs = lines(test::readTextFile(dir / "out/runs.jsonl"));
+  EXPECT_EQ(runs.size(), 200u);
+  EXPECT_GT(finishedRuns(runs), 0u);
+  EXPECT_LT(finishedRuns(runs), 200u);
+}
+
+}  // namespace
+}  // namespace refinery
