@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include "command.h"
 #include "progress_bar.h"
 #include "refinery/atomic_file.h"
@@ -46,6 +48,11 @@ std::atomic<bool> interrupted{false};
 extern "C" void onInterrupt(int) {
   interrupted.store(true);
   std::signal(SIGINT, SIG_DFL);
+  // write(2) is async-signal-safe; iostreams are not.
+  static const char message[] =
+      "\ninterrupted: no new runs; waiting for the running ones (Ctrl-C again quits at once)\n";
+  const ssize_t written = ::write(STDERR_FILENO, message, sizeof(message) - 1);
+  (void)written;
 }
 
 /// Restores the previous SIGINT handler when the command ends.
