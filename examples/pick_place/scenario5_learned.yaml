@@ -22,5 +22,8 @@ refinement: {algorithm: randomized, max_iterations: 200, max_replans: 5, time_li
 # PAPER.md Section VI-A: N = 20, L = 16, epsilon = 4 (scenarios 1-4); N = 60, L = 100, epsilon = 20 (5).
 # reward_baseline (not in the paper): without it the rewards here are mostly negative and the
 # paper's update drifts theta into IK-infeasible base poses; see docs/learning.md.
-training: {problems: 60, samples_per_problem: 100, episode_length: 20, step_size: 0.05, reward_baseline: true}
+# step_size 0.01 (not 0.05): with epsilon = 20 an episode's R(xi) reaches hundreds, and at
+# 0.05 one of the first six bench batches diverged (last-quarter mean reward -910; its 5
+# test environments all failed). At 0.01 that batch's seed trains to 5/5; see docs/RESULTS.md.
+training: {problems: 60, samples_per_problem: 100, episode_length: 20, step_size: 0.01, reward_baseline: true}
 weights: weights/scenario5.yaml
