@@ -104,6 +104,16 @@ TEST(BenchTable, MarkdownListsScenarioBySystemAndTheNotes) {
   EXPECT_LT(b2, l2);
   EXPECT_NE(md.find("| B | 2 | 0.00 |"), std::string::npos);  // no run: 0 of 0
   EXPECT_NE(md.find("a note"), std::string::npos);
+  // Every row has as many cells as the header.
+  const auto cells = [](const std::string& line) {
+    std::size_t n = 0;
+    for (char c : line) n += c == '|';
+    return n;
+  };
+  const std::string header = md.substr(0, md.find('\n'));
+  const std::string row = md.substr(b1, md.find('\n', b1) - b1);
+  EXPECT_EQ(cells(row), cells(header)) << row;
+  EXPECT_NE(row.find("| 2.00 |"), std::string::npos) << row;  // B's own mean MP calls
 }
 
 TEST(BenchPlot, OneBarPerSystemAndScenarioInEachPanel) {

@@ -132,7 +132,8 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
          << " | " << dash(fixed(row.avg_mp_time_s, 3)) << " | " << dash(fixed(row.avg_mp_calls, 2))
          << " | " << ci << " | " << row.n_averaged << " | " << dash(fixed(row.median_wall_s, 3))
          << " | " << row.n_envs
-         << (row.not_run > 0 ? " (" + std::to_string(row.not_run) + " not run)" : "") << " |\n";
+         << (row.not_run > 0 ? " (" + std::to_string(row.not_run) + " not run)" : "") << " | "
+         << dash(fixed(row.own_mp_calls, 2)) << " |\n";
     }
   }
   md << "\n";
