@@ -65,6 +65,8 @@ struct RewardSettings {
   double motion_success = 5.0;   ///< a successful motion-planning call
 };
 
+class ConfigReader;
+
 struct TrainingSettings {
   int problems = 20;             ///< N
   int samples_per_problem = 16;  ///< L
@@ -76,6 +78,9 @@ struct TrainingSettings {
   /// a constant reward (e.g. every putdown failing) no longer makes theta a random walk.
   /// The recorded episode rewards stay the raw ones.
   bool reward_baseline = false;
+
+  /// Reads a `training:` mapping (of a run config or a weights file) on top of the defaults.
+  static TrainingSettings read(ConfigReader& training);
 };
 
 struct RunConfig {

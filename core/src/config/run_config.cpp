@@ -32,6 +32,28 @@ void requireExisting(ConfigReader& reader, const std::string& key, const fs::pat
 
 }  // namespace
 
+TrainingSettings TrainingSettings::read(ConfigReader& training) {
+  TrainingSettings t;
+  t.problems = static_cast<int>(training.getInt("problems", t.problems, 1, 100000));
+  t.samples_per_problem =
+      static_cast<int>(training.getInt("samples_per_problem", t.samples_per_problem, 1, 1000000));
+  t.episode_length =
+      static_cast<int>(training.getInt("episode_length", t.episode_length, 1, 1000000));
+  t.step_size = training.getPositive("step_size", t.step_size);
+  t.reward_baseline = training.get<bool>("reward_baseline", t.reward_baseline);
+  if (training.has("rewards")) {
+    ConfigReader rewards = training.childReader("rewards");
+    auto& r = t.rewards;
+    r.ik_infeasible = rewards.get<double>("ik_infeasible", r.ik_infeasible);
+    r.ik_feasible = rewards.get<double>("ik_feasible", r.ik_feasible);
+    r.motion_failure = rewards.get<double>("motion_failure", r.motion_failure);
+    r.motion_success = rewards.get<double>("motion_success", r.motion_success);
+    rewards.finish();
+  }
+  training.finish();
+  return t;
+}
+
 RunConfig RunConfig::load(const fs::path& file) {
   return load(file, true);
 }
@@ -109,24 +131,7 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
 
   if (top.has("training")) {
     ConfigReader training = top.childReader("training");
-    auto& t = config.training;
-    t.problems = static_cast<int>(training.getInt("problems", t.problems, 1, 100000));
-    t.samples_per_problem =
-        static_cast<int>(training.getInt("samples_per_problem", t.samples_per_problem, 1, 1000000));
-    t.episode_length =
-        static_cast<int>(training.getInt("episode_length", t.episode_length, 1, 1000000));
-    t.step_size = training.getPositive("step_size", t.step_size);
-    t.reward_baseline = training.get<bool>("reward_baseline", t.reward_baseline);
-    if (training.has("rewards")) {
-      ConfigReader rewards = training.childReader("rewards");
-      auto& r = t.rewards;
-      r.ik_infeasible = rewards.get<double>("ik_infeasible", r.ik_infeasible);
-      r.ik_feasible = rewards.get<double>("ik_feasible", r.ik_feasible);
-      r.motion_failure = rewards.get<double>("motion_failure", r.motion_failure);
-      r.motion_success = rewards.get<double>("motion_success", r.motion_success);
-      rewards.finish();
-    }
-    training.finish();
+    config.training = TrainingSettings::read(training);
   }
 
   top.finish();
