@@ -5,7 +5,7 @@ problem: {scenario: paper, number: 2}
 seed: 1
 plugins:
   task_planner: {plugin: ff}
-  motion_planner: {plugin: ompl, planner: RRTConnect, time_limit: 1.0}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}  # the check budget ends a search alike on any machine
   collision_world: {plugin: bullet, padding: 0.004}  # plans keep 4 mm clear; validation uses none
   samplers:
     grasp_pose: {plugin: baseline}

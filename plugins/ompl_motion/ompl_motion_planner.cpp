@@ -1,6 +1,7 @@
 #include "ompl_motion_planner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -41,7 +42,7 @@ class WorldValidityChecker final : public ob::StateValidityChecker {
  public:
   WorldValidityChecker(const ob::SpaceInformationPtr& si, const GroupSpace& space,
                        const JointGroup& group, const RobotState& start, CollisionWorld& world,
-                       std::size_t& checked)
+                       std::atomic<std::size_t>& checked)
       : ob::StateValidityChecker(si),
         space_(space),
         group_(group),
@@ -58,7 +59,7 @@ class WorldValidityChecker final : public ob::StateValidityChecker {
   bool isValidValues(const Eigen::VectorXd& values, CollisionReport* report) const {
     state_.setGroupPositions(group_, values);
     world_.setRobotState(state_);
-    ++checked_;
+    checked_.fetch_add(1, std::memory_order_relaxed);
     return !world_.inCollision(report);
   }
 
@@ -67,7 +68,7 @@ class WorldValidityChecker final : public ob::StateValidityChecker {
   const JointGroup& group_;
   mutable RobotState state_;
   CollisionWorld& world_;
-  std::size_t& checked_;
+  std::atomic<std::size_t>& checked_;
   mutable Eigen::VectorXd values_;
 };
 
@@ -112,6 +113,19 @@ std::string describeContacts(const CollisionReport& report) {
 
 ob::PlannerTerminationCondition untilDeadline(const Deadline& deadline) {
   return ob::PlannerTerminationCondition([deadline] { return deadline.expired(); });
+}
+
+// Ends a search at its deadline or once it has made `budget` collision checks (0: no
+// budget). The check count depends only on the seed, so a search the budget ends, ends
+// alike on every machine and under any load. (Atomic: PRM evaluates the condition on a
+// second thread while the first one checks states.)
+ob::PlannerTerminationCondition untilDeadlineOrChecks(const Deadline& deadline,
+                                                      const std::atomic<std::size_t>& checked,
+                                                      std::size_t budget) {
+  const std::size_t stop_at = checked.load() + budget;
+  return ob::PlannerTerminationCondition([deadline, &checked, budget, stop_at] {
+    return (budget > 0 && checked >= stop_at) || deadline.expired();
+  });
 }
 
 // Checks every state of the path: each waypoint and, on each segment, the states OMPL's
@@ -165,7 +179,7 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
   // Drawn before anything can fail, so that the k-th call always gets the k-th seed.
   Rng call_rng(call_seeds_.next());
   MotionPlanResult result;
-  std::size_t checked = 0;
+  std::atomic<std::size_t> checked{0};
   const auto finish = [&](MotionStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
@@ -235,12 +249,18 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       planner->setup();
 
       const Deadline plan_deadline = deadline.capped(settings_.time_limit);
-      const ob::PlannerStatus status = planner->solve(untilDeadline(plan_deadline));
+      const std::size_t checked_before = checked.load();
+      const ob::PlannerStatus status =
+          planner->solve(untilDeadlineOrChecks(plan_deadline, checked, settings_.max_checks));
       if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-        if (plan_deadline.expired()) {
+        const bool out_of_checks =
+            settings_.max_checks > 0 && checked.load() - checked_before >= settings_.max_checks;
+        if (out_of_checks || plan_deadline.expired()) {
           std::ostringstream text;
           text << settings_.planner << " found no path for " << where << " within "
-               << (deadline.expired()
+               << (out_of_checks
+                       ? "max_checks " + std::to_string(settings_.max_checks) + " collision checks"
+                   : deadline.expired()
                        ? "the deadline"
                        : "time_limit " + std::to_string(settings_.time_limit) + " s");
           return finish(MotionStatus::Timeout, text.str());

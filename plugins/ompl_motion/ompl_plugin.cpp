@@ -8,6 +8,10 @@
 //   planner_params: {}     OMPL parameters of that planner by name, e.g. {range: 0.5}; each
 //                          is checked against the planner's ParamSet when the plugin is made.
 //   time_limit: 1.0        seconds of search per plan() call; the call's Deadline also ends it.
+//   max_checks: 0          collision checks at most per search (0: no budget). A search the
+//                          budget ends, ends alike on every machine, so the run stays
+//                          reproducible; with a budget that binds before time_limit, the
+//                          time limit is only a safety net.
 //   resolution: 0.02       longest step between collision-checked states along a motion, in
 //                          the state space's distance: radians (Euclidean over the joint
 //                          angles) for an arm; metres + radians (|dxy| + 0.5|dtheta|) for an
@@ -34,9 +38,10 @@
 // Reproducibility: every OMPL random stream the plugin uses (planner, state samplers,
 // simplifier) is seeded locally from `seed`, never through the process-global
 // ompl::RNG::setSeed. With a planner that stops at its first solution (RRTConnect, RRT,
-// BiTRRT, TRRT, LazyRRT, BiEST, EST, LazyPRM) and simplification that is not cut short
-// (simplify_time 0, the default, or one that does not bite), the same settings and seed give the
-// same paths call for call. Not reproducible: PRM and PRMstar (a second thread checks for solutions
+// BiTRRT, TRRT, LazyRRT, BiEST, EST, LazyPRM), searches that end by solving or by
+// max_checks (not by time_limit), and simplification that is not cut short (simplify_time 0,
+// the default, or one that does not bite), the same settings and seed give the same paths
+// call for call. Not reproducible: PRM and PRMstar (a second thread checks for solutions
 // while the roadmap grows), and the optimizing planners (RRTstar, PRMstar, LazyPRMstar), which
 // refine until time_limit and so depend on the clock.
 #include <ompl/util/Console.h>

@@ -3,6 +3,7 @@
 // and their defaults are documented at the factory (ompl_plugin.cpp) and in
 // docs/motion-planning.md.
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -19,7 +20,10 @@ struct OmplSettings {
   std::string planner = "RRTConnect";
   /// OMPL planner parameters by name (ompl::base::ParamSet), e.g. {range: 0.5}.
   std::map<std::string, std::string> planner_params;
-  double time_limit = 1.0;   ///< seconds per plan() call
+  double time_limit = 1.0;  ///< seconds per plan() call
+  /// Collision checks at most per search; 0: no limit. Unlike time_limit, a search cut by
+  /// this budget ends at the same point on any machine, so the run stays reproducible.
+  std::size_t max_checks = 0;
   double resolution = 0.02;  ///< longest step between checked states, in the space's metric
   bool direct_first = true;  ///< try the straight motion before searching
   bool simplify = true;

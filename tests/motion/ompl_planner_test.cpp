@@ -304,6 +304,45 @@ TEST_F(OmplPlanner, EnclosedGoalGivesNoSolutionOrTimeout) {
   EXPECT_TRUE(result.path.empty());
 }
 
+// A search ended by max_checks ends at the same check on every run: the same count and
+// message, whatever the time limit behind it; the count goes over the budget only by the
+// checks of the start, the goal, the straight motion and the planner's last iteration.
+TEST_F(OmplPlanner, MaxChecksEndsTheSearchAtTheSameCheckEveryTime) {
+  world_->removeObject("post");
+  const auto wall = [](double sx, double sy, double x, double y) {
+    return PlacedShape{Shape::box(sx, sy, 1.0), at(x, y, 0.0)};
+  };
+  world_->addObject("room",
+                    {wall(2.2, 0.1, 0.0, 1.05), wall(2.2, 0.1, 0.0, -1.05),
+                     wall(0.1, 2.0, 1.05, 0.0), wall(0.1, 2.0, -1.05, 0.0)},
+                    at(2.0, 0.0, 0.5));
+  const RobotState start = robot_.state(-1.0, 0.0, 0.0, 0.0, 2.5, 0.0);
+  const Eigen::Vector3d goal(2.0, 0.0, 0.0);
+  const auto first =
+      plan("{max_checks: 3000, time_limit: 30, base_bounds: [-3, 4, -3, 3]}", start, goal, "base");
+  const auto second =
+      plan("{max_checks: 3000, time_limit: 60, base_bounds: [-3, 4, -3, 3]}", start, goal, "base");
+  ASSERT_EQ(first.status, MotionStatus::Timeout) << first.message;
+  EXPECT_NE(first.message.find("max_checks 3000 collision checks"), std::string::npos)
+      << first.message;
+  EXPECT_EQ(second.status, MotionStatus::Timeout) << second.message;
+  EXPECT_EQ(first.states_checked, second.states_checked);
+  EXPECT_GE(first.states_checked, 3000u);
+  EXPECT_LT(first.states_checked, 3500u);
+  EXPECT_TRUE(first.path.empty());
+
+  // A budget that does not bite changes nothing: the same path as without one.
+  const RobotState arm_start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  world_->removeObject("room");
+  world_->addObject("post", boxShape(0.1, 0.1, 1.0), at(0.8, 0.0, 0.5));
+  const Eigen::Vector3d arm_goal(1.2, 0.0, 0.0);
+  const auto unbounded = plan("{simplify: false}", arm_start, arm_goal);
+  const auto budgeted = plan("{simplify: false, max_checks: 1000000}", arm_start, arm_goal);
+  ASSERT_TRUE(unbounded.solved() && budgeted.solved()) << budgeted.message;
+  EXPECT_EQ(unbounded.states_checked, budgeted.states_checked);
+  EXPECT_EQ(unbounded.path.size(), budgeted.path.size());
+}
+
 TEST_F(OmplPlanner, AnExpiredDeadlineIsATimeout) {
   auto planner = makeOmpl("{time_limit: 10}");
   const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
@@ -373,10 +412,13 @@ TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{base_bounds: [0, 1, 0]}").find("base_bounds"), std::string::npos);
   EXPECT_NE(configError("{log_level: loud}").find("log_level"), std::string::npos);
   EXPECT_NE(configError("{seed: -3}").find("seed"), std::string::npos);
+  EXPECT_NE(configError("{max_checks: -1}").find("max_checks"), std::string::npos);
+  EXPECT_NE(configError("{max_checks: 0.5}").find("max_checks"), std::string::npos);
   EXPECT_EQ(configError("{planner: RRTConnect, time_limit: 0.5, resolution: 0.01, simplify: false,"
                         " simplify_time: 0.2, smooth: true, direct_first: false, interpolate: "
                         "true, max_waypoints: 50,"
                         " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
+                        " max_checks: 20000,"
                         " planner_params: {range: 0.3}}"),
             "");
 }

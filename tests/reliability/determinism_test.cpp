@@ -20,9 +20,14 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunCase {
-  std::string config;  ///< in examples/pick_place
+  std::string config;  ///< in examples/pick_place, or with "data/" in tests/reliability/data
   std::uint64_t seed;
 };
+
+fs::path configPath(const std::string& config) {
+  if (config.rfind("data/", 0) == 0) return test::sourceDir() / "tests/reliability" / config;
+  return test::sourceDir() / "examples/pick_place" / config;
+}
 
 void PrintTo(const RunCase& c, std::ostream* os) {
   *os << c.config << " seed " << c.seed;
@@ -47,7 +52,7 @@ nlohmann::json withoutTimes(const nlohmann::json& j) {
 }
 
 nlohmann::json runOnce(const RunCase& c, const fs::path& out) {
-  const fs::path config = test::sourceDir() / "examples/pick_place" / c.config;
+  const fs::path config = configPath(c.config);
   const auto result = test::runCommand("'" + test::cliPath().string() + "' run '" +
                                        config.string() + "' --seed " + std::to_string(c.seed) +
                                        " --validate-with fcl --json '" + out.string() + "'");
@@ -63,7 +68,8 @@ class Determinism : public ::testing::TestWithParam<RunCase> {};
 
 TEST_P(Determinism, SameConfigAndSeedGiveTheSameRun) {
   const RunCase& c = GetParam();
-  const fs::path dir = test::scratchDir("determinism", c.config + "-" + std::to_string(c.seed));
+  const fs::path dir = test::scratchDir(
+      "determinism", fs::path(c.config).filename().string() + "-" + std::to_string(c.seed));
   const nlohmann::json first = runOnce(c, dir / "first.json");
   const nlohmann::json second = runOnce(c, dir / "second.json");
   ASSERT_FALSE(first.empty());
@@ -88,16 +94,20 @@ TEST_P(Determinism, SameConfigAndSeedGiveTheSameRun) {
 
 // Backtracking (the hand-coded samplers, B) and randomized refinement (baseline and uniform
 // samplers), over scenarios with one to three obstructions, one where the base must move,
-// and the blocked can that needs replanning.
+// the blocked can that needs replanning, and scenario 5 with a collision-check budget that
+// ends many of its searches (half of seed 1's 74 calls fail, many of them by max_checks):
+// a search the budget ends must end alike every time.
 INSTANTIATE_TEST_SUITE_P(
     Runs, Determinism,
     ::testing::Values(RunCase{"scenario1.yaml", 1}, RunCase{"scenario2.yaml", 3},
                       RunCase{"scenario1_randomized.yaml", 1},
                       RunCase{"scenario3_randomized.yaml", 2}, RunCase{"scenario2_uniform.yaml", 4},
                       RunCase{"scenario5_randomized.yaml", 2},  // the base moves
-                      RunCase{"blocked_can.yaml", 3}),          // replanning: 3 plans
+                      RunCase{"blocked_can.yaml", 3},           // replanning: 3 plans
+                      RunCase{"data/scenario5_check_budget.yaml", 1},
+                      RunCase{"data/scenario5_check_budget.yaml", 4}),
     [](const ::testing::TestParamInfo<RunCase>& info) {
-      std::string name = info.param.config.substr(0, info.param.config.find('.'));
+      std::string name = fs::path(info.param.config).stem().string();
       return name + "_seed" + std::to_string(info.param.seed);
     });
 
