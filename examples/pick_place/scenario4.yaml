@@ -1,4 +1,4 @@
-# Paper scenario 4 (one obstruction; the putdown square blocked in the four cardinal directions by fixed posts), with hand-coded samplers, backtracking refinement (the paper's system B).
+# Paper scenario 4 (one obstruction; four fixed posts at right angles around the putdown square, the cross turned from the cardinal directions by up to 45 degrees), with hand-coded samplers, backtracking refinement (the paper's system B).
 robot: ../models/pr2_lite/pr2_lite.urdf
 domain: ../domains/pick_place.pddl
 problem: {scenario: paper, number: 4}

@@ -75,6 +75,42 @@ TEST_F(LearnedFeatures, ObstructionDistanceIsHighNearObstructionsAndIgnoresTheTa
   EXPECT_NEAR(fc.obstructions[0].radius, 0.05, 1e-12);
 }
 
+// A fixed post next to the target counts as an obstruction (scenario 4's posts), unless the
+// feature is told `fixed: false`; the table the objects stand on never does.
+TEST_F(LearnedFeatures, FixedBodiesAreObstructionsUnlessTheFeatureExcludesThem) {
+  SceneBuilder builder;
+  builder.addTable("table", TableSpec{}, Pose::Identity());
+  const Shape can = Shape::cylinder(0.03, 0.12);
+  builder.addMovable("can1", can, builder.poseOn("table", can, 0.0, 0.0));
+  const Shape post = Shape::cylinder(0.012, 0.3);
+  builder.addFixed("post", post, builder.poseOn("table", post, -0.12, 0.0));
+  const auto scene = builder.build();
+  SampleContext context = cubeContext("grasp_pose_left");
+  context.target = "can1";
+  context.frame = Pose::Identity();
+  context.frame.translation() = scene->body("can1").pose.translation();
+  context.scene = scene.get();
+  const FeatureContext fc = makeFeatureContext(context);
+  ASSERT_EQ(fc.obstructions.size(), 1u);
+  EXPECT_EQ(fc.obstructions[0].name, "post");
+  EXPECT_TRUE(fc.obstructions[0].fixed);
+
+  const auto evaluate = [&](const char* yaml, const Eigen::VectorXd& x) {
+    const FeatureSet set = FeatureSet::fromYaml(YAML::Load(yaml), "run.yaml", "features");
+    return set.evaluate(fc, x)[0];
+  };
+  const Eigen::VectorXd by_the_post = ring(M_PI, 0.1);
+  const Eigen::VectorXd away = ring(0.0, 0.1);
+  // 3-D distance to the post's frame, half way up it: 2 cm out and 9 cm down from there.
+  EXPECT_NEAR(evaluate("[obstruction_distance]", by_the_post),
+              std::exp(-(std::hypot(0.02, 0.09) - 0.012) / 0.1), 1e-9);
+  EXPECT_LT(evaluate("[obstruction_distance]", away), 0.2);
+  EXPECT_EQ(evaluate("[{obstruction_distance: {fixed: false}}]", by_the_post), 0.0);
+  EXPECT_GT(evaluate("[obstruction_approach]", by_the_post), 0.5);
+  EXPECT_LT(evaluate("[obstruction_approach]", away), -0.5);
+  EXPECT_EQ(evaluate("[{obstruction_approach: {fixed: false}}]", by_the_post), 0.0);
+}
+
 TEST_F(LearnedFeatures, HeldObjectsAndTheObjectPutDownAreNotObstructions) {
   // A putdown's target is the region; the operator names the object, which is no obstruction
   // to its own putdown. A held object is not in the way either.

@@ -145,6 +145,12 @@ TEST(PickPlaceOperators, GraspTowardAWalledInObjectFailsNamingTheWall) {
   for (const auto& c : outcome.collisions.contacts)
     names_wall = names_wall || c.body_a == "wall" || c.body_b == "wall";
   EXPECT_TRUE(names_wall) << outcome.detail;
+  // The straight approach is checked before the transit is planned: a grasp it rules out
+  // costs no motion-planner call.
+  EXPECT_EQ(outcome.kind, StepOutcome::Kind::PreconditionViolation) << outcome.detail;
+  EXPECT_NE(outcome.predicate.find("collision-free approach"), std::string::npos)
+      << outcome.predicate;
+  EXPECT_EQ(refinement.stats().mp_calls, 0u);
   // A fixed obstacle is no obstruction the task planner could remove.
   EXPECT_TRUE(refinement.failureFacts(0, outcome).empty());
 }

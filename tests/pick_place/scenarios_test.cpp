@@ -80,28 +80,61 @@ TEST(Scenarios, ObstructionsLieInTheRingAroundTheTargetAndOnTheTable) {
   }
 }
 
-TEST(Scenarios, ScenarioFourHasFourFixedPostsAtThePutdownsCardinalDirections) {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+/// The angle of a post's offset from the goal's centre, folded into [-45°, 45°) (the cross
+/// of four posts repeats every 90°).
+double crossTurn(const Eigen::Vector2d& offset) {
+  double a = std::atan2(offset.y(), offset.x()) * 180.0 / M_PI;
+  while (a >= 45.0) a -= 90.0;
+  while (a < -45.0) a += 90.0;
+  return a;
+}
+
+// Four posts at right angles, 14 cm from the putdown square's centre, the cross turned by the
+// same angle within ±45°, a different one per environment.
+TEST(Scenarios, ScenarioFourHasFourPostsAtRightAnglesAroundThePutdown) {
+  double smallest = 90.0;
+  double largest = 0.0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const auto problem = generateScenario(paperScenario(4, seed));
     const Scene& scene = *problem.scene;
     const Eigen::Vector2d goal = xy(scene.region(problem.goal_region).pose);
     const auto posts = scene.bodyNames(BodyKind::Fixed);
     ASSERT_EQ(posts.size(), 4u);
-    bool seen[4] = {false, false, false, false};  // +x, -x, +y, -y
-    for (const auto& name : posts) {
-      const Eigen::Vector2d offset = xy(scene.body(name).pose) - goal;
-      // On one axis through the square's centre, just outside it.
-      EXPECT_NEAR(std::min(std::abs(offset.x()), std::abs(offset.y())), 0.0, 1e-9) << name;
-      EXPECT_GT(offset.norm(), scene.region(problem.goal_region).size.maxCoeff() / 2) << name;
-      EXPECT_LT(offset.norm(), 0.2) << name;
-      const int direction = std::abs(offset.x()) > std::abs(offset.y()) ? (offset.x() > 0 ? 0 : 1)
-                                                                        : (offset.y() > 0 ? 2 : 3);
-      EXPECT_FALSE(seen[direction]) << name << " doubles a direction";
-      seen[direction] = true;
+    const double turn = crossTurn(xy(scene.body(posts[0]).pose) - goal);
+    for (std::size_t k = 0; k < posts.size(); ++k) {
+      const Eigen::Vector2d offset = xy(scene.body(posts[k]).pose) - goal;
+      EXPECT_NEAR(offset.norm(), 0.14, 1e-9) << posts[k];
+      EXPECT_NEAR(crossTurn(offset), turn, 1e-6) << posts[k];
+      // The k-th post is k quarter turns on from the first.
+      const Eigen::Vector2d first = xy(scene.body(posts[0]).pose) - goal;
+      const double quarter =
+          std::atan2(first.x() * offset.y() - first.y() * offset.x(), first.dot(offset)) * 180.0 /
+          M_PI;
+      EXPECT_NEAR(std::remainder(quarter - 90.0 * static_cast<double>(k), 360.0), 0.0, 1e-6)
+          << posts[k];
     }
+    smallest = std::min(smallest, std::abs(turn));
+    largest = std::max(largest, std::abs(turn));
     // The other scenarios have none.
     EXPECT_TRUE(generateScenario(paperScenario(1, seed)).scene->bodyNames(BodyKind::Fixed).empty());
   }
+  EXPECT_LT(smallest, 10.0);  // nearly cardinal in some environments,
+  EXPECT_GT(largest, 35.0);   // nearly diagonal in others
+}
+
+// `post_turn: 0` (the generic scenario's default) puts the posts exactly on the axes.
+TEST(Scenarios, UnturnedPostsStandInTheCardinalDirections) {
+  const auto problem = problemFromConfig(
+      YAML::Load("{scenario: obstructed_pick_place, cardinal_posts: true, post_offset: 0.12}"),
+      "run.yaml", ".", 3);
+  const Scene& scene = *problem.scene;
+  const Eigen::Vector2d goal = xy(scene.region(problem.goal_region).pose);
+  for (const auto& name : scene.bodyNames(BodyKind::Fixed)) {
+    const Eigen::Vector2d offset = xy(scene.body(name).pose) - goal;
+    EXPECT_NEAR(std::min(std::abs(offset.x()), std::abs(offset.y())), 0.0, 1e-9) << name;
+    EXPECT_NEAR(offset.norm(), 0.12, 1e-9) << name;
+  }
+  EXPECT_EQ(scene.bodyNames(BodyKind::Fixed).size(), 4u);
 }
 
 TEST(Scenarios, ScenarioFiveStartsTheRobotOutOfReach) {
@@ -173,6 +206,12 @@ TEST(ProblemFromConfig, IsStrict) {
   const std::string obstructions =
       problemError("{scenario: obstructed_pick_place, obstructions: 4}");
   EXPECT_NE(obstructions.find("obstructions"), std::string::npos) << obstructions;
+  const std::string turn =
+      problemError("{scenario: obstructed_pick_place, cardinal_posts: true, post_turn: 60}");
+  EXPECT_NE(turn.find("problem.post_turn: must be 0 to 45 degrees"), std::string::npos) << turn;
+  EXPECT_NE(
+      problemError("{scenario: obstructed_pick_place, post_offset: -0.1}").find("post_offset"),
+      std::string::npos);
   const std::string kind = problemError("{scenario: kitchen}");
   EXPECT_NE(kind.find("kitchen"), std::string::npos) << kind;
   EXPECT_NE(problemError("{number: 2}"), "");  // neither a scenario nor a scene

@@ -172,6 +172,44 @@ Trajectory straightPiece(const std::string& action, const std::string& phase,
                         {from.groupPositions(g), to.groupPositions(g)}, object, group);
 }
 
+/// The trajectories of a grasp or a putdown: the arm's transit to the pre-pose `a`, then
+/// the straight pieces a -> b (`first`, among the objects as they start) and b -> c
+/// (`second`, among the objects as they end).
+void addArmTrajectories(OperatorResult& out, const std::string& action, const std::string& group,
+                        const GeometricState& start, const std::vector<Eigen::VectorXd>& transit,
+                        const std::string& object, const char* first, const RobotState& a,
+                        const RobotState& b, const char* second, const RobotState& c) {
+  out.trajectories.push_back(
+      makeTrajectory(action, "transit", start.robot, start.scene, group, transit));
+  out.trajectories.push_back(straightPiece(action, first, a, b, start.scene, group, object));
+  out.trajectories.push_back(straightPiece(action, second, b, c, out.end.scene, group, object));
+}
+
+/// Plans the arm's transit from where it starts to `pre`, among the objects as they start.
+/// Grasps and putdowns call it after their straight pieces passed their checks: those
+/// cost a few collision checks, a transit costs a motion-planner call, which a colliding
+/// piece would waste (and would have earned a learned sampler the reward of a successful
+/// call for a pose that cannot work). The transit cannot change the pieces: it ends at
+/// `pre` up to whole turns of continuous joints, and continueFrom shifts the states after
+/// it by the same turns.
+MotionPlanResult planTransit(PickPlaceResources& res, const ArmInfo& arm,
+                             const GeometricState& start, const RobotState& pre,
+                             std::map<std::string, std::string>& attached, OperatorResult& out,
+                             const char* what) {
+  detail::syncWorld(*res.world, attached, start, res.arms);
+  const JointGroup& group = start.robot.model().group(arm.group);
+  MotionPlanResult transit =
+      planMotion(res, arm.group, start.robot, pre.groupPositions(group), out);
+  if (!transit.solved()) {
+    out.end = start;
+    out.outcome.kind = StepOutcome::Kind::MotionFailure;
+    out.outcome.detail = std::string("transit to the ") + what + ": " + toString(transit.status) +
+                         " (" + describe(transit.collisions) + ")";
+    out.outcome.collisions = transit.collisions;
+  }
+  return transit;
+}
+
 class GraspOperator final : public PickPlaceRefinement::Operator {
  public:
   GraspOperator(std::string name, GraspBinding b)
@@ -228,17 +266,8 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
       return out;
     }
     const JointGroup& arm = start.robot.model().group(b_.arm.group);
+    // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
-    const MotionPlanResult transit =
-        planMotion(res, b_.arm.group, start.robot, pre.groupPositions(arm), out);
-    if (!transit.solved()) {
-      out.outcome.kind = StepOutcome::Kind::MotionFailure;
-      out.outcome.detail = std::string("transit to the pre-grasp: ") + toString(transit.status) +
-                           " (" + describe(transit.collisions) + ")";
-      out.outcome.collisions = transit.collisions;
-      return out;
-    }
-    continueFrom(transit.path.back(), arm, {&pre, &grasp, &lift});
     allowHand(*res.world, b_.arm, b_.object, true);
     if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
                                 grasp.groupPositions(arm), res.settings.check_step)) {
@@ -268,14 +297,13 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
       out.end = start;
       return out;
     }
+    const MotionPlanResult transit =
+        planTransit(res, b_.arm, start, pre, attached, out, "pre-grasp");
+    if (!transit.solved()) return out;
+    continueFrom(transit.path.back(), arm, {&pre, &grasp, &lift});
     out.end.robot = lift;
-    const std::string& g = b_.arm.group;
-    out.trajectories.push_back(
-        makeTrajectory(name(), "transit", start.robot, start.scene, g, transit.path));
-    out.trajectories.push_back(
-        straightPiece(name(), "approach", pre, grasp, start.scene, g, b_.object));
-    out.trajectories.push_back(
-        straightPiece(name(), "lift", grasp, lift, out.end.scene, g, b_.object));
+    addArmTrajectories(out, name(), b_.arm.group, start, transit.path, b_.object, "approach", pre,
+                       grasp, "lift", lift);
     return out;
   }
 
@@ -343,17 +371,8 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
       return out;
     }
     const JointGroup& arm = start.robot.model().group(b_.arm.group);
+    // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
-    const MotionPlanResult transit =
-        planMotion(res, b_.arm.group, start.robot, pre.groupPositions(arm), out);
-    if (!transit.solved()) {
-      out.outcome.kind = StepOutcome::Kind::MotionFailure;
-      out.outcome.detail = std::string("transit to the pre-place: ") + toString(transit.status) +
-                           " (" + describe(transit.collisions) + ")";
-      out.outcome.collisions = transit.collisions;
-      return out;
-    }
-    continueFrom(transit.path.back(), arm, {&pre, &place});
     allowTables(*res.world, start.scene.scene(), b_.object,
                 true);  // it comes down onto the surface
     if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
@@ -387,14 +406,13 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
       out.end = start;
       return out;
     }
+    const MotionPlanResult transit =
+        planTransit(res, b_.arm, start, pre, attached, out, "pre-place");
+    if (!transit.solved()) return out;
+    continueFrom(transit.path.back(), arm, {&pre, &place});
     out.end.robot = pre;
-    const std::string& g = b_.arm.group;
-    out.trajectories.push_back(
-        makeTrajectory(name(), "transit", start.robot, start.scene, g, transit.path));
-    out.trajectories.push_back(
-        straightPiece(name(), "place", pre, place, start.scene, g, b_.object));
-    out.trajectories.push_back(
-        straightPiece(name(), "retreat", place, pre, out.end.scene, g, b_.object));
+    addArmTrajectories(out, name(), b_.arm.group, start, transit.path, b_.object, "place", pre,
+                       place, "retreat", pre);
     return out;
   }
 

@@ -18,7 +18,6 @@ constexpr double kCanXMin = 0.74, kCanXMax = 0.80;
 constexpr double kCanYMin = 0.0, kCanYMax = 0.15;
 const Eigen::Vector2d kGoalCentre(0.80, -0.24);
 constexpr double kGoalSize = 0.12;
-constexpr double kPostOffset = 0.11;  // from the goal's centre, along +-x and +-y
 constexpr double kPostRadius = 0.012;
 constexpr double kPostHeight = 0.30;
 const Eigen::Vector2d kStashCentres[] = {{0.76, 0.44}, {0.89, 0.40}, {0.76, 0.58}};
@@ -46,8 +45,13 @@ ScenarioSpec paperScenario(int number, std::uint64_t seed) {
     case 2: spec.obstructions = 2; break;
     case 3: spec.obstructions = 3; break;
     case 4:
+      // Four posts at right angles around the putdown, the cross turned by up to 45°: the
+      // hand-coded putdowns, which come only from the cardinal directions, find a way in
+      // only when the cross is turned far enough (about 30% of environments, where the
+      // paper's baseline solved 33%); the diagonals between the posts stay open.
       spec.obstructions = 1;
       spec.cardinal_posts = true;
+      spec.post_turn = 45.0;
       break;
     case 5:
       spec.obstructions = 1;
@@ -85,11 +89,13 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
   std::vector<Eigen::Vector2d> posts;
   if (spec.cardinal_posts) {
     const Shape post = Shape::cylinder(kPostRadius, kPostHeight);
-    const Eigen::Vector2d offsets[] = {
-        {kPostOffset, 0}, {-kPostOffset, 0}, {0, kPostOffset}, {0, -kPostOffset}};
     int index = 1;
-    for (const auto& offset : offsets) {
-      const Eigen::Vector2d p = kGoalCentre + offset;
+    const double max_turn = spec.post_turn * M_PI / 180.0;
+    const double turn = max_turn > 0 ? rng.uniform(-max_turn, max_turn) : 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double angle = k * M_PI / 2 + turn;
+      const Eigen::Vector2d p =
+          kGoalCentre + spec.post_offset * Eigen::Vector2d(std::cos(angle), std::sin(angle));
       posts.push_back(p);
       builder.addFixed("post" + std::to_string(index++), post,
                        builder.poseOn("table", post, p.x(), p.y()));
@@ -138,7 +144,7 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
   problem.base_motion = spec.robot_out_of_reach;
   problem.description =
       std::to_string(spec.obstructions) + " obstruction(s)" +
-      (spec.cardinal_posts ? ", putdown blocked in the cardinal directions" : "") +
+      (spec.cardinal_posts ? ", putdown blocked by four posts at right angles" : "") +
       (spec.robot_out_of_reach ? ", robot out of reach" : "") + ", seed " +
       std::to_string(spec.seed);
   return problem;
@@ -190,6 +196,9 @@ PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& co
     spec.robot_out_of_reach = reader.get<bool>("robot_out_of_reach", false);
     spec.ring_inner = reader.getPositive("ring_inner", spec.ring_inner);
     spec.ring_outer = reader.getPositive("ring_outer", spec.ring_outer);
+    spec.post_offset = reader.getPositive("post_offset", spec.post_offset);
+    spec.post_turn = reader.getPositive("post_turn", spec.post_turn, /*allow_zero=*/true);
+    if (spec.post_turn > 45.0) reader.failAt("post_turn", "must be 0 to 45 degrees");
   } else {
     reader.failAt("scenario",
                   "unknown scenario '" + kind + "' (valid: paper, obstructed_pick_place)");

@@ -16,11 +16,14 @@
 
 namespace refinery::learned {
 
-/// A movable body that is not the one the parameter is about, where it is now.
+/// A body that may be in the way: a movable body other than the one the parameter is about
+/// (where it is now), or a fixed body such as a post (tables, which carry the objects, are
+/// never obstructions).
 struct Obstruction {
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< world position of its frame
   double radius = 0.0;                                 ///< horizontal radius of its shapes
+  bool fixed = false;                                  ///< a fixed body, not a movable one
 };
 
 /// What the features need of a SampleContext, computed once per sample() call because it
@@ -33,7 +36,7 @@ struct FeatureContext {
   /// the plan's grasp or putdown using the parameter moves (a putdown's target, and that of
   /// a base pose next to a region, is the region).
   std::string subject;
-  std::vector<Obstruction> obstructions;  ///< empty without a scene
+  std::vector<Obstruction> obstructions;  ///< movable, then fixed; empty without a scene
   /// Horizontal world direction the plan's partner pose approaches its target from
   /// (target minus pre-pose, unit): the putdown of a grasp, the grasp of a putdown.
   std::optional<Eigen::Vector2d> partner_approach;

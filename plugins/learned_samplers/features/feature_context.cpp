@@ -126,6 +126,15 @@ void readObstructions(const SampleContext& context, FeatureContext& out) {
     }
     out.obstructions.push_back(o);
   }
+  for (const SceneBody& body : scene->bodies()) {
+    if (body.kind != BodyKind::Fixed || body.name == context.target) continue;
+    Obstruction o;
+    o.name = body.name;
+    o.radius = horizontalRadius(body);
+    o.position = body.pose.translation();  // fixed bodies never move
+    o.fixed = true;
+    out.obstructions.push_back(o);
+  }
 }
 
 }  // namespace

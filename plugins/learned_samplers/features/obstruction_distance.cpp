@@ -1,5 +1,5 @@
-// obstruction_distance: closeness of the sample to the nearest other movable object (the
-// paper's second feature).
+// obstruction_distance: closeness of the sample to the nearest obstruction: another movable
+// object (the paper's second feature) or, unless `fixed: false`, a fixed body such as a post.
 #include <algorithm>
 #include <cmath>
 
@@ -15,11 +15,12 @@ namespace {
 /// frame; 2-D base poses the horizontal one.
 class ObstructionDistance final : public Feature {
  public:
-  explicit ObstructionDistance(double scale) : scale_(scale) {}
+  ObstructionDistance(double scale, bool fixed) : scale_(scale), fixed_(fixed) {}
   void evaluate(const FeatureContext& context, const FeaturePoint& point,
                 double* out) const override {
     double nearest = INFINITY;
     for (const Obstruction& o : context.obstructions) {
+      if (o.fixed && !fixed_) continue;
       const Eigen::Vector3d d = point.world - o.position;
       const double centre = context.dimension >= 3 ? d.norm() : d.head<2>().norm();
       nearest = std::min(nearest, std::max(0.0, centre - o.radius));
@@ -29,12 +30,14 @@ class ObstructionDistance final : public Feature {
 
  private:
   double scale_;
+  bool fixed_;
 };
 
 }  // namespace
 
 std::unique_ptr<Feature> makeObstructionDistance(ConfigReader& settings) {
-  return std::make_unique<ObstructionDistance>(settings.getPositive("scale", 0.1));
+  const double scale = settings.getPositive("scale", 0.1);
+  return std::make_unique<ObstructionDistance>(scale, settings.get<bool>("fixed", true));
 }
 
 }  // namespace refinery::learned

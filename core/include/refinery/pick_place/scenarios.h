@@ -4,8 +4,9 @@
 /// on a table, surrounded by obstructions drawn uniformly from a ring of inner radius
 /// 0.13 m and outer radius 0.25 m around it; the goal is to put it down on a red square.
 ///   1–3: 1, 2 or 3 obstructions;
-///   4:   1 obstruction, and the putdown square blocked in the four cardinal directions by
-///        fixed posts (not movable, so replanning cannot clear them);
+///   4:   1 obstruction, and four fixed posts at right angles around the putdown square,
+///        14 cm from its centre, the cross turned from the cardinal directions by up to 45°
+///        (not movable, so replanning cannot clear them);
 ///   5:   1 obstruction, and the robot starts out of reach of the table.
 /// (scenario, seed) always gives the same environment.
 
@@ -25,6 +26,11 @@ struct ScenarioSpec {
   std::uint64_t seed = 1;
   double ring_inner = 0.13;  ///< obstruction ring around the target can (m)
   double ring_outer = 0.25;
+  /// The four posts around the goal: their distance from its centre (m), and how far (in
+  /// degrees, at most) the cross they form is turned from the cardinal directions, drawn
+  /// uniformly per environment (0: exactly cardinal).
+  double post_offset = 0.14;
+  double post_turn = 0.0;
 };
 
 /// The spec of paper scenario `number` (1–5). Throws ConfigError for another number.
@@ -34,9 +40,9 @@ ScenarioSpec paperScenario(int number, std::uint64_t seed);
 PickPlaceProblem generateScenario(const ScenarioSpec& spec);
 
 /// Reads a config's `problem:` mapping: `{scenario: paper, number: 1..5, seed: N}`,
-/// `{scenario: obstructed_pick_place, obstructions: 2, cardinal_posts: false,
-/// robot_out_of_reach: false, seed: N}`, or `{scene: FILE, object: can1, region: target,
-/// base_motion: false}` (paths relative to `config_dir`). Unknown keys are errors.
+/// `{scenario: obstructed_pick_place, obstructions: 2, cardinal_posts: false, post_offset:
+/// 0.14, post_turn: 0, robot_out_of_reach: false, seed: N}`, or `{scene: FILE, object: can1,
+/// region: target, base_motion: false}` (paths relative to `config_dir`). Unknown keys are errors.
 PickPlaceProblem problemFromConfig(const YAML::Node& problem, const std::string& config_file,
                                    const std::string& config_dir, std::uint64_t run_seed);
 
