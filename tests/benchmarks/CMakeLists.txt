@@ -7,7 +7,8 @@ if(REFINERY_BUILD_BENCHMARKS)
   target_link_libraries(refinery-microbench PRIVATE refinery::core benchmark::benchmark
                         benchmark::benchmark_main)
   # Benchmarks share helpers with the tests (tests/collision/plugin_worlds.h, ...).
-  target_include_directories(refinery-microbench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+  target_include_directories(refinery-microbench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/.."
+                             "${CMAKE_CURRENT_SOURCE_DIR}/../support")
   target_compile_definitions(refinery-microbench PRIVATE REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     REFINERY_PLUGIN_DIR="${REFINERY_PLUGIN_OUTPUT_DIR}")
   set_target_properties(refinery-microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "plugin_support.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/scene.h"
@@ -37,11 +38,7 @@ struct Fixture {
     context.frame.translation() = state->pose("can1").translation();
     context.scene = scene.get();
     context.state = state.get();
-    PluginLoader::Options options;
-    options.paths = {REFINERY_PLUGIN_DIR};
-    options.use_environment = false;
-    options.use_default_paths = false;
-    PluginLoader loader(options);
+    PluginLoader loader(test::buildTreePlugins());
     sampler = loader.create<ParameterSampler>("learned", YAML::Load(settings), {});
     if (weights.IsMap()) dynamic_cast<LearnableSampler&>(*sampler).load(weights, "bench");
   }

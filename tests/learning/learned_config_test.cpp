@@ -2,6 +2,7 @@
 // file, the line and the valid choices.
 #include <gtest/gtest.h>
 
+#include "plugin_support.h"
 #include "refinery/error.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/plugin_loader.h"
@@ -10,11 +11,7 @@ namespace refinery {
 namespace {
 
 PluginPtr<ParameterSampler> makeLearned(const std::string& yaml) {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
+  PluginLoader loader(test::buildTreePlugins());
   PluginContext context;
   context.config_file = "run.yaml";
   context.key_path = "plugins.samplers.grasp_pose";

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "fake_learnable.h"
+#include "plugin_support.h"
 #include "refinery/learning/trainer.h"
 #include "refinery/pick_place/session.h"
 #include "refinery/plugin_loader.h"
@@ -205,11 +206,7 @@ TEST(TrainerBookkeeping, WithABaselineEachRewardLosesTheMeanOfThoseBefore) {
 TEST(Trainer, RefusesAConfigWithoutALearnableSampler) {
   const RunConfig config =
       RunConfig::load(test::sourceDir() / "examples/pick_place/scenario1.yaml");
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
+  PluginLoader loader(test::buildTreePlugins());
   PickPlaceSession session(config, loader);
   try {
     Trainer trainer(session);

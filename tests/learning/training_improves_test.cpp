@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "plugin_support.h"
 #include "refinery/learning/trainer.h"
 #include "refinery/pick_place/session.h"
 #include "refinery/plugin_loader.h"
@@ -19,11 +20,7 @@ TEST(TrainingImproves, MeanRewardOnHeldOutScenario1Problems) {
       RunConfig::load(test::sourceDir() / "examples/pick_place/scenario1_learned.yaml",
                       /*weights_must_exist=*/false);
   config.weights.clear();  // start from theta = 0
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
+  PluginLoader loader(test::buildTreePlugins());
   PickPlaceSession session(config, loader);
   Trainer trainer(session);
 

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "fake_learnable.h"
+#include "plugin_support.h"
 #include "refinery/learning/weights_file.h"
 #include "refinery/plugin_loader.h"
 #include "test_support.h"
@@ -175,11 +176,7 @@ TEST(WeightsFile, LoadWeightsHandsEachSamplerItsNodeAndChecksTheKeys) {
 }
 
 TEST(WeightsFile, WrongFeaturesOfTheLearnedPluginSayWhatDiffers) {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
+  PluginLoader loader(test::buildTreePlugins());
   const YAML::Node settings = YAML::Load("{plugin: learned, features: [target_distance, height]}");
   PluginContext ctx;
   ctx.config_file = "run.yaml";

@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "collision/plugin_worlds.h"
+#include "plugin_support.h"
 #include "refinery/collision_world.h"
 #include "refinery/motion_planner.h"
 #include "refinery/plugin_loader.h"
@@ -23,11 +24,7 @@ namespace refinery::test {
 /// The "ompl" planner with settings `yaml` (a mapping), as a run makes it.
 inline PluginPtr<MotionPlanner> makeOmpl(const std::string& yaml = "{}", std::uint64_t seed = 1,
                                          const std::string& config_file = "") {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
+  PluginLoader loader(test::buildTreePlugins());
   PluginContext context;
   context.config_file = config_file;
   context.key_path = "plugins.motion_planner";

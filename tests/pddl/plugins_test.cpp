@@ -7,6 +7,7 @@
 
 #include "../support/test_support.h"
 #include "pddl_samples.h"
+#include "plugin_support.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
@@ -18,11 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 PluginPtr<TaskPlanner> makePlanner(const std::string& name, const std::string& yaml) {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
+  PluginLoader loader(test::buildTreePlugins());
   PluginContext context;
   context.config_file = "test.yaml";
   context.key_path = "plugins.task_planner";

@@ -11,6 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "plugin_support.h"
 #include "refinery/collision_world.h"
 #include "refinery/inverse_kinematics.h"
 #include "refinery/motion_planner.h"
@@ -24,15 +25,6 @@
 #include "test_support.h"
 
 namespace refinery::test {
-
-/// Only the plugins of this build tree (no environment, no installed ones).
-inline PluginLoader::Options buildTreePlugins() {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  return options;
-}
 
 inline std::filesystem::path pr2LiteUrdf() {
   return sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf";

@@ -2,6 +2,7 @@
 // seed, covering the box, and strict about its settings.
 #include <gtest/gtest.h>
 
+#include "plugin_support.h"
 #include "refinery/error.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/plugin_loader.h"
@@ -10,11 +11,7 @@ namespace refinery {
 namespace {
 
 PluginPtr<ParameterSampler> makeUniform(const std::string& yaml = "{plugin: uniform}") {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
+  PluginLoader loader(test::buildTreePlugins());
   return loader.create<ParameterSampler>("uniform", YAML::Load(yaml), {});
 }
 

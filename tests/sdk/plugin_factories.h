@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "plugin_support.h"
 #include "refinery/plugin_loader.h"
 
 namespace refinery::test {
@@ -15,11 +16,7 @@ template <class Interface>
 std::shared_ptr<Interface> makeBuiltPlugin(const std::string& plugin, const std::string& key_path,
                                            const std::string& yaml = "{}",
                                            std::shared_ptr<const RobotModel> robot = nullptr) {
-  PluginLoader::Options options;
-  options.paths = {REFINERY_PLUGIN_DIR};
-  options.use_environment = false;
-  options.use_default_paths = false;
-  PluginLoader loader(options);
+  PluginLoader loader(test::buildTreePlugins());
   PluginContext context;
   context.config_file = "conformance.yaml";
   context.key_path = key_path;
