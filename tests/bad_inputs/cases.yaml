@@ -63,6 +63,15 @@ cases:
   - name: config_negative_time_limit
     args: 'check config/negative_time_limit.yaml'
     error: 'config/negative_time_limit\.yaml:5:\d+.*time_limit'
+  - name: config_negative_max_checks
+    args: 'check config/negative_max_checks.yaml'
+    error: 'config/negative_max_checks\.yaml:5:\d+.*max_checks'
+  - name: config_post_turn_too_large
+    args: 'check config/post_turn_too_large.yaml'
+    error: 'config/post_turn_too_large\.yaml:3:\d+.*problem\.post_turn: must be 0 to 45 degrees'
+  - name: config_feature_fixed_not_bool
+    args: 'check config/feature_fixed_not_bool.yaml'
+    error: 'config/feature_fixed_not_bool\.yaml:8:\d+.*obstruction_distance\.fixed'
   - name: config_nan_padding
     args: 'check config/nan_padding.yaml'
     error: 'config/nan_padding\.yaml:5:\d+.*padding'

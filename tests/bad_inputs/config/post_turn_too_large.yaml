@@ -1,0 +1,3 @@
+robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
+domain: ../../../examples/domains/pick_place.pddl
+problem: {scenario: obstructed_pick_place, cardinal_posts: true, post_turn: 90}
