@@ -127,6 +127,11 @@ struct TableSpec {
 /// A table body: the top box on four legs, its frame on the floor under the top's centre.
 SceneBody makeTable(const std::string& name, const TableSpec& spec, const Pose& floor_pose);
 
+/// How far a body's surface reaches from the vertical axis through its frame: the largest
+/// horizontal extent of its shapes (a box's half side, a cylinder's or sphere's radius, a
+/// mesh's farthest vertex) plus each shape's horizontal offset from the frame.
+double horizontalRadius(const SceneBody& body);
+
 class Scene {
  public:
   /// Reads a scene file. Throws ConfigError naming file:line for any bad key or value.

@@ -36,22 +36,6 @@ std::string describe(const CollisionReport& report) {
   return out.empty() ? "nothing named" : out;
 }
 
-/// Horizontal radius of a body (how far its surface is from its vertical axis).
-double horizontalRadius(const SceneBody& body) {
-  double radius = 0.0;
-  for (const auto& placed : body.shapes) {
-    const Shape& s = placed.shape;
-    double r = 0.0;
-    if (s.type == Shape::Type::Cylinder || s.type == Shape::Type::Sphere) r = s.radius;
-    if (s.type == Shape::Type::Box) r = 0.5 * std::max(s.box_size.x(), s.box_size.y());
-    if (s.type == Shape::Type::Mesh && s.mesh) {
-      for (const auto& v : s.mesh->vertices) r = std::max(r, (placed.origin * v).head<2>().norm());
-    }
-    radius = std::max(radius, r + placed.origin.translation().head<2>().norm());
-  }
-  return radius;
-}
-
 struct GraspPoses {
   Pose pre, grasp, lift;
 };

@@ -83,6 +83,21 @@ bool SceneRegion::contains(const Eigen::Vector3d& point, double tolerance) const
          std::abs(local.y()) <= 0.5 * size.y() + tolerance;
 }
 
+double horizontalRadius(const SceneBody& body) {
+  double radius = 0.0;
+  for (const auto& placed : body.shapes) {
+    const Shape& s = placed.shape;
+    double r = 0.0;
+    if (s.type == Shape::Type::Cylinder || s.type == Shape::Type::Sphere) r = s.radius;
+    if (s.type == Shape::Type::Box) r = 0.5 * std::max(s.box_size.x(), s.box_size.y());
+    if (s.type == Shape::Type::Mesh && s.mesh) {
+      for (const auto& v : s.mesh->vertices) r = std::max(r, (placed.origin * v).head<2>().norm());
+    }
+    radius = std::max(radius, r + placed.origin.translation().head<2>().norm());
+  }
+  return radius;
+}
+
 SceneBody makeTable(const std::string& name, const TableSpec& spec, const Pose& floor_pose) {
   if (!positiveFinite(spec.top.x()) || !positiveFinite(spec.top.y()) ||
       !positiveFinite(spec.thickness) || !positiveFinite(spec.height) ||

@@ -23,18 +23,6 @@ std::vector<std::string> tokens(const std::string& op) {
   return out;
 }
 
-double horizontalRadius(const SceneBody& body) {
-  double radius = 0.0;
-  for (const auto& placed : body.shapes) {
-    const Shape& s = placed.shape;
-    double r = 0.0;
-    if (s.type == Shape::Type::Cylinder || s.type == Shape::Type::Sphere) r = s.radius;
-    if (s.type == Shape::Type::Box) r = 0.5 * std::max(s.box_size.x(), s.box_size.y());
-    radius = std::max(radius, r + placed.origin.translation().head<2>().norm());
-  }
-  return radius;
-}
-
 const PlanParameter* parameterNamed(const std::vector<PlanParameter>& params,
                                     const std::string& name) {
   for (const auto& p : params) {
@@ -113,27 +101,24 @@ void readObstructions(const SampleContext& context, FeatureContext& out) {
   const Scene* scene =
       context.scene != nullptr ? context.scene : (state != nullptr ? &state->scene() : nullptr);
   if (scene == nullptr) return;
+  const auto add = [&](const SceneBody& body, const Eigen::Vector3d& position) {
+    out.obstructions.push_back(
+        Obstruction{body.name, position, horizontalRadius(body), body.kind == BodyKind::Fixed});
+  };
   for (const SceneBody& body : scene->bodies()) {
     if (body.kind != BodyKind::Movable || body.name == context.target || body.name == out.subject)
       continue;
-    Obstruction o;
-    o.name = body.name;
-    o.radius = horizontalRadius(body);
-    o.position = body.pose.translation();  // the initial pose, unless the state knows better
+    // The initial pose, unless the state knows better.
+    Eigen::Vector3d position = body.pose.translation();
     if (state != nullptr && state->scene().bodyIndex(body.name) >= 0) {
       if (state->attachment(body.name) != nullptr) continue;  // held: not in the way
-      o.position = state->pose(body.name).translation();
+      position = state->pose(body.name).translation();
     }
-    out.obstructions.push_back(o);
+    add(body, position);
   }
   for (const SceneBody& body : scene->bodies()) {
-    if (body.kind != BodyKind::Fixed || body.name == context.target) continue;
-    Obstruction o;
-    o.name = body.name;
-    o.radius = horizontalRadius(body);
-    o.position = body.pose.translation();  // fixed bodies never move
-    o.fixed = true;
-    out.obstructions.push_back(o);
+    if (body.kind == BodyKind::Fixed && body.name != context.target)
+      add(body, body.pose.translation());  // fixed bodies never move
   }
 }
 
