@@ -113,6 +113,18 @@ class OmplPlanner : public ::testing::Test {
     auto planner = makeOmpl(yaml, seed);
     return planner->plan({group, start, goal}, *world_, Deadline::never());
   }
+  /// A closed room around (2, 0) in place of the post: a goal inside is free, but no path
+  /// leads in.
+  void replacePostWithClosedRoom() {
+    world_->removeObject("post");
+    const auto wall = [](double sx, double sy, double x, double y) {
+      return PlacedShape{Shape::box(sx, sy, 1.0), at(x, y, 0.0)};
+    };
+    world_->addObject("room",
+                      {wall(2.2, 0.1, 0.0, 1.05), wall(2.2, 0.1, 0.0, -1.05),
+                       wall(0.1, 2.0, 1.05, 0.0), wall(0.1, 2.0, -1.05, 0.0)},
+                      at(2.0, 0.0, 0.5));
+  }
   MoverRobot robot_;
   std::shared_ptr<CollisionWorld> world_;
 };
@@ -287,15 +299,7 @@ TEST_F(OmplPlanner, APathThatFailsReValidationIsNoSolution) {
 }
 
 TEST_F(OmplPlanner, EnclosedGoalGivesNoSolutionOrTimeout) {
-  world_->removeObject("post");
-  // A closed room around (2, 0): the goal inside is free, but no path leads in.
-  const auto wall = [](double sx, double sy, double x, double y) {
-    return PlacedShape{Shape::box(sx, sy, 1.0), at(x, y, 0.0)};
-  };
-  world_->addObject("room",
-                    {wall(2.2, 0.1, 0.0, 1.05), wall(2.2, 0.1, 0.0, -1.05),
-                     wall(0.1, 2.0, 1.05, 0.0), wall(0.1, 2.0, -1.05, 0.0)},
-                    at(2.0, 0.0, 0.5));
+  replacePostWithClosedRoom();
   const RobotState start = robot_.state(-1.0, 0.0, 0.0, 0.0, 2.5, 0.0);
   const auto result = plan("{time_limit: 0.3, base_bounds: [-3, 4, -3, 3]}", start,
                            Eigen::Vector3d(2.0, 0.0, 0.0), "base");
@@ -308,14 +312,7 @@ TEST_F(OmplPlanner, EnclosedGoalGivesNoSolutionOrTimeout) {
 // message, whatever the time limit behind it; the count goes over the budget only by the
 // checks of the start, the goal, the straight motion and the planner's last iteration.
 TEST_F(OmplPlanner, MaxChecksEndsTheSearchAtTheSameCheckEveryTime) {
-  world_->removeObject("post");
-  const auto wall = [](double sx, double sy, double x, double y) {
-    return PlacedShape{Shape::box(sx, sy, 1.0), at(x, y, 0.0)};
-  };
-  world_->addObject("room",
-                    {wall(2.2, 0.1, 0.0, 1.05), wall(2.2, 0.1, 0.0, -1.05),
-                     wall(0.1, 2.0, 1.05, 0.0), wall(0.1, 2.0, -1.05, 0.0)},
-                    at(2.0, 0.0, 0.5));
+  replacePostWithClosedRoom();
   const RobotState start = robot_.state(-1.0, 0.0, 0.0, 0.0, 2.5, 0.0);
   const Eigen::Vector3d goal(2.0, 0.0, 0.0);
   const auto first =
