@@ -23,7 +23,7 @@ option(REFINERY_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang 
 include(GNUInstallDirs)
 # Bumped whenever an interface, a value type passed across the plugin boundary, or the
 # registration scheme changes (core/version.h and RefineryConfig.cmake carry it).
-set(REFINERY_PLUGIN_ABI_VERSION 1)
+set(REFINERY_PLUGIN_ABI_VERSION 2)
 set(REFINERY_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/refinery/plugins")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -34,6 +34,7 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake" "${PROJECT_SOURCE_DI
 include(RefineryDependencies)
 include(RefineryWarnings)
 include(RefineryPlugin)
+include(RefineryEmbed)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -1,10 +1,16 @@
-# refinery::core — value types, the four plugin interfaces, plugin loader, config, robot
-# model, scene, PDDL, interface layer, refiners, training. Sources are picked up by folder
+# refinery::core — value types, the five plugin interfaces, plugin loader, config, robot
+# model, scene, PDDL parsing and validation, refiners, the pipeline loop, training. Sources are picked up by folder
 # (core/src/<area>/*.cpp) so that each area stays self-contained.
 file(GLOB_RECURSE REFINERY_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 file(GLOB_RECURSE REFINERY_CORE_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/include/*.h")
 
-add_library(refinery_core SHARED ${REFINERY_CORE_SOURCES} ${REFINERY_CORE_HEADERS})
+# The default config (examples/defaults.yaml) is built in as text, so that core's code
+# names no plugin and the defaults still hold wherever the library is installed.
+set(REFINERY_DEFAULTS_YAML "${PROJECT_SOURCE_DIR}/examples/defaults.yaml")
+refinery_embed_text(defaults_source FILE "${REFINERY_DEFAULTS_YAML}" SYMBOL kDefaultConfigText)
+
+add_library(refinery_core SHARED ${REFINERY_CORE_SOURCES} ${REFINERY_CORE_HEADERS}
+  "${defaults_source}")
 add_library(refinery::core ALIAS refinery_core)
 set_target_properties(refinery_core PROPERTIES
   OUTPUT_NAME refinery_core
@@ -28,6 +34,7 @@ refinery_set_warnings(refinery_core)
 
 configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/refinery/version.h" @ONLY)
 
+add_subdirectory(app)
 add_subdirectory(cli)
 
 # Installed as <prefix>/lib/librefinery_core.so with its headers (and the generated
@@ -36,5 +43,6 @@ install(TARGETS refinery_core EXPORT RefineryTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES "${REFINERY_DEFAULTS_YAML}" DESTINATION ${CMAKE_INSTALL_DATADIR}/refinery)
 install(DIRECTORY include/ "${CMAKE_CURRENT_BINARY_DIR}/include/"
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")

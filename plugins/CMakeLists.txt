@@ -7,3 +7,10 @@ foreach(dir IN LISTS plugin_dirs)
     add_subdirectory("${dir}")
   endif()
 endforeach()
+
+# Every plugin library of the tree, for what needs them all built (the tests, mainly).
+add_custom_target(refinery_all_plugins)
+get_property(refinery_plugin_targets GLOBAL PROPERTY REFINERY_PLUGIN_TARGETS)
+if(refinery_plugin_targets)
+  add_dependencies(refinery_all_plugins ${refinery_plugin_targets})
+endif()

@@ -23,6 +23,8 @@ function(refinery_add_test name)
     REFINERY_PLUGIN_DIR="${REFINERY_PLUGIN_OUTPUT_DIR}"
     REFINERY_CLI="$<TARGET_FILE:refinery>")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  # Most suites load plugins from the build tree or run the CLI: both must be built.
+  add_dependencies(${name} refinery refinery_all_plugins)
   refinery_set_warnings(${name})
   set(properties "")
   # Only pass a configured value: an empty one would hide the variable of the environment.

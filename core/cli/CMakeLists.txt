@@ -2,7 +2,7 @@
 # itself (see command.h), so adding one touches no other file.
 file(GLOB REFINERY_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(refinery ${REFINERY_CLI_SOURCES})
-target_link_libraries(refinery PRIVATE refinery::core CLI11::CLI11 fmt::fmt spdlog::spdlog
+target_link_libraries(refinery PRIVATE refinery::core refinery_app CLI11::CLI11 fmt::fmt spdlog::spdlog
   nlohmann_json::nlohmann_json)
 refinery_set_warnings(refinery)
 # Installed as <prefix>/bin/refinery; it finds <prefix>/lib/librefinery_core.so through its

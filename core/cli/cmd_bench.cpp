@@ -15,14 +15,14 @@
 
 #include <unistd.h>
 
+#include "bench/bench_config.h"
+#include "bench/bench_plan.h"
+#include "bench/bench_plot.h"
+#include "bench/bench_runner.h"
+#include "bench/bench_table.h"
 #include "command.h"
 #include "progress_bar.h"
 #include "refinery/atomic_file.h"
-#include "refinery/bench/bench_config.h"
-#include "refinery/bench/bench_plan.h"
-#include "refinery/bench/bench_plot.h"
-#include "refinery/bench/bench_runner.h"
-#include "refinery/bench/bench_table.h"
 #include "refinery/error.h"
 
 namespace refinery::cli {

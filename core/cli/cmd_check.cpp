@@ -1,5 +1,6 @@
 // `refinery check CONFIG`: reads a run config, creates every plugin it names with its
-// settings (so each factory validates its own keys), and prints ok or the first error.
+// settings (so each factory validates its own keys), loads the robot and the problem as
+// `run` would (so that what `run` refuses, `check` refuses), and prints ok or the error.
 #include <iostream>
 #include <memory>
 
@@ -8,8 +9,7 @@
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/pddl/task.h"
-#include "refinery/pick_place/session.h"
-#include "refinery/pick_place/symbols.h"
+#include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/run_config.h"
 #include "refinery/task_planner.h"
@@ -36,24 +36,24 @@ void createPlugin(PluginLoader& loader, const RunConfig& config, const PluginSpe
     case PluginInterface::Sampler:
       loader.create<ParameterSampler>(spec.plugin, spec.settings, context);
       break;
+    case PluginInterface::Domain:
+      break;  // a domain needs the robot: checked with it in checkRunnable
   }
 }
 
 /// A full run config (robot + domain): everything `run` would load, and the problem it
 /// would solve, parsed with the domain.
 std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader) {
-  PickPlaceSession session(config, loader);
-  YAML::Node world_settings(YAML::NodeType::Map);
-  world_settings["plugin"] = "bullet";
-  session.makeWorld(config.collision_world ? config.collision_world->plugin : "bullet",
-                    config.collision_world ? config.collision_world->settings : world_settings);
+  Pipeline pipeline(config, loader);
+  pipeline.makeWorld();
   if (config.problem.settings.IsDefined() && !config.problem.settings.IsNull()) {
-    const PickPlaceProblem problem = session.problem(config.seed);
-    // The scene's robot section (group states, joints) names parts of the robot model.
-    initialState(problem, session.robot());
-    pddl::Task::fromStrings(session.domainText(), pickPlaceProblemPddl(problem, session.arms(), {}),
-                            config.domain.string(),
-                            "generated problem (" + problem.description + ")");
+    // The domain reads and checks the problem (what cannot be reached is an error); the
+    // scene's robot section (group states, joints) names parts of the robot model.
+    const std::unique_ptr<DomainProblem> problem = pipeline.problem(config.seed);
+    problem->initialState();
+    const Domain& domain = pipeline.domain();
+    pddl::Task::fromStrings(domain.pddlDomain(), problem->pddlProblem({}), domain.pddlSource(),
+                            "generated problem (" + problem->description() + ")");
   }
   return config.pluginSpecs().size();
 }
@@ -64,12 +64,14 @@ int runCheck(const CheckOptions& options) {
   loader_options.paths = config.plugin_paths;
   PluginLoader loader(loader_options);
   std::size_t created = 0;
-  if (!config.robot.empty() && !config.domain.empty()) {
+  if (!config.robot.empty()) {
     created = checkRunnable(config, loader);
   } else {
-    const auto specs = config.pluginSpecs();
-    for (const auto& spec : specs) createPlugin(loader, config, spec);
-    created = specs.size();
+    for (const auto& spec : config.pluginSpecs()) {
+      if (spec.interface == PluginInterface::Domain) continue;
+      createPlugin(loader, config, spec);
+      ++created;
+    }
   }
   std::cout << "ok: " << options.config << " (" << created << " plugin" << (created == 1 ? "" : "s")
             << " created)\n";

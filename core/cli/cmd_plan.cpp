@@ -12,6 +12,7 @@
 
 #include "command.h"
 #include "refinery/atomic_file.h"
+#include "refinery/default_config.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/plugin_loader.h"
@@ -23,7 +24,7 @@ namespace {
 struct PlanOptions {
   std::string domain;
   std::string problem;
-  std::string planner = "ff";
+  std::string planner = defaultPlugin("task_planner");  // examples/defaults.yaml
   std::string out;
   bool json = false;
   double time_limit = 0.0;  // seconds, <= 0: none
@@ -91,7 +92,8 @@ const RegisterCommand registration(30, [](CLI::App& root) {
   auto options = std::make_shared<PlanOptions>();
   app->add_option("domain", options->domain, "PDDL domain file")->required();
   app->add_option("problem", options->problem, "PDDL problem file")->required();
-  app->add_option("--planner", options->planner, "task-planner plugin (default: ff)");
+  app->add_option("--planner", options->planner,
+                  "task-planner plugin (default: the default config's, examples/defaults.yaml)");
   app->add_option("--out", options->out, "also write the plan to this file (atomically)");
   app->add_flag("--json", options->json, "print status, plan, cost and statistics as JSON");
   app->add_option("--time-limit", options->time_limit, "seconds (default: no limit)");

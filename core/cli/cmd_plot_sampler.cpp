@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "command.h"
+#include "pictures/density_plot.h"
 #include "refinery/atomic_file.h"
 #include "refinery/error.h"
-#include "refinery/learning/density_plot.h"
 #include "refinery/learning/weights_file.h"
-#include "refinery/pick_place/session.h"
+#include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/run_config.h"
 
@@ -48,11 +48,11 @@ int runPlot(const PlotOptions& options) {
   PluginLoader::Options loader_options;
   loader_options.paths = config.plugin_paths;
   PluginLoader loader(loader_options);
-  PickPlaceSession session(config, loader);  // loads the weights into the learned samplers
+  Pipeline pipeline(config, loader);  // loads the weights into the learned samplers
   const std::uint64_t seed = options.seed.value_or(config.seed);
-  const PickPlaceProblem problem = session.problem(seed);
-  BoundPlan bound = session.bindFirstPlan(problem, seed, Deadline::in(60.0));
-  PickPlaceRefinement& refinement = *bound.refinement;
+  const std::unique_ptr<DomainProblem> problem = pipeline.problem(seed);
+  FirstPlan bound = pipeline.bindFirstPlan(*problem, seed, Deadline::in(60.0));
+  BoundPlan& refinement = *bound.bound;
 
   const auto& params = refinement.parameters();
   std::set<std::string> types;
@@ -66,10 +66,11 @@ int runPlot(const PlotOptions& options) {
     std::string valid;
     for (const auto& t : types) valid += (valid.empty() ? "" : ", ") + t;
     throw ConfigError("--parameter: no parameter of type '" + options.parameter +
-                      "' in the plan of " + problem.description + " (valid types: " + valid + ")");
+                      "' in the plan of " + problem->description() + " (valid types: " + valid +
+                      ")");
   }
-  const auto sampler_it = session.samplers().find(options.parameter);
-  auto* sampler = sampler_it == session.samplers().end()
+  const auto sampler_it = pipeline.samplers().find(options.parameter);
+  auto* sampler = sampler_it == pipeline.samplers().end()
                       ? nullptr
                       : dynamic_cast<LearnableSampler*>(sampler_it->second);
   if (sampler == nullptr) {
@@ -92,7 +93,7 @@ int runPlot(const PlotOptions& options) {
       at.samplers = snapshot.samplers;
       loadWeights(
           at, weights_path + " (history, " + std::to_string(snapshot.problems_done) + " problems)",
-          session.samplersByKey());
+          pipeline.samplersByKey());
       DensityPanel panel;
       panel.title = "after " + std::to_string(snapshot.problems_done) + " problem" +
                     (snapshot.problems_done == 1 ? "" : "s");
@@ -112,7 +113,7 @@ int runPlot(const PlotOptions& options) {
   DensityPlotOptions plot;
   plot.title = "learned density of " + options.parameter + " (" + context.parameter + ", target " +
                context.target + ")";
-  plot.subtitle = problem.description + "  \xc2\xb7  " + options.config;
+  plot.subtitle = problem->description() + "  \xc2\xb7  " + options.config;
   writeFileAtomically(options.svg, renderDensitySvg(context, panels, plot));
   std::cout << "wrote " << options.svg << ": " << panels.size() << " panel"
             << (panels.size() == 1 ? "" : "s") << " of " << options.parameter << " ("

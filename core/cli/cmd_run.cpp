@@ -1,13 +1,13 @@
 // `refinery run CONFIG [--seed N] [--json FILE] [--validate-with PLUGIN] [--svg FILE]
-//  [--time-limit S] [--weights WEIGHTS]`: one pick-and-place run of the TAMP loop.
+//  [--time-limit S] [--weights WEIGHTS]`: one run of the TAMP loop, in the config's domain.
 #include <iostream>
 #include <memory>
 
 #include "command.h"
+#include "pictures/svg_render.h"
+#include "refinery/arms.h"
 #include "refinery/atomic_file.h"
-#include "refinery/pick_place/session.h"
-#include "refinery/pick_place/svg_render.h"
-#include "refinery/pick_place/validation.h"
+#include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/run_config.h"
 #include "run_output.h"
@@ -35,10 +35,10 @@ int runRun(const RunOptions& options) {
   PluginLoader::Options loader_options;
   loader_options.paths = config.plugin_paths;
   PluginLoader loader(loader_options);
-  PickPlaceSession session(config, loader);
+  Pipeline pipeline(config, loader);
   const std::uint64_t seed = options.seed.value_or(config.seed);
-  const PickPlaceProblem problem = session.problem(seed);
-  const RunOutcome outcome = session.run(problem, seed, deadline);
+  const std::unique_ptr<DomainProblem> problem = pipeline.problem(seed);
+  const RunOutcome outcome = pipeline.run(*problem, seed, deadline);
   printRun(std::cout, outcome);
 
   nlohmann::json json = runJson(outcome, seed);
@@ -48,10 +48,10 @@ int runRun(const RunOptions& options) {
     if (outcome.solved) {
       YAML::Node settings(YAML::NodeType::Map);
       settings["plugin"] = options.validate_with;
-      auto world = session.makeWorld(options.validate_with, settings);
+      auto world = pipeline.makeWorld(options.validate_with, settings);
       populateCollisionWorld(outcome.initial_state->scene, *world);
       const TrajectoryValidation validation =
-          validateTrajectories(outcome.trajectories, *world, session.arms());
+          pipeline.domain().validate(*problem, outcome.trajectories, *world);
       validated = validation.valid;
       detail = validation.valid
                    ? std::to_string(validation.states_checked) + " states collision-free"
@@ -65,12 +65,12 @@ int runRun(const RunOptions& options) {
   }
   if (!options.json.empty()) writeFileAtomically(options.json, json.dump(2) + "\n");
   if (!options.svg.empty()) {
-    SvgRenderOptions svg_options = svgOptionsFor(problem);
-    svg_options.subtitle =
-        (problem.description.empty() ? "" : problem.description + "  \xc2\xb7  ") + options.config +
-        "  \xc2\xb7  run seed " + std::to_string(seed);
-    writeFileAtomically(options.svg,
-                        renderRunSvg(outcome, *session.robot(), session.arms(), svg_options));
+    SvgRenderOptions svg_options = svgOptionsFor(problem->pictureHints());
+    const std::string description = problem->description();
+    svg_options.subtitle = (description.empty() ? "" : description + "  \xc2\xb7  ") +
+                           options.config + "  \xc2\xb7  run seed " + std::to_string(seed);
+    writeFileAtomically(options.svg, renderRunSvg(outcome, *pipeline.robot(),
+                                                  findArms(*pipeline.robot()), svg_options));
   }
   return outcome.solved ? kExitOk : kExitNoSolution;
 }
@@ -78,7 +78,7 @@ int runRun(const RunOptions& options) {
 const RegisterCommand registration(40, [](CLI::App& root) {
   auto options = std::make_shared<RunOptions>();
   auto* app = root.add_subcommand(
-      "run", "Plan, refine and replan one pick-and-place problem of a run config");
+      "run", "Plan, refine and replan one problem of a run config, in its domain");
   app->add_option("config", options->config, "Run config (YAML)")->required();
   app->add_option("--seed", options->seed, "Seed of the run (default: the config's seed)");
   app->add_option("--json", options->json, "Write the run as JSON to this file (atomically)");

@@ -9,7 +9,7 @@
 #include "command.h"
 #include "progress_bar.h"
 #include "refinery/learning/trainer.h"
-#include "refinery/pick_place/session.h"
+#include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/run_config.h"
 
@@ -38,8 +38,8 @@ int runTrain(const TrainOptions& options) {
   PluginLoader::Options loader_options;
   loader_options.paths = config.plugin_paths;
   PluginLoader loader(loader_options);
-  PickPlaceSession session(config, loader);
-  Trainer trainer(session);
+  Pipeline pipeline(config, loader);
+  Trainer trainer(pipeline);
   const std::uint64_t seed = options.seed.value_or(config.seed);
 
   const auto& t = config.training;

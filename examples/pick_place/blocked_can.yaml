@@ -1,6 +1,6 @@
 # A blocked can (examples/scenes/blocked_can.yaml): replanning moves the obstruction; with uniform samplers and randomized refinement (the ablation U).
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scene: ../scenes/blocked_can.yaml, object: can1, region: target}
 seed: 1
 plugins:

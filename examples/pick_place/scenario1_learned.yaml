@@ -1,7 +1,7 @@
 # Paper scenario 1 (one obstruction), with learned samplers (L), randomized refinement.
 # Train: refinery train examples/pick_place/scenario1_learned.yaml --out examples/pick_place/weights/scenario1.yaml
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 1}
 seed: 1
 plugins:

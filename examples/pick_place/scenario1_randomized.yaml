@@ -1,6 +1,6 @@
 # Paper scenario 1 (one obstruction), with hand-coded samplers, randomized refinement (B+R).
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 1}
 seed: 1
 plugins:

@@ -1,6 +1,6 @@
 # Paper scenario 2 (two obstructions), with hand-coded samplers, backtracking refinement (the paper's system B).
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 2}
 seed: 1
 plugins:

@@ -1,7 +1,7 @@
 # Paper scenario 2 (two obstructions), with learned samplers (L), randomized refinement.
 # Train: refinery train examples/pick_place/scenario2_learned.yaml --out examples/pick_place/weights/scenario2.yaml
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 2}
 seed: 1
 plugins:

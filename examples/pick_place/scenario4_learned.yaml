@@ -1,7 +1,7 @@
 # Paper scenario 4 (one obstruction; four fixed posts at right angles around the putdown square, the cross turned from the cardinal directions by up to 45 degrees), with learned samplers (L), randomized refinement.
 # Train: refinery train examples/pick_place/scenario4_learned.yaml --out examples/pick_place/weights/scenario4.yaml
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 4}
 seed: 1
 plugins:

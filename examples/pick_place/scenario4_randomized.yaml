@@ -1,6 +1,6 @@
 # Paper scenario 4 (one obstruction; four fixed posts at right angles around the putdown square, the cross turned from the cardinal directions by up to 45 degrees), with hand-coded samplers, randomized refinement (B+R).
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 4}
 seed: 1
 plugins:

@@ -1,7 +1,7 @@
 # Paper scenario 5 (one obstruction; the robot starts out of reach of the table and must move its base), with learned samplers (L), randomized refinement.
 # Train: refinery train examples/pick_place/scenario5_learned.yaml --out examples/pick_place/weights/scenario5.yaml
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 5}
 seed: 1
 plugins:

@@ -1,6 +1,6 @@
 # Paper scenario 5 (one obstruction; the robot starts out of reach of the table and must move its base), with hand-coded samplers, randomized refinement (B+R).
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: ../domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 5}
 seed: 1
 plugins:

@@ -175,17 +175,21 @@ std::pair<std::string, std::string> BodyTable::orderedPair(const std::string& a,
 
 void BodyTable::setAllowed(const std::string& a, const std::string& b, bool allowed) {
   const auto key = orderedPair(a, b);
+  // Callers set the same pairs again and again (every state sync); only a change costs
+  // the rebuild of the checked-pairs table.
+  bool changed = false;
   if (allowed) {
-    allowed_.insert(key);
-    disallowed_.erase(key);
+    changed = allowed_.insert(key).second;
+    changed = disallowed_.erase(key) > 0 || changed;
   } else {
-    allowed_.erase(key);
+    changed = allowed_.erase(key) > 0;
     const int la = robot_ ? robot_->linkIndex(a) : -1;
     const int lb = robot_ ? robot_->linkIndex(b) : -1;
     // Disallowing a pair the robot itself ignores (adjacent links, SRDF) turns it back on.
-    if (la >= 0 && lb >= 0 && robotIgnores(la, lb)) disallowed_.insert(key);
+    if (la >= 0 && lb >= 0 && robotIgnores(la, lb))
+      changed = disallowed_.insert(key).second || changed;
   }
-  rebuildChecked();
+  if (changed) rebuildChecked();
 }
 
 bool BodyTable::robotIgnores(int link_a, int link_b) const {

@@ -1,8 +1,8 @@
 // The `ff` task planner: a thin wrapper around refinery::pddl::ffSearch.
 #include <memory>
 
+#include "ff_task/ff_search.h"
 #include "refinery/config.h"
-#include "refinery/pddl/ff_search.h"
 #include "refinery/pddl/task.h"
 #include "refinery/sdk/register.h"
 

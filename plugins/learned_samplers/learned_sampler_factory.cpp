@@ -1,4 +1,6 @@
 // Registers the `learned` sampler.
+#include <algorithm>
+
 #include "learned_sampler.h"
 #include "refinery/config.h"
 #include "refinery/sdk/register.h"
@@ -8,6 +10,26 @@ namespace refinery::learned {
 /// Settings (all optional): features (default: target_distance, obstruction_distance,
 /// obstruction_approach, height), metropolis {burn_in 100, proposal_scale 0.2, thin 4},
 /// expectation_samples 32. docs/learned-samplers.md describes them.
+/// A feature that reads the plan by roles the run's domain does not give its steps would
+/// silently add zeros; refused at config time instead.
+void requirePlanRoles(const FeatureSet& features, const std::vector<std::string>& provided,
+                      const ConfigReader& reader) {
+  for (const auto& name : features.names()) {
+    for (const auto& entry : featureTable()) {
+      if (name != entry.name) continue;
+      for (const char* role : entry.plan_roles) {
+        if (std::find(provided.begin(), provided.end(), role) != provided.end()) continue;
+        std::string given;
+        for (const auto& p : provided) given += (given.empty() ? "" : ", ") + p;
+        reader.failAt("features", "feature '" + name + "' needs plan steps with the role '" + role +
+                                      "', which the run's domain does not provide (its "
+                                      "roles: " +
+                                      (given.empty() ? "none" : given) + ")");
+      }
+    }
+  }
+}
+
 class LearnedSamplerFactory final : public SamplerFactory {
  public:
   std::string description() const override {
@@ -20,6 +42,7 @@ class LearnedSamplerFactory final : public SamplerFactory {
     reader.allow("plugin");
     LearnedSettings settings = readLearnedSettings(reader);
     reader.finish();
+    if (context.plan_roles) requirePlanRoles(settings.features, *context.plan_roles, reader);
     return std::make_unique<LearnedSampler>(std::move(settings));
   }
 };

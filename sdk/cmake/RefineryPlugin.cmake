@@ -60,6 +60,7 @@ function(refinery_add_plugin name)
     # core library and anything else installed there) relative to itself.
     set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${name} LIBRARY DESTINATION "${REFINERY_PLUGIN_SUBDIR}")
+    set_property(GLOBAL APPEND PROPERTY REFINERY_PLUGIN_TARGETS ${name})
   endif()
   if(COMMAND refinery_set_warnings)
     refinery_set_warnings(${name})

@@ -24,9 +24,27 @@ cases:
   - name: config_missing_robot
     args: 'check config/missing_robot.yaml'
     error: 'config/missing_robot\.yaml:1:\d+.*robot.*no_such_robot\.urdf'
-  - name: config_missing_domain
-    args: 'check config/missing_domain.yaml'
-    error: 'config/missing_domain\.yaml:2:\d+.*domain.*no_such_domain\.pddl'
+  - name: config_domain_file_form
+    args: 'check config/domain_file_form.yaml'
+    error: 'config/domain_file_form\.yaml:2:\d+.*domain: expected the domain plugin, e\.g\. \{plugin: pick_place\}'
+  - name: config_unknown_domain
+    args: 'check config/unknown_domain.yaml'
+    error: 'unknown_domain\.yaml.*kitchen'
+  - name: config_domain_unknown_setting
+    args: 'check config/domain_unknown_setting.yaml'
+    error: 'config/domain_unknown_setting\.yaml:2:\d+.*pdl'
+  - name: config_robot_is_a_folder
+    args: 'check config/robot_is_a_folder.yaml'
+    error: 'config/robot_is_a_folder\.yaml:1:\d+: robot: not a file'
+  - name: config_goal_not_a_list
+    args: 'check config/goal_not_a_list.yaml'
+    error: 'config/goal_not_a_list\.yaml:3:\d+.*problem\.goal.*list of placements'
+  - name: config_goal_region_twice
+    args: 'check config/goal_region_twice.yaml'
+    error: 'config/goal_region_twice\.yaml:7:\d+.*cup_mat.*takes two objects'
+  - name: config_base_motion_flag
+    args: 'check config/base_motion_flag.yaml'
+    error: 'config/base_motion_flag\.yaml:3:\d+.*base_motion: is no longer set by hand'
   - name: config_scenario_and_scene
     args: 'check config/scenario_and_scene.yaml'
     error: 'config/scenario_and_scene\.yaml:3:\d+.*exactly one of ''scenario'''

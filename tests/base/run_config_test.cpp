@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "refinery/default_config.h"
 #include "refinery/error.h"
 #include "refinery/run_config.h"
 
@@ -52,17 +53,19 @@ TEST_F(RunConfigTest, ReadsEverySectionAndResolvesPathsAgainstTheFile) {
   EXPECT_EQ(config.seed, 42U);
   ASSERT_EQ(config.plugin_paths.size(), 1U);
   EXPECT_EQ(config.plugin_paths[0], (dir_ / "plugins").lexically_normal());
-  ASSERT_TRUE(config.task_planner.has_value());
-  EXPECT_EQ(config.task_planner->plugin, "ff");
-  EXPECT_EQ(config.task_planner->key_path, "plugins.task_planner");
-  EXPECT_FALSE(config.motion_planner.has_value());
+  EXPECT_EQ(config.task_planner.plugin, "ff");
+  EXPECT_EQ(config.task_planner.key_path, "plugins.task_planner");
+  // What the config leaves out comes from the default config (examples/defaults.yaml).
+  EXPECT_EQ(config.motion_planner.plugin, defaultPlugin("motion_planner"));
+  EXPECT_EQ(config.motion_planner.key_path, "plugins.motion_planner");
+  EXPECT_EQ(config.domain.plugin, defaultPlugin("domain"));
   ASSERT_EQ(config.samplers.size(), 2U);
   EXPECT_EQ(config.samplers.at("base_pose").settings["extra"].as<int>(), 1);
   EXPECT_EQ(config.refinement.algorithm, "backtracking");
   EXPECT_EQ(config.refinement.max_iterations, 7);
   EXPECT_EQ(config.training.samples_per_problem, 9);
-  EXPECT_EQ(config.pluginSpecs().size(), 3U);
-  EXPECT_EQ(config.contextFor(*config.task_planner).config_dir, dir_ / "configs");
+  EXPECT_EQ(config.pluginSpecs().size(), 6U);  // domain, three planners and worlds, two samplers
+  EXPECT_EQ(config.contextFor(config.task_planner).config_dir, dir_ / "configs");
 }
 
 TEST_F(RunConfigTest, MissingFileNamesTheKey) {
@@ -85,11 +88,20 @@ TEST_F(RunConfigTest, PluginEntryNeedsItsPluginName) {
       << message;
 }
 
-TEST_F(RunConfigTest, ProblemNeedsExactlyOneSource) {
-  EXPECT_NE(errorOf("problem: {obstructions: 2}\n").find("exactly one of 'scenario'"),
-            std::string::npos);
-  EXPECT_NE(errorOf("problem: {scenario: a, scene: b.yaml}\n").find("exactly one of"),
-            std::string::npos);
+TEST_F(RunConfigTest, TheProblemIsTheDomainsToRead) {
+  // Its keys are checked by the domain (scenarios_test.cpp); the config only wants a mapping.
+  EXPECT_NE(errorOf("problem: [1, 2]\n").find("problem: expected a mapping"), std::string::npos);
+}
+
+TEST_F(RunConfigTest, TheOldDomainFileFormIsRefusedWithTheNewOne) {
+  const std::string message = errorOf("domain: ../domains/pick_place.pddl\n");
+  EXPECT_NE(message.find("{plugin: pick_place}"), std::string::npos) << message;
+}
+
+TEST_F(RunConfigTest, ARobotThatIsAFolderIsRefused) {
+  fs::create_directories(dir_ / "configs" / "folder");
+  const std::string message = errorOf("robot: folder\n");
+  EXPECT_NE(message.find("robot: not a file"), std::string::npos) << message;
 }
 
 TEST_F(RunConfigTest, EmptyFileIsAnError) {

@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "refinery/bench/bench_plan.h"
+#include "bench/bench_plan.h"
 #include "refinery/learning/trainer.h"
 #include "test_support.h"
 

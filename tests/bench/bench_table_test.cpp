@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "refinery/bench/bench_plot.h"
-#include "refinery/bench/bench_table.h"
+#include "bench/bench_plot.h"
+#include "bench/bench_table.h"
 
 namespace refinery {
 namespace {

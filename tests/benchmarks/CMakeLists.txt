@@ -5,7 +5,7 @@ if(REFINERY_BUILD_BENCHMARKS)
   file(GLOB refinery_bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
   add_executable(refinery-microbench ${refinery_bench_sources})
   target_link_libraries(refinery-microbench PRIVATE refinery::core benchmark::benchmark
-                        benchmark::benchmark_main)
+                        benchmark::benchmark_main ff_task_objects)
   # Benchmarks share helpers with the tests (tests/collision/plugin_worlds.h, ...).
   target_include_directories(refinery-microbench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/.."
                              "${CMAKE_CURRENT_SOURCE_DIR}/../support")

@@ -11,7 +11,7 @@
 #include <set>
 #include <string>
 
-#include "refinery/pddl/ff_search.h"
+#include "ff_task/ff_search.h"
 #include "refinery/pddl/task.h"
 
 namespace {

@@ -8,20 +8,12 @@ refinery_add_test(learned_sampler_test SOURCES
   learned_config_test.cpp
   learned_features_test.cpp
   LINK_LIBRARIES learned_samplers_objects)
-add_dependencies(learned_sampler_test learned_samplers)
 
 # Training of learned samplers (core's Trainer, the weights file, the CLI).
 refinery_add_test(trainer_test SOURCES trainer_test.cpp)
-add_dependencies(trainer_test ff_task ompl_motion bullet_collision baseline_samplers)
 refinery_add_test(weights_file_test SOURCES weights_file_test.cpp)
-add_dependencies(weights_file_test learned_samplers)
 # These run real scenarios: the executable and its plugins must be built.
 refinery_add_test(cli_learning_test SOURCES cli_learning_test.cpp)
-add_dependencies(cli_learning_test refinery ff_task ompl_motion bullet_collision baseline_samplers
-  learned_samplers)
 refinery_add_test(training_improves_test SOURCES training_improves_test.cpp)
-add_dependencies(training_improves_test ff_task ompl_motion bullet_collision learned_samplers)
-# The CLI's progress bar (core/cli is an executable, so its source is compiled in).
-refinery_add_test(progress_bar_test SOURCES progress_bar_test.cpp
-  "${PROJECT_SOURCE_DIR}/core/cli/progress_bar.cpp")
-target_include_directories(progress_bar_test PRIVATE "${PROJECT_SOURCE_DIR}/core/cli")
+# The CLI's progress bar (in refinery_app).
+refinery_add_test(progress_bar_test SOURCES progress_bar_test.cpp LINK_LIBRARIES refinery_app)

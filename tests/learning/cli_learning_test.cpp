@@ -19,7 +19,7 @@ fs::path writeConfig(const fs::path& dir, const std::string& extra = "") {
   const fs::path config = dir / "learned.yaml";
   std::ofstream(config)
       << "robot: " << (examples / "models/pr2_lite/pr2_lite.urdf").string() << "\n"
-      << "domain: " << (examples / "domains/pick_place.pddl").string() << "\n"
+      << "domain: {plugin: pick_place}\n"
       << "problem: {scenario: paper, number: 1}\n"
       << "plugin_paths: [" << REFINERY_PLUGIN_DIR << "]\n"
       << "plugins:\n"

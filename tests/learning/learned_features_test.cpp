@@ -3,8 +3,11 @@
 // plans, and without a scene.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "feature_set.h"
 #include "learning_support.h"
+#include "refinery/plan_steps.h"
 #include "refinery/refinement/refinement_problem.h"
 #include "refinery/scene.h"
 #include "test_support.h"
@@ -41,6 +44,29 @@ class LearnedFeatures : public ::testing::Test {
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<SceneState> state_;
 };
+
+/// The typed steps the pick-place domain gives for (grasp ARM OBJ GP BASE), (putdown ARM OBJ
+/// PD REGION BASE) and (move-base FROM TO): each argument's role, and the index of the plan
+/// parameter it is (`index`: symbol -> index; -1 for symbols not in it).
+std::vector<PlanStepInfo> typedSteps(const std::vector<std::vector<std::string>>& steps,
+                                     const std::map<std::string, int>& index = {}) {
+  const std::map<std::string, std::vector<const char*>> roles{
+      {"grasp", {"arm", "object", "grasp", "base"}},
+      {"putdown", {"arm", "object", "place", "support", "base"}},
+      {"move-base", {"", "base"}}};
+  std::vector<PlanStepInfo> out;
+  for (const auto& words : steps) {
+    PlanStepInfo step;
+    step.action = words[0];
+    for (std::size_t i = 1; i < words.size(); ++i) {
+      const auto it = index.find(words[i]);
+      step.arguments.push_back(
+          {words[i], "", roles.at(step.action)[i - 1], it == index.end() ? -1 : it->second});
+    }
+    out.push_back(step);
+  }
+  return out;
+}
 
 /// Points on a horizontal ring of radius r around the target, angle 0 = +x.
 Eigen::VectorXd ring(double angle, double r = 0.12) {
@@ -118,9 +144,13 @@ TEST_F(LearnedFeatures, HeldObjectsAndTheObjectPutDownAreNotObstructions) {
   context.parameter = "pd_putdown_left";
   context.type = "putdown_pose_left";
   context.target = "putdown";
-  const std::vector<std::string> ops{"(grasp left can1 gp_can1_left bp_start)",
-                                     "(putdown left can1 pd_putdown_left putdown bp_start)"};
-  context.operators = &ops;
+  context.role = "place";
+  context.index = 1;
+  const std::vector<PlanStepInfo> ops =
+      typedSteps({{"grasp", "left", "can1", "gp_can1_left", "bp_start"},
+                  {"putdown", "left", "can1", "pd_putdown_left", "putdown", "bp_start"}},
+                 {{"gp_can1_left", 0}, {"pd_putdown_left", 1}});
+  context.steps = &ops;
   state_->attach("obstruction2", "l_gripper_tool_frame", Pose::Identity());
   const FeatureContext fc = makeFeatureContext(context);
   EXPECT_EQ(fc.subject, "can1");
@@ -136,10 +166,14 @@ TEST_F(LearnedFeatures, ABasePoseByARegionIsAboutTheObjectPutThere) {
   context.bounds.lower = Eigen::Vector2d(-0.5, -0.5);
   context.bounds.upper = Eigen::Vector2d(0.5, 0.5);
   context.scene = scene_.get();  // no state: the scene's initial poses
-  const std::vector<std::string> ops{"(grasp left can1 gp_can1_left bp_start)",
-                                     "(move-base bp_start bp_putdown)",
-                                     "(putdown left can1 pd_putdown_left putdown bp_putdown)"};
-  context.operators = &ops;
+  context.role = "base";
+  context.index = 2;
+  const std::vector<PlanStepInfo> ops =
+      typedSteps({{"grasp", "left", "can1", "gp_can1_left", "bp_start"},
+                  {"move-base", "bp_start", "bp_putdown"},
+                  {"putdown", "left", "can1", "pd_putdown_left", "putdown", "bp_putdown"}},
+                 {{"bp_start", 0}, {"gp_can1_left", 1}, {"bp_putdown", 2}, {"pd_putdown_left", 3}});
+  context.steps = &ops;
   const FeatureContext fc = makeFeatureContext(context);
   EXPECT_EQ(fc.subject, "can1");
   EXPECT_EQ(fc.obstructions.size(), 2u);
@@ -185,18 +219,24 @@ TEST_F(LearnedFeatures, PutdownAlignmentComparesTheGraspWithThePlansCurrentPutdo
   std::vector<PlanParameter> params(3);
   params[0].name = "bp_start";
   params[0].type = "base_pose";
+  params[0].role = "base";
   params[0].fixed = params[0].assigned = true;
   params[0].value.values = Eigen::Vector3d(0.0, 0.0, 0.0);
   params[1].name = "gp_can1_left";
   params[1].type = "grasp_pose_left";
+  params[1].role = "grasp";
   params[2].name = "pd_putdown_left";
   params[2].type = "putdown_pose_left";
+  params[2].role = "place";
   params[2].value.values = Eigen::Vector3d(0.1, 0.0, 0.05);  // approaches along -x
-  const std::vector<std::string> ops{"(grasp left can1 gp_can1_left bp_start)",
-                                     "(putdown left can1 pd_putdown_left putdown bp_start)"};
+  const std::vector<PlanStepInfo> ops =
+      typedSteps({{"grasp", "left", "can1", "gp_can1_left", "bp_start"},
+                  {"putdown", "left", "can1", "pd_putdown_left", "putdown", "bp_start"}},
+                 {{"bp_start", 0}, {"gp_can1_left", 1}, {"pd_putdown_left", 2}});
   SampleContext context = graspContext();
+  context.role = "grasp";
   context.parameters = &params;
-  context.operators = &ops;
+  context.steps = &ops;
   context.index = 1;
   // Unassigned putdown: nothing to align with.
   EXPECT_EQ(feature("putdown_alignment", context, ring(0.0)), 0.0);
@@ -217,8 +257,9 @@ TEST_F(LearnedFeatures, PutdownAlignmentComparesTheGraspWithThePlansCurrentPutdo
   putdown.parameter = "pd_putdown_left";
   putdown.type = "putdown_pose_left";
   putdown.target = "putdown";
+  putdown.role = "place";
   putdown.parameters = &params;
-  putdown.operators = &ops;
+  putdown.steps = &ops;
   putdown.index = 2;
   EXPECT_NEAR(feature("grasp_alignment", putdown, ring(M_PI / 2)), 1.0, 1e-12);
   EXPECT_EQ(feature("putdown_alignment", putdown, ring(M_PI / 2)), 0.0);

@@ -9,7 +9,7 @@
 #include "fake_learnable.h"
 #include "plugin_support.h"
 #include "refinery/learning/trainer.h"
-#include "refinery/pick_place/session.h"
+#include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "test_support.h"
 
@@ -207,7 +207,7 @@ TEST(Trainer, RefusesAConfigWithoutALearnableSampler) {
   const RunConfig config =
       RunConfig::load(test::sourceDir() / "examples/pick_place/scenario1.yaml");
   PluginLoader loader(test::buildTreePlugins());
-  PickPlaceSession session(config, loader);
+  Pipeline session(config, loader);
   try {
     Trainer trainer(session);
     FAIL() << "expected a ConfigError";

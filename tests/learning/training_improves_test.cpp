@@ -8,7 +8,7 @@
 
 #include "plugin_support.h"
 #include "refinery/learning/trainer.h"
-#include "refinery/pick_place/session.h"
+#include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "test_support.h"
 
@@ -21,7 +21,7 @@ TEST(TrainingImproves, MeanRewardOnHeldOutScenario1Problems) {
                       /*weights_must_exist=*/false);
   config.weights.clear();  // start from theta = 0
   PluginLoader loader(test::buildTreePlugins());
-  PickPlaceSession session(config, loader);
+  Pipeline session(config, loader);
   Trainer trainer(session);
 
   constexpr std::uint64_t kHeldOut = 9001;  // problems the training never sees

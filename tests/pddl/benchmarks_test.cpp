@@ -8,8 +8,8 @@
 #include <string>
 
 #include "../support/test_support.h"
-#include "refinery/pddl/ff_search.h"
-#include "refinery/pddl/grounding.h"
+#include "ff_task/ff_search.h"
+#include "ff_task/grounding.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
 

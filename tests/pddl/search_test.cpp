@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
+#include "ff_task/ff_search.h"
+#include "ff_task/grounding.h"
 #include "pddl_samples.h"
-#include "refinery/pddl/ff_search.h"
-#include "refinery/pddl/grounding.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
 

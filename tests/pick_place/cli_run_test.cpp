@@ -29,15 +29,15 @@ fs::path example(const std::string& name) {
   return test::sourceDir() / "examples/pick_place" / name;
 }
 
-/// A run config for the temporary folder: the example's robot and domain by absolute path,
-/// then `rest`.
+/// A run config for the temporary folder: the example's robot by absolute path, the pick-place
+/// domain, then `rest`.
 std::string config(const std::string& rest, const std::string& robot = "") {
   const fs::path examples = test::sourceDir() / "examples";
   return "robot: " +
          (robot.empty() ? (examples / "models/pr2_lite/pr2_lite.urdf").string() : robot) +
          "\n"
-         "domain: " +
-         (examples / "domains/pick_place.pddl").string() + "\n" + rest;
+         "domain: {plugin: pick_place}\n" +
+         rest;
 }
 
 TEST(CliRun, ScenarioOneSolvesValidatesAndWritesJson) {

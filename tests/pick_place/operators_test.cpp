@@ -5,10 +5,10 @@
 
 #include <functional>
 
+#include "pick_place/scenarios.h"
+#include "pick_place/validation.h"
 #include "pick_place_fixture.h"
 #include "refinery/error.h"
-#include "refinery/pick_place/scenarios.h"
-#include "refinery/pick_place/validation.h"
 #include "refinery/refinement/refiner.h"
 
 namespace refinery {

@@ -1,7 +1,7 @@
 #pragma once
 // What the pick-place tests share: plugins made through the PluginLoader from the build
 // tree only, pr2_lite, and the resources one refinement needs (built as
-// PickPlaceSession::run builds them), for tests that drive PickPlaceRefinement directly.
+// the pick-place domain builds them), for tests that drive PickPlaceRefinement directly.
 
 #include <filesystem>
 #include <map>
@@ -11,13 +11,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "pick_place/pick_place_domain.h"
+#include "pick_place/pick_place_refinement.h"
 #include "plugin_support.h"
 #include "refinery/collision_world.h"
 #include "refinery/inverse_kinematics.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
-#include "refinery/pick_place/pick_place_refinement.h"
-#include "refinery/pick_place/session.h"
+#include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
@@ -31,7 +32,7 @@ inline std::filesystem::path pr2LiteUrdf() {
 }
 
 inline std::filesystem::path pickPlaceDomain() {
-  return sourceDir() / "examples/domains/pick_place.pddl";
+  return sourceDir() / "plugins/pick_place/pick_place.pddl";
 }
 
 /// Creates plugin `name` of interface I with the YAML mapping `yaml` (`plugin:` added).

@@ -5,12 +5,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "pick_place/scenarios.h"
+#include "pick_place/symbols.h"
 #include "pick_place_fixture.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
-#include "refinery/pick_place/scenarios.h"
-#include "refinery/pick_place/symbols.h"
 
 namespace refinery {
 namespace {
@@ -121,7 +121,9 @@ TEST_F(ProblemPddl, OneObstructedArmIsAvoidedWithoutMovingTheBlocker) {
 }
 
 TEST_F(ProblemPddl, BaseMotionProblemsMoveTheBase) {
-  const auto problem = generateScenario(paperScenario(5, 2));
+  auto problem = generateScenario(paperScenario(5, 2));
+  problem.base_motion = true;  // as reach decides for scenario 5 (reach_test.cpp): nothing
+                               // is reached from the start
   const auto steps = plan(problem, {});
   ASSERT_FALSE(steps.empty());
   EXPECT_EQ(steps[0].action, "move-base");

@@ -1,4 +1,4 @@
-// Replanning that moves an obstruction: PickPlaceSession on examples/pick_place/blocked_can.yaml
+// Replanning that moves an obstruction: the Pipeline on examples/pick_place/blocked_can.yaml
 // (can1 reachable only past can2, fixed posts at its sides) learns that can2 obstructs
 // the grasp, plans to move it to the stash square first, and its final motion is
 // collision-free in both collision plugins.
@@ -6,8 +6,8 @@
 
 #include <algorithm>
 
+#include "pick_place/validation.h"
 #include "pick_place_fixture.h"
-#include "refinery/pick_place/validation.h"
 #include "refinery/run_config.h"
 
 namespace refinery {
@@ -28,11 +28,11 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
   const RunConfig config =
       RunConfig::load(test::sourceDir() / "examples/pick_place/blocked_can.yaml");
   PluginLoader loader(test::buildTreePlugins());
-  PickPlaceSession session(config, loader);
-  const PickPlaceProblem problem = session.problem(seed);
+  Pipeline session(config, loader);
+  const std::unique_ptr<DomainProblem> problem = session.problem(seed);
   // No deadline of the test's own: the config's refinement.time_limit bounds the run, and a
   // tighter one made the result depend on the machine's load (72 s under ASan on a busy box).
-  const RunOutcome outcome = session.run(problem, seed, Deadline::never());
+  const RunOutcome outcome = session.run(*problem, seed, Deadline::never());
   ASSERT_TRUE(outcome.solved) << outcome.status << ": " << outcome.message;
   EXPECT_EQ(outcome.status, "solved");
   EXPECT_GE(outcome.task_plans, 2);  // the first plan grasps can1 straight away and fails
@@ -62,9 +62,10 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
   for (const auto& [object, region] :
        {std::pair<std::string, std::string>{"can1", "target"}, {"can2", "stash1"}}) {
     EXPECT_EQ(outcome.final_state->scene.attachment(object), nullptr) << object;
-    const Eigen::Vector3d bottom = outcome.final_state->scene.pose(object).translation() -
-                                   Eigen::Vector3d(0, 0, problem.scene->body(object).bottom_offset);
-    EXPECT_TRUE(problem.scene->region(region).contains(bottom))
+    const Eigen::Vector3d bottom =
+        outcome.final_state->scene.pose(object).translation() -
+        Eigen::Vector3d(0, 0, problem->scene()->body(object).bottom_offset);
+    EXPECT_TRUE(problem->scene()->region(region).contains(bottom))
         << object << " at " << bottom.transpose();
   }
 
@@ -76,7 +77,7 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
     auto world = session.makeWorld(plugin, settings);
     populateCollisionWorld(outcome.initial_state->scene, *world);
     const TrajectoryValidation validation =
-        validateTrajectories(outcome.trajectories, *world, session.arms());
+        session.domain().validate(*problem, outcome.trajectories, *world);
     EXPECT_TRUE(validation.valid) << plugin << ": " << validation.first_failure;
     EXPECT_GT(validation.states_checked, 100u);
   }
@@ -92,9 +93,9 @@ TEST(PickPlaceValidation, FindsACollisionThatWasNotPlannedAround) {
   const RunConfig config =
       RunConfig::load(test::sourceDir() / "examples/pick_place/blocked_can.yaml");
   PluginLoader loader(test::buildTreePlugins());
-  PickPlaceSession session(config, loader);
-  const PickPlaceProblem problem = session.problem(1);
-  const RunOutcome outcome = session.run(problem, 1, Deadline::never());
+  Pipeline session(config, loader);
+  const std::unique_ptr<DomainProblem> problem = session.problem(1);
+  const RunOutcome outcome = session.run(*problem, 1, Deadline::never());
   ASSERT_TRUE(outcome.solved) << outcome.message;
   // Drop the pieces that move can2 away: can1's grasp then runs into it.
   std::vector<Trajectory> skipped;
@@ -104,14 +105,14 @@ TEST(PickPlaceValidation, FindsACollisionThatWasNotPlannedAround) {
   for (auto& t : skipped) {
     auto start = std::make_shared<GeometricState>(*t.start);
     if (start->scene.attachment("can2") == nullptr)
-      start->scene.setPose("can2", problem.scene->body("can2").pose);
+      start->scene.setPose("can2", problem->scene()->body("can2").pose);
     t.start = start;
   }
   YAML::Node settings(YAML::NodeType::Map);
   settings["plugin"] = "fcl";
   auto world = session.makeWorld("fcl", settings);
   populateCollisionWorld(outcome.initial_state->scene, *world);
-  const TrajectoryValidation validation = validateTrajectories(skipped, *world, session.arms());
+  const TrajectoryValidation validation = session.domain().validate(*problem, skipped, *world);
   EXPECT_FALSE(validation.valid);
   EXPECT_NE(validation.first_failure.find("can2"), std::string::npos) << validation.first_failure;
 }

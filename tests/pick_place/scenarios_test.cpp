@@ -4,8 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "pick_place/scenarios.h"
+#include "pick_place/symbols.h"
 #include "refinery/error.h"
-#include "refinery/pick_place/scenarios.h"
 #include "test_support.h"
 
 namespace refinery {
@@ -74,8 +75,8 @@ TEST(Scenarios, ObstructionsLieInTheRingAroundTheTargetAndOnTheTable) {
         EXPECT_LE(r, defaults.ring_outer + 1e-9) << name << " seed " << seed;
       }
       EXPECT_EQ(problem.stash_regions.size(), static_cast<std::size_t>(expected));
-      EXPECT_EQ(problem.target_object, "can1");
-      EXPECT_NE(scene.findRegion(problem.goal_region), nullptr);
+      EXPECT_EQ(problem.goal.front().object, "can1");
+      EXPECT_NE(scene.findRegion(problem.goal.front().region), nullptr);
     }
   }
 }
@@ -97,7 +98,7 @@ TEST(Scenarios, ScenarioFourHasFourPostsAtRightAnglesAroundThePutdown) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const auto problem = generateScenario(paperScenario(4, seed));
     const Scene& scene = *problem.scene;
-    const Eigen::Vector2d goal = xy(scene.region(problem.goal_region).pose);
+    const Eigen::Vector2d goal = xy(scene.region(problem.goal.front().region).pose);
     const auto posts = scene.bodyNames(BodyKind::Fixed);
     ASSERT_EQ(posts.size(), 4u);
     const double turn = crossTurn(xy(scene.body(posts[0]).pose) - goal);
@@ -128,7 +129,7 @@ TEST(Scenarios, UnturnedPostsStandInTheCardinalDirections) {
       YAML::Load("{scenario: obstructed_pick_place, cardinal_posts: true, post_offset: 0.12}"),
       "run.yaml", ".", 3);
   const Scene& scene = *problem.scene;
-  const Eigen::Vector2d goal = xy(scene.region(problem.goal_region).pose);
+  const Eigen::Vector2d goal = xy(scene.region(problem.goal.front().region).pose);
   for (const auto& name : scene.bodyNames(BodyKind::Fixed)) {
     const Eigen::Vector2d offset = xy(scene.body(name).pose) - goal;
     EXPECT_NEAR(std::min(std::abs(offset.x()), std::abs(offset.y())), 0.0, 1e-9) << name;
@@ -140,8 +141,8 @@ TEST(Scenarios, UnturnedPostsStandInTheCardinalDirections) {
 TEST(Scenarios, ScenarioFiveStartsTheRobotOutOfReach) {
   const PaperTableLayout layout;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    // (That this moves the base is reach's to decide: reach_test.cpp.)
     const auto five = generateScenario(paperScenario(5, seed));
-    EXPECT_TRUE(five.base_motion);
     ASSERT_TRUE(five.scene->robotInit().base.has_value());
     const Eigen::Vector3d base = *five.scene->robotInit().base;
     // The table's near edge is more than 1.2 m away (a PR2 arm reaches under 1 m from
@@ -151,7 +152,6 @@ TEST(Scenarios, ScenarioFiveStartsTheRobotOutOfReach) {
     EXPECT_GT((xy(five.scene->body("can1").pose) - base.head<2>()).norm(), 1.3);
 
     const auto one = generateScenario(paperScenario(1, seed));
-    EXPECT_FALSE(one.base_motion);
     ASSERT_TRUE(one.scene->robotInit().base.has_value());
     EXPECT_LT(near_edge - one.scene->robotInit().base->x(), 0.8);
   }
@@ -226,7 +226,7 @@ TEST(ProblemFromConfig, SceneFilesAreCheckedToo) {
     return problemFromConfig(YAML::Load(yaml), "run.yaml", scenes, 1);
   };
   const auto problem = load("{scene: blocked_can.yaml, object: can1, region: target}");
-  EXPECT_EQ(problem.target_object, "can1");
+  EXPECT_EQ(problem.goal.front().object, "can1");
   EXPECT_EQ(problem.stash_regions, std::vector<std::string>{"stash1"});
   auto message = [&](const std::string& yaml) -> std::string {
     try {
@@ -244,6 +244,48 @@ TEST(ProblemFromConfig, SceneFilesAreCheckedToo) {
   EXPECT_NE(region.find("kitchen"), std::string::npos) << region;
   const std::string stash = message("{scene: blocked_can.yaml, stash_regions: [target]}");
   EXPECT_NE(stash.find("stash_regions"), std::string::npos) << stash;
+  EXPECT_NE(message("{obstructions: 2}").find("exactly one of 'scenario'"), std::string::npos);
+  EXPECT_NE(message("{scenario: paper, scene: b.yaml}").find("exactly one of"), std::string::npos);
+  const std::string flag = message("{scene: blocked_can.yaml, base_motion: true}");
+  EXPECT_NE(flag.find("base_motion: is no longer set by hand"), std::string::npos) << flag;
+  const std::string missing = message("{scene: no_such_scene.yaml}");
+  EXPECT_NE(missing.find("problem.scene: file not found"), std::string::npos) << missing;
+}
+
+TEST(ProblemFromConfig, AGoalIsAListOfPlacements) {
+  const std::string scenes = (test::sourceDir() / "examples/scenes").string();
+  auto load = [&](const std::string& yaml) {
+    return problemFromConfig(YAML::Load(yaml), "run.yaml", scenes, 1);
+  };
+  const auto problem = load(
+      "{scene: set_table.yaml, goal: [{object: cup, region: cup_mat}, "
+      "{object: jar, region: jar_mat}]}");
+  ASSERT_EQ(problem.goal.size(), 2u);
+  EXPECT_EQ(problem.goal[1].object, "jar");
+  EXPECT_EQ(problem.goal[1].region, "jar_mat");
+  // The regions no goal names are where obstructions may go.
+  EXPECT_EQ(problem.stash_regions, std::vector<std::string>{"bowl_mat"});
+  const std::string pddl = pickPlaceProblemPddl(problem, {}, {});
+  EXPECT_NE(pddl.find("(:goal (and (at cup cup_mat) (at jar jar_mat)))"), std::string::npos)
+      << pddl;
+  auto message = [&](const std::string& yaml) -> std::string {
+    try {
+      load(yaml);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string twice = message(
+      "{scene: set_table.yaml, goal: [{object: cup, region: cup_mat}, {object: cup, region: "
+      "jar_mat}]}");
+  EXPECT_NE(twice.find("problem.goal[1]"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("placed twice"), std::string::npos) << twice;
+  const std::string both = message("{scene: set_table.yaml, goal: [], object: cup}");
+  EXPECT_NE(both.find("not both"), std::string::npos) << both;
+  const std::string unknown =
+      message("{scene: set_table.yaml, goal: [{object: cup, region: cup_mat, colour: 1}]}");
+  EXPECT_NE(unknown.find("colour"), std::string::npos) << unknown;
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "refinery/pick_place/scenarios.h"
+#include "pick_place/scenarios.h"
 #include "run_command.h"
 #include "svg_xml.h"
 #include "test_support.h"

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <set>
 
+#include "pick_place/pick_place_domain.h"
+#include "pictures/svg_render.h"
 #include "refinery/error.h"
-#include "refinery/pick_place/session.h"
-#include "refinery/pick_place/svg_render.h"
+#include "refinery/pipeline.h"
+#include "refinery/plan_steps.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
 #include "refinery/scene.h"
@@ -56,6 +58,7 @@ PlanParameter parameter(const std::string& name, const std::string& type, const 
   PlanParameter p;
   p.name = name;
   p.type = type;
+  p.role = type.rfind("grasp", 0) == 0 ? "grasp" : type.rfind("putdown", 0) == 0 ? "place" : "base";
   p.target = target;
   p.frame = Pose::Identity();
   p.frame.translation() = frame;
@@ -69,6 +72,11 @@ struct Fixture {
   std::shared_ptr<const RobotModel> robot = pr2Lite();
   std::vector<ArmInfo> arms = findArms(*robot);
 };
+
+/// What the pick-place domain would have the picture highlight.
+SvgRenderOptions svgOptionsFor(const PickPlaceProblem& problem) {
+  return refinery::svgOptionsFor(PickPlaceTask(problem, nullptr, {}).pictureHints());
+}
 
 /// An unsolved run: the scene, the robot at the origin, three sampled values and one
 /// that was never assigned.

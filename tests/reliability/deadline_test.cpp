@@ -64,8 +64,15 @@ TEST(Deadlines, UnsolvablePddlProblemTimesOut) {
   EXPECT_TRUE(json["plan"].empty()) << result.output;
 }
 
-TEST(Deadlines, ObjectNoArmCanReachTimesOut) {
-  expectRunEndsWith("run_unreachable_can.yaml", "timeout");
+TEST(Deadlines, ObjectNoArmCanReachFromAnywhereIsSaidAtOnceByName) {
+  // Refinement could only resample until --time-limit; the domain checks reach first (the
+  // time limit, 2 s, bounds how long that may take).
+  const auto result = test::runCommand(
+      cli("run '" + data("run_unreachable_can.yaml").string() + "' --time-limit 2"));
+  expectCleanExit(result, 2);
+  EXPECT_NE(result.output.find("run_unreachable_can.yaml:"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("object 'can1' cannot be reached from anywhere"), std::string::npos)
+      << result.output;
 }
 
 TEST(Deadlines, RobotInCollisionAtItsStartIsSaidAtOnce) {

@@ -17,6 +17,7 @@ namespace refinery {
 class Scene;
 class SceneState;
 struct PlanParameter;
+struct PlanStepInfo;
 
 /// An axis-aligned box in the parameter's own coordinates.
 struct Bounds {
@@ -36,6 +37,7 @@ struct SampleContext {
   std::string parameter;  ///< the symbolic pose reference, e.g. "gp_can1"
   std::string type;       ///< the parameter type, e.g. "grasp_pose_left"; one sampler per type
   std::string target;     ///< the object or location the parameter refers to, e.g. "can1"
+  std::string role;       ///< what the parameter is for (plan_steps.h: "grasp", "place", ...)
   Bounds bounds;          ///< where values may lie
   Pose frame = Pose::Identity();      ///< world pose of the frame the bounds are expressed in
   const Scene* scene = nullptr;       ///< may be null (unit tests)
@@ -45,9 +47,9 @@ struct SampleContext {
   /// May be null (unit tests).
   const std::vector<PlanParameter>* parameters = nullptr;
   int index = -1;
-  /// The symbolic plan's operators, e.g. "(grasp left can1 gp_can1_left bp_start)"; may be
-  /// null (unit tests).
-  const std::vector<std::string>* operators = nullptr;
+  /// The symbolic plan's steps, typed (plan_steps.h): actions, arguments with their PDDL
+  /// types and roles, and which parameters each binds. May be null (unit tests).
+  const std::vector<PlanStepInfo>* steps = nullptr;
 };
 
 /// Thread-safety: one instance serves one thread.
@@ -68,7 +70,7 @@ class ParameterSampler {
   virtual std::vector<ParameterValue> enumerate(const SampleContext& context) const;
 };
 
-/// A sampler whose distribution is trained by policy gradient (PAPER.md, Section V).
+/// A sampler whose distribution is trained by policy gradient (Chitnis et al. 2016, Sec. V).
 class LearnableSampler : public ParameterSampler {
  public:
   ~LearnableSampler() override;

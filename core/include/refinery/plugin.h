@@ -18,10 +18,12 @@ class TaskPlanner;
 class MotionPlanner;
 class CollisionWorld;
 class ParameterSampler;
+class Domain;
 
-enum class PluginInterface { TaskPlanner, MotionPlanner, CollisionWorld, Sampler };
+enum class PluginInterface { TaskPlanner, MotionPlanner, CollisionWorld, Sampler, Domain };
 
-/// "task_planner", "motion_planner", "collision_world", "sampler" (the config's words).
+/// "task_planner", "motion_planner", "collision_world", "sampler", "domain" (the config's
+/// words).
 const char* toString(PluginInterface interface);
 
 class PluginFactoryBase {
@@ -50,6 +52,7 @@ using TaskPlannerFactory = PluginFactory<TaskPlanner>;
 using MotionPlannerFactory = PluginFactory<MotionPlanner>;
 using CollisionWorldFactory = PluginFactory<CollisionWorld>;
 using SamplerFactory = PluginFactory<ParameterSampler>;
+using DomainFactory = PluginFactory<Domain>;
 
 template <class Interface>
 struct PluginInterfaceOf;
@@ -68,6 +71,10 @@ struct PluginInterfaceOf<CollisionWorld> {
 template <>
 struct PluginInterfaceOf<ParameterSampler> {
   static constexpr PluginInterface value = PluginInterface::Sampler;
+};
+template <>
+struct PluginInterfaceOf<Domain> {
+  static constexpr PluginInterface value = PluginInterface::Domain;
 };
 
 /// One registration, as exported by a plugin library.

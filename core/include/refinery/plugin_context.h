@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace refinery {
 
@@ -22,6 +24,10 @@ struct PluginContext {
   std::shared_ptr<const RobotModel> robot;
   /// The run's seed; a plugin that needs its own randomness derives it from this.
   std::uint64_t seed = 0;
+  /// The roles the run's domain gives plan steps and parameters (plan_steps.h), so that a
+  /// sampler can refuse at once a feature that needs a role the domain lacks; unset when
+  /// the plugin is created without a domain (e.g. in a unit test).
+  std::optional<std::vector<std::string>> plan_roles;
 };
 
 }  // namespace refinery

@@ -1,15 +1,14 @@
 #pragma once
 /// @file
-/// RunConfig: one YAML file that describes a run (DESIGN.md, "Config"). Relative paths
-/// resolve against the file's folder; every key is checked, and an unknown one is an error
-/// naming its line and the valid keys.
+/// RunConfig: one YAML file that describes a run. Relative paths resolve against the
+/// file's folder; every key is checked, and an unknown one is an error naming its line and
+/// the valid keys. What the config leaves out of `domain:` and the three `plugins:` entries
+/// below comes from the default config (default_config.h, examples/defaults.yaml).
 ///
 ///   robot: ../models/pr2_lite/pr2_lite.urdf
-///   domain: ../domains/pick_place.pddl
-///   problem: {scenario: obstructed_pick_place, obstructions: 2, seed: 7}   # or {scene: FILE}
-///   seed: 1
-///   plugin_paths: [../../build/lib/refinery/plugins]
-///   plugins:
+///   domain: {plugin: pick_place}            # the domain plugin, with its own settings
+///   problem: {scenario: paper, number: 2}   # read by the domain: a generator or {scene: FILE,
+///   goal: ...} seed: 1 plugin_paths: [../../build/lib/refinery/plugins] plugins:
 ///     task_planner:    {plugin: ff}
 ///     motion_planner:  {plugin: ompl, planner: RRTConnect, time_limit: 0.2}
 ///     collision_world: {plugin: bullet}
@@ -43,11 +42,10 @@ struct PluginSpec {
   PluginInterface interface = PluginInterface::Sampler;
 };
 
-/// Where the problem comes from: a scenario generator or a scene file.
+/// Where the problem comes from: the config's `problem:` mapping, read by the domain.
 struct ProblemSpec {
-  std::string scenario;         ///< generator name ("" when a scene file is given)
-  std::filesystem::path scene;  ///< scene file ("" when a scenario is given)
-  YAML::Node settings;          ///< the whole `problem:` mapping, for the generator
+  YAML::Node settings;  ///< the whole mapping (undefined when the config has none)
+  bool has_seed() const { return settings.IsMap() && settings["seed"].IsDefined(); }
 };
 
 struct RefinementSettings {
@@ -57,7 +55,7 @@ struct RefinementSettings {
   double time_limit_s = 60.0;            ///< whole run
 };
 
-/// The rewards of PAPER.md Section V-A (`training: {rewards: {...}}`).
+/// The rewards of Chitnis et al. 2016, Sec. V-A (`training: {rewards: {...}}`).
 struct RewardSettings {
   double ik_infeasible = -1.0;   ///< a sample that has no IK solution
   double ik_feasible = 3.0;      ///< a sample that has one
@@ -87,13 +85,13 @@ struct RunConfig {
   std::filesystem::path file;  ///< the config file itself
   std::filesystem::path dir;   ///< its folder (relative paths resolve here)
   std::filesystem::path robot;
-  std::filesystem::path domain;
+  PluginSpec domain;  ///< the domain plugin (`domain: {plugin: NAME, ...}`)
   ProblemSpec problem;
   std::uint64_t seed = 1;
   std::vector<std::filesystem::path> plugin_paths;
-  std::optional<PluginSpec> task_planner;
-  std::optional<PluginSpec> motion_planner;
-  std::optional<PluginSpec> collision_world;
+  PluginSpec task_planner;  ///< these three: as configured, or the default config's
+  PluginSpec motion_planner;
+  PluginSpec collision_world;
   std::map<std::string, PluginSpec> samplers;  ///< by parameter type
   RefinementSettings refinement;
   TrainingSettings training;
@@ -106,7 +104,7 @@ struct RunConfig {
   /// As load(file), but a `weights:` file that does not exist yet is accepted when
   /// `weights_must_exist` is false (`refinery train` writes it).
   static RunConfig load(const std::filesystem::path& file, bool weights_must_exist);
-  /// Every plugin the config names, in a fixed order (task planner, motion planner,
+  /// Every plugin of the run, in a fixed order (domain, task planner, motion planner,
   /// collision world, samplers by type).
   std::vector<PluginSpec> pluginSpecs() const;
   /// The PluginContext for one of its plugins.

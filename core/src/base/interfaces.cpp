@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "refinery/collision_world.h"
+#include "refinery/domain.h"
 #include "refinery/error.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
@@ -14,6 +15,9 @@ TaskPlanner::~TaskPlanner() = default;
 MotionPlanner::~MotionPlanner() = default;
 CollisionWorld::~CollisionWorld() = default;
 ParameterSampler::~ParameterSampler() = default;
+Domain::~Domain() = default;
+DomainProblem::~DomainProblem() = default;
+BoundPlan::~BoundPlan() = default;
 LearnableSampler::~LearnableSampler() = default;
 
 std::vector<ParameterValue> ParameterSampler::enumerate(const SampleContext& context) const {

@@ -1,6 +1,7 @@
 #include "refinery/run_config.h"
 
 #include "refinery/config.h"
+#include "refinery/default_config.h"
 #include "refinery/error.h"
 
 namespace refinery {
@@ -23,10 +24,30 @@ PluginSpec readPluginSpec(ConfigReader& parent, const std::string& key, PluginIn
   return spec;
 }
 
+/// The default config's entry for `key`, as a spec of the run config.
+PluginSpec defaultSpec(const std::string& key, const std::string& key_path,
+                       PluginInterface interface) {
+  PluginSpec spec;
+  spec.settings = defaultPluginSettings(key);
+  spec.plugin = spec.settings["plugin"].as<std::string>();
+  spec.key_path = key_path;
+  spec.interface = interface;
+  return spec;
+}
+
 void requireExisting(ConfigReader& reader, const std::string& key, const fs::path& path) {
   std::error_code ec;
   if (!path.empty() && !fs::exists(path, ec)) {
     reader.failAt(key, "file not found: " + path.string());
+  }
+}
+
+/// A file, not a folder (`robot: .` would otherwise fail later, on something else).
+void requireFile(ConfigReader& reader, const std::string& key, const fs::path& path) {
+  requireExisting(reader, key, path);
+  std::error_code ec;
+  if (!path.empty() && !fs::is_regular_file(path, ec)) {
+    reader.failAt(key, "not a file: " + path.string());
   }
 }
 
@@ -69,23 +90,27 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
   ConfigReader top(root, file.string(), "");
 
   config.robot = top.getPath("robot", config.dir);
-  requireExisting(top, "robot", config.robot);
-  config.domain = top.getPath("domain", config.dir);
-  requireExisting(top, "domain", config.domain);
+  requireFile(top, "robot", config.robot);
+  if (top.has("domain")) {
+    if (!top.node()["domain"].IsMap()) {
+      // Before domains were plugins, `domain:` named the pick-place PDDL file.
+      top.failAt("domain",
+                 "expected the domain plugin, e.g. {plugin: pick_place} (a domain's PDDL file "
+                 "now ships with its plugin; `refinery plugins` lists the domains)");
+    }
+    config.domain = readPluginSpec(top, "domain", PluginInterface::Domain);
+  } else {
+    config.domain = defaultSpec("domain", "domain", PluginInterface::Domain);
+  }
   config.seed = top.get<std::uint64_t>("seed", 1);
   config.weights = top.getPath("weights", config.dir);
   if (weights_must_exist) requireExisting(top, "weights", config.weights);
 
   if (top.has("problem")) {
     ConfigReader problem = top.childReader("problem");
+    if (!problem.node().IsMap()) top.failAt("problem", "expected a mapping");
+    // Its keys (a generator's, a scene file and a goal) are the domain's to check.
     config.problem.settings = problem.node();
-    if (problem.has("scenario") == problem.has("scene")) {
-      problem.fail("give exactly one of 'scenario' (a generator) or 'scene' (a scene file)");
-    }
-    config.problem.scenario = problem.get<std::string>("scenario", "");
-    config.problem.scene = problem.getPath("scene", config.dir);
-    requireExisting(problem, "scene", config.problem.scene);
-    // A generator's own keys (obstructions, seed, ...) are checked by the generator.
   }
 
   for (const auto& entry : top.get<std::vector<std::string>>("plugin_paths", {})) {
@@ -94,6 +119,12 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
         (path.is_relative() ? config.dir / path : path).lexically_normal());
   }
 
+  config.task_planner =
+      defaultSpec("task_planner", "plugins.task_planner", PluginInterface::TaskPlanner);
+  config.motion_planner =
+      defaultSpec("motion_planner", "plugins.motion_planner", PluginInterface::MotionPlanner);
+  config.collision_world =
+      defaultSpec("collision_world", "plugins.collision_world", PluginInterface::CollisionWorld);
   if (top.has("plugins")) {
     ConfigReader plugins = top.childReader("plugins");
     if (plugins.has("task_planner")) {
@@ -139,10 +170,7 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
 }
 
 std::vector<PluginSpec> RunConfig::pluginSpecs() const {
-  std::vector<PluginSpec> specs;
-  if (task_planner) specs.push_back(*task_planner);
-  if (motion_planner) specs.push_back(*motion_planner);
-  if (collision_world) specs.push_back(*collision_world);
+  std::vector<PluginSpec> specs{domain, task_planner, motion_planner, collision_world};
   for (const auto& [type, spec] : samplers) specs.push_back(spec);
   return specs;
 }

@@ -1,4 +1,4 @@
-// The training loop of PAPER.md Section V-B over a session's problem generator.
+// The training loop of Chitnis et al. 2016, Sec. V-B, over a pipeline's problem generator.
 #include "refinery/learning/trainer.h"
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <set>
 
 #include "refinery/error.h"
-#include "refinery/pick_place/session.h"
+#include "refinery/pipeline.h"
 
 namespace refinery {
 
@@ -35,17 +35,17 @@ double TrainingResult::lastQuarterMeanReward() const {
                     episodes.size());
 }
 
-Trainer::Trainer(PickPlaceSession& session) : session_(session) {
+Trainer::Trainer(Pipeline& pipeline) : pipeline_(pipeline) {
   std::string configured;
-  for (const auto& [key, sampler] : session_.samplersByKey()) {
+  for (const auto& [key, sampler] : pipeline_.samplersByKey()) {
     if (auto* learnable = dynamic_cast<LearnableSampler*>(sampler)) by_key_[key] = learnable;
-    const auto spec = session_.config().samplers.find(key);
+    const auto spec = pipeline_.config().samplers.find(key);
     configured +=
         (configured.empty() ? "" : ", ") + key +
-        (spec != session_.config().samplers.end() ? " (" + spec->second.plugin + ")" : "");
+        (spec != pipeline_.config().samplers.end() ? " (" + spec->second.plugin + ")" : "");
   }
   if (by_key_.empty()) {
-    throw ConfigError(session_.config().file.string() +
+    throw ConfigError(pipeline_.config().file.string() +
                       ": plugins.samplers: training needs at least one learnable sampler (e.g. "
                       "{plugin: learned}); the config has " +
                       (configured.empty() ? std::string("none") : configured));
@@ -65,10 +65,10 @@ std::map<std::string, YAML::Node> Trainer::saveAll() const {
 TrainingResult Trainer::train(std::uint64_t seed, Deadline deadline,
                               const ProgressCallback& progress, int snapshots) {
   const auto t0 = std::chrono::steady_clock::now();
-  const TrainingSettings& settings = session_.config().training;
+  const TrainingSettings& settings = pipeline_.config().training;
   const int n = settings.problems;
   TrainingResult result;
-  result.weights.config = session_.config().file.string();
+  result.weights.config = pipeline_.config().file.string();
   result.weights.seed = seed;
   result.weights.training = settings;
 
@@ -80,8 +80,8 @@ TrainingResult Trainer::train(std::uint64_t seed, Deadline deadline,
   std::size_t episodes_at_snapshot = 0;
   result.weights.history.push_back(WeightsSnapshot{0, 0.0, saveAll()});
 
-  EpisodeLearner learner(session_.samplers(), settings);
-  SessionRunOptions options;
+  EpisodeLearner learner(pipeline_.samplers(), settings);
+  RunOptions options;
   options.training_resamples = static_cast<std::size_t>(settings.samples_per_problem);
   for (int i = 0; i < n; ++i) {
     if (deadline.expired()) {
@@ -90,8 +90,8 @@ TrainingResult Trainer::train(std::uint64_t seed, Deadline deadline,
     }
     learner.beginProblem(i);
     const std::uint64_t problem_seed = problemSeed(seed, i);
-    const PickPlaceProblem problem = session_.problem(problem_seed);
-    const RunOutcome outcome = session_.run(problem, problem_seed, deadline, &learner, options);
+    const std::unique_ptr<DomainProblem> problem = pipeline_.problem(problem_seed);
+    const RunOutcome outcome = pipeline_.run(*problem, problem_seed, deadline, &learner, options);
     learner.endEpisode();
     result.stats.add(outcome.all_refinements);
     result.problems_done = i + 1;
@@ -129,18 +129,18 @@ TrainingResult Trainer::train(std::uint64_t seed, Deadline deadline,
 }
 
 double Trainer::evaluate(std::uint64_t seed, int problems, Deadline deadline) {
-  const TrainingSettings& settings = session_.config().training;
+  const TrainingSettings& settings = pipeline_.config().training;
   // The samplers collect their episode's samples and rewards as they go; without update()
   // that would leak into the next training episode, so they are reloaded afterwards.
   const std::map<std::string, YAML::Node> saved = saveAll();
-  EpisodeLearner learner(session_.samplers(), settings, /*learn=*/false);
-  SessionRunOptions options;
+  EpisodeLearner learner(pipeline_.samplers(), settings, /*learn=*/false);
+  RunOptions options;
   options.training_resamples = static_cast<std::size_t>(settings.samples_per_problem);
   for (int i = 0; i < problems && !deadline.expired(); ++i) {
     learner.beginProblem(i);
     const std::uint64_t problem_seed = problemSeed(seed, i);
-    const PickPlaceProblem problem = session_.problem(problem_seed);
-    session_.run(problem, problem_seed, deadline, &learner, options);
+    const std::unique_ptr<DomainProblem> problem = pipeline_.problem(problem_seed);
+    pipeline_.run(*problem, problem_seed, deadline, &learner, options);
     learner.endEpisode();
   }
   for (const auto& [key, sampler] : by_key_)

@@ -25,6 +25,7 @@ const char* toString(PluginInterface interface) {
     case PluginInterface::MotionPlanner: return "motion_planner";
     case PluginInterface::CollisionWorld: return "collision_world";
     case PluginInterface::Sampler: return "sampler";
+    case PluginInterface::Domain: return "domain";
   }
   return "unknown";
 }

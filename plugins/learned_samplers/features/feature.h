@@ -78,6 +78,9 @@ struct FeatureEntry {
   const char* name;
   const char* summary;
   FeatureFactory make;
+  /// The plan roles (plan_steps.h) it reads from the plan's steps: a domain that lacks one
+  /// of them cannot feed it, which the sampler's factory reports at config time.
+  std::vector<const char*> plan_roles = {};
 };
 
 /// The features the config may name, in documentation order.

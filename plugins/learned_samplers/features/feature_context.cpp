@@ -2,34 +2,15 @@
 // now, and the plan's partner poses. Computed once per sample() call.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "features/feature.h"
+#include "refinery/plan_steps.h"
 #include "refinery/refinement/refinement_problem.h"
 #include "refinery/scene.h"
 
 namespace refinery::learned {
 
 namespace {
-
-/// "(grasp left can1 gp_can1_left bp_start)" -> {grasp, left, can1, gp_can1_left, bp_start}.
-std::vector<std::string> tokens(const std::string& op) {
-  std::string text = op;
-  std::replace(text.begin(), text.end(), '(', ' ');
-  std::replace(text.begin(), text.end(), ')', ' ');
-  std::istringstream in(text);
-  std::vector<std::string> out;
-  for (std::string word; in >> word;) out.push_back(word);
-  return out;
-}
-
-const PlanParameter* parameterNamed(const std::vector<PlanParameter>& params,
-                                    const std::string& name) {
-  for (const auto& p : params) {
-    if (p.name == name) return &p;
-  }
-  return nullptr;
-}
 
 /// Horizontal world direction from a grasp or putdown pre-pose to its target: the value is
 /// the pre-pose's offset from the target, so the approach is minus the value.
@@ -43,55 +24,60 @@ std::optional<Eigen::Vector2d> approachOf(const PlanParameter& p) {
   return approach.normalized();
 }
 
-/// Reads the operators that use this parameter: the subject object, the partner pose and
-/// the base pose. Operator forms (examples/domains/pick_place.pddl):
-///   (grasp ARM OBJ GRASP BASE)   (putdown ARM OBJ PUTDOWN REGION BASE)
+/// Reads the plan steps that bind this parameter, by the roles their arguments have
+/// (plan_steps.h): the object they move, the base pose they act from, and the partner pose
+/// (the place of the same object by the same arm after a grasp, the grasp before a place).
 void readPlan(const SampleContext& context, FeatureContext& out) {
-  if (context.operators == nullptr) return;
-  std::vector<std::vector<std::string>> ops;
-  for (const auto& op : *context.operators) ops.push_back(tokens(op));
-  // A base pose is about the object its grasp or putdown moves.
-  for (const auto& t : ops) {
-    if ((t.size() == 5 && t[0] == "grasp" && t[4] == context.parameter) ||
-        (t.size() == 6 && t[0] == "putdown" && t[5] == context.parameter)) {
-      out.subject = t[2];
+  if (context.steps == nullptr) return;
+  const std::vector<PlanStepInfo>& steps = *context.steps;
+  const int self = context.index;
+  auto nameOf = [](const StepArgument* a) { return a == nullptr ? std::string() : a->name; };
+  // A base pose is about the object its grasp or place moves.
+  for (const auto& step : steps) {
+    const StepArgument* base = step.withRole(roles::kBase);
+    const StepArgument* object = step.withRole(roles::kObject);
+    if (base != nullptr && object != nullptr && base->parameter == self && self >= 0) {
+      out.subject = object->name;
       break;
     }
   }
-  for (std::size_t i = 0; i < ops.size(); ++i) {
-    const auto& t = ops[i];
-    const bool grasp = t.size() == 5 && t[0] == "grasp" && t[3] == context.parameter;
-    const bool putdown = t.size() == 6 && t[0] == "putdown" && t[3] == context.parameter;
-    if (!grasp && !putdown) continue;
-    out.subject = t[2];
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const PlanStepInfo& step = steps[i];
+    const StepArgument* grasp_arg = step.withRole(roles::kGrasp);
+    const StepArgument* place_arg = step.withRole(roles::kPlace);
+    const bool grasp = grasp_arg != nullptr && grasp_arg->parameter == self && self >= 0;
+    const bool place = place_arg != nullptr && place_arg->parameter == self && self >= 0;
+    if (!grasp && !place) continue;
+    const std::string object = nameOf(step.withRole(roles::kObject));
+    const std::string arm = nameOf(step.withRole(roles::kArm));
+    if (!object.empty()) out.subject = object;
     if (context.parameters == nullptr) return;
     const auto& params = *context.parameters;
-    if (const PlanParameter* base = parameterNamed(params, t[grasp ? 4 : 5])) {
-      if (base->assigned && base->value.values.size() >= 2) {
-        out.base_position =
-            base->frame * Eigen::Vector3d(base->value.values[0], base->value.values[1], 0.0);
+    if (const StepArgument* base = step.withRole(roles::kBase);
+        base != nullptr && base->parameter >= 0) {
+      const PlanParameter& b = params[base->parameter];
+      if (b.assigned && b.value.values.size() >= 2) {
+        out.base_position = b.frame * Eigen::Vector3d(b.value.values[0], b.value.values[1], 0.0);
       }
     }
-    // The partner: the next putdown of the same object by the same arm after a grasp, the
-    // last grasp of it before a putdown.
-    const std::string& arm = t[1];
-    const std::string& object = t[2];
-    std::optional<std::string> partner;
+    // The partner: the next place of the same object by the same arm after a grasp, the
+    // last grasp of it before a place.
+    auto sameHandling = [&](const PlanStepInfo& other) {
+      return nameOf(other.withRole(roles::kObject)) == object &&
+             nameOf(other.withRole(roles::kArm)) == arm;
+    };
+    const StepArgument* partner = nullptr;
     if (grasp) {
-      for (std::size_t j = i + 1; j < ops.size() && !partner; ++j) {
-        if (ops[j].size() == 6 && ops[j][0] == "putdown" && ops[j][1] == arm && ops[j][2] == object)
-          partner = ops[j][3];
+      for (std::size_t j = i + 1; j < steps.size() && partner == nullptr; ++j) {
+        if (sameHandling(steps[j])) partner = steps[j].withRole(roles::kPlace);
       }
     } else {
-      for (std::size_t j = i; j-- > 0 && !partner;) {
-        if (ops[j].size() == 5 && ops[j][0] == "grasp" && ops[j][1] == arm && ops[j][2] == object)
-          partner = ops[j][3];
+      for (std::size_t j = i; j-- > 0 && partner == nullptr;) {
+        if (sameHandling(steps[j])) partner = steps[j].withRole(roles::kGrasp);
       }
     }
-    if (partner) {
-      if (const PlanParameter* p = parameterNamed(params, *partner))
-        out.partner_approach = approachOf(*p);
-    }
+    if (partner != nullptr && partner->parameter >= 0)
+      out.partner_approach = approachOf(params[partner->parameter]);
     return;
   }
 }

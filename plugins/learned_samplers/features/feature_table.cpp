@@ -13,11 +13,18 @@ const std::vector<FeatureEntry>& featureTable() {
        &makeObstructionApproach},
       {"height", "height above the target / half the bounds' height, [-1, 1]", &makeHeight},
       {"rbf", "k^dim Gaussian bumps on a grid over the bounds, (0, 1]", &makeRbf},
-      {"putdown_alignment", "grasps: cosine with the plan's putdown approach, [-1, 1]",
-       &makePutdownAlignment},
-      {"grasp_alignment", "putdowns: cosine with the plan's grasp approach, [-1, 1]",
-       &makeGraspAlignment},
-      {"base_alignment", "cosine of the approach with base->target, [-1, 1]", &makeBaseAlignment},
+      {"putdown_alignment",
+       "grasps: cosine with the plan's putdown approach, [-1, 1]",
+       &makePutdownAlignment,
+       {"object", "arm", "grasp", "place"}},
+      {"grasp_alignment",
+       "putdowns: cosine with the plan's grasp approach, [-1, 1]",
+       &makeGraspAlignment,
+       {"object", "arm", "grasp", "place"}},
+      {"base_alignment",
+       "cosine of the approach with base->target, [-1, 1]",
+       &makeBaseAlignment,
+       {"base"}},
   };
   return table;
 }

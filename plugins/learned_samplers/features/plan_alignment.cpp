@@ -2,6 +2,7 @@
 // plan's other parameters. Each interacts with x — a feature that did not would cancel out
 // of q, which normalises over x.
 #include "features/feature.h"
+#include "refinery/plan_steps.h"
 
 namespace refinery::learned {
 
@@ -18,16 +19,16 @@ Eigen::Vector2d approach(const FeatureContext& context, const FeaturePoint& poin
 /// not the one the feature is for (`prefix`: grasp_pose or putdown_pose).
 class PartnerAlignment final : public Feature {
  public:
-  explicit PartnerAlignment(const char* prefix) : prefix_(prefix) {}
+  explicit PartnerAlignment(std::string_view role) : role_(role) {}
   void evaluate(const FeatureContext& context, const FeaturePoint& point,
                 double* out) const override {
     out[0] = 0.0;
-    if (context.sample->type.rfind(prefix_, 0) != 0 || !context.partner_approach) return;
+    if (context.sample->role != role_ || !context.partner_approach) return;
     out[0] = horizontalCosine(approach(context, point), *context.partner_approach);
   }
 
  private:
-  std::string prefix_;
+  std::string_view role_;
 };
 
 /// cos(approach of this sample, direction from the plan's base pose to the target) in
@@ -47,12 +48,12 @@ class BaseAlignment final : public Feature {
 
 /// For grasps: agreement with the current putdown of the same object by the same arm.
 std::unique_ptr<Feature> makePutdownAlignment(ConfigReader& /*settings*/) {
-  return std::make_unique<PartnerAlignment>("grasp_pose");
+  return std::make_unique<PartnerAlignment>(roles::kGrasp);
 }
 
 /// For putdowns: agreement with the grasp that holds the object.
 std::unique_ptr<Feature> makeGraspAlignment(ConfigReader& /*settings*/) {
-  return std::make_unique<PartnerAlignment>("putdown_pose");
+  return std::make_unique<PartnerAlignment>(roles::kPlace);
 }
 
 std::unique_ptr<Feature> makeBaseAlignment(ConfigReader& /*settings*/) {

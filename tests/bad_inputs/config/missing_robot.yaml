@@ -1,3 +1,3 @@
 robot: ../../../examples/models/pr2_lite/no_such_robot.urdf
-domain: ../../../examples/domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 1}

@@ -1,5 +1,5 @@
 robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
-domain: ../../../examples/domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 1}
 plugins:
   motion_planner: {plugin: ompl, max_checks: -5}

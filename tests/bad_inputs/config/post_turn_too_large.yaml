@@ -1,3 +1,3 @@
 robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
-domain: ../../../examples/domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: obstructed_pick_place, cardinal_posts: true, post_turn: 90}

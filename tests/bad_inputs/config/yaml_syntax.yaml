@@ -1,4 +1,4 @@
 robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
-domain: ../../../examples/domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 1
 seed: 1

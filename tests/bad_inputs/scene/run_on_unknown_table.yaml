@@ -1,3 +1,3 @@
 robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
-domain: ../../../examples/domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scene: on_unknown_table.yaml, object: can1, region: target}

@@ -1,7 +1,7 @@
 # Pathological run (tests/reliability/deadline_test.cpp): limits so generous that only
 # --time-limit can end it.
 robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
-domain: ../../../examples/domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scene: robot_in_collision.yaml, object: can1, region: target}
 seed: 1
 plugins:

@@ -3,7 +3,7 @@
 # still be the same every time. The time limit is far away, so that even a sanitizer build
 # reaches the budget first.
 robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
-domain: ../../../examples/domains/pick_place.pddl
+domain: {plugin: pick_place}
 problem: {scenario: paper, number: 5}
 seed: 1
 plugins:

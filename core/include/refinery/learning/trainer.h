@@ -1,13 +1,13 @@
 #pragma once
 /// @file
-/// Training of learnable samplers by policy gradient (PAPER.md, Section V-B).
+/// Training of learnable samplers by policy gradient (Chitnis et al. 2016, Sec. V-B).
 ///
 /// EpisodeLearner is the bookkeeping: as a RefinementObserver it turns every sample and
-/// every motion-planning outcome into a reward (Section V-A) for the learnable sampler(s)
+/// every motion-planning outcome into a reward (Sec. V-A) for the learnable sampler(s)
 /// of the parameters concerned, and every `episode_length` resamples it ends an episode:
 /// update(step_size) on every learnable sampler. Trainer runs it over N problems drawn from
-/// a session's scenario generator, each refined by randomized refinement with at most L
-/// resamples that goes on after a valid refinement.
+/// the pipeline's problem generator (its domain's), each refined by randomized refinement with at
+/// most L resamples that goes on after a valid refinement.
 
 #include <cstddef>
 #include <cstdint>
@@ -24,7 +24,7 @@
 
 namespace refinery {
 
-class PickPlaceSession;
+class Pipeline;
 
 /// One episode: ε resamples (fewer when a problem ended before) and what they earned.
 struct EpisodeRecord {
@@ -116,12 +116,12 @@ class Trainer {
  public:
   using ProgressCallback = std::function<void(const TrainingProgress&)>;
 
-  /// Throws ConfigError (naming the config file) when no sampler of the session is
+  /// Throws ConfigError (naming the config file) when no sampler of the pipeline is
   /// learnable.
-  explicit Trainer(PickPlaceSession& session);
+  explicit Trainer(Pipeline& pipeline);
 
   /// Trains the samplers from the weights they have now (those of the config's `weights:`
-  /// file when the session loaded one; `refinery train` starts from theta = 0) on N
+  /// file when the pipeline loaded one; `refinery train` starts from theta = 0) on N
   /// problems (the config's training settings) whose seeds are derived from
   /// `seed` (Rng(seed).fork("training problem").fork(i)). `snapshots`: how many history
   /// snapshots in all (at least the initial and the final weights).
@@ -140,7 +140,7 @@ class Trainer {
  private:
   std::map<std::string, YAML::Node> saveAll() const;
 
-  PickPlaceSession& session_;
+  Pipeline& pipeline_;
   std::map<std::string, LearnableSampler*> by_key_;
 };
 

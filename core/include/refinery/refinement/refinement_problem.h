@@ -23,6 +23,7 @@ struct PlanParameter {
   std::string name;    ///< the symbol, e.g. "gp_can1_left"
   std::string type;    ///< the parameter type (one sampler per type), e.g. "grasp_pose_left"
   std::string target;  ///< what it refers to, e.g. "can1"
+  std::string role;    ///< what it is for (plan_steps.h: "grasp", "place", "base", ...)
   Bounds bounds;       ///< where its values lie
   Pose frame = Pose::Identity();  ///< world pose of the bounds' frame
   bool fixed = false;             ///< a given value (e.g. where the robot starts): never resampled
@@ -58,7 +59,7 @@ struct RefinementStats {
 
 class RefinementProblem;
 
-/// Hooks for learning (PAPER.md, Section V-A): every sample and every motion-planning
+/// Hooks for learning (Chitnis et al. 2016, Sec. V-A): every sample and every motion-planning
 /// outcome, in the order they happen.
 class RefinementObserver {
  public:

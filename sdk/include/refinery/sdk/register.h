@@ -14,6 +14,7 @@
 #include <boost/dll/alias.hpp>
 
 #include "refinery/collision_world.h"
+#include "refinery/domain.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/plugin.h"
@@ -45,3 +46,6 @@
 /// Registers a SamplerFactory (ParameterSampler or LearnableSampler).
 #define REFINERY_REGISTER_SAMPLER(FactoryType, NameString) \
   REFINERY_DETAIL_REGISTER(::refinery::ParameterSampler, FactoryType, NameString)
+/// Registers a DomainFactory (an interface layer: PDDL, problems, bound plans).
+#define REFINERY_REGISTER_DOMAIN(FactoryType, NameString) \
+  REFINERY_DETAIL_REGISTER(::refinery::Domain, FactoryType, NameString)

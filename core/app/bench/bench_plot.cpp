@@ -1,0 +1,152 @@
+#include "bench/bench_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace refinery {
+
+namespace {
+
+const char* const kColors[] = {"#4e79a7", "#f28e2b", "#59a14f", "#e15759",
+                               "#76b7b2", "#edc948", "#b07aa1", "#9c755f"};
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string num(double value, int precision = 1) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(precision) << value;
+  return text.str();
+}
+
+const BenchTableRow* findRow(const std::vector<BenchTableRow>& rows, const std::string& system,
+                             int scenario) {
+  for (const BenchTableRow& row : rows) {
+    if (row.system == system && row.scenario == scenario) return &row;
+  }
+  return nullptr;
+}
+
+/// A "nice" upper bound for an axis: 1, 2 or 5 times a power of ten, at least `value`.
+double niceCeiling(double value) {
+  if (value <= 0.0) return 1.0;
+  const double power = std::pow(10.0, std::floor(std::log10(value)));
+  for (double step : {1.0, 2.0, 5.0, 10.0}) {
+    if (step * power >= value) return step * power;
+  }
+  return 10.0 * power;
+}
+
+struct Panel {
+  double x, y, width, height;
+};
+
+/// One panel of grouped bars; `value(row)` gives the bar (none: no bar) and `error(row)`
+/// a whisker half-width.
+template <class Value, class Error>
+void drawPanel(std::ostringstream& svg, const BenchConfig& config,
+               const std::vector<BenchTableRow>& rows, const Panel& panel, const std::string& label,
+               double axis_max, Value value, Error error) {
+  svg << "<g class=\"panel\">\n";
+  svg << "<text x=\"" << num(panel.x + panel.width / 2) << "\" y=\"" << num(panel.y - 10)
+      << "\" text-anchor=\"middle\" font-size=\"14\">" << escape(label) << "</text>\n";
+  const int ticks = 5;
+  for (int t = 0; t <= ticks; ++t) {
+    const double v = axis_max * t / ticks;
+    const double y = panel.y + panel.height - panel.height * t / ticks;
+    svg << "<line x1=\"" << num(panel.x) << "\" y1=\"" << num(y) << "\" x2=\""
+        << num(panel.x + panel.width) << "\" y2=\"" << num(y) << "\" stroke=\"#ddd\"/>\n";
+    svg << "<text x=\"" << num(panel.x - 6) << "\" y=\"" << num(y + 4)
+        << "\" text-anchor=\"end\" font-size=\"11\">" << num(v, axis_max < 10 ? 1 : 0)
+        << "</text>\n";
+  }
+  const double group = panel.width / static_cast<double>(config.scenarios.size());
+  const double bar = group * 0.8 / static_cast<double>(config.systems.size());
+  for (std::size_t g = 0; g < config.scenarios.size(); ++g) {
+    const int scenario = config.scenarios[g];
+    const double gx = panel.x + group * static_cast<double>(g) + group * 0.1;
+    svg << "<text x=\"" << num(gx + group * 0.4) << "\" y=\"" << num(panel.y + panel.height + 16)
+        << "\" text-anchor=\"middle\" font-size=\"12\">scenario " << scenario << "</text>\n";
+    for (std::size_t s = 0; s < config.systems.size(); ++s) {
+      const BenchTableRow* row = findRow(rows, config.systems[s].name, scenario);
+      if (row == nullptr) continue;
+      const std::optional<double> v = value(*row);
+      if (!v) continue;
+      const double h = panel.height * std::min(*v, axis_max) / axis_max;
+      const double x = gx + bar * static_cast<double>(s);
+      svg << "<rect class=\"bar\" x=\"" << num(x, 2) << "\" y=\""
+          << num(panel.y + panel.height - h, 2) << "\" width=\"" << num(bar * 0.9, 2)
+          << "\" height=\"" << num(h, 2) << "\" fill=\"" << kColors[s % 8] << "\"><title>"
+          << escape(row->system) << ", scenario " << scenario << ": " << num(*v, 2)
+          << "</title></rect>\n";
+      const std::optional<double> e = error(*row);
+      if (e && *e > 0.0) {
+        const double cx = x + bar * 0.45;
+        const double top =
+            panel.y + panel.height - panel.height * std::min(*v + *e, axis_max) / axis_max;
+        const double bottom =
+            panel.y + panel.height - panel.height * std::max(*v - *e, 0.0) / axis_max;
+        svg << "<line x1=\"" << num(cx, 2) << "\" y1=\"" << num(top, 2) << "\" x2=\"" << num(cx, 2)
+            << "\" y2=\"" << num(bottom, 2) << "\" stroke=\"#333\"/>\n";
+      }
+    }
+  }
+  svg << "<line x1=\"" << num(panel.x) << "\" y1=\"" << num(panel.y + panel.height) << "\" x2=\""
+      << num(panel.x + panel.width) << "\" y2=\"" << num(panel.y + panel.height)
+      << "\" stroke=\"#333\"/>\n";
+  svg << "</g>\n";
+}
+
+}  // namespace
+
+std::string benchPlotSvg(const BenchConfig& config, const std::vector<BenchTableRow>& rows,
+                         const std::string& title) {
+  const double width = 1000, height = 400;
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
+      << escape(title) << "</text>\n";
+
+  double calls_max = 0.0;
+  for (const BenchTableRow& row : rows) {
+    if (row.avg_mp_calls)
+      calls_max = std::max(calls_max, *row.avg_mp_calls + row.ci95_mp_calls.value_or(0.0));
+  }
+  drawPanel(
+      svg, config, rows, Panel{60, 70, 400, 260}, "% solved", 100.0,
+      [](const BenchTableRow& row) { return std::optional<double>(row.solved_pct); },
+      [](const BenchTableRow&) { return std::optional<double>(); });
+  drawPanel(
+      svg, config, rows, Panel{560, 70, 400, 260}, "avg # MP calls, final refinement (95% CI)",
+      niceCeiling(calls_max), [](const BenchTableRow& row) { return row.avg_mp_calls; },
+      [](const BenchTableRow& row) { return row.ci95_mp_calls; });
+
+  // Legend.
+  double lx = 60;
+  for (std::size_t s = 0; s < config.systems.size(); ++s) {
+    svg << "<rect x=\"" << num(lx) << "\" y=\"" << height - 30
+        << "\" width=\"14\" height=\"14\" fill=\"" << kColors[s % 8] << "\"/>\n"
+        << "<text x=\"" << num(lx + 20) << "\" y=\"" << height - 18 << "\" font-size=\"13\">"
+        << escape(config.systems[s].name) << "</text>\n";
+    lx += 40 + 9.0 * static_cast<double>(config.systems[s].name.size());
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+}  // namespace refinery

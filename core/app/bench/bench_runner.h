@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// Runs a BenchPlan on worker threads. Each worker has its own PluginLoader and makes a
+/// fresh PickPlaceSession per run (one plugin instance serves one thread, and no state
+/// passes from one run to the next), so a run's result depends on its environment seed
+/// only, not on --jobs or the order. A learning batch is trained first (from theta = 0;
+/// its weights are written to a file) and its environments then run, possibly on other
+/// workers, from that file.
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "bench/bench_config.h"
+#include "bench/bench_plan.h"
+#include "bench/bench_record.h"
+#include "refinery/deadline.h"
+
+namespace refinery {
+
+struct BenchRunOptions {
+  int jobs = 1;
+  /// Bounds the whole bench: runs and trainings it cuts are recorded as not run.
+  Deadline deadline = Deadline::never();
+  /// Set (e.g. by a SIGINT handler) to schedule nothing more; running work finishes.
+  const std::atomic<bool>* stop = nullptr;
+  /// Folder for the trained weights files (created).
+  std::filesystem::path weights_dir;
+};
+
+/// Called on whichever worker finished, one at a time (serialized by the runner).
+struct BenchCallbacks {
+  std::function<void(const BenchRunRecord&)> on_run;
+  std::function<void(const BenchTrainingRecord&)> on_training;
+};
+
+struct BenchOutcome {
+  std::vector<BenchRunRecord> runs;  ///< every run of the plan, sorted; unfinished: "not_run"
+  std::vector<BenchTrainingRecord> trainings;  ///< in plan order
+  bool stopped = false;                        ///< `stop` was set before all work was done
+  bool timed_out = false;                      ///< the deadline cut some work
+  std::size_t finished() const;
+};
+
+/// Runs every batch of `plan`. Errors of a run (bad plugin settings, ...) propagate after
+/// the workers have stopped.
+BenchOutcome runBench(const BenchConfig& config, const BenchPlan& plan,
+                      const BenchRunOptions& options, const BenchCallbacks& callbacks = {});
+
+}  // namespace refinery

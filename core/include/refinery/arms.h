@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// The arms of a robot, as its SRDF describes them: one per end effector whose parent
+/// group is a chain. Domains act with them; pictures trace their tool frames.
+
+#include <string>
+#include <vector>
+
+#include "refinery/robot_model.h"
+
+namespace refinery {
+
+/// One arm: "left" for the SRDF group "left_arm".
+struct ArmInfo {
+  std::string name;           ///< the short name, e.g. "left" (a PDDL constant in domains)
+  std::string group;          ///< the SRDF chain group, e.g. "left_arm"
+  std::string tip_link;       ///< the link IK places (the tool frame)
+  std::string gripper_group;  ///< the SRDF end effector's group ("" when none)
+  /// Links that may touch an object the arm grasps: the subtree of the tip link's parent
+  /// (palm, fingers, tool frame).
+  std::vector<std::string> hand_links;
+};
+
+/// The arms of `robot`. Throws ModelError when it has none.
+std::vector<ArmInfo> findArms(const RobotModel& robot);
+
+/// The arm whose group is `group`, or null.
+const ArmInfo* armOfGroup(const std::vector<ArmInfo>& arms, const std::string& group);
+
+}  // namespace refinery

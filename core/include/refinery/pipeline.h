@@ -1,0 +1,113 @@
+#pragma once
+/// @file
+/// Pipeline: the one TAMP loop of Refinery, for any domain. It loads the robot, the domain
+/// and the plugins a RunConfig names; then for a problem of the domain it plans
+/// symbolically, binds the plan (Domain::bind), refines it (randomized or backtracking),
+/// and on failure adds the failure's symbolic facts and replans, bounded by max_replans
+/// and a deadline (Chitnis et al. 2016, Sec. III; Srivastava et al. 2014). The CLI, the
+/// trainer and the bench all drive this loop and nothing else. It names no plugin: what a
+/// config leaves out comes from the default config (default_config.h).
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "refinery/collision_world.h"
+#include "refinery/domain.h"
+#include "refinery/motion_planner.h"
+#include "refinery/parameter_sampler.h"
+#include "refinery/plugin_loader.h"
+#include "refinery/refinement/refiner.h"
+#include "refinery/run_config.h"
+#include "refinery/task_planner.h"
+
+namespace refinery {
+
+/// What one run produced.
+struct RunOutcome {
+  bool solved = false;
+  /// "solved", "refinement_failed" (replans used up), "task_planning_failed", "timeout",
+  /// "start_in_collision" (the robot collides at its start state: nothing was planned; the
+  /// message names the pairs)
+  std::string status;
+  std::string message;
+  std::vector<PlanStep> plan;  ///< the last symbolic plan (the one refined last)
+  int task_plans = 0;          ///< symbolic plans made
+  double wall_time_s = 0.0;
+  RefinementStats final_refinement;       ///< of the last plan's refinement (Table I's numbers)
+  RefinementStats all_refinements;        ///< summed over every plan
+  std::vector<std::string> facts;         ///< failure facts learned, in order
+  std::vector<PlanParameter> parameters;  ///< the last refinement's values
+  std::vector<Trajectory> trajectories;   ///< valid when solved
+  std::shared_ptr<const Scene> scene;
+  std::unique_ptr<GeometricState> initial_state;
+  std::unique_ptr<GeometricState> final_state;  ///< valid when solved
+};
+
+/// How run() refines, beyond the config.
+struct RunOptions {
+  /// Training (Chitnis et al. 2016, Sec. V-B) when > 0: refine the first symbolic plan
+  /// only, by randomized refinement that goes on after a valid refinement (one parameter
+  /// forcibly resampled) until this many resamples (L) are spent.
+  std::size_t training_resamples = 0;
+};
+
+/// A symbolic plan bound to its steps, with the world and planner its refinement uses
+/// (for looking at samplers in their real contexts, e.g. `refinery plot-sampler`).
+struct FirstPlan {
+  std::vector<PlanStep> plan;
+  PluginPtr<CollisionWorld> world;
+  PluginPtr<MotionPlanner> motion_planner;
+  std::unique_ptr<BoundPlan> bound;  ///< refers to the problem and the above
+};
+
+class Pipeline {
+ public:
+  /// Loads everything the config names. Throws ConfigError/ModelError/PddlError/PluginError.
+  Pipeline(const RunConfig& config, PluginLoader& loader);
+  ~Pipeline();
+
+  /// The problem the config describes (a generator's `seed` defaults to `seed`), checked
+  /// by the domain: what cannot be reached is a ConfigError naming it.
+  std::unique_ptr<DomainProblem> problem(std::uint64_t seed) const;
+  /// One run. Reproducible from (config, problem, seed). `observer` sees every sample and
+  /// motion-planning outcome (learning).
+  RunOutcome run(const DomainProblem& problem, std::uint64_t seed, Deadline deadline,
+                 RefinementObserver* observer = nullptr, const RunOptions& options = {});
+  /// Plans `problem` symbolically (no failure facts) and binds the plan. `problem` must
+  /// outlive the result. Throws Error when there is no symbolic plan.
+  FirstPlan bindFirstPlan(const DomainProblem& problem, std::uint64_t seed, Deadline deadline);
+
+  const RunConfig& config() const { return config_; }
+  const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
+  const Domain& domain() const { return *domain_; }
+  /// The sampler serving each parameter type.
+  const std::map<std::string, ParameterSampler*>& samplers() const { return samplers_by_type_; }
+  /// The samplers by the config's key under `samplers:` (e.g. "grasp_pose"); the config's
+  /// `weights:` file has been loaded into the learnable ones.
+  const std::map<std::string, ParameterSampler*>& samplersByKey() const { return samplers_by_key_; }
+  /// Creates a collision world of `plugin` (e.g. for validation), or of the configured one.
+  PluginPtr<CollisionWorld> makeWorld(const std::string& plugin, const YAML::Node& settings) const;
+  PluginPtr<CollisionWorld> makeWorld() const;
+  /// Creates the configured motion planner, seeded with `seed`.
+  PluginPtr<MotionPlanner> makeMotionPlanner(std::uint64_t seed) const;
+
+ private:
+  PluginContext contextFor(const std::string& key_path, std::uint64_t seed) const;
+  void loadSamplers();
+
+  RunConfig config_;
+  PluginLoader& loader_;
+  std::shared_ptr<const RobotModel> robot_;
+  PluginPtr<Domain> domain_;
+  std::vector<std::string> plan_roles_;
+  PluginPtr<TaskPlanner> task_planner_;
+  PluginPtr<MotionPlanner> motion_planner_;
+  std::vector<PluginPtr<ParameterSampler>> samplers_;
+  std::map<std::string, ParameterSampler*> samplers_by_type_;
+  std::map<std::string, ParameterSampler*> samplers_by_key_;
+};
+
+}  // namespace refinery

@@ -1,0 +1,262 @@
+// The one TAMP loop: plan -> bind -> refine -> facts -> replan, for any domain.
+#include "refinery/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+#include "refinery/config.h"
+#include "refinery/error.h"
+#include "refinery/learning/weights_file.h"
+#include "refinery/pddl/task.h"
+#include "refinery/robot_model.h"
+
+namespace refinery {
+
+namespace {
+
+/// "a <-> b, c <-> d" of the contacts that involve the robot (contacts between two scene
+/// bodies, such as walls that meet, are the scene's own and never a start collision).
+std::string robotContacts(const CollisionReport& report, const Scene& scene) {
+  std::string pairs;
+  for (const Contact& c : report.contacts) {
+    if (scene.bodyIndex(c.body_a) >= 0 && scene.bodyIndex(c.body_b) >= 0) continue;
+    pairs += (pairs.empty() ? "" : ", ") + c.body_a + " <-> " + c.body_b;
+  }
+  return pairs;
+}
+
+}  // namespace
+
+Pipeline::Pipeline(const RunConfig& config, PluginLoader& loader)
+    : config_(config), loader_(loader) {
+  if (config_.robot.empty())
+    throw ConfigError(config_.file.string() + ": missing required key 'robot'");
+  robot_ = RobotModel::load(config_.robot);
+  domain_ = loader_.create<Domain>(config_.domain.plugin, config_.domain.settings,
+                                   contextFor(config_.domain.key_path, config_.seed));
+  plan_roles_ = domain_->planRoles();
+  task_planner_ =
+      loader_.create<TaskPlanner>(config_.task_planner.plugin, config_.task_planner.settings,
+                                  contextFor(config_.task_planner.key_path, config_.seed));
+  // Created here once so that a bad setting fails early; run() makes one per run, seeded
+  // with the run's seed, so that --seed changes the planner's random draws too.
+  motion_planner_ = makeMotionPlanner(config_.seed);
+  loadSamplers();
+  if (!config_.weights.empty()) {
+    loadWeights(WeightsFile::read(config_.weights), config_.weights.string(), samplers_by_key_);
+  }
+}
+
+Pipeline::~Pipeline() = default;
+
+PluginContext Pipeline::contextFor(const std::string& key_path, std::uint64_t seed) const {
+  PluginContext ctx;
+  ctx.config_dir = config_.dir;
+  ctx.config_file = config_.file.string();
+  ctx.key_path = key_path;
+  ctx.robot = robot_;
+  ctx.seed = seed;
+  if (domain_) ctx.plan_roles = plan_roles_;
+  return ctx;
+}
+
+void Pipeline::loadSamplers() {
+  // One sampler per configured entry; a type without its own entry is served by the entry
+  // of its family ("grasp_pose" serves grasp_pose_left and grasp_pose_right).
+  for (const auto& [key, spec] : config_.samplers) {
+    samplers_.push_back(loader_.create<ParameterSampler>(spec.plugin, spec.settings,
+                                                         contextFor(spec.key_path, config_.seed)));
+    samplers_by_key_[key] = samplers_.back().get();
+  }
+  const std::vector<ParameterTypeInfo> types = domain_->parameterTypes();
+  // A sampler for a type no parameter has (a typo such as grasp_poses) would be ignored
+  // silently and the type it was meant for served by nothing.
+  std::set<std::string> known;
+  for (const auto& t : types) {
+    known.insert(t.type);
+    if (!t.family.empty()) known.insert(t.family);
+  }
+  for (const auto& [key, spec] : config_.samplers) {
+    if (known.count(key) != 0) continue;
+    std::string valid;
+    for (const auto& k : known) valid += (valid.empty() ? "" : ", ") + k;
+    throw ConfigError(nodeLocation(config_.file.string(), spec.settings) + ": " + spec.key_path +
+                      ": no parameter of domain '" + config_.domain.plugin + "' has type '" + key +
+                      "' (valid: " + valid + ")");
+  }
+  for (const auto& t : types) {
+    auto it = samplers_by_key_.find(t.type);
+    if (it == samplers_by_key_.end() && !t.family.empty()) it = samplers_by_key_.find(t.family);
+    if (it != samplers_by_key_.end()) samplers_by_type_[t.type] = it->second;
+  }
+}
+
+PluginPtr<MotionPlanner> Pipeline::makeMotionPlanner(std::uint64_t seed) const {
+  return loader_.create<MotionPlanner>(config_.motion_planner.plugin,
+                                       config_.motion_planner.settings,
+                                       contextFor(config_.motion_planner.key_path, seed));
+}
+
+PluginPtr<CollisionWorld> Pipeline::makeWorld(const std::string& plugin,
+                                              const YAML::Node& settings) const {
+  return loader_.create<CollisionWorld>(plugin, settings,
+                                        contextFor(config_.collision_world.key_path, config_.seed));
+}
+
+PluginPtr<CollisionWorld> Pipeline::makeWorld() const {
+  return makeWorld(config_.collision_world.plugin, config_.collision_world.settings);
+}
+
+std::unique_ptr<DomainProblem> Pipeline::problem(std::uint64_t seed) const {
+  if (!config_.problem.settings.IsDefined() || config_.problem.settings.IsNull()) {
+    throw ConfigError(config_.file.string() + ": missing required key 'problem'");
+  }
+  ProblemSource source;
+  source.settings = config_.problem.settings;
+  source.config_file = config_.file.string();
+  source.config_dir = config_.dir;
+  source.seed = seed;
+  const PluginPtr<CollisionWorld> world = makeWorld();
+  return domain_->makeProblem(source, *world);
+}
+
+FirstPlan Pipeline::bindFirstPlan(const DomainProblem& problem, std::uint64_t seed,
+                                  Deadline deadline) {
+  FirstPlan first;
+  const pddl::Task task =
+      pddl::Task::fromStrings(domain_->pddlDomain(), problem.pddlProblem({}), domain_->pddlSource(),
+                              "generated problem (" + problem.description() + ")");
+  const TaskPlanResult plan = task_planner_->plan(task, deadline);
+  if (!plan.solved()) {
+    throw Error("no symbolic plan for " + problem.description() + ": " + toString(plan.status) +
+                " " + plan.message);
+  }
+  first.plan = plan.plan;
+  first.world = makeWorld();
+  populateCollisionWorld(problem.initialState().scene, *first.world);
+  first.motion_planner = makeMotionPlanner(seed);
+  BindContext context;
+  context.world = first.world.get();
+  context.motion_planner = first.motion_planner.get();
+  context.samplers = samplers_by_type_;
+  context.deadline = deadline;
+  context.rng = Rng(seed).fork("ik");
+  first.bound = domain_->bind(problem, first.plan, context);
+  return first;
+}
+
+RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadline deadline,
+                         RefinementObserver* observer, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  deadline = deadline.capped(config_.refinement.time_limit_s);
+  RunOutcome outcome;
+  outcome.scene = problem.scene();
+  const GeometricState initial = problem.initialState();
+  outcome.initial_state = std::make_unique<GeometricState>(initial);
+  Rng rng(seed);
+
+  PluginPtr<CollisionWorld> world = makeWorld();
+  populateCollisionWorld(initial.scene, *world);
+  const PluginPtr<MotionPlanner> motion_planner = makeMotionPlanner(seed);
+
+  auto finish = [&](const std::string& status, std::string message) {
+    outcome.status = status;
+    outcome.message = std::move(message);
+    outcome.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(outcome);
+  };
+
+  {
+    // A robot that starts in collision cannot make any first motion: refinement would
+    // resample until its limits. Said at once, with the pairs, it is a clear status.
+    const std::unique_ptr<CollisionWorld> probe = world->clone();
+    domain_->syncToStart(problem, *probe);
+    CollisionReport report;
+    if (probe->inCollision(&report)) {
+      const std::string pairs = robotContacts(report, *problem.scene());
+      if (!pairs.empty() || report.contacts.empty()) {
+        return finish("start_in_collision",
+                      "the robot is in collision at its start state: " +
+                          (pairs.empty() ? std::string("no pair reported") : pairs));
+      }
+    }
+  }
+
+  std::shared_ptr<void> world_memo;
+  BindContext context;
+  context.world = world.get();
+  context.motion_planner = motion_planner.get();
+  context.samplers = samplers_by_type_;
+  context.deadline = deadline;
+  context.world_memo = &world_memo;
+
+  const bool training = options.training_resamples > 0;
+  const int max_replans = training ? 0 : config_.refinement.max_replans;
+  for (int attempt = 0; attempt <= max_replans; ++attempt) {
+    if (deadline.expired()) return finish("timeout", "the time limit passed");
+    const pddl::Task task = pddl::Task::fromStrings(
+        domain_->pddlDomain(), problem.pddlProblem(outcome.facts), domain_->pddlSource(),
+        "generated problem (" + problem.description() + ")");
+    const TaskPlanResult plan = task_planner_->plan(task, deadline);
+    ++outcome.task_plans;
+    if (!plan.solved()) {
+      if (plan.status == TaskPlanStatus::Timeout)
+        return finish("timeout", "task planning ran out of time");
+      return finish("task_planning_failed",
+                    std::string("no symbolic plan: ") + toString(plan.status) + " " + plan.message);
+    }
+    outcome.plan = plan.plan;
+
+    context.rng = rng.fork("ik").fork(static_cast<std::uint64_t>(attempt));
+    const std::unique_ptr<BoundPlan> bound = domain_->bind(problem, plan.plan, context);
+    bound->setObserver(observer);
+    Rng refine_rng = rng.fork("refine").fork(static_cast<std::uint64_t>(attempt));
+    RefinementResult result;
+    if (training) {
+      RandomizedRefinementSettings settings;
+      settings.continue_after_success = true;
+      settings.max_resamples = options.training_resamples;
+      // Every iteration but the last ends in a resample: L + 1 iterations spend the budget.
+      settings.max_iterations = options.training_resamples + 1;
+      result = refineRandomized(*bound, settings, refine_rng, deadline);
+    } else if (config_.refinement.algorithm == "backtracking") {
+      BacktrackingSettings settings;
+      settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
+      result = refineBacktracking(*bound, settings, deadline);
+    } else {
+      RandomizedRefinementSettings settings;
+      settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
+      result = refineRandomized(*bound, settings, refine_rng, deadline);
+    }
+    outcome.final_refinement = bound->stats();
+    outcome.all_refinements.add(bound->stats());
+    outcome.parameters = bound->parameters();
+    if (result.solved) {
+      outcome.solved = true;
+      outcome.trajectories = bound->trajectories();
+      outcome.final_state = std::make_unique<GeometricState>(bound->finalState());
+      return finish("solved", "");
+    }
+    if (result.status == RefinementResult::Status::Timeout)
+      return finish("timeout", result.message);
+    if (result.last_failure) {
+      for (const auto& fact :
+           bound->failureFacts(result.last_failure->op, result.last_failure->outcome)) {
+        if (std::find(outcome.facts.begin(), outcome.facts.end(), fact) == outcome.facts.end()) {
+          outcome.facts.push_back(fact);
+        }
+      }
+      outcome.message = "last failure: " + bound->operatorName(result.last_failure->op) + ": " +
+                        result.last_failure->outcome.detail;
+    } else {
+      outcome.message = result.message;
+    }
+  }
+  return finish("refinement_failed", "no valid refinement after " +
+                                         std::to_string(outcome.task_plans) +
+                                         " symbolic plan(s); " + outcome.message);
+}
+
+}  // namespace refinery

@@ -1,0 +1,504 @@
+#include "pick_place/operators.h"
+
+#include <chrono>
+#include <cmath>
+#include <initializer_list>
+
+#include "pick_place/world_sync.h"
+#include "refinery/error.h"
+
+namespace refinery {
+
+PickPlaceRefinement::Operator::~Operator() = default;
+
+namespace {
+
+using detail::allowHand;
+using detail::allowSupports;
+using detail::checkSegment;
+using detail::horizontalToolPose;
+
+StepOutcome violation(std::string predicate, std::vector<int> params, std::string detail_text,
+                      CollisionReport report = {}) {
+  StepOutcome out;
+  out.kind = StepOutcome::Kind::PreconditionViolation;
+  out.predicate = std::move(predicate);
+  out.violated_parameters = std::move(params);
+  out.detail = std::move(detail_text);
+  out.collisions = std::move(report);
+  return out;
+}
+
+std::string describe(const CollisionReport& report) {
+  std::string out;
+  for (const auto& c : report.contacts)
+    out += (out.empty() ? "" : ", ") + c.body_a + " ~ " + c.body_b;
+  return out.empty() ? "nothing named" : out;
+}
+
+struct GraspPoses {
+  Pose pre, grasp, lift;
+};
+
+std::optional<GraspPoses> graspPoses(const Eigen::VectorXd& value, const Pose& object,
+                                     const SceneBody& body, const OperatorSettings& settings) {
+  const Eigen::Vector3d centre = object.translation();
+  const Eigen::Vector3d pre = centre + value.head<3>();
+  const Eigen::Vector2d toward = centre.head<2>() - pre.head<2>();
+  if (toward.norm() < horizontalRadius(body) + settings.min_standoff) return std::nullopt;
+  const double yaw = std::atan2(toward.y(), toward.x());
+  const double half = std::max(body.bottom_offset, 1e-3);
+  const double margin = std::min(settings.grasp_height_margin, 0.9 * half);
+  const double z = std::clamp(pre.z(), centre.z() - half + margin, centre.z() + half - margin);
+  GraspPoses poses;
+  poses.pre = horizontalToolPose(pre, yaw);
+  poses.grasp = horizontalToolPose(Eigen::Vector3d(centre.x(), centre.y(), z), yaw);
+  poses.lift = poses.grasp;
+  poses.lift.translation().z() += settings.lift_height;
+  return poses;
+}
+
+struct PlacePoses {
+  Pose pre, place;
+};
+
+PlacePoses placePoses(const Eigen::VectorXd& value, const Eigen::Vector3d& rest,
+                      const Pose& link_T_object, const OperatorSettings& settings) {
+  const Eigen::Vector3d pre = rest + value.head<3>();
+  const Eigen::Vector2d toward = rest.head<2>() - pre.head<2>();
+  const double yaw = toward.norm() > 1e-9 ? std::atan2(toward.y(), toward.x()) : 0.0;
+  PlacePoses poses;
+  poses.pre = horizontalToolPose(pre, yaw);
+  const Eigen::Matrix3d rotation = poses.pre.linear();
+  const Eigen::Vector3d target = rest + Eigen::Vector3d(0, 0, settings.place_clearance);
+  poses.place = horizontalToolPose(target - rotation * link_T_object.translation(), yaw);
+  return poses;
+}
+
+/// Where the object's frame comes to rest in a region (its centre, standing on the surface).
+Eigen::Vector3d restPoint(const SceneRegion& region, const SceneBody& body) {
+  return region.pose.translation() + Eigen::Vector3d(0, 0, body.bottom_offset);
+}
+
+RobotState nominalState(const GeometricState& initial, const std::vector<PlanParameter>& values,
+                        int base) {
+  RobotState state = initial.robot;
+  if (base >= 0 && values[base].assigned)
+    detail::setBasePose(state, baseFromParameter(values[base]));
+  return state;
+}
+
+/// Solves the arm's IK for `target`, from `state`; on success `state` holds the solution.
+bool solveInto(PickPlaceResources& res, RobotState& state, const ArmInfo& arm, const Pose& target) {
+  const auto solution = res.ik(state, arm, target, res.rng);
+  if (!solution) return false;
+  state.setGroupPositions(state.model().group(arm.group), *solution);
+  return true;
+}
+
+/// Calls the motion planner, timing it; fills the diagnosis of what is in the way when
+/// the planner itself could not say (a straight-line check of the same motion).
+MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
+                            const RobotState& start, const Eigen::VectorXd& goal,
+                            OperatorResult& out) {
+  MotionRequest request{group, start, goal};
+  const auto t0 = std::chrono::steady_clock::now();
+  MotionPlanResult result = res.motion_planner->plan(request, *res.world, res.deadline);
+  out.planner_called = true;
+  out.planner_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!result.solved() && result.collisions.contacts.empty()) {
+    const JointGroup& g = start.model().group(group);
+    if (auto report = checkSegment(*res.world, start, g, start.groupPositions(g), goal,
+                                   res.settings.check_step)) {
+      result.collisions = *report;
+    }
+  }
+  return result;
+}
+
+/// The motion planner may end a transit whole turns of a continuous joint away from the
+/// IK solution it was asked for (the same pose). Shifts the IK states that follow by the
+/// same turns so that the next piece starts exactly where the transit ended.
+void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
+                  std::initializer_list<RobotState*> states) {
+  const Eigen::VectorXd shift = reached - states.begin()[0]->groupPositions(group);
+  for (RobotState* state : states)
+    state->setGroupPositions(group, state->groupPositions(group) + shift);
+}
+
+Trajectory makeTrajectory(const std::string& action, const std::string& phase,
+                          const RobotState& robot, const SceneState& scene,
+                          const std::string& group, std::vector<Eigen::VectorXd> waypoints,
+                          const std::string& object = "", const std::string& arm_group = "") {
+  Trajectory t;
+  t.action = action;
+  t.phase = phase;
+  t.group = group;
+  const JointGroup& g = robot.model().group(group);
+  for (int v : g.variables) t.joint_names.push_back(robot.model().variableNames()[v]);
+  t.waypoints = std::move(waypoints);
+  for (const auto& body : scene.scene().bodies()) {
+    if (const auto* a = scene.attachment(body.name)) t.attached.emplace_back(body.name, a->link);
+  }
+  t.object = object;
+  t.arm_group = arm_group;
+  t.start = std::make_shared<const GeometricState>(GeometricState{robot, scene});
+  return t;
+}
+
+/// A straight joint-space piece of an arm from `from` to `to` (approach, lift, place,
+/// retreat), handling `object`.
+Trajectory straightPiece(const std::string& action, const std::string& phase,
+                         const RobotState& from, const RobotState& to, const SceneState& scene,
+                         const std::string& group, const std::string& object) {
+  const JointGroup& g = from.model().group(group);
+  return makeTrajectory(action, phase, from, scene, group,
+                        {from.groupPositions(g), to.groupPositions(g)}, object, group);
+}
+
+/// The trajectories of a grasp or a putdown: the arm's transit to the pre-pose `a`, then
+/// the straight pieces a -> b (`first`, among the objects as they start) and b -> c
+/// (`second`, among the objects as they end).
+void addArmTrajectories(OperatorResult& out, const std::string& action, const std::string& group,
+                        const GeometricState& start, const std::vector<Eigen::VectorXd>& transit,
+                        const std::string& object, const char* first, const RobotState& a,
+                        const RobotState& b, const char* second, const RobotState& c) {
+  out.trajectories.push_back(
+      makeTrajectory(action, "transit", start.robot, start.scene, group, transit));
+  out.trajectories.push_back(straightPiece(action, first, a, b, start.scene, group, object));
+  out.trajectories.push_back(straightPiece(action, second, b, c, out.end.scene, group, object));
+}
+
+/// Plans the arm's transit from where it starts to `pre`, among the objects as they start.
+/// Grasps and putdowns call it after their straight pieces passed their checks: those
+/// cost a few collision checks, a transit costs a motion-planner call, which a colliding
+/// piece would waste (and would have earned a learned sampler the reward of a successful
+/// call for a pose that cannot work). The transit cannot change the pieces: it ends at
+/// `pre` up to whole turns of continuous joints, and continueFrom shifts the states after
+/// it by the same turns.
+MotionPlanResult planTransit(PickPlaceResources& res, const ArmInfo& arm,
+                             const GeometricState& start, const RobotState& pre,
+                             std::map<std::string, std::string>& attached, OperatorResult& out,
+                             const char* what) {
+  detail::syncWorld(*res.world, attached, start, res.arms);
+  const JointGroup& group = start.robot.model().group(arm.group);
+  MotionPlanResult transit =
+      planMotion(res, arm.group, start.robot, pre.groupPositions(group), out);
+  if (!transit.solved()) {
+    out.end = start;
+    out.outcome.kind = StepOutcome::Kind::MotionFailure;
+    out.outcome.detail = std::string("transit to the ") + what + ": " + toString(transit.status) +
+                         " (" + describe(transit.collisions) + ")";
+    out.outcome.collisions = transit.collisions;
+  }
+  return transit;
+}
+
+class GraspOperator final : public PickPlaceRefinement::Operator {
+ public:
+  GraspOperator(std::string name, GraspBinding b)
+      : Operator(std::move(name), {b.grasp, b.base}), b_(std::move(b)) {}
+
+  bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
+                PickPlaceResources& res,
+                std::map<std::string, std::string>& /*attached*/) override {
+    if (param != b_.grasp) return true;
+    const SceneBody& body = initial.scene.scene().body(b_.object);
+    const auto poses = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object),
+                                  body, res.settings);
+    if (!poses) return false;
+    RobotState state = nominalState(initial, values, b_.base);
+    return solveInto(res, state, b_.arm, poses->pre) && solveInto(res, state, b_.arm, poses->grasp);
+  }
+
+  std::pair<std::string, std::string> obstructionTarget(
+      const std::vector<PlanParameter>& values) const override {
+    return {values[b_.grasp].name, b_.object};
+  }
+
+  OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
+                       PickPlaceResources& res,
+                       std::map<std::string, std::string>& attached) override {
+    OperatorResult out{{}, start, {}, false, 0.0};
+    const int gp = b_.grasp;
+    if (!start.scene.heldBy(b_.arm.tip_link).empty()) {
+      out.outcome =
+          violation("(empty " + b_.arm.name + ")", {gp}, "the gripper already holds something");
+      return out;
+    }
+    if (start.scene.attachment(b_.object) != nullptr) {
+      out.outcome =
+          violation("(not (held " + b_.object + "))", {gp}, b_.object + " is already held");
+      return out;
+    }
+    const SceneBody& body = start.scene.scene().body(b_.object);
+    const Pose object = start.scene.pose(b_.object);
+    const auto poses = graspPoses(values[gp].value.values, object, body, res.settings);
+    if (!poses) {
+      out.outcome = violation("(valid-grasp " + values[gp].name + ")", {gp},
+                              "the pre-grasp lies inside the object");
+      return out;
+    }
+    RobotState pre = start.robot;
+    RobotState grasp = start.robot;
+    RobotState lift = start.robot;
+    if (!solveInto(res, pre, b_.arm, poses->pre) ||
+        !(grasp = pre, solveInto(res, grasp, b_.arm, poses->grasp)) ||
+        !(lift = grasp, solveInto(res, lift, b_.arm, poses->lift))) {
+      out.outcome = violation("(ik-feasible " + values[gp].name + ")", {gp, b_.base},
+                              "no IK solution for the grasp from this base pose");
+      return out;
+    }
+    const JointGroup& arm = start.robot.model().group(b_.arm.group);
+    // The straight pieces first (see planTransit).
+    detail::syncWorld(*res.world, attached, start, res.arms);
+    allowHand(*res.world, b_.arm, b_.object, true);
+    if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
+                                grasp.groupPositions(arm), res.settings.check_step)) {
+      allowHand(*res.world, b_.arm, b_.object, false);
+      out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
+                              "the approach collides: " + describe(*hit), *hit);
+      return out;
+    }
+    // Grasp: the object now moves with the tool frame.
+    const Pose tip = grasp.linkPose(grasp.model().linkIndex(b_.arm.tip_link));
+    const Pose link_T_object = tip.inverse() * object;
+    out.end.scene.attach(b_.object, b_.arm.tip_link, link_T_object);
+    out.end.robot = grasp;
+    detail::syncWorld(*res.world, attached, out.end, res.arms);
+    const std::string below = detail::supportOf(start.scene, b_.object);
+    allowSupports(*res.world, start.scene.scene(), b_.object, below, true);  // it leaves them
+    auto hit = checkSegment(*res.world, grasp, arm, grasp.groupPositions(arm),
+                            lift.groupPositions(arm), res.settings.check_step);
+    allowSupports(*res.world, start.scene.scene(), b_.object, below, false);
+    if (!hit) {
+      res.world->setRobotState(lift);
+      CollisionReport report;
+      if (res.world->inCollision(&report)) hit = report;
+    }
+    if (hit) {
+      out.outcome = violation("(collision-free lift " + values[gp].name + ")", {gp},
+                              "the lift collides: " + describe(*hit), *hit);
+      out.end = start;
+      return out;
+    }
+    const MotionPlanResult transit =
+        planTransit(res, b_.arm, start, pre, attached, out, "pre-grasp");
+    if (!transit.solved()) return out;
+    continueFrom(transit.path.back(), arm, {&pre, &grasp, &lift});
+    out.end.robot = lift;
+    addArmTrajectories(out, name(), b_.arm.group, start, transit.path, b_.object, "approach", pre,
+                       grasp, "lift", lift);
+    out.trajectories.back().support = below;
+    return out;
+  }
+
+ private:
+  GraspBinding b_;
+};
+
+class PutdownOperator final : public PickPlaceRefinement::Operator {
+ public:
+  PutdownOperator(std::string name, PutdownBinding b)
+      : Operator(std::move(name), b.grasp >= 0 ? std::vector<int>{b.putdown, b.grasp, b.base}
+                                               : std::vector<int>{b.putdown, b.base}),
+        b_(std::move(b)) {}
+
+  bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
+                PickPlaceResources& res,
+                std::map<std::string, std::string>& /*attached*/) override {
+    if (param != b_.putdown) return true;
+    const SceneBody& body = initial.scene.scene().body(b_.object);
+    // The object is held as the plan's grasp of it holds it (or, without one, at the
+    // tool frame's origin).
+    Pose link_T_object = Pose::Identity();
+    if (b_.grasp >= 0 && values[b_.grasp].assigned) {
+      const auto grasp = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object),
+                                    body, res.settings);
+      if (grasp) link_T_object = grasp->grasp.inverse() * initial.scene.pose(b_.object);
+    }
+    const auto poses =
+        placePoses(values[b_.putdown].value.values, b_.rest, link_T_object, res.settings);
+    RobotState state = nominalState(initial, values, b_.base);
+    return solveInto(res, state, b_.arm, poses.pre) && solveInto(res, state, b_.arm, poses.place);
+  }
+
+  std::pair<std::string, std::string> obstructionTarget(
+      const std::vector<PlanParameter>& values) const override {
+    return {values[b_.putdown].name, b_.object};
+  }
+
+  OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
+                       PickPlaceResources& res,
+                       std::map<std::string, std::string>& attached) override {
+    OperatorResult out{{}, start, {}, false, 0.0};
+    const int pd = b_.putdown;
+    std::vector<int> blame{pd};
+    if (b_.grasp >= 0) blame.push_back(b_.grasp);
+    const auto* held = start.scene.attachment(b_.object);
+    if (held == nullptr || held->link != b_.arm.tip_link) {
+      out.outcome = violation("(holding " + b_.arm.name + " " + b_.object + ")", blame,
+                              b_.arm.name + " arm does not hold " + b_.object);
+      return out;
+    }
+    const SceneBody& body = start.scene.scene().body(b_.object);
+    const Eigen::Vector3d rest_point = restPointIn(start.scene);
+    const PlacePoses poses =
+        placePoses(values[pd].value.values, rest_point, held->link_T_object, res.settings);
+    RobotState pre = start.robot;
+    RobotState place = start.robot;
+    if (!solveInto(res, pre, b_.arm, poses.pre) ||
+        !(place = pre, solveInto(res, place, b_.arm, poses.place))) {
+      std::vector<int> ik_blame = blame;
+      ik_blame.push_back(b_.base);
+      out.outcome = violation("(ik-feasible " + values[pd].name + ")", ik_blame,
+                              "no IK solution for the putdown from this base pose");
+      return out;
+    }
+    const JointGroup& arm = start.robot.model().group(b_.arm.group);
+    // The straight pieces first (see planTransit).
+    detail::syncWorld(*res.world, attached, start, res.arms);
+    // It comes down onto the surface (or the object below).
+    allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, true);
+    if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
+                                place.groupPositions(arm), res.settings.check_step)) {
+      allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, false);
+      out.outcome = violation("(collision-free place " + values[pd].name + ")", blame,
+                              "the placing motion collides: " + describe(*hit), *hit);
+      return out;
+    }
+    // Release: the object comes to rest on the surface below where it was let go.
+    Pose rest = place.linkPose(place.model().linkIndex(b_.arm.tip_link)) * held->link_T_object;
+    rest.translation().z() = rest_point.z();
+    if (!restsWhereWanted(start.scene, rest.translation(), rest_point)) {
+      allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, false);
+      const std::string where = b_.support.empty() ? b_.region : b_.support;
+      out.outcome = violation(
+          std::string(b_.support.empty() ? "(in-region " : "(on ") + b_.object + " " + where + ")",
+          {pd}, b_.object + " would not rest " + (b_.support.empty() ? "inside " : "on ") + where);
+      return out;
+    }
+    out.end.scene.detach(b_.object, rest);
+    out.end.robot = place;
+    detail::syncWorld(*res.world, attached, out.end, res.arms);
+    allowHand(*res.world, b_.arm, b_.object, true);  // the fingers open around it
+    auto hit = checkSegment(*res.world, place, arm, place.groupPositions(arm),
+                            pre.groupPositions(arm), res.settings.check_step);
+    allowHand(*res.world, b_.arm, b_.object, false);
+    if (hit) {
+      out.outcome = violation("(collision-free retreat " + values[pd].name + ")", blame,
+                              "the retreat collides: " + describe(*hit), *hit);
+      out.end = start;
+      return out;
+    }
+    const MotionPlanResult transit =
+        planTransit(res, b_.arm, start, pre, attached, out, "pre-place");
+    if (!transit.solved()) return out;
+    continueFrom(transit.path.back(), arm, {&pre, &place});
+    out.end.robot = pre;
+    addArmTrajectories(out, name(), b_.arm.group, start, transit.path, b_.object, "place", pre,
+                       place, "retreat", pre);
+    out.trajectories[out.trajectories.size() - 2].support = b_.support;
+    return out;
+  }
+
+ private:
+  /// Where the object's frame comes to rest: the region's centre on its surface, or the
+  /// top of the support object where it stands in `scene`.
+  Eigen::Vector3d restPointIn(const SceneState& scene) const {
+    const Scene& s = scene.scene();
+    const SceneBody& body = s.body(b_.object);
+    if (b_.support.empty()) return restPoint(s.region(b_.region), body);
+    return scene.pose(b_.support).translation() +
+           Eigen::Vector3d(0, 0, s.body(b_.support).bottom_offset + body.bottom_offset);
+  }
+
+  /// Whether an object let go at `at` rests in the region, or on the support (its axis
+  /// within a third of the support's radius of the support's).
+  bool restsWhereWanted(const SceneState& scene, const Eigen::Vector3d& at,
+                        const Eigen::Vector3d& rest_point) const {
+    if (b_.support.empty()) {
+      const SceneRegion& region = scene.scene().region(b_.region);
+      return region.contains(Eigen::Vector3d(at.x(), at.y(), region.pose.translation().z()), 0.01);
+    }
+    const double radius = horizontalRadius(scene.scene().body(b_.support));
+    return (at - rest_point).head<2>().norm() <= radius / 3.0;
+  }
+
+  PutdownBinding b_;
+};
+
+class MoveBaseOperator final : public PickPlaceRefinement::Operator {
+ public:
+  MoveBaseOperator(std::string name, MoveBaseBinding b)
+      : Operator(std::move(name), {b.from, b.to}), b_(b) {}
+
+  bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
+                PickPlaceResources& res, std::map<std::string, std::string>& attached) override {
+    if (param != b_.to) return true;
+    // A base pose is feasible when the robot, as it starts, fits there among the tables
+    // and fixed obstacles (movable objects may be cleared by replanning).
+    GeometricState state = initial;
+    detail::setBasePose(state.robot, baseFromParameter(values[b_.to]));
+    detail::syncWorld(*res.world, attached, state, res.arms);
+    CollisionReport report;
+    if (!res.world->inCollision(&report)) return true;
+    const Scene& scene = initial.scene.scene();
+    for (const auto& contact : report.contacts) {
+      for (const auto* name : {&contact.body_a, &contact.body_b}) {
+        const int index = scene.bodyIndex(*name);
+        if (index >= 0 && scene.bodies()[index].kind != BodyKind::Movable) return false;
+      }
+    }
+    return true;
+  }
+
+  OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
+                       PickPlaceResources& res,
+                       std::map<std::string, std::string>& attached) override {
+    OperatorResult out{{}, start, {}, false, 0.0};
+    const Eigen::Vector3d goal = baseFromParameter(values[b_.to]);
+    detail::syncWorld(*res.world, attached, start, res.arms);
+    const MotionPlanResult motion = planMotion(res, "base", start.robot, goal, out);
+    if (!motion.solved()) {
+      out.outcome.kind = StepOutcome::Kind::MotionFailure;
+      out.outcome.detail = std::string("base motion: ") + toString(motion.status) + " (" +
+                           describe(motion.collisions) + ")";
+      out.outcome.collisions = motion.collisions;
+      return out;
+    }
+    detail::setBasePose(out.end.robot, motion.path.back());  // the heading may be turns away
+    out.trajectories.push_back(
+        makeTrajectory(name(), "base", start.robot, start.scene, "base", motion.path));
+    return out;
+  }
+
+ private:
+  MoveBaseBinding b_;
+};
+
+}  // namespace
+
+Eigen::Vector3d baseFromParameter(const PlanParameter& parameter) {
+  const Eigen::VectorXd& v = parameter.value.values;
+  if (parameter.fixed) return Eigen::Vector3d(v[0], v[1], v[2]);
+  const Eigen::Vector3d centre = parameter.frame.translation();
+  const double x = centre.x() + v[0];
+  const double y = centre.y() + v[1];
+  return Eigen::Vector3d(x, y, std::atan2(centre.y() - y, centre.x() - x));
+}
+
+std::unique_ptr<PickPlaceRefinement::Operator> makeGraspOperator(std::string name,
+                                                                 GraspBinding binding) {
+  return std::make_unique<GraspOperator>(std::move(name), std::move(binding));
+}
+std::unique_ptr<PickPlaceRefinement::Operator> makePutdownOperator(std::string name,
+                                                                   PutdownBinding binding) {
+  return std::make_unique<PutdownOperator>(std::move(name), std::move(binding));
+}
+std::unique_ptr<PickPlaceRefinement::Operator> makeMoveBaseOperator(std::string name,
+                                                                    MoveBaseBinding binding) {
+  return std::make_unique<MoveBaseOperator>(std::move(name), binding);
+}
+
+}  // namespace refinery

@@ -1,0 +1,177 @@
+#include "pick_place/pick_place_domain.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "pick_place/reach.h"
+#include "pick_place/scenarios.h"
+#include "pick_place/symbols.h"
+#include "pick_place/validation.h"
+#include "pick_place/world_sync.h"
+#include "refinery/config.h"
+#include "refinery/error.h"
+
+namespace refinery {
+
+namespace {
+
+std::string readText(const std::filesystem::path& path, const ConfigReader& reader) {
+  std::ifstream in(path);
+  if (!in) reader.failAt("pddl", "cannot read the file " + path.string());
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+PickPlaceTask::PickPlaceTask(PickPlaceProblem problem, std::shared_ptr<const RobotModel> robot,
+                             std::vector<ArmInfo> arms)
+    : problem_(std::move(problem)), robot_(std::move(robot)), arms_(std::move(arms)) {}
+
+GeometricState initialState(const PickPlaceProblem& problem,
+                            const std::shared_ptr<const RobotModel>& robot) {
+  RobotState state(robot);
+  problem.scene->applyRobotInit(state);
+  return GeometricState{state, SceneState(problem.scene)};
+}
+
+GeometricState PickPlaceTask::initialState() const {
+  return refinery::initialState(problem_, robot_);
+}
+
+std::string PickPlaceTask::pddlProblem(const std::vector<std::string>& facts) const {
+  return pickPlaceProblemPddl(problem_, arms_, facts);
+}
+
+PictureHints PickPlaceTask::pictureHints() const {
+  PictureHints hints;
+  for (const auto& placement : problem_.goal) {
+    hints.goal_objects.push_back(placement.object);
+    hints.goal_regions.push_back(placement.region);
+  }
+  hints.spare_regions = problem_.stash_regions;
+  return hints;
+}
+
+PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext& context,
+                                 const char* builtin_pddl, const char* builtin_name)
+    : robot_(context.robot), pddl_text_(builtin_pddl), pddl_source_(builtin_name) {
+  ConfigReader reader(settings, context.config_file, context.key_path);
+  reader.require<std::string>("plugin");
+  reader.allow("pddl");
+  if (reader.has("pddl")) {
+    const auto path = reader.getPath("pddl", context.config_dir.string(), true);
+    pddl_text_ = readText(path, reader);
+    pddl_source_ = path.string();
+  }
+  reader.finish();
+  if (!robot_) throw ConfigError(context.key_path + ": the domain needs the run's robot");
+  arms_ = findArms(*robot_);
+  IkOptions options;
+  options.max_attempts = 6;  // feasibility checks: a few restarts, most fail fast
+  options.position_tolerance = 1e-3;
+  options.orientation_tolerance = 1e-2;
+  for (const auto& arm : arms_) {
+    IkOptions arm_options = options;
+    arm_options.tip_link = arm.tip_link;
+    ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
+    // Reach is decided once per problem, and a target wrongly judged out of reach is
+    // never offered: more restarts than a feasibility check.
+    arm_options.max_attempts = 30;
+    reach_ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
+  }
+}
+
+std::vector<ParameterTypeInfo> PickPlaceDomain::parameterTypes() const {
+  std::vector<ParameterTypeInfo> types{{"base_pose", ""}};
+  for (const auto& arm : arms_) {
+    types.push_back({"grasp_pose_" + arm.name, "grasp_pose"});
+    types.push_back({"putdown_pose_" + arm.name, "putdown_pose"});
+  }
+  return types;
+}
+
+std::vector<std::string> PickPlaceDomain::planRoles() const {
+  return {std::string(roles::kObject), std::string(roles::kGrasp), std::string(roles::kPlace),
+          std::string(roles::kBase),   std::string(roles::kArm),   std::string(roles::kSupport)};
+}
+
+PickPlaceProblem PickPlaceDomain::readProblem(const ProblemSource& source) const {
+  return problemFromConfig(source.settings, source.config_file, source.config_dir.string(),
+                           source.seed);
+}
+
+std::unique_ptr<DomainProblem> PickPlaceDomain::wrap(PickPlaceProblem problem) const {
+  return std::make_unique<PickPlaceTask>(std::move(problem), robot_, arms_);
+}
+
+std::unique_ptr<DomainProblem> PickPlaceDomain::makeProblem(const ProblemSource& source,
+                                                            CollisionWorld& world) const {
+  PickPlaceProblem problem = readProblem(source);
+  const GeometricState initial = initialState(problem, robot_);
+  populateCollisionWorld(initial.scene, world);
+  ReachCheck check;
+  check.arms = &arms_;
+  check.ik = &reach_ik_;
+  decideReach(problem, initial, world, check,
+              nodeLocation(source.config_file, source.settings) + ": problem");
+  return wrap(std::move(problem));
+}
+
+const PickPlaceProblem& PickPlaceDomain::problemOf(const DomainProblem& problem) const {
+  const auto* task = dynamic_cast<const PickPlaceTask*>(&problem);
+  if (task == nullptr) throw Error("the pick-place domain was given another domain's problem");
+  return task->problem();
+}
+
+void PickPlaceDomain::syncToStart(const DomainProblem& problem, CollisionWorld& world) const {
+  std::map<std::string, std::string> attached;
+  detail::syncWorld(world, attached, problem.initialState(), arms_);
+}
+
+PickPlaceResources PickPlaceDomain::resourcesFor(const BindContext& context) const {
+  PickPlaceResources resources;
+  resources.robot = robot_;
+  resources.arms = arms_;
+  resources.world = context.world;
+  resources.motion_planner = context.motion_planner;
+  resources.samplers = context.samplers;
+  resources.deadline = context.deadline;
+  resources.rng = context.rng;
+  if (context.world_memo != nullptr) {
+    // One record of what the world has attached, kept across the binds on that world.
+    if (!*context.world_memo)
+      *context.world_memo = std::make_shared<std::map<std::string, std::string>>();
+    resources.world_attachments =
+        std::static_pointer_cast<std::map<std::string, std::string>>(*context.world_memo);
+  }
+  const Deadline deadline = context.deadline;
+  const std::map<std::string, IkSolver>* ik = &ik_;
+  resources.ik = [ik, deadline](const RobotState& state, const ArmInfo& arm, const Pose& target,
+                                Rng& ik_rng) -> std::optional<Eigen::VectorXd> {
+    const IkResult result = ik->at(arm.group).solve(target, state.positions(), ik_rng, deadline);
+    if (!result.solved()) return std::nullopt;
+    RobotState solved = state;
+    solved.setPositions(result.positions);
+    return solved.groupPositions(state.model().group(arm.group));
+  };
+  return resources;
+}
+
+std::unique_ptr<BoundPlan> PickPlaceDomain::bind(const DomainProblem& problem,
+                                                 const std::vector<PlanStep>& plan,
+                                                 const BindContext& context) const {
+  // The refinement keeps a copy of the initial state and refers to the problem, which the
+  // caller keeps alive (BoundPlan's contract).
+  return std::make_unique<PickPlaceRefinement>(problemOf(problem), plan, problem.initialState(),
+                                               resourcesFor(context));
+}
+
+TrajectoryValidation PickPlaceDomain::validate(const DomainProblem& /*problem*/,
+                                               const std::vector<Trajectory>& trajectories,
+                                               CollisionWorld& world) const {
+  return validateTrajectories(trajectories, world, arms_);
+}
+
+}  // namespace refinery

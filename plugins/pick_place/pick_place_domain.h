@@ -1,0 +1,88 @@
+#pragma once
+/// @file
+/// The pick-place domain plugin (`domain: {plugin: pick_place}`): the paper's interface
+/// layer as a Domain. It reads problems (the paper's scenarios or a scene file with a goal
+/// of one or several placements), decides what the robot reaches from where (reach.h),
+/// writes the PDDL, binds plans to the MoveBase, Grasp and Putdown operators and raises
+/// failures as (obstructs ...) facts. The stack domain derives from it.
+///
+/// Settings: `pddl:` a PDDL domain file to use instead of the built-in one (for variants of
+/// the domain with the same actions), relative to the config's folder.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pick_place/pick_place_refinement.h"
+#include "pick_place/problem.h"
+#include "refinery/arms.h"
+#include "refinery/domain.h"
+#include "refinery/inverse_kinematics.h"
+#include "refinery/plugin_context.h"
+
+namespace refinery {
+
+/// The state a problem starts in: the robot as the scene's robot section sets it.
+GeometricState initialState(const PickPlaceProblem& problem,
+                            const std::shared_ptr<const RobotModel>& robot);
+
+/// A pick-place problem as the pipeline holds it.
+class PickPlaceTask : public DomainProblem {
+ public:
+  PickPlaceTask(PickPlaceProblem problem, std::shared_ptr<const RobotModel> robot,
+                std::vector<ArmInfo> arms);
+  std::string description() const override { return problem_.description; }
+  std::shared_ptr<const Scene> scene() const override { return problem_.scene; }
+  GeometricState initialState() const override;
+  std::string pddlProblem(const std::vector<std::string>& facts) const override;
+  PictureHints pictureHints() const override;
+
+  const PickPlaceProblem& problem() const { return problem_; }
+
+ protected:
+  PickPlaceProblem problem_;
+  std::shared_ptr<const RobotModel> robot_;
+  std::vector<ArmInfo> arms_;
+};
+
+class PickPlaceDomain : public Domain {
+ public:
+  /// `settings` is the config's `domain:` mapping. Throws ConfigError/ModelError.
+  PickPlaceDomain(const YAML::Node& settings, const PluginContext& context,
+                  const char* builtin_pddl, const char* builtin_name);
+
+  std::string pddlDomain() const override { return pddl_text_; }
+  std::string pddlSource() const override { return pddl_source_; }
+  std::vector<ParameterTypeInfo> parameterTypes() const override;
+  std::vector<std::string> planRoles() const override;
+  std::unique_ptr<DomainProblem> makeProblem(const ProblemSource& source,
+                                             CollisionWorld& world) const override;
+  void syncToStart(const DomainProblem& problem, CollisionWorld& world) const override;
+  std::unique_ptr<BoundPlan> bind(const DomainProblem& problem, const std::vector<PlanStep>& plan,
+                                  const BindContext& context) const override;
+  TrajectoryValidation validate(const DomainProblem& problem,
+                                const std::vector<Trajectory>& trajectories,
+                                CollisionWorld& world) const override;
+
+  const std::vector<ArmInfo>& arms() const { return arms_; }
+  const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
+  /// The resources the operators of a plan on `context`'s world use.
+  PickPlaceResources resourcesFor(const BindContext& context) const;
+
+ protected:
+  /// Reads the `problem:` mapping into a problem (before reach is decided).
+  virtual PickPlaceProblem readProblem(const ProblemSource& source) const;
+  /// Wraps a checked problem for the pipeline.
+  virtual std::unique_ptr<DomainProblem> wrap(PickPlaceProblem problem) const;
+  const PickPlaceProblem& problemOf(const DomainProblem& problem) const;
+
+  std::shared_ptr<const RobotModel> robot_;
+  std::vector<ArmInfo> arms_;
+  std::map<std::string, IkSolver> ik_;        ///< by arm group
+  std::map<std::string, IkSolver> reach_ik_;  ///< the same with more restarts (reach.h)
+  std::string pddl_text_;
+  std::string pddl_source_;
+};
+
+}  // namespace refinery

@@ -1,0 +1,26 @@
+// Registers the pick-place domain.
+#include "pick_place/pick_place_domain.h"
+#include "refinery/sdk/register.h"
+
+namespace refinery {
+extern const char* const kPickPlacePddl;  // pick_place.pddl, built in (CMakeLists.txt)
+}  // namespace refinery
+
+namespace {
+
+class PickPlaceDomainFactory final : public refinery::DomainFactory {
+ public:
+  std::string description() const override {
+    return "pick and place with base motion, multi-object goals, obstruction facts "
+           "(Srivastava et al. 2014)";
+  }
+  std::unique_ptr<refinery::Domain> create(const std::string& /*name*/, const YAML::Node& config,
+                                           const refinery::PluginContext& context) const override {
+    return std::make_unique<refinery::PickPlaceDomain>(config, context, refinery::kPickPlacePddl,
+                                                       "pick_place.pddl (built in)");
+  }
+};
+
+}  // namespace
+
+REFINERY_REGISTER_DOMAIN(PickPlaceDomainFactory, "pick_place")

@@ -1,0 +1,348 @@
+#include "pick_place/pick_place_refinement.h"
+
+#include <set>
+
+#include "pick_place/operators.h"
+#include "pick_place/world_sync.h"
+#include "refinery/error.h"
+
+namespace refinery {
+
+namespace {
+
+constexpr double kPoseCubeHalf = 0.15;   // 30 cm cube (Chitnis et al. 2016, Sec. VI-A)
+constexpr double kBaseSquareHalf = 0.5;  // 1 m square
+
+Bounds cube(int dimension, double half) {
+  Bounds bounds;
+  bounds.lower = Eigen::VectorXd::Constant(dimension, -half);
+  bounds.upper = Eigen::VectorXd::Constant(dimension, half);
+  return bounds;
+}
+
+Pose translation(const Eigen::Vector3d& p) {
+  Pose pose = Pose::Identity();
+  pose.translation() = p;
+  return pose;
+}
+
+const ArmInfo& armNamed(const std::vector<ArmInfo>& arms, const std::string& name) {
+  for (const auto& arm : arms) {
+    if (arm.name == name) return arm;
+  }
+  throw Error("the plan uses arm '" + name + "', which the robot does not have");
+}
+
+void requireArity(const PlanStep& step, std::size_t n) {
+  if (step.arguments.size() != n) {
+    throw Error("plan step " + step.toString() + ": expected " + std::to_string(n) + " arguments");
+  }
+}
+
+}  // namespace
+
+struct PickPlaceRefinement::Cached {
+  std::vector<Eigen::VectorXd> inputs;  // the operator's parameter values when planned
+  std::uint64_t start_serial = 0;       // which result of the previous operator it started from
+  std::uint64_t serial = 0;
+  OperatorResult result;
+};
+
+PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
+                                         const std::vector<PlanStep>& plan,
+                                         const GeometricState& initial,
+                                         const PickPlaceResources& resources)
+    : problem_(problem), initial_(initial), resources_(resources) {
+  std::map<std::string, int> last_grasp;  // "arm/object" -> grasp parameter
+  // Where each object the plan puts down comes to rest (its frame's position), for the
+  // bounds of putdowns onto it (stack) and their feasibility checks.
+  std::map<std::string, Eigen::Vector3d> planned_rest;
+  for (const PlanStep& step : plan) bindStep(step, last_grasp, planned_rest);
+
+  // Each parameter's feasibility is checked by the first operator that uses it.
+  owner_.assign(params_.size(), -1);
+  for (std::size_t op = 0; op < ops_.size(); ++op) {
+    for (int p : ops_[op]->params()) {
+      if (owner_[p] < 0) owner_[p] = static_cast<int>(op);
+    }
+  }
+  for (auto& p : params_) {
+    if (!p.fixed && resources_.samplers.find(p.type) == resources_.samplers.end()) {
+      std::string known;
+      for (const auto& [type, sampler] : resources_.samplers)
+        known += (known.empty() ? "" : ", ") + type;
+      throw ConfigError(
+          "no sampler for parameter type '" + p.type + "' (of " + p.name +
+          "); configured under plugins.samplers: " + (known.empty() ? "none" : known));
+    }
+  }
+  cache_.resize(ops_.size());
+}
+
+int PickPlaceRefinement::baseParameter(const std::string& symbol) {
+  const Scene& scene = *problem_.scene;
+  if (symbol == startBaseSymbol()) {
+    PlanParameter p;
+    p.name = symbol;
+    p.type = "base_pose";
+    p.role = std::string(roles::kBase);
+    p.target = "start";
+    p.fixed = true;
+    p.assigned = true;
+    p.value.values = detail::basePose(initial_.robot);
+    p.bounds.lower = p.bounds.upper = p.value.values;
+    const int existing =
+        parameterIndex(symbol, p.type, p.role, p.target, p.bounds, Pose::Identity());
+    params_[existing] = p;
+    return existing;
+  }
+  const std::string target = symbol.substr(3);
+  Eigen::Vector3d centre;
+  if (scene.bodyIndex(target) >= 0) {
+    centre = scene.body(target).pose.translation();
+  } else {
+    centre = scene.region(target).pose.translation();
+  }
+  centre.z() = 0.0;
+  return parameterIndex(symbol, "base_pose", std::string(roles::kBase), target,
+                        cube(2, kBaseSquareHalf), translation(centre));
+}
+
+void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, int>& last_grasp,
+                                   std::map<std::string, Eigen::Vector3d>& planned_rest) {
+  const Scene& scene = *problem_.scene;
+  const std::string name = step.toString();
+  PlanStepInfo info;
+  info.action = step.action;
+  auto argument = [&](std::size_t i, const char* type, std::string_view role, int param = -1) {
+    info.arguments.push_back({step.arguments[i], type, std::string(role), param});
+  };
+  if (step.action == "move-base") {
+    requireArity(step, 2);
+    MoveBaseBinding b{baseParameter(step.arguments[0]), baseParameter(step.arguments[1])};
+    argument(0, "base_pose", "", b.from);
+    argument(1, "base_pose", roles::kBase, b.to);
+    ops_.push_back(makeMoveBaseOperator(name, b));
+  } else if (step.action == "grasp") {
+    requireArity(step, 4);
+    GraspBinding b;
+    b.arm = armNamed(resources_.arms, step.arguments[0]);
+    b.object = step.arguments[1];
+    const SceneBody& body = scene.body(b.object);
+    b.grasp = parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
+                             std::string(roles::kGrasp), b.object, cube(3, kPoseCubeHalf),
+                             translation(body.pose.translation()));
+    b.base = baseParameter(step.arguments[3]);
+    last_grasp[b.arm.name + "/" + b.object] = b.grasp;
+    argument(0, "arm", roles::kArm);
+    argument(1, "obj", roles::kObject);
+    argument(2, "grasp_pose", roles::kGrasp, b.grasp);
+    argument(3, "base_pose", roles::kBase, b.base);
+    ops_.push_back(makeGraspOperator(name, b));
+  } else if (step.action == "putdown" || step.action == "stack") {
+    // (putdown ARM OBJ POSE REGION BASE): into a region; (stack ARM OBJ POSE BELOW BASE):
+    // onto another object, wherever the plan has put that one.
+    requireArity(step, 5);
+    PutdownBinding b;
+    b.arm = armNamed(resources_.arms, step.arguments[0]);
+    b.object = step.arguments[1];
+    const SceneBody& body = scene.body(b.object);
+    Eigen::Vector3d rest;
+    std::string frame_target;
+    if (step.action == "putdown") {
+      b.region = step.arguments[3];
+      rest = scene.region(b.region).pose.translation() + Eigen::Vector3d(0, 0, body.bottom_offset);
+      frame_target = b.region;
+    } else {
+      b.support = step.arguments[3];
+      const SceneBody& below = scene.body(b.support);
+      const auto planned = planned_rest.find(b.support);
+      const Eigen::Vector3d support =
+          planned != planned_rest.end() ? planned->second : below.pose.translation();
+      rest = support + Eigen::Vector3d(0, 0, below.bottom_offset + body.bottom_offset);
+      frame_target = b.support;
+    }
+    planned_rest[b.object] = rest;
+    b.rest = rest;
+    b.putdown = parameterIndex(
+        step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
+        std::string(roles::kPlace), frame_target, cube(3, kPoseCubeHalf), translation(rest));
+    const auto grasp = last_grasp.find(b.arm.name + "/" + b.object);
+    b.grasp = grasp == last_grasp.end() ? -1 : grasp->second;
+    b.base = baseParameter(step.arguments[4]);
+    argument(0, "arm", roles::kArm);
+    argument(1, "obj", roles::kObject);
+    argument(2, "putdown_pose", roles::kPlace, b.putdown);
+    argument(3, step.action == "putdown" ? "location" : "obj", roles::kSupport);
+    argument(4, "base_pose", roles::kBase, b.base);
+    ops_.push_back(makePutdownOperator(name, b));
+  } else {
+    throw Error("plan step " + name + ": the pick-place interface layer has no operator for '" +
+                step.action + "'");
+  }
+  steps_.push_back(std::move(info));
+}
+
+PickPlaceRefinement::~PickPlaceRefinement() = default;
+
+int PickPlaceRefinement::parameterIndex(const std::string& symbol, const std::string& type,
+                                        const std::string& role, const std::string& target,
+                                        const Bounds& bounds, const Pose& frame) {
+  for (std::size_t i = 0; i < params_.size(); ++i) {
+    if (params_[i].name == symbol) return static_cast<int>(i);
+  }
+  PlanParameter p;
+  p.name = symbol;
+  p.type = type;
+  p.role = role;
+  p.target = target;
+  p.bounds = bounds;
+  p.frame = frame;
+  params_.push_back(p);
+  return static_cast<int>(params_.size() - 1);
+}
+
+std::size_t PickPlaceRefinement::operatorCount() const {
+  return ops_.size();
+}
+std::string PickPlaceRefinement::operatorName(std::size_t op) const {
+  return ops_[op]->name();
+}
+
+std::vector<int> PickPlaceRefinement::operatorParameters(std::size_t op) const {
+  std::vector<int> out;
+  for (int p : ops_[op]->params()) {
+    if (!params_[p].fixed) out.push_back(p);
+  }
+  return out;
+}
+
+SampleContext PickPlaceRefinement::sampleContext(int param) const {
+  const PlanParameter& p = params_[param];
+  SampleContext context;
+  context.parameter = p.name;
+  context.type = p.type;
+  context.target = p.target;
+  context.role = p.role;
+  context.bounds = p.bounds;
+  context.frame = p.frame;
+  context.scene = problem_.scene.get();
+  context.state = &initial_.scene;
+  context.parameters = &params_;
+  context.index = param;
+  context.steps = &steps_;
+  return context;
+}
+
+bool PickPlaceRefinement::checkFeasible(int param) {
+  ++stats_.ik_calls;
+  const bool ok =
+      owner_[param] < 0 || ops_[owner_[param]]->feasible(param, params_, initial_, resources_,
+                                                         *resources_.world_attachments);
+  if (!ok) ++stats_.ik_failures;
+  if (observer_ != nullptr) observer_->onSample(param, ok);
+  return ok;
+}
+
+bool PickPlaceRefinement::sample(int param, Rng& rng) {
+  const SampleContext context = sampleContext(param);
+  ParameterSampler* sampler = resources_.samplers.at(params_[param].type);
+  ParameterValue value;
+  try {
+    value = sampler->sample(context, rng);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw PluginError("sampler for '" + params_[param].type + "' failed: " + e.what());
+  }
+  if (value.values.size() != context.bounds.lower.size()) {
+    throw PluginError("sampler for '" + params_[param].type + "' returned a value of dimension " +
+                      std::to_string(value.values.size()) + ", expected " +
+                      std::to_string(context.bounds.lower.size()));
+  }
+  ++stats_.samples;
+  params_[param].value = std::move(value);
+  params_[param].assigned = true;
+  return checkFeasible(param);
+}
+
+bool PickPlaceRefinement::canEnumerate(int param) const {
+  return resources_.samplers.at(params_[param].type)->canEnumerate();
+}
+
+std::vector<ParameterValue> PickPlaceRefinement::enumerate(int param) const {
+  return resources_.samplers.at(params_[param].type)->enumerate(sampleContext(param));
+}
+
+bool PickPlaceRefinement::assign(int param, const ParameterValue& value) {
+  ++stats_.samples;
+  params_[param].value = value;
+  params_[param].assigned = true;
+  return checkFeasible(param);
+}
+
+const GeometricState& PickPlaceRefinement::startStateOf(std::size_t op) const {
+  return op == 0 ? initial_ : cache_[op - 1]->result.end;
+}
+
+StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
+  if (op > 0 && (!cache_[op - 1] || !cache_[op - 1]->result.outcome.ok())) {
+    throw Error("operator " + ops_[op]->name() + " was planned before its predecessor succeeded");
+  }
+  std::vector<Eigen::VectorXd> inputs;
+  for (int p : ops_[op]->params()) inputs.push_back(params_[p].value.values);
+  const std::uint64_t start_serial = op == 0 ? 0 : cache_[op - 1]->serial;
+  auto& cached = cache_[op];
+  if (cached && cached->start_serial == start_serial && cached->inputs == inputs) {
+    return cached->result.outcome;  // same inputs: the same motion, no new planner call
+  }
+  static thread_local std::uint64_t next_serial = 0;
+  auto fresh = std::make_unique<Cached>(Cached{
+      std::move(inputs), start_serial, ++next_serial,
+      ops_[op]->apply(startStateOf(op), params_, resources_, *resources_.world_attachments)});
+  if (fresh->result.planner_called) {
+    ++stats_.mp_calls;
+    stats_.mp_time_s += fresh->result.planner_time_s;
+  }
+  const StepOutcome& outcome = fresh->result.outcome;
+  if (outcome.kind == StepOutcome::Kind::MotionFailure) ++stats_.mp_failures;
+  if (outcome.kind == StepOutcome::Kind::PreconditionViolation) ++stats_.precondition_violations;
+  if (observer_ != nullptr && fresh->result.planner_called)
+    observer_->onMotion(static_cast<int>(op), outcome);
+  cached = std::move(fresh);
+  return cached->result.outcome;
+}
+
+std::vector<Trajectory> PickPlaceRefinement::trajectories() const {
+  std::vector<Trajectory> out;
+  for (const auto& cached : cache_) {
+    if (!cached) break;
+    out.insert(out.end(), cached->result.trajectories.begin(), cached->result.trajectories.end());
+  }
+  return out;
+}
+
+const GeometricState& PickPlaceRefinement::finalState() const {
+  return cache_.empty() || !cache_.back() ? initial_ : cache_.back()->result.end;
+}
+
+std::vector<std::string> PickPlaceRefinement::failureFacts(std::size_t op,
+                                                           const StepOutcome& outcome) const {
+  const auto [pose, object] = ops_[op]->obstructionTarget(params_);
+  if (pose.empty()) return {};
+  const Scene& scene = *problem_.scene;
+  std::set<std::string> blockers;
+  for (const auto& contact : outcome.collisions.contacts) {
+    for (const auto* body : {&contact.body_a, &contact.body_b}) {
+      const int index = scene.bodyIndex(*body);
+      if (index >= 0 && scene.bodies()[index].kind == BodyKind::Movable && *body != object)
+        blockers.insert(*body);
+    }
+  }
+  std::vector<std::string> facts;
+  for (const auto& blocker : blockers)
+    facts.push_back("(obstructs " + blocker + " " + pose + " " + object + ")");
+  return facts;
+}
+
+}  // namespace refinery

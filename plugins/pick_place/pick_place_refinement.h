@@ -1,0 +1,129 @@
+#pragma once
+/// @file
+/// The interface layer for pick and place (Srivastava et al. 2014): binds a symbolic plan
+/// of the pick-place domain to geometric operators — MoveBase (base motion), Grasp
+/// (transit, approach, grasp, attach, lift) and Putdown (transit while carrying, place,
+/// detach, retreat) — with typed continuous parameters, and serves them to the refiners
+/// through RefinementProblem.
+///
+/// The stack domain reuses it: its `stack` action is a putdown onto another object.
+///
+/// Parameters and their coordinates (Chitnis et al. 2016, Sec. VI-A):
+///   grasp_pose_<arm>:   the pre-grasp position of the arm's tool frame, relative to the
+///                       object's centre, in a 30 cm cube around it. The gripper points
+///                       horizontally from there at the object's axis and closes on it at
+///                       the pre-grasp height (clamped into the object's height).
+///   putdown_pose_<arm>: the pre-place position of the tool frame, relative to the point
+///                       where the object's centre comes to rest (centre of the region),
+///                       in a 30 cm cube; the object is carried in from there and set down.
+///   base_pose:          the base position (x, y) relative to what the robot approaches,
+///                       in a 1 m square around it; the base faces it.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pick_place/problem.h"
+#include "pick_place/symbols.h"
+#include "refinery/arms.h"
+#include "refinery/collision_world.h"
+#include "refinery/domain.h"
+#include "refinery/geometric_state.h"
+#include "refinery/motion_planner.h"
+#include "refinery/parameter_sampler.h"
+#include "refinery/refinement/refinement_problem.h"
+#include "refinery/robot_model.h"
+#include "refinery/task_planner.h"
+
+namespace refinery {
+
+/// Solves IK for one arm: the arm's variables that put its tip link at `target`, with the
+/// other variables as in `state` (seeded from the arm's values there), or nothing.
+using ArmIkSolver = std::function<std::optional<Eigen::VectorXd>(
+    const RobotState& state, const ArmInfo& arm, const Pose& target, Rng& rng)>;
+
+/// Geometry of the operators (metres).
+struct OperatorSettings {
+  double lift_height = 0.05;          ///< lift after grasping
+  double place_clearance = 0.004;     ///< the object is released this far above its surface
+  double min_standoff = 0.02;         ///< pre-grasp at least this far outside the object
+  double check_step = 0.02;           ///< rad: collision checks along straight joint segments
+  double grasp_height_margin = 0.03;  ///< grasp at least this far inside the object's height
+};
+
+/// Everything the operators share during one refinement. Not owned.
+struct PickPlaceResources {
+  std::shared_ptr<const RobotModel> robot;
+  std::vector<ArmInfo> arms;
+  CollisionWorld* world = nullptr;
+  /// What `world` has attached now (object -> link), shared by every refinement that uses it.
+  std::shared_ptr<std::map<std::string, std::string>> world_attachments =
+      std::make_shared<std::map<std::string, std::string>>();
+  MotionPlanner* motion_planner = nullptr;
+  /// Sampler for each parameter type (resolved from the config's `samplers:`).
+  std::map<std::string, ParameterSampler*> samplers;
+  ArmIkSolver ik;
+  OperatorSettings settings;
+  Deadline deadline = Deadline::never();
+  Rng rng{1};  ///< for IK restarts (the refiner's Rng draws the samples)
+};
+
+class PickPlaceRefinement final : public BoundPlan {
+ public:
+  /// Binds `plan` (actions of the pick-place or stack domain) to operators. Throws Error
+  /// for an action the layer does not know.
+  PickPlaceRefinement(const PickPlaceProblem& problem, const std::vector<PlanStep>& plan,
+                      const GeometricState& initial, const PickPlaceResources& resources);
+  ~PickPlaceRefinement() override;
+
+  std::size_t operatorCount() const override;
+  std::string operatorName(std::size_t op) const override;
+  std::vector<PlanParameter>& parameters() override { return params_; }
+  const std::vector<PlanParameter>& parameters() const override { return params_; }
+  std::vector<int> operatorParameters(std::size_t op) const override;
+  bool sample(int param, Rng& rng) override;
+  bool canEnumerate(int param) const override;
+  std::vector<ParameterValue> enumerate(int param) const override;
+  bool assign(int param, const ParameterValue& value) override;
+  StepOutcome motionPlan(std::size_t op) override;
+
+  const std::vector<PlanStepInfo>& steps() const override { return steps_; }
+  /// The sample context of a parameter (bounds, frame, scene), as its sampler sees it.
+  SampleContext sampleContext(int param) const override;
+  /// The trajectories of the operators planned so far, in order (valid after a success).
+  std::vector<Trajectory> trajectories() const override;
+  /// The state after the last operator (valid after a success).
+  const GeometricState& finalState() const override;
+  /// The symbolic facts a failure of operator `op` means, e.g.
+  /// "(obstructs can2 gp_can1_left can1)" for every movable object in its collision report
+  /// other than the one the operator handles.
+  std::vector<std::string> failureFacts(std::size_t op, const StepOutcome& outcome) const override;
+
+  class Operator;
+
+ private:
+  int parameterIndex(const std::string& symbol, const std::string& type, const std::string& role,
+                     const std::string& target, const Bounds& bounds, const Pose& frame);
+  int baseParameter(const std::string& symbol);
+  void bindStep(const PlanStep& step, std::map<std::string, int>& last_grasp,
+                std::map<std::string, Eigen::Vector3d>& planned_rest);
+  const GeometricState& startStateOf(std::size_t op) const;
+
+  bool checkFeasible(int param);
+
+  const PickPlaceProblem& problem_;
+  GeometricState initial_;
+  PickPlaceResources resources_;  ///< a copy: its IK Rng is this refinement's own
+  std::vector<PlanParameter> params_;
+  std::vector<std::unique_ptr<Operator>> ops_;
+  std::vector<PlanStepInfo> steps_;  ///< the plan as samplers see it
+  std::vector<int> owner_;           ///< the operator that checks a parameter's feasibility
+  struct Cached;
+  std::vector<std::unique_ptr<Cached>> cache_;
+  std::uint64_t next_serial_ = 0;  ///< numbers each planned result (0: the initial state)
+};
+
+}  // namespace refinery

@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// A pick-and-place problem: a scene, the placements its goal asks for (one or several
+/// objects, each into its region), the regions other objects may be put in when they are
+/// in the way, and what the robot reaches from where it starts. Made by the scenario
+/// generators of the paper's Sec. VI (scenarios.h) or read from a scene file.
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "refinery/scene.h"
+
+namespace refinery {
+
+/// One conjunct of the goal: `object` ends up in `region`.
+struct Placement {
+  std::string object;
+  std::string region;
+};
+
+struct PickPlaceProblem {
+  std::shared_ptr<const Scene> scene;
+  std::vector<Placement> goal{{"can1", "target"}};
+  /// Regions other objects may be put in when they are in the way (no goal region is one).
+  std::vector<std::string> stash_regions;
+  /// When false the robot stays where it starts and must reach everything from there; when
+  /// true it may move its base to reach what is not in `reached_from_start`. Decided from
+  /// the robot (a base group) and the scene (reach.h), never set by hand in a config.
+  bool base_motion = false;
+  /// The objects and regions an arm reaches from the start (with base motion, the plan
+  /// needs no base pose for these), and which arms reach each: the PDDL offers a grasp or
+  /// putdown only to an arm that reaches its target (with base motion, to every arm).
+  std::set<std::string> reached_from_start;
+  std::map<std::string, std::set<std::string>> arms_reaching;
+  std::string description;  ///< for people, e.g. "2 obstruction(s), seed 7"
+
+  /// Whether `object` is one the goal places, and where ("" when it is not).
+  std::string goalRegionOf(const std::string& object) const;
+  bool isGoalRegion(const std::string& region) const;
+};
+
+}  // namespace refinery

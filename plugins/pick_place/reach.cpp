@@ -1,0 +1,189 @@
+#include "pick_place/reach.h"
+
+#include <cmath>
+
+#include "pick_place/world_sync.h"
+#include "refinery/error.h"
+#include "refinery/rng.h"
+
+namespace refinery {
+
+namespace {
+
+struct Target {
+  std::string name;
+  bool goal = false;      ///< a goal object or goal region
+  Eigen::Vector3d point;  ///< where the tool frame must get to (an object's centre, or the
+                          ///< centre of an object standing in a region)
+  bool region = false;
+};
+
+std::vector<Target> targetsOf(const PickPlaceProblem& problem, const SceneState& state) {
+  const Scene& scene = *problem.scene;
+  std::vector<Target> out;
+  double tallest = 0.0;
+  for (const auto& name : scene.bodyNames(BodyKind::Movable)) {
+    out.push_back(
+        {name, !problem.goalRegionOf(name).empty(), state.pose(name).translation(), false});
+    tallest = std::max(tallest, scene.body(name).bottom_offset);
+  }
+  std::vector<std::string> regions;
+  for (const auto& p : problem.goal) regions.push_back(p.region);
+  regions.insert(regions.end(), problem.stash_regions.begin(), problem.stash_regions.end());
+  for (const auto& name : regions) {
+    const SceneRegion& region = scene.region(name);
+    out.push_back({name, problem.isGoalRegion(name),
+                   region.pose.translation() + Eigen::Vector3d(0, 0, tallest), true});
+  }
+  return out;
+}
+
+/// Whether a contact involves something that cannot be cleared (a table or fixed body)
+/// and the robot.
+bool blockedByScenery(const CollisionReport& report, const Scene& scene) {
+  for (const auto& c : report.contacts) {
+    const int a = scene.bodyIndex(c.body_a);
+    const int b = scene.bodyIndex(c.body_b);
+    if ((a >= 0) == (b >= 0)) continue;  // robot-robot or scene-scene
+    const int body = a >= 0 ? a : b;
+    if (scene.bodies()[body].kind != BodyKind::Movable) return true;
+  }
+  return false;
+}
+
+class Reacher {
+ public:
+  Reacher(const GeometricState& initial, CollisionWorld& world, const ReachCheck& check)
+      : initial_(initial), world_(world), check_(check), rng_(Rng(1).fork("reach")) {}
+
+  /// Whether an arm reaches `target` with the robot as in `state`, by a collision-free IK
+  /// solution (contacts with movable objects, which can be cleared, are fine). With
+  /// `arms_out`, every arm is tried and those that reach are added to it.
+  bool reaches(const GeometricState& state, const Target& target,
+               std::set<std::string>* arms_out = nullptr) {
+    const Scene& scene = state.scene.scene();
+    const Eigen::Vector2d base = detail::basePose(state.robot).head<2>();
+    const Eigen::Vector2d toward = target.point.head<2>() - base;
+    const double facing = std::atan2(toward.y(), toward.x());
+    for (int k = 0; k < check_.yaws; ++k) {
+      // Headings from facing the target straight on outward, alternating sides.
+      const int step = (k + 1) / 2;
+      const double yaw = facing + (k % 2 == 0 ? 1 : -1) * step * (2 * M_PI / check_.yaws);
+      const Pose tool = detail::horizontalToolPose(target.point, yaw);
+      for (const ArmInfo& arm : *check_.arms) {
+        if (arms_out != nullptr && arms_out->count(arm.name) != 0) continue;
+        const IkResult result = check_.ik->at(arm.group).solve(tool, state.robot.positions(), rng_);
+        if (!result.solved()) continue;
+        RobotState solved = state.robot;
+        solved.setPositions(result.positions);
+        world_.setRobotState(solved);
+        CollisionReport report;
+        if (world_.inCollision(&report) && blockedByScenery(report, scene)) {
+          if (std::getenv("REACH_DEBUG")) {
+            fprintf(stderr, "  %s yaw %.2f %s:", target.name.c_str(), yaw, arm.name.c_str());
+            for (auto& c : report.contacts)
+              fprintf(stderr, " %s~%s", c.body_a.c_str(), c.body_b.c_str());
+            fprintf(stderr, "\n");
+          }
+          continue;
+        }
+        if (arms_out == nullptr) return true;
+        arms_out->insert(arm.name);
+      }
+      if (arms_out != nullptr && arms_out->size() == check_.arms->size()) break;
+    }
+    return arms_out != nullptr && !arms_out->empty();
+  }
+
+  /// Whether some collision-free base pose in the square around `target`, facing it, lets
+  /// an arm reach it.
+  bool reachableFromSomewhere(const Target& target) {
+    const Scene& scene = initial_.scene.scene();
+    const int n = std::max(2, check_.base_grid);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const double h = check_.base_half_square;
+        const Eigen::Vector2d at =
+            target.point.head<2>() +
+            Eigen::Vector2d(-h + 2 * h * i / (n - 1), -h + 2 * h * j / (n - 1));
+        const Eigen::Vector2d toward = target.point.head<2>() - at;
+        GeometricState state = initial_;
+        detail::setBasePose(state.robot,
+                            Eigen::Vector3d(at.x(), at.y(), std::atan2(toward.y(), toward.x())));
+        world_.setRobotState(state.robot);
+        CollisionReport report;
+        if (world_.inCollision(&report) && blockedByScenery(report, scene)) continue;
+        if (reaches(state, target)) return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  const GeometricState& initial_;
+  CollisionWorld& world_;
+  const ReachCheck& check_;
+  Rng rng_;
+};
+
+}  // namespace
+
+void decideReach(PickPlaceProblem& problem, const GeometricState& initial, CollisionWorld& world,
+                 const ReachCheck& check, const std::string& where) {
+  std::map<std::string, std::string> attached;
+  detail::syncWorld(world, attached, initial, *check.arms);
+  Reacher reacher(initial, world, check);
+  const bool has_base = initial.robot.model().hasGroup("base");
+  {
+    // A robot that starts in collision with the scenery reaches nothing from there; that is
+    // its own failure (the pipeline's start_in_collision), not the targets'.
+    CollisionReport report;
+    world.setRobotState(initial.robot);
+    if (world.inCollision(&report) && blockedByScenery(report, initial.scene.scene())) {
+      problem.reached_from_start.clear();
+      problem.arms_reaching.clear();
+      problem.base_motion = false;
+      return;
+    }
+  }
+  problem.reached_from_start.clear();
+  problem.arms_reaching.clear();
+  std::vector<Target> out_of_reach;
+  for (const Target& target : targetsOf(problem, initial.scene)) {
+    std::set<std::string> arms;
+    if (reacher.reaches(initial, target, &arms)) {
+      problem.reached_from_start.insert(target.name);
+      problem.arms_reaching[target.name] = std::move(arms);
+    } else {
+      out_of_reach.push_back(target);
+    }
+  }
+  // The base moves when the goal needs it; another object or region out of reach is
+  // offered to no arm then (it can only matter by being in the way, and a plan that must
+  // move it cannot).
+  problem.base_motion = false;
+  for (const Target& target : out_of_reach) problem.base_motion |= has_base && target.goal;
+  for (const Target& target : out_of_reach) {
+    if (!target.goal) {
+      if (!problem.base_motion) problem.arms_reaching[target.name] = {};
+      continue;
+    }
+    const std::string what = (target.region ? "region '" : "object '") + target.name + "'";
+    if (!has_base) {
+      throw ConfigError(where + ": " + what +
+                        " is out of reach of every arm from the robot's "
+                        "start, and robot '" +
+                        initial.robot.model().name() + "' has no base group to move");
+    }
+    if (!reacher.reachableFromSomewhere(target)) {
+      throw ConfigError(where + ": " + what +
+                        " cannot be reached from anywhere: no collision-free "
+                        "base pose within " +
+                        std::to_string(check.base_half_square).substr(0, 4) +
+                        " m of it lets an arm get there without touching a table or fixed body");
+    }
+  }
+  world.setRobotState(initial.robot);
+}
+
+}  // namespace refinery

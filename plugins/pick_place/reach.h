@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// What the robot reaches, decided from the model and the scene instead of a flag: for
+/// every object and region of a pick-place problem, which arms reach it from the robot's
+/// start (a collision-free IK solution for the tool frame there, among the tables and fixed
+/// bodies). If a goal object or goal region is out of reach, the base moves (when the robot
+/// has a base group) to base poses near what it does not reach, and a goal target that no
+/// collision-free base pose near it lets an arm reach is reported at once, by name. Other
+/// objects and regions out of reach are offered to no arm.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pick_place/problem.h"
+#include "refinery/arms.h"
+#include "refinery/collision_world.h"
+#include "refinery/geometric_state.h"
+#include "refinery/inverse_kinematics.h"
+
+namespace refinery {
+
+struct ReachCheck {
+  const std::vector<ArmInfo>* arms = nullptr;
+  const std::map<std::string, IkSolver>* ik = nullptr;  ///< by arm group
+  double base_half_square = 0.5;  ///< base poses are tried in this square around a target
+  int base_grid = 7;              ///< per side of the square
+  int yaws = 8;                   ///< hand headings tried at a target
+};
+
+/// Sets problem.reached_from_start and problem.base_motion. `world` holds the scene.
+/// Throws ConfigError (naming `where`, the target and why) for a goal target out of reach
+/// from the start when the robot cannot move its base, or out of reach from anywhere.
+void decideReach(PickPlaceProblem& problem, const GeometricState& initial, CollisionWorld& world,
+                 const ReachCheck& check, const std::string& where);
+
+}  // namespace refinery

@@ -1,0 +1,246 @@
+#include "pick_place/scenarios.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "refinery/config.h"
+#include "refinery/error.h"
+#include "refinery/rng.h"
+
+namespace refinery {
+
+namespace {
+
+// Where things go on the paper's table (world frame, metres). The target can sits near the
+// robot's edge of the table, the putdown square to its right, the stash spots (where
+// obstructions may be put out of the way) to its left, all within reach of the left arm
+// (and the can of the right arm too) from the robot's start 1 m from the table's centre.
+constexpr double kCanXMin = 0.74, kCanXMax = 0.80;
+constexpr double kCanYMin = 0.0, kCanYMax = 0.15;
+const Eigen::Vector2d kGoalCentre(0.80, -0.24);
+constexpr double kGoalSize = 0.12;
+constexpr double kPostRadius = 0.012;
+constexpr double kPostHeight = 0.30;
+const Eigen::Vector2d kStashCentres[] = {{0.76, 0.44}, {0.89, 0.40}, {0.76, 0.58}};
+constexpr double kStashSize = 0.12;
+// Clearances that keep a generated scene physically sensible.
+constexpr double kCanClearance = 0.12;    // between can centres
+constexpr double kGoalClearance = 0.16;   // obstruction centre to the goal's centre
+constexpr double kStashClearance = 0.12;  // obstruction centre to a stash spot
+constexpr double kEdgeMargin = 0.06;      // can centre to the table's edge
+constexpr double kOutOfReachBaseX = -0.6;
+
+bool onTable(const PaperTableLayout& table, const Eigen::Vector2d& p) {
+  return p.x() >= table.table_x - table.table_depth / 2 + kEdgeMargin &&
+         p.x() <= table.table_x + table.table_depth / 2 - kEdgeMargin &&
+         std::abs(p.y()) <= table.table_width / 2 - kEdgeMargin;
+}
+
+/// `{scene: FILE, goal: [...] | object: O, region: R, stash_regions: [...]}`.
+PickPlaceProblem sceneProblem(ConfigReader& reader, const std::string& config_dir) {
+  PickPlaceProblem problem;
+  const std::filesystem::path file = reader.getPath("scene", config_dir, true);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    reader.failAt("scene", "file not found: " + file.string());
+  problem.scene = Scene::load(file);
+  const Scene& scene = *problem.scene;
+  if (reader.has("goal") && (reader.has("object") || reader.has("region"))) {
+    reader.fail("give either 'goal' (a list of placements) or 'object' and 'region', not both");
+  }
+  const auto checkPlacement = [&](ConfigReader& at, const Placement& p) {
+    if (scene.bodyIndex(p.object) < 0 || scene.body(p.object).kind != BodyKind::Movable)
+      at.failAt("object", "'" + p.object + "' is not a movable object of the scene");
+    if (scene.findRegion(p.region) == nullptr)
+      at.failAt("region", "'" + p.region + "' is not a region of the scene");
+  };
+  problem.goal.clear();
+  if (reader.has("goal")) {
+    const YAML::Node goal = reader.child("goal");
+    if (!goal.IsSequence() || goal.size() == 0)
+      reader.failAt("goal", "expected a list of placements such as [{object: mug, region: spot}]");
+    for (std::size_t i = 0; i < goal.size(); ++i) {
+      ConfigReader item(goal[i], reader.file(),
+                        reader.qualified("goal") + "[" + std::to_string(i) + "]");
+      if (!goal[i].IsMap()) item.fail("expected a placement such as {object: mug, region: spot}");
+      Placement p{item.require<std::string>("object"), item.require<std::string>("region")};
+      item.finish();
+      checkPlacement(item, p);
+      for (const auto& other : problem.goal) {
+        if (other.object == p.object) item.failAt("object", "'" + p.object + "' is placed twice");
+        if (other.region == p.region) item.failAt("region", "'" + p.region + "' takes two objects");
+      }
+      problem.goal.push_back(p);
+    }
+  } else {
+    Placement p{reader.get<std::string>("object", "can1"),
+                reader.get<std::string>("region", "target")};
+    checkPlacement(reader, p);
+    problem.goal.push_back(p);
+  }
+  problem.stash_regions = reader.get<std::vector<std::string>>("stash_regions", {});
+  reader.finish();
+  if (problem.stash_regions.empty()) {
+    for (const auto& region : scene.regions()) {
+      if (!problem.isGoalRegion(region.name)) problem.stash_regions.push_back(region.name);
+    }
+  }
+  for (const auto& name : problem.stash_regions) {
+    if (scene.findRegion(name) == nullptr || problem.isGoalRegion(name)) {
+      reader.failAt("stash_regions",
+                    "'" + name + "' is not a region of the scene other than a goal");
+    }
+  }
+  problem.description = "scene " + scene.sourceFile().filename().string();
+  return problem;
+}
+
+}  // namespace
+
+ScenarioSpec paperScenario(int number, std::uint64_t seed) {
+  ScenarioSpec spec;
+  spec.seed = seed;
+  switch (number) {
+    case 1: spec.obstructions = 1; break;
+    case 2: spec.obstructions = 2; break;
+    case 3: spec.obstructions = 3; break;
+    case 4:
+      // Four posts at right angles around the putdown, the cross turned by up to 45°: the
+      // hand-coded putdowns, which come only from the cardinal directions, find a way in
+      // only when the cross is turned far enough (about 30% of environments, where the
+      // paper's baseline solved 33%); the diagonals between the posts stay open.
+      spec.obstructions = 1;
+      spec.cardinal_posts = true;
+      spec.post_turn = 45.0;
+      break;
+    case 5:
+      spec.obstructions = 1;
+      spec.robot_out_of_reach = true;
+      break;
+    default:
+      throw ConfigError("paper scenario " + std::to_string(number) + " does not exist (1 to 5)");
+  }
+  return spec;
+}
+
+PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
+  if (spec.obstructions < 0 || spec.obstructions > 3) {
+    throw ConfigError("scenario: obstructions must be 0 to 3, got " +
+                      std::to_string(spec.obstructions));
+  }
+  if (!(spec.ring_inner > 0.0) || !(spec.ring_outer > spec.ring_inner)) {
+    throw ConfigError("scenario: the obstruction ring needs 0 < inner < outer radius");
+  }
+  const PaperTableLayout layout;
+  Rng rng = Rng(spec.seed).fork("scenario");
+  SceneBuilder builder;
+  TableSpec table;
+  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
+  table.thickness = layout.table_thickness;
+  table.height = layout.table_legs;
+  builder.addTable("table", table, Pose(Eigen::Translation3d(layout.table_x, 0.0, 0.0)));
+
+  const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
+  const Eigen::Vector2d target(rng.uniform(kCanXMin, kCanXMax), rng.uniform(kCanYMin, kCanYMax));
+  builder.addMovable("can1", can, builder.poseOn("table", can, target.x(), target.y()));
+
+  builder.addRegionOn("target", "table", kGoalCentre.x(), kGoalCentre.y(),
+                      Eigen::Vector2d(kGoalSize, kGoalSize));
+  std::vector<Eigen::Vector2d> posts;
+  if (spec.cardinal_posts) {
+    const Shape post = Shape::cylinder(kPostRadius, kPostHeight);
+    int index = 1;
+    const double max_turn = spec.post_turn * M_PI / 180.0;
+    const double turn = max_turn > 0 ? rng.uniform(-max_turn, max_turn) : 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double angle = k * M_PI / 2 + turn;
+      const Eigen::Vector2d p =
+          kGoalCentre + spec.post_offset * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      posts.push_back(p);
+      builder.addFixed("post" + std::to_string(index++), post,
+                       builder.poseOn("table", post, p.x(), p.y()));
+    }
+  }
+  PickPlaceProblem problem;
+  for (int i = 0; i < spec.obstructions; ++i) {
+    const std::string name = "stash" + std::to_string(i + 1);
+    builder.addRegionOn(name, "table", kStashCentres[i].x(), kStashCentres[i].y(),
+                        Eigen::Vector2d(kStashSize, kStashSize));
+    problem.stash_regions.push_back(name);
+  }
+
+  std::vector<Eigen::Vector2d> cans{target};
+  for (int i = 0; i < spec.obstructions; ++i) {
+    // Uniform over the ring's area (radius by inverse CDF), rejected until it fits.
+    bool placed = false;
+    for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
+      const double r = std::sqrt(
+          rng.uniform(spec.ring_inner * spec.ring_inner, spec.ring_outer * spec.ring_outer));
+      const double angle = rng.uniform(-M_PI, M_PI);
+      const Eigen::Vector2d p = target + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      bool fits = onTable(layout, p) && (p - kGoalCentre).norm() >= kGoalClearance;
+      for (const auto& other : cans) fits = fits && (p - other).norm() >= kCanClearance;
+      for (const auto& stash : kStashCentres) fits = fits && (p - stash).norm() >= kStashClearance;
+      for (const auto& post : posts) fits = fits && (p - post).norm() >= kCanClearance;
+      if (!fits) continue;
+      cans.push_back(p);
+      builder.addMovable("can" + std::to_string(i + 2), can,
+                         builder.poseOn("table", can, p.x(), p.y()));
+      placed = true;
+    }
+    if (!placed)
+      throw Error("scenario generator: could not place obstruction " + std::to_string(i + 1));
+  }
+
+  SceneRobotInit robot;
+  robot.base = Eigen::Vector3d(spec.robot_out_of_reach ? kOutOfReachBaseX : 0.0, 0.0, 0.0);
+  robot.torso = layout.torso;
+  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
+  builder.setRobotInit(robot);
+
+  problem.scene = builder.build();
+  problem.goal = {{"can1", "target"}};
+  problem.description =
+      std::to_string(spec.obstructions) + " obstruction(s)" +
+      (spec.cardinal_posts ? ", putdown blocked by four posts at right angles" : "") +
+      (spec.robot_out_of_reach ? ", robot out of reach" : "") + ", seed " +
+      std::to_string(spec.seed);
+  return problem;
+}
+
+PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& config_file,
+                                   const std::string& config_dir, std::uint64_t run_seed) {
+  ConfigReader reader(node, config_file, "problem");
+  if (reader.has("scene") == reader.has("scenario")) {
+    reader.fail("give exactly one of 'scenario' (a generator) or 'scene' (a scene file)");
+  }
+  if (reader.has("base_motion")) {
+    reader.failAt("base_motion",
+                  "is no longer set by hand: the base moves when the robot has a base group "
+                  "and something is out of reach from its start; remove the key");
+  }
+  if (reader.has("scene")) return sceneProblem(reader, config_dir);
+  const std::string kind = reader.require<std::string>("scenario");
+  const auto seed = reader.get<std::uint64_t>("seed", run_seed);
+  ScenarioSpec spec;
+  if (kind == "paper") {
+    spec = paperScenario(static_cast<int>(reader.getInt("number", 1, 1, 5)), seed);
+  } else if (kind == "obstructed_pick_place") {
+    spec.seed = seed;
+    spec.obstructions = static_cast<int>(reader.getInt("obstructions", 1, 0, 3));
+    spec.cardinal_posts = reader.get<bool>("cardinal_posts", false);
+    spec.robot_out_of_reach = reader.get<bool>("robot_out_of_reach", false);
+    spec.ring_inner = reader.getPositive("ring_inner", spec.ring_inner);
+    spec.ring_outer = reader.getPositive("ring_outer", spec.ring_outer);
+    spec.post_offset = reader.getPositive("post_offset", spec.post_offset);
+    spec.post_turn = reader.getPositive("post_turn", spec.post_turn, /*allow_zero=*/true);
+    if (spec.post_turn > 45.0) reader.failAt("post_turn", "must be 0 to 45 degrees");
+  } else {
+    reader.failAt("scenario",
+                  "unknown scenario '" + kind + "' (valid: paper, obstructed_pick_place)");
+  }
+  reader.finish();
+  return generateScenario(spec);
+}
+
+}  // namespace refinery

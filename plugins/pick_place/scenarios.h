@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// Scenario generators for the paper's five scenarios (Chitnis et al. 2016, Sec. VI): a target can
+/// on a table, surrounded by obstructions drawn uniformly from a ring of inner radius
+/// 0.13 m and outer radius 0.25 m around it; the goal is to put it down on a red square.
+///   1–3: 1, 2 or 3 obstructions;
+///   4:   1 obstruction, and four fixed posts at right angles around the putdown square,
+///        14 cm from its centre, the cross turned from the cardinal directions by up to 45°
+///        (not movable, so replanning cannot clear them);
+///   5:   1 obstruction, and the robot starts out of reach of the table.
+/// (scenario, seed) always gives the same environment.
+
+#include <cstdint>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "pick_place/problem.h"
+
+namespace refinery {
+
+struct ScenarioSpec {
+  int obstructions = 1;             ///< 0 to 3
+  bool cardinal_posts = false;      ///< scenario 4
+  bool robot_out_of_reach = false;  ///< scenario 5
+  std::uint64_t seed = 1;
+  double ring_inner = 0.13;  ///< obstruction ring around the target can (m)
+  double ring_outer = 0.25;
+  /// The four posts around the goal: their distance from its centre (m), and how far (in
+  /// degrees, at most) the cross they form is turned from the cardinal directions, drawn
+  /// uniformly per environment (0: exactly cardinal).
+  double post_offset = 0.14;
+  double post_turn = 0.0;
+};
+
+/// The spec of paper scenario `number` (1–5). Throws ConfigError for another number.
+ScenarioSpec paperScenario(int number, std::uint64_t seed);
+
+/// Builds the environment. Deterministic in the spec.
+PickPlaceProblem generateScenario(const ScenarioSpec& spec);
+
+/// Reads a config's `problem:` mapping: `{scenario: paper, number: 1..5, seed: N}`,
+/// `{scenario: obstructed_pick_place, obstructions: 2, cardinal_posts: false, post_offset:
+/// 0.14, post_turn: 0, robot_out_of_reach: false, seed: N}`, or `{scene: FILE, goal:
+/// [{object: mug, region: shelf}, ...], stash_regions: [...]}` (`object:` and `region:`
+/// alone are shorthand for a goal of one placement; paths relative to `config_dir`).
+/// Unknown keys are errors. Whether the base moves is not read: reach.h decides it.
+PickPlaceProblem problemFromConfig(const YAML::Node& problem, const std::string& config_file,
+                                   const std::string& config_dir, std::uint64_t run_seed);
+
+/// The geometry every generated scenario shares (world frame: the robot starts at the
+/// origin facing +x; the table's centre is 1 m ahead).
+struct PaperTableLayout {
+  double table_x = 1.0;
+  double table_depth = 0.65;  ///< along x
+  double table_width = 1.5;   ///< along y
+  double table_thickness = 0.2;
+  double table_legs = 0.6;
+  double can_radius = 0.05;
+  double can_height = 0.25;
+  double torso = 0.3;
+};
+
+}  // namespace refinery

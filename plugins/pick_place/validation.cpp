@@ -1,0 +1,53 @@
+#include "pick_place/validation.h"
+
+#include <cmath>
+
+#include "pick_place/world_sync.h"
+
+namespace refinery {
+
+TrajectoryValidation validateTrajectories(const std::vector<Trajectory>& trajectories,
+                                          CollisionWorld& world, const std::vector<ArmInfo>& arms,
+                                          double step) {
+  TrajectoryValidation out;
+  std::map<std::string, std::string> attached;
+  for (const Trajectory& t : trajectories) {
+    if (!t.start) continue;
+    detail::syncWorld(world, attached, *t.start, arms);
+    const ArmInfo* arm = armOfGroup(arms, t.arm_group);
+    if (arm != nullptr && !t.object.empty() && (t.phase == "approach" || t.phase == "retreat")) {
+      detail::allowHand(world, *arm, t.object, true);
+    }
+    if (!t.object.empty() && (t.phase == "lift" || t.phase == "place")) {
+      detail::allowSupports(world, t.start->scene.scene(), t.object, t.support, true);
+    }
+    RobotState state = t.start->robot;
+    const JointGroup& group = state.model().group(t.group);
+    for (std::size_t i = 0; i + 1 < t.waypoints.size() && out.valid; ++i) {
+      const Eigen::VectorXd& a = t.waypoints[i];
+      const Eigen::VectorXd& b = t.waypoints[i + 1];
+      const int steps =
+          std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / step)));
+      for (int k = 0; k <= steps; ++k) {
+        state.setGroupPositions(group, a + (b - a) * (static_cast<double>(k) / steps));
+        world.setRobotState(state);
+        ++out.states_checked;
+        CollisionReport report;
+        if (world.inCollision(&report)) {
+          out.valid = false;
+          out.first_failure = t.action + " " + t.phase + " segment " + std::to_string(i) + ":";
+          for (const auto& c : report.contacts)
+            out.first_failure += " " + c.body_a + " ~ " + c.body_b;
+          break;
+        }
+      }
+    }
+    // Leave the world as the next piece's state expects it (sync restores the rest).
+    if (arm != nullptr && !t.object.empty()) detail::allowHand(world, *arm, t.object, false);
+    if (!t.support.empty()) world.setCollisionAllowed(t.object, t.support, false);
+    if (!out.valid) return out;
+  }
+  return out;
+}
+
+}  // namespace refinery

@@ -1,0 +1,113 @@
+#include "pick_place/world_sync.h"
+
+#include <cmath>
+
+#include "refinery/error.h"
+
+namespace refinery::detail {
+
+Pose horizontalToolPose(const Eigen::Vector3d& position, double yaw) {
+  Pose pose = Pose::Identity();
+  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pose.translation() = position;
+  return pose;
+}
+
+Eigen::Vector3d basePose(const RobotState& state) {
+  const JointGroup& base = state.model().group("base");
+  if (base.variables.size() != 3)
+    throw ModelError("robot group 'base' must have 3 variables (x, y, theta)");
+  return state.groupPositions(base);
+}
+
+void setBasePose(RobotState& state, const Eigen::Vector3d& base) {
+  state.setGroupPositions(state.model().group("base"), base);
+}
+
+void syncWorld(CollisionWorld& world, std::map<std::string, std::string>& attached,
+               const GeometricState& state, const std::vector<ArmInfo>& arms) {
+  world.setRobotState(state.robot);
+  for (const auto& body : state.scene.scene().bodies()) {
+    if (body.kind != BodyKind::Movable) continue;
+    const auto* attachment = state.scene.attachment(body.name);
+    const auto it = attached.find(body.name);
+    if (attachment != nullptr) {
+      if (it == attached.end() || it->second != attachment->link) {
+        if (it != attached.end()) world.detachObject(body.name);
+        world.attachObject(body.name, attachment->link, attachment->link_T_object);
+        attached[body.name] = attachment->link;
+      }
+    } else {
+      if (it != attached.end()) {
+        world.detachObject(body.name);
+        attached.erase(it);
+      }
+      world.setObjectPose(body.name, state.scene.pose(body.name));
+    }
+    allowTables(world, state.scene.scene(), body.name, attachment == nullptr);
+    for (const auto& arm : arms) {
+      allowHand(world, arm, body.name, attachment != nullptr && attachment->link == arm.tip_link);
+    }
+  }
+  // Resting objects may touch each other (one stands on another); a held one may not.
+  const auto& bodies = state.scene.scene().bodies();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (bodies[i].kind != BodyKind::Movable) continue;
+    for (std::size_t j = i + 1; j < bodies.size(); ++j) {
+      if (bodies[j].kind != BodyKind::Movable) continue;
+      world.setCollisionAllowed(bodies[i].name, bodies[j].name,
+                                state.scene.attachment(bodies[i].name) == nullptr &&
+                                    state.scene.attachment(bodies[j].name) == nullptr);
+    }
+  }
+  world.setRobotState(state.robot);
+}
+
+void allowHand(CollisionWorld& world, const ArmInfo& arm, const std::string& object, bool allowed) {
+  for (const auto& link : arm.hand_links) world.setCollisionAllowed(link, object, allowed);
+}
+
+void allowTables(CollisionWorld& world, const Scene& scene, const std::string& object,
+                 bool allowed) {
+  for (const auto& table : scene.bodyNames(BodyKind::Table))
+    world.setCollisionAllowed(object, table, allowed);
+}
+
+void allowSupports(CollisionWorld& world, const Scene& scene, const std::string& object,
+                   const std::string& support, bool allowed) {
+  allowTables(world, scene, object, allowed);
+  if (!support.empty()) world.setCollisionAllowed(object, support, allowed);
+}
+
+std::string supportOf(const SceneState& state, const std::string& object) {
+  if (state.attachment(object) != nullptr) return "";
+  const Scene& scene = state.scene();
+  const Eigen::Vector3d at = state.pose(object).translation();
+  const double bottom = at.z() - scene.body(object).bottom_offset;
+  for (const auto& name : scene.bodyNames(BodyKind::Movable)) {
+    if (name == object || state.attachment(name) != nullptr) continue;
+    const Eigen::Vector3d below = state.pose(name).translation();
+    const double top = below.z() + scene.body(name).bottom_offset;
+    if (std::abs(top - bottom) < 0.01 &&
+        (below - at).head<2>().norm() < horizontalRadius(scene.body(name)))
+      return name;
+  }
+  return "";
+}
+
+std::optional<CollisionReport> checkSegment(CollisionWorld& world, RobotState state,
+                                            const JointGroup& group, const Eigen::VectorXd& from,
+                                            const Eigen::VectorXd& to, double step) {
+  const double span = (to - from).cwiseAbs().maxCoeff();
+  const int steps = std::max(1, static_cast<int>(std::ceil(span / step)));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    state.setGroupPositions(group, from + t * (to - from));
+    world.setRobotState(state);
+    CollisionReport report;
+    if (world.inCollision(&report)) return report;
+  }
+  return std::nullopt;
+}
+
+}  // namespace refinery::detail

@@ -1,0 +1,3 @@
+robot: .
+domain: {plugin: pick_place}
+problem: {scenario: paper, number: 1}

@@ -1,0 +1,127 @@
+// Reach (reach.h): what the arms reach from the start decides base motion, per arm, and a
+// target that cannot be reached from anywhere is reported at once, naming it.
+#include <gtest/gtest.h>
+
+#include "pick_place/pick_place_domain.h"
+#include "pick_place/reach.h"
+#include "pick_place/scenarios.h"
+#include "pick_place_fixture.h"
+#include "refinery/error.h"
+
+namespace refinery {
+namespace {
+
+/// The paper's table with can1 at (can_x, can_y) and a goal region at (goal_x, goal_y);
+/// `extra` adds more; the robot at `base` with its arms untucked.
+PickPlaceProblem problemWith(double can_x, double can_y, double goal_x, double goal_y,
+                             const std::function<void(SceneBuilder&)>& extra = nullptr,
+                             const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
+  const PaperTableLayout layout;
+  SceneBuilder builder;
+  TableSpec table;
+  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
+  builder.addTable("table", table, Pose(Eigen::Translation3d(1.0, 0.0, 0.0)));
+  const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
+  builder.addMovable("can1", can, builder.poseOn("table", can, can_x, can_y));
+  builder.addRegionOn("target", "table", goal_x, goal_y, Eigen::Vector2d(0.12, 0.12));
+  if (extra) extra(builder);
+  SceneRobotInit robot;
+  robot.base = base;
+  robot.torso = layout.torso;
+  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
+  builder.setRobotInit(robot);
+  PickPlaceProblem problem;
+  problem.scene = builder.build();
+  return problem;
+}
+
+class Reach : public ::testing::Test {
+ protected:
+  void decide(PickPlaceProblem& problem) {
+    test::OperatorRig rig(problem);
+    ReachCheck check;
+    check.arms = &rig.arms();
+    std::map<std::string, IkSolver> ik;
+    IkOptions options;
+    options.max_attempts = 6;
+    options.position_tolerance = 1e-3;
+    options.orientation_tolerance = 1e-2;
+    for (const auto& arm : rig.arms()) {
+      options.tip_link = arm.tip_link;
+      ik.emplace(arm.group, IkSolver(rig.robot(), arm.group, options));
+    }
+    check.ik = &ik;
+    decideReach(problem, rig.initial(), rig.world(), check, "test.yaml: problem");
+  }
+};
+
+TEST_F(Reach, EverythingWithinReachOfTheStartNeedsNoBaseMotion) {
+  PickPlaceProblem problem = problemWith(0.78, 0.05, 0.80, -0.24);
+  decide(problem);
+  EXPECT_FALSE(problem.base_motion);
+  EXPECT_EQ(problem.reached_from_start.count("can1"), 1u);
+  EXPECT_EQ(problem.reached_from_start.count("target"), 1u);
+  EXPECT_EQ(problem.arms_reaching.at("can1").count("left"), 1u);
+}
+
+TEST_F(Reach, AGoalOutOfReachMovesTheBaseThereAndOnlyThere) {
+  // The goal region on the table's far side, 1.4 m along y: out of reach from the start.
+  PickPlaceProblem problem =
+      problemWith(0.74, 0.62, 0.80, -0.62, nullptr, Eigen::Vector3d(0.0, 0.62, 0.0));
+  decide(problem);
+  EXPECT_TRUE(problem.base_motion);
+  EXPECT_EQ(problem.reached_from_start.count("target"), 0u);
+  EXPECT_EQ(reachingBase(problem, "target"), "bp_target");
+  EXPECT_EQ(reachingBase(problem, "can1"), "bp_start");
+}
+
+TEST_F(Reach, PaperScenarioFiveMovesTheBaseAndScenarioOneDoesNot) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    PickPlaceProblem five = generateScenario(paperScenario(5, seed));
+    decide(five);
+    EXPECT_TRUE(five.base_motion) << seed;
+    EXPECT_TRUE(five.reached_from_start.empty()) << seed;
+    PickPlaceProblem one = generateScenario(paperScenario(1, seed));
+    decide(one);
+    EXPECT_FALSE(one.base_motion) << seed;
+  }
+}
+
+TEST_F(Reach, AnArmThatDoesNotReachATargetIsNotOfferedIt) {
+  // Far to the robot's left: the left arm reaches it, the right arm does not.
+  PickPlaceProblem problem = problemWith(0.74, 0.50, 0.80, 0.30);
+  decide(problem);
+  ASSERT_EQ(problem.reached_from_start.count("can1"), 1u);
+  EXPECT_EQ(problem.arms_reaching.at("can1").count("left"), 1u);
+  EXPECT_EQ(problem.arms_reaching.at("can1").count("right"), 0u);
+  EXPECT_TRUE(armReaches(problem, "left", "can1"));
+  EXPECT_FALSE(armReaches(problem, "right", "can1"));
+}
+
+TEST_F(Reach, AWalledInObjectIsReportedAtOnceByName) {
+  // Tall walls close around the can: no arm gets to it from the start or from any base
+  // pose near it.
+  PickPlaceProblem problem = problemWith(
+      1.0, 0.0, 0.80, -0.40,
+      [](SceneBuilder& b) {
+        const Shape wall_x = Shape::box(0.02, 0.30, 1.2);
+        const Shape wall_y = Shape::box(0.30, 0.02, 1.2);
+        b.addFixed("wall_n", wall_x, b.poseOn("table", wall_x, 1.14, 0.0));
+        b.addFixed("wall_s", wall_x, b.poseOn("table", wall_x, 0.86, 0.0));
+        b.addFixed("wall_e", wall_y, b.poseOn("table", wall_y, 1.0, -0.14));
+        b.addFixed("wall_w", wall_y, b.poseOn("table", wall_y, 1.0, 0.14));
+      },
+      Eigen::Vector3d(-0.6, 0.0, 0.0));
+  try {
+    decide(problem);
+    FAIL() << "a walled-in can was accepted";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("object 'can1'"), std::string::npos) << message;
+    EXPECT_NE(message.find("cannot be reached from anywhere"), std::string::npos) << message;
+    EXPECT_NE(message.find("test.yaml"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace refinery
