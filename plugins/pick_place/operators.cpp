@@ -341,7 +341,6 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
                               b_.arm.name + " arm does not hold " + b_.object);
       return out;
     }
-    const SceneBody& body = start.scene.scene().body(b_.object);
     const Eigen::Vector3d rest_point = restPointIn(start.scene);
     const PlacePoses poses =
         placePoses(values[pd].value.values, rest_point, held->link_T_object, res.settings);

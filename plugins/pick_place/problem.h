@@ -24,6 +24,9 @@ struct Placement {
 struct PickPlaceProblem {
   std::shared_ptr<const Scene> scene;
   std::vector<Placement> goal{{"can1", "target"}};
+  /// Objects the goal involves beyond its placements (e.g. the blocks of a tower, in the
+  /// stack domain): reach treats them as goal targets.
+  std::vector<std::string> goal_bodies;
   /// Regions other objects may be put in when they are in the way (no goal region is one).
   std::vector<std::string> stash_regions;
   /// When false the robot stays where it starts and must reach everything from there; when
@@ -37,7 +40,7 @@ struct PickPlaceProblem {
   std::map<std::string, std::set<std::string>> arms_reaching;
   std::string description;  ///< for people, e.g. "2 obstruction(s), seed 7"
 
-  /// Whether `object` is one the goal places, and where ("" when it is not).
+  /// Where the goal places `object` ("" when it places it nowhere).
   std::string goalRegionOf(const std::string& object) const;
   bool isGoalRegion(const std::string& region) const;
 };

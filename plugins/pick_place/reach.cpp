@@ -1,5 +1,6 @@
 #include "pick_place/reach.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pick_place/world_sync.h"

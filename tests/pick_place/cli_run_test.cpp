@@ -140,3 +140,58 @@ TEST(CliRun, MissingRobotFileExitsTwo) {
 
 }  // namespace
 }  // namespace refinery
+
+namespace refinery {
+namespace {
+
+/// `refinery run CONFIG --validate-with fcl`: solved and validated.
+void expectSolvesAndValidates(const fs::path& config) {
+  const auto result = test::runCommand(run(quoted(config) + " --validate-with fcl"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("status: solved"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("validated with fcl: yes"), std::string::npos) << result.output;
+}
+
+TEST(CliRunDomains, SetTheTableWithThreePlacementsSolvesAndValidates) {
+  expectSolvesAndValidates(example("set_table.yaml"));
+}
+
+TEST(CliRunDomains, AThreeBlockTowerOfTheStackDomainSolvesAndValidates) {
+  expectSolvesAndValidates(test::sourceDir() / "examples/stack/three_blocks.yaml");
+  expectSolvesAndValidates(test::sourceDir() / "examples/stack/tower.yaml");
+}
+
+TEST(CliRunDomains, AGoalOutOfReachMovesTheBaseWithoutAFlag) {
+  const fs::path config = example("two_tables.yaml");
+  std::ifstream in(config);
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_EQ(text.str().find("base_motion"), std::string::npos);
+  const auto result = test::runCommand(run(quoted(config) + " --validate-with fcl"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("(move-base bp_start bp_shelf_spot)"), std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("validated with fcl: yes"), std::string::npos) << result.output;
+}
+
+TEST(CliRunDomains, AWalledInObjectExitsTwoNamingIt) {
+  const fs::path config = test::sourceDir() / "tests/pick_place/data/run_walled_in.yaml";
+  // `check` refuses what `run` refuses.
+  for (const std::string command : {"run", "check"}) {
+    const auto result =
+        test::runCommand(quoted(test::cliPath()) + " " + command + " " + quoted(config));
+    EXPECT_EQ(result.exit_code, 2) << result.output;
+    EXPECT_NE(result.output.find("run_walled_in.yaml:4:"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("object 'can1' cannot be reached from anywhere"),
+              std::string::npos)
+        << result.output;
+  }
+}
+
+TEST(CliRunDomains, FixedWallsThatMeetAreNoStartCollision) {
+  const fs::path config = test::sourceDir() / "tests/pick_place/data/run_walled_room.yaml";
+  expectSolvesAndValidates(config);
+}
+
+}  // namespace
+}  // namespace refinery

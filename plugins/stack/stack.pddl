@@ -1,0 +1,54 @@
+; Stacking objects with symbolic pose references: the pick-place domain's grasps, putdowns
+; and base motions, plus `stack`, which puts the held object onto another one. A goal is a
+; conjunction of (on ?top ?below), e.g. a tower of three. Putdown poses onto an object
+; (pd_<object>_<arm>) are refined like those into a region; an object is clear when
+; nothing stands on it. The robot carries one object at a time (a grasp needs every hand
+; empty): a second object held while the first is stacked would hang in the way. Failure
+; facts are the pick-place domain's (obstructs ...).
+(define (domain stack)
+  (:requirements :strips :typing :negative-preconditions :equality
+                 :universal-preconditions :conditional-effects)
+  (:types
+    arm obj location base_pose pose_ref - object
+    grasp_pose putdown_pose - pose_ref)
+  (:predicates
+    (robot-at ?b - base_pose)
+    (reaches ?b - base_pose ?target - object)   ; from ?b the arms reach ?target
+    (empty ?a - arm)
+    (holding ?a - arm ?o - obj)
+    (grasp-of ?g - grasp_pose ?a - arm ?o - obj)
+    (putdown-of ?p - putdown_pose ?a - arm ?target - object)  ; into a location or onto an obj
+    (at ?o - obj ?l - location)
+    (on ?o - obj ?below - obj)
+    (clear ?o - obj)
+    (obstructs ?blocker - obj ?p - pose_ref ?o - obj))
+
+  (:action move-base
+    :parameters (?from ?to - base_pose)
+    :precondition (and (robot-at ?from) (not (= ?from ?to)))
+    :effect (and (not (robot-at ?from)) (robot-at ?to)))
+
+  (:action grasp
+    :parameters (?a - arm ?o - obj ?g - grasp_pose ?b - base_pose)
+    :precondition (and (robot-at ?b) (reaches ?b ?o) (forall (?h - arm) (empty ?h))
+                       (grasp-of ?g ?a ?o) (clear ?o)
+                       (forall (?x - obj) (not (obstructs ?x ?g ?o))))
+    :effect (and (holding ?a ?o) (not (empty ?a))
+                 (forall (?l - location) (not (at ?o ?l)))
+                 (forall (?y - obj) (when (on ?o ?y) (and (not (on ?o ?y)) (clear ?y))))))
+
+  (:action putdown
+    :parameters (?a - arm ?o - obj ?p - putdown_pose ?l - location ?b - base_pose)
+    :precondition (and (robot-at ?b) (reaches ?b ?l) (holding ?a ?o) (putdown-of ?p ?a ?l)
+                       (forall (?x - obj) (not (obstructs ?x ?p ?o)))
+                       (forall (?x - obj) (not (at ?x ?l))))
+    :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
+                 (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y)))))
+
+  (:action stack
+    :parameters (?a - arm ?o - obj ?p - putdown_pose ?below - obj ?b - base_pose)
+    :precondition (and (robot-at ?b) (reaches ?b ?below) (holding ?a ?o) (putdown-of ?p ?a ?below)
+                       (clear ?below) (not (= ?o ?below))
+                       (forall (?x - obj) (not (obstructs ?x ?p ?o))))
+    :effect (and (not (holding ?a ?o)) (empty ?a) (on ?o ?below) (not (clear ?below))
+                 (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y))))))

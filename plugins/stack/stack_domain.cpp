@@ -1,0 +1,74 @@
+// The `stack` domain: objects put on top of other objects, e.g. a tower of three blocks.
+// It is the pick-place domain with another PDDL, problem reader and goal; the operators
+// (grasp, putdown, stack as a putdown onto an object, base motion), reach, validation and
+// the failure facts are pick-place's own.
+#include "pick_place/pick_place_domain.h"
+#include "pick_place/reach.h"
+#include "refinery/config.h"
+#include "refinery/sdk/register.h"
+#include "stack/stack_problem.h"
+
+namespace refinery {
+
+extern const char* const kStackPddl;  // stack.pddl, built in (CMakeLists.txt)
+
+namespace {
+
+class StackTask final : public PickPlaceTask {
+ public:
+  StackTask(StackProblem problem, std::shared_ptr<const RobotModel> robot,
+            std::vector<ArmInfo> arms)
+      : PickPlaceTask(problem.base, std::move(robot), std::move(arms)),
+        on_(std::move(problem.on)) {}
+
+  std::string pddlProblem(const std::vector<std::string>& facts) const override {
+    return stackProblemPddl(StackProblem{problem_, on_}, arms_, facts);
+  }
+  PictureHints pictureHints() const override {
+    PictureHints hints;
+    hints.goal_objects = problem_.goal_bodies;
+    hints.spare_regions = problem_.stash_regions;
+    return hints;
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> on_;
+};
+
+class StackDomain final : public PickPlaceDomain {
+ public:
+  StackDomain(const YAML::Node& settings, const PluginContext& context)
+      : PickPlaceDomain(settings, context, kStackPddl, "stack.pddl (built in)") {}
+
+  std::unique_ptr<DomainProblem> makeProblem(const ProblemSource& source,
+                                             CollisionWorld& world) const override {
+    StackProblem problem = stackProblemFromConfig(source.settings, source.config_file,
+                                                  source.config_dir.string(), source.seed);
+    const GeometricState initial = initialState(problem.base, robot_);
+    populateCollisionWorld(initial.scene, world);
+    ReachCheck check;
+    check.arms = &arms_;
+    check.ik = &reach_ik_;
+    decideReach(problem.base, initial, world, check,
+                nodeLocation(source.config_file, source.settings) + ": problem");
+    return std::make_unique<StackTask>(std::move(problem), robot_, arms_);
+  }
+};
+
+class StackDomainFactory final : public DomainFactory {
+ public:
+  std::string description() const override {
+    return "stacking: objects onto objects, goals of (on a b), e.g. a tower (the pick-place "
+           "operators)";
+  }
+  std::unique_ptr<Domain> create(const std::string& /*name*/, const YAML::Node& config,
+                                 const PluginContext& context) const override {
+    return std::make_unique<StackDomain>(config, context);
+  }
+};
+
+}  // namespace
+}  // namespace refinery
+
+using refinery::StackDomainFactory;
+REFINERY_REGISTER_DOMAIN(StackDomainFactory, "stack")

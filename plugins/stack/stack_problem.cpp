@@ -1,0 +1,210 @@
+#include "stack/stack_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "pick_place/scenarios.h"
+#include "pick_place/symbols.h"
+#include "pick_place/world_sync.h"
+#include "refinery/config.h"
+#include "refinery/error.h"
+#include "refinery/rng.h"
+
+namespace refinery {
+
+namespace {
+
+// Blocks stand on the left of the paper's table, where the left arm reaches them from the start
+// (world frame, metres); the spare spots, where a block in the way may be put, to the left.
+constexpr double kBlockXMin = 0.70, kBlockXMax = 0.86;
+constexpr double kBlockYMin = -0.12, kBlockYMax = 0.32;
+constexpr double kBlockRadius = 0.04;
+constexpr double kBlockHeight = 0.15;
+constexpr double kBlockClearance = 0.18;  // between block centres
+const Eigen::Vector2d kSpareCentres[] = {{0.76, 0.44}, {0.89, 0.40}};
+constexpr double kSpareSize = 0.12;
+
+std::vector<std::pair<std::string, std::string>> towerOf(const std::vector<std::string>& blocks) {
+  std::vector<std::pair<std::string, std::string>> on;
+  for (std::size_t i = 0; i + 1 < blocks.size(); ++i) on.emplace_back(blocks[i], blocks[i + 1]);
+  return on;
+}
+
+void setGoalBodies(StackProblem& problem) {
+  for (const auto& [top, below] : problem.on) {
+    for (const auto* name : {&top, &below}) {
+      auto& bodies = problem.base.goal_bodies;
+      if (std::find(bodies.begin(), bodies.end(), *name) == bodies.end()) bodies.push_back(*name);
+    }
+  }
+}
+
+StackProblem sceneProblem(ConfigReader& reader, const std::string& config_dir) {
+  StackProblem problem;
+  const std::filesystem::path file = reader.getPath("scene", config_dir, true);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    reader.failAt("scene", "file not found: " + file.string());
+  problem.base.scene = Scene::load(file);
+  problem.base.goal.clear();
+  const Scene& scene = *problem.base.scene;
+  const auto tower = reader.require<std::vector<std::string>>("tower");
+  if (tower.size() < 2) reader.failAt("tower", "a tower needs at least two objects, top first");
+  for (const auto& name : tower) {
+    if (scene.bodyIndex(name) < 0 || scene.body(name).kind != BodyKind::Movable)
+      reader.failAt("tower", "'" + name + "' is not a movable object of the scene");
+    if (std::count(tower.begin(), tower.end(), name) > 1)
+      reader.failAt("tower", "'" + name + "' is in the tower twice");
+  }
+  problem.on = towerOf(tower);
+  for (const auto& region : scene.regions()) problem.base.stash_regions.push_back(region.name);
+  problem.base.description = "scene " + scene.sourceFile().filename().string();
+  return problem;
+}
+
+}  // namespace
+
+StackProblem generateTower(int blocks, std::uint64_t seed) {
+  const PaperTableLayout layout;
+  Rng rng = Rng(seed).fork("tower");
+  SceneBuilder builder;
+  TableSpec table;
+  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
+  table.thickness = layout.table_thickness;
+  table.height = layout.table_legs;
+  builder.addTable("table", table, Pose(Eigen::Translation3d(layout.table_x, 0.0, 0.0)));
+  const Shape block = Shape::cylinder(kBlockRadius, kBlockHeight);
+  // Rejection sampling of the whole layout: a block that does not fit starts it over (one
+  // at a time can paint itself into a corner).
+  std::vector<Eigen::Vector2d> placed;
+  for (int layout_try = 0; layout_try < 1000 && static_cast<int>(placed.size()) < blocks;
+       ++layout_try) {
+    placed.clear();
+    for (int i = 0; i < blocks; ++i) {
+      bool fits = false;
+      Eigen::Vector2d p;
+      for (int attempt = 0; attempt < 100 && !fits; ++attempt) {
+        p = Eigen::Vector2d(rng.uniform(kBlockXMin, kBlockXMax),
+                            rng.uniform(kBlockYMin, kBlockYMax));
+        fits = std::all_of(placed.begin(), placed.end(), [&](const Eigen::Vector2d& q) {
+          return (p - q).norm() >= kBlockClearance;
+        });
+      }
+      if (!fits) break;
+      placed.push_back(p);
+    }
+  }
+  if (static_cast<int>(placed.size()) < blocks)
+    throw Error("tower generator: could not place " + std::to_string(blocks) + " blocks");
+  std::vector<std::string> names;
+  for (int i = 0; i < blocks; ++i) {
+    names.push_back("block" + std::to_string(i + 1));
+    builder.addMovable(names.back(), block,
+                       builder.poseOn("table", block, placed[i].x(), placed[i].y()));
+  }
+  StackProblem problem;
+  for (int i = 0; i < 2; ++i) {
+    const std::string name = "spare" + std::to_string(i + 1);
+    builder.addRegionOn(name, "table", kSpareCentres[i].x(), kSpareCentres[i].y(),
+                        Eigen::Vector2d(kSpareSize, kSpareSize));
+    problem.base.stash_regions.push_back(name);
+  }
+  SceneRobotInit robot;
+  robot.base = Eigen::Vector3d::Zero();
+  robot.torso = layout.torso;
+  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
+  builder.setRobotInit(robot);
+  problem.base.scene = builder.build();
+  problem.base.goal.clear();
+  problem.on = towerOf(names);
+  problem.base.description =
+      "tower of " + std::to_string(blocks) + " blocks, seed " + std::to_string(seed);
+  setGoalBodies(problem);
+  return problem;
+}
+
+StackProblem stackProblemFromConfig(const YAML::Node& node, const std::string& config_file,
+                                    const std::string& config_dir, std::uint64_t run_seed) {
+  ConfigReader reader(node, config_file, "problem");
+  if (reader.has("scene") == reader.has("scenario"))
+    reader.fail("give exactly one of 'scenario' (a generator) or 'scene' (a scene file)");
+  if (reader.has("scene")) {
+    StackProblem problem = sceneProblem(reader, config_dir);
+    reader.finish();
+    setGoalBodies(problem);
+    return problem;
+  }
+  const std::string kind = reader.require<std::string>("scenario");
+  if (kind != "tower") reader.failAt("scenario", "unknown scenario '" + kind + "' (valid: tower)");
+  const auto seed = reader.get<std::uint64_t>("seed", run_seed);
+  const int blocks = static_cast<int>(reader.getInt("blocks", 3, 2, 4));
+  reader.finish();
+  return generateTower(blocks, seed);
+}
+
+std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInfo>& arms,
+                             const std::vector<std::string>& extra_facts) {
+  const PickPlaceProblem& problem = stack.base;
+  const Scene& scene = *problem.scene;
+  const SceneState initial(problem.scene);
+  const std::vector<std::string> objects = scene.bodyNames(BodyKind::Movable);
+  const std::vector<std::string>& spots = problem.stash_regions;
+  std::vector<std::string> targets = objects;
+  targets.insert(targets.end(), spots.begin(), spots.end());
+
+  std::ostringstream out;
+  out << "(define (problem stack)\n  (:domain stack)\n  (:objects";
+  for (const auto& arm : arms) out << " " << arm.name;
+  out << " - arm\n   ";
+  for (const auto& object : objects) out << " " << object;
+  out << " - obj\n   ";
+  for (const auto& spot : spots) out << " " << spot;
+  out << " - location\n   ";
+  for (const auto& object : objects)
+    for (const auto& arm : arms) out << " " << graspSymbol(object, arm.name);
+  out << " - grasp_pose\n   ";
+  for (const auto& target : targets)
+    for (const auto& arm : arms) out << " " << putdownSymbol(target, arm.name);
+  out << " - putdown_pose\n    " << startBaseSymbol();
+  for (const auto& target : targets) {
+    if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
+  }
+  out << " - base_pose)\n";
+
+  out << "  (:init\n    (robot-at " << startBaseSymbol() << ")\n";
+  for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
+  std::vector<std::string> covered;  // objects something stands on
+  for (const auto& object : objects) {
+    const std::string below = detail::supportOf(initial, object);
+    if (!below.empty()) {
+      out << "    (on " << object << " " << below << ")\n";
+      covered.push_back(below);
+    }
+  }
+  for (const auto& object : objects) {
+    if (std::find(covered.begin(), covered.end(), object) == covered.end())
+      out << "    (clear " << object << ")\n";
+    for (const auto& arm : arms) {
+      if (armReaches(problem, arm.name, object))
+        out << "    (grasp-of " << graspSymbol(object, arm.name) << " " << arm.name << " " << object
+            << ")\n";
+    }
+  }
+  for (const auto& target : targets) {
+    for (const auto& arm : arms) {
+      if (armReaches(problem, arm.name, target))
+        out << "    (putdown-of " << putdownSymbol(target, arm.name) << " " << arm.name << " "
+            << target << ")\n";
+    }
+    out << "    (reaches " << reachingBase(problem, target) << " " << target << ")\n";
+  }
+  for (const auto& fact : extra_facts) out << "    " << fact << "\n";
+  out << "  )\n  (:goal (and";
+  for (const auto& [top, below] : stack.on) out << " (on " << top << " " << below << ")";
+  out << ")))\n";
+  return out.str();
+}
+
+}  // namespace refinery

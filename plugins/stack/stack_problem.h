@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// A stacking problem: the pick-place problem's scene, spare regions and reach, and a goal
+/// of (on top below) facts, e.g. a tower. Read from a config's `problem:` mapping:
+///   {scenario: tower, blocks: 3, seed: N}  — blocks on the paper's table, build them into one
+///                                           tower (block1 on block2 on ... on blockN);
+///   {scene: FILE, tower: [top, ..., bottom]} — a scene file and the tower to build.
+/// (scenario, seed) always gives the same environment.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "pick_place/problem.h"
+#include "refinery/arms.h"
+
+namespace refinery {
+
+struct StackProblem {
+  PickPlaceProblem base;  ///< scene, spare regions, reach; its placements are empty
+  std::vector<std::pair<std::string, std::string>> on;  ///< (top, below) pairs of the goal
+};
+
+/// Reads the `problem:` mapping (see the file comment). Throws ConfigError naming the key.
+StackProblem stackProblemFromConfig(const YAML::Node& problem, const std::string& config_file,
+                                    const std::string& config_dir, std::uint64_t run_seed);
+
+/// `blocks` blocks (cylinders) on the paper's table, apart from each other, and two spare
+/// spots; the goal is the tower block1 on block2 on ... on blockN.
+StackProblem generateTower(int blocks, std::uint64_t seed);
+
+/// The PDDL problem (of stack.pddl) with `extra_facts` in the initial state.
+std::string stackProblemPddl(const StackProblem& problem, const std::vector<ArmInfo>& arms,
+                             const std::vector<std::string>& extra_facts);
+
+}  // namespace refinery

@@ -1,0 +1,138 @@
+// The stack domain (plugins/stack): generated towers, the PDDL of stack.pddl with (on ...)
+// goals, scene files with a `tower:`, and a tower built by the Pipeline through the plugin.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "pick_place/pick_place_fixture.h"
+#include "pick_place/scenarios.h"
+#include "refinery/error.h"
+#include "refinery/pddl/task.h"
+#include "refinery/pddl/validator.h"
+#include "refinery/pipeline.h"
+#include "refinery/run_config.h"
+#include "stack/stack_problem.h"
+
+namespace refinery {
+namespace {
+
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(TowerGenerator, IsDeterministicAndKeepsTheBlocksApart) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const StackProblem a = generateTower(3, seed);
+    const StackProblem b = generateTower(3, seed);
+    const auto names = a.base.scene->bodyNames(BodyKind::Movable);
+    ASSERT_EQ(names.size(), 3u);
+    for (const auto& name : names) {
+      EXPECT_TRUE(a.base.scene->body(name).pose.isApprox(b.base.scene->body(name).pose)) << name;
+      for (const auto& other : names) {
+        if (other == name) continue;
+        const Eigen::Vector3d d = a.base.scene->body(name).pose.translation() -
+                                  a.base.scene->body(other).pose.translation();
+        EXPECT_GE(d.head<2>().norm(), 0.18 - 1e-9) << seed << " " << name << " " << other;
+      }
+    }
+    ASSERT_EQ(a.on.size(), 2u);
+    EXPECT_EQ(a.on[0], (std::pair<std::string, std::string>{"block1", "block2"}));
+    EXPECT_EQ(a.on[1], (std::pair<std::string, std::string>{"block2", "block3"}));
+    EXPECT_EQ(a.base.goal_bodies.size(), 3u);
+  }
+}
+
+TEST(StackPddl, TheTowerIsPlannedAsTwoStacksAndTheValidatorAgrees) {
+  const auto robot = RobotModel::load(test::pr2LiteUrdf());
+  const auto arms = findArms(*robot);
+  const StackProblem problem = generateTower(3, 4);
+  const std::string text = stackProblemPddl(problem, arms, {});
+  EXPECT_NE(text.find("(:goal (and (on block1 block2) (on block2 block3)))"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("(clear block3)"), std::string::npos) << text;
+  const pddl::Task task = pddl::Task::fromStrings(
+      readText(test::sourceDir() / "plugins/stack/stack.pddl"), text, "stack.pddl", "generated");
+  PluginLoader loader(test::buildTreePlugins());
+  const auto ff = test::makePlugin<TaskPlanner>(loader, "ff", "{}", robot, "plugins.task_planner");
+  const TaskPlanResult plan = ff->plan(task, Deadline::in(10.0));
+  ASSERT_TRUE(plan.solved()) << plan.message;
+  EXPECT_TRUE(pddl::validatePlan(task, plan.plan).valid);
+  int stacks = 0;
+  for (const auto& step : plan.plan) stacks += step.action == "stack" ? 1 : 0;
+  EXPECT_EQ(stacks, 2);
+  // block2 goes onto block3 before block1 goes onto block2.
+  int first = -1;
+  int second = -1;
+  for (std::size_t i = 0; i < plan.plan.size(); ++i) {
+    if (plan.plan[i].action != "stack") continue;
+    if (plan.plan[i].arguments[1] == "block2") first = static_cast<int>(i);
+    if (plan.plan[i].arguments[1] == "block1") second = static_cast<int>(i);
+  }
+  EXPECT_GE(first, 0);
+  EXPECT_GT(second, first);
+}
+
+TEST(StackProblemFromConfig, SceneFilesNameTheirTowerAndBadOnesAreLocated) {
+  const std::string scenes = (test::sourceDir() / "examples/scenes").string();
+  auto load = [&](const std::string& yaml) {
+    return stackProblemFromConfig(YAML::Load(yaml), "run.yaml", scenes, 1);
+  };
+  const StackProblem problem = load("{scene: three_blocks.yaml, tower: [red, green, blue]}");
+  ASSERT_EQ(problem.on.size(), 2u);
+  EXPECT_EQ(problem.on[0].first, "red");
+  EXPECT_EQ(problem.base.stash_regions, std::vector<std::string>{"spare1"});
+  auto message = [&](const std::string& yaml) -> std::string {
+    try {
+      load(yaml);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message("{scene: three_blocks.yaml, tower: [red]}").find("at least two"),
+            std::string::npos);
+  EXPECT_NE(message("{scene: three_blocks.yaml, tower: [red, table]}").find("'table'"),
+            std::string::npos);
+  EXPECT_NE(message("{scene: three_blocks.yaml, tower: [red, red]}").find("twice"),
+            std::string::npos);
+  EXPECT_NE(message("{scenario: tower, blocks: 9}").find("problem.blocks"), std::string::npos);
+  EXPECT_NE(message("{scenario: pyramid}").find("pyramid"), std::string::npos);
+}
+
+TEST(StackDomain, ThePipelineBuildsTheTowerOfTheExampleScene) {
+  RunConfig config = RunConfig::load(test::sourceDir() / "examples/stack/three_blocks.yaml");
+  PluginLoader loader(test::buildTreePlugins());
+  Pipeline pipeline(config, loader);
+  const std::unique_ptr<DomainProblem> problem = pipeline.problem(1);
+  const RunOutcome outcome = pipeline.run(*problem, 1, Deadline::in(60.0));
+  ASSERT_TRUE(outcome.solved) << outcome.message;
+  ASSERT_NE(outcome.final_state, nullptr);
+  const SceneState& end = outcome.final_state->scene;
+  const Scene& scene = *problem->scene();
+  // red stands on green, green on blue: each centred over the one below, touching it.
+  for (const auto& [top, below] :
+       {std::pair<std::string, std::string>{"red", "green"}, {"green", "blue"}}) {
+    const Eigen::Vector3d t = end.pose(top).translation();
+    const Eigen::Vector3d b = end.pose(below).translation();
+    EXPECT_LT((t - b).head<2>().norm(), 0.04 / 3 + 1e-9) << top << " on " << below;
+    EXPECT_NEAR(t.z() - b.z(), scene.body(top).bottom_offset + scene.body(below).bottom_offset,
+                1e-6)
+        << top << " on " << below;
+    EXPECT_EQ(end.attachment(top), nullptr) << top;
+  }
+  // And the same trajectories are collision-free in the other collision plugin.
+  YAML::Node settings(YAML::NodeType::Map);
+  settings["plugin"] = "fcl";
+  auto world = pipeline.makeWorld("fcl", settings);
+  populateCollisionWorld(outcome.initial_state->scene, *world);
+  const TrajectoryValidation validation =
+      pipeline.domain().validate(*problem, outcome.trajectories, *world);
+  EXPECT_TRUE(validation.valid) << validation.first_failure;
+}
+
+}  // namespace
+}  // namespace refinery
