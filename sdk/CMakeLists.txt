@@ -36,3 +36,4 @@ install(FILES
 # The example robot, domain, scenes and configs, which the plugin template's config uses.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/examples/" DESTINATION "${REFINERY_EXAMPLES_INSTALL_DIR}")
 install(DIRECTORY template/ DESTINATION "${CMAKE_INSTALL_DATADIR}/refinery/sdk-template")
+install(DIRECTORY domain_template/ DESTINATION "${CMAKE_INSTALL_DATADIR}/refinery/sdk-domain-template")

@@ -4,6 +4,8 @@
 refinery_add_test(sdk_conformance_test
   SOURCES sampler_conformance_test.cpp planner_conformance_test.cpp
   LINK_LIBRARIES refinery::sdk)
+refinery_add_test(sdk_domain_conformance_test SOURCES domain_conformance_test.cpp
+  LINK_LIBRARIES refinery::sdk)
 add_dependencies(sdk_conformance_test baseline_samplers ompl_motion bullet_collision
   fcl_collision ff_task)
 # The `learned` sampler ([F5], plugins/learned_samplers) runs both sampler suites once it is

@@ -49,7 +49,11 @@ foreach(f bin/refinery lib/cmake/Refinery/RefineryConfig.cmake
           lib/refinery/plugins/librefinery_bullet_collision.so
           lib/refinery/plugins/librefinery_baseline_samplers.so
           share/refinery/examples/models/pr2_lite/pr2_lite.urdf
-          share/refinery/sdk-template/CMakeLists.txt)
+          share/refinery/sdk-template/CMakeLists.txt
+          share/refinery/sdk-domain-template/CMakeLists.txt
+          include/refinery/sdk/conformance/domain.h include/refinery/domain.h
+          lib/refinery/plugins/librefinery_pick_place.so lib/refinery/plugins/librefinery_stack.so
+          share/refinery/defaults.yaml)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -184,3 +188,31 @@ if(NOT solved)
   message(FATAL_ERROR "scenario 1 with the ring sampler was not solved:\n${run_out}")
 endif()
 message(STATUS "installed, built the template against ${prefix}, and solved scenario 1 with it")
+
+# 6. The domain template, the same way: copied, built against the prefix, its conformance
+# suite run, and the installed CLI solving its problem with the domain from its build folder.
+file(COPY "${prefix}/share/refinery/sdk-domain-template/" DESTINATION "${WORK_DIR}/visit_domain")
+set(dbuild "${WORK_DIR}/visit_domain/build")
+step(configure_domain COMMAND "${CMAKE_COMMAND}" -S "${WORK_DIR}/visit_domain" -B "${dbuild}"
+  -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+  ${TEMPLATE_CMAKE_ARGS})
+step(build_domain COMMAND "${CMAKE_COMMAND}" --build "${dbuild}")
+step(domain_tests COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${dbuild}" --output-on-failure
+  OUTPUT domain_ctest_out)
+if(NOT domain_ctest_out MATCHES "100% tests passed")
+  message(FATAL_ERROR "the domain template's tests:\n${domain_ctest_out}")
+endif()
+step(plugins_visit COMMAND "${prefix}/bin/refinery" plugins --path "${dbuild}" OUTPUT visit_plugins)
+if(NOT visit_plugins MATCHES "domain +visit")
+  message(FATAL_ERROR "the installed refinery does not list the visit domain:\n${visit_plugins}")
+endif()
+step(run_visit COMMAND "${prefix}/bin/refinery" run "${dbuild}/visit.yaml" --validate-with fcl
+  --json "${WORK_DIR}/visit.json" OUTPUT visit_out)
+message(STATUS "${visit_out}")
+file(READ "${WORK_DIR}/visit.json" visit_json)
+string(JSON visit_solved GET "${visit_json}" solved)
+string(JSON visit_validated GET "${visit_json}" validated)
+if(NOT visit_solved OR NOT visit_validated)
+  message(FATAL_ERROR "the visit domain's problem was not solved and validated:\n${visit_out}")
+endif()
+message(STATUS "built the domain template against ${prefix}; it passes the conformance suite")
