@@ -1,5 +1,5 @@
 // `refinery bench CONFIG --out DIR [--quick] [--jobs N] [--time-limit S] [--quiet]`: the
-// experiments of PAPER.md Section VI-A (Table I). Writes DIR/runs.jsonl (line by line as
+// experiments of Chitnis et al. 2016, Sec. VI-A (Table I). Writes DIR/runs.jsonl (line by line as
 // runs finish, sorted at the end), DIR/table1.md, DIR/table1.csv, DIR/table1.svg and the
 // trained weights under DIR/weights/.
 #include <atomic>

@@ -1,5 +1,5 @@
 // `refinery train CONFIG --out WEIGHTS [--seed N] [--time-limit S] [--quiet]`: trains the
-// config's learnable samplers by policy gradient (PAPER.md, Section V-B) and writes the
+// config's learnable samplers by policy gradient (Chitnis et al. 2016, Sec. V-B) and writes the
 // weights file.
 #include <iomanip>
 #include <iostream>

@@ -1,4 +1,4 @@
-# PAPER.md Section VI-A, Table I: 50 test environments per scenario, in batches of 5; the
+# Chitnis et al. 2016, Sec. VI-A and Table I: 50 test environments per scenario, in batches of 5; the
 # learning system (L) trains each batch independently from theta = 0 with its own seed
 # (the config's `training:` settings) before its 5 environments run. Only the final
 # refinement is measured.

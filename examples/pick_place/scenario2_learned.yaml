@@ -19,6 +19,6 @@ plugins:
       plugin: learned
       features: [target_distance, obstruction_distance, obstruction_approach, rbf, base_alignment]
 refinement: {algorithm: randomized, max_iterations: 100, max_replans: 5, time_limit: 120}
-# PAPER.md Section VI-A: N = 20, L = 16, epsilon = 4 (scenarios 1-4); N = 60, L = 100, epsilon = 20 (5).
+# Chitnis et al. 2016, Sec. VI-A: N = 20, L = 16, epsilon = 4 (scenarios 1-4); N = 60, L = 100, epsilon = 20 (5).
 training: {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05}
 weights: weights/scenario2.yaml

@@ -19,7 +19,7 @@ plugins:
       plugin: learned
       features: [target_distance, obstruction_distance, obstruction_approach, rbf, base_alignment]
 refinement: {algorithm: randomized, max_iterations: 100, max_replans: 5, time_limit: 120}
-# PAPER.md Section VI-A: N = 20, L = 16, epsilon = 4 (scenarios 1-4); N = 60, L = 100, epsilon = 20 (5).
+# Chitnis et al. 2016, Sec. VI-A: N = 20, L = 16, epsilon = 4 (scenarios 1-4); N = 60, L = 100, epsilon = 20 (5).
 # reward_baseline (not in the paper): here every putdown fails at first, so the rewards are
 # all negative and the paper's update makes theta a random walk; see docs/learning.md.
 training: {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05, reward_baseline: true}

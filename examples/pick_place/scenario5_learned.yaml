@@ -19,7 +19,7 @@ plugins:
       plugin: learned
       features: [target_distance, obstruction_distance, obstruction_approach, rbf, base_alignment]
 refinement: {algorithm: randomized, max_iterations: 200, max_replans: 5, time_limit: 120}
-# PAPER.md Section VI-A: N = 20, L = 16, epsilon = 4 (scenarios 1-4); N = 60, L = 100, epsilon = 20 (5).
+# Chitnis et al. 2016, Sec. VI-A: N = 20, L = 16, epsilon = 4 (scenarios 1-4); N = 60, L = 100, epsilon = 20 (5).
 # reward_baseline (not in the paper): without it the rewards here are mostly negative and the
 # paper's update drifts theta into IK-infeasible base poses; see docs/learning.md.
 # step_size 0.01 (not 0.05): with epsilon = 20 an episode's R(xi) reaches hundreds, and at

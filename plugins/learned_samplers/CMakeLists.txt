@@ -1,4 +1,4 @@
-# The `learned` sampler (PAPER.md, Section V): exp-linear distributions over the bounds,
+# The `learned` sampler (Chitnis et al. 2016, Sec. V): exp-linear distributions over the bounds,
 # sampled by Metropolis, trained by policy gradient. Everything but the registration is an
 # object library, so tests/learning can link the features and the sampler directly.
 add_library(learned_samplers_objects OBJECT

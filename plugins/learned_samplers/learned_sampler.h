@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The `learned` sampler: q(s, p, x) ∝ exp(θ_typeᵀ f(s, p, x)) over the parameter's bounds
-/// (PAPER.md, Section V), one θ per parameter type, θ = 0 (uniform) until trained or loaded.
+/// (Chitnis et al. 2016, Sec. V), one θ per parameter type, θ = 0 (uniform) until trained or loaded.
 
 #include <map>
 #include <string>

@@ -1,4 +1,4 @@
-// Training raises the reward on scenario 1 (PAPER.md, Section V-B): the mean reward per
+// Training raises the reward on scenario 1 (Chitnis et al. 2016, Sec. V-B): the mean reward per
 // reward event on fixed held-out problems, with the samplers at theta = 0 and then after
 // `refinery train`'s loop (the example config's paper settings, N = 20, L = 16, ε = 4).
 // Every seed is fixed, so the numbers are the same on every run.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The config of `refinery bench` (PAPER.md Section VI-A, Table I): which systems run on
+/// The config of `refinery bench` (Chitnis et al. 2016, Sec. VI-A and Table I): which systems run on
 /// which scenarios, how many test environments, in batches of how many, and the smaller
 /// numbers of --quick. Read strictly: an unknown or malformed key is a ConfigError naming
 /// file:line and the key.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The protocol of PAPER.md Section VI-A as work: the test environments of each scenario
+/// The protocol of Chitnis et al. 2016, Sec. VI-A as work: the test environments of each scenario
 /// (the same for every system), grouped in batches; for a learning system each batch is
 /// trained from theta = 0 with its own seed before its environments run. Every seed is
 /// derived from the bench seed, so a run is fixed by its environment alone, whatever the

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Table I of PAPER.md from bench runs: per system and scenario, % solved, and the mean
+/// Table I of Chitnis et al. 2016 from bench runs: per system and scenario, % solved, and the mean
 /// motion-planning time and calls of the final refinement, averaged (as the paper does)
 /// over the environments that every `compare` system (B and L) solves, plus the median
 /// wall time per run and a 95% confidence interval on the MP calls.

@@ -1,4 +1,4 @@
-// Reward and episode bookkeeping of training (PAPER.md, Sections V-A and V-B).
+// Reward and episode bookkeeping of training (Chitnis et al. 2016, Sec. V-A and V-B).
 #include <algorithm>
 
 #include "refinery/learning/trainer.h"

@@ -1,4 +1,4 @@
-// Randomized refinement, PAPER.md Algorithm 1.
+// Randomized refinement, Chitnis et al. 2016, Algorithm 1.
 #include <algorithm>
 
 #include "refinery/refinement/refiner.h"

@@ -1,4 +1,4 @@
-// Plan features (PAPER.md, future work): the sample against the current values of the
+// Plan features (Chitnis et al. 2016, Sec. VII, future work): the sample against the current values of the
 // plan's other parameters. Each interacts with x — a feature that did not would cancel out
 // of q, which normalises over x.
 #include "features/feature.h"

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The two refiners: randomized refinement (PAPER.md, Algorithm 1) and backtracking
+/// The two refiners: randomized refinement (Chitnis et al. 2016, Algorithm 1) and backtracking
 /// refinement (TRYREFINE of Srivastava et al. 2014).
 
 #include <cstddef>
@@ -30,7 +30,7 @@ const char* toString(RefinementResult::Status status);
 struct RandomizedRefinementSettings {
   std::size_t max_iterations = 100;        ///< N of Algorithm 1
   std::size_t max_feasibility_tries = 50;  ///< samples per (re)sample until an IK-feasible one
-  /// Training (PAPER.md, Section V-B): after a valid refinement, resample one parameter at
+  /// Training (Chitnis et al. 2016, Sec. V-B): after a valid refinement, resample one parameter at
   /// random and go on until the resample budget is spent (never stops at success).
   bool continue_after_success = false;
   std::size_t max_resamples = 0;  ///< with continue_after_success: L; 0 = unbounded
