@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Runs a BenchPlan on worker threads. Each worker has its own PluginLoader and makes a
-/// fresh PickPlaceSession per run (one plugin instance serves one thread, and no state
+/// fresh Pipeline per run (one plugin instance serves one thread, and no state
 /// passes from one run to the next), so a run's result depends on its environment seed
 /// only, not on --jobs or the order. A learning batch is trained first (from theta = 0;
 /// its weights are written to a file) and its environments then run, possibly on other
