@@ -3,7 +3,7 @@
 /// The FF planner (Hoffmann & Nebel 2001) on a grounded task: h_FF from a relaxed
 /// planning graph, enforced hill-climbing with helpful actions, and greedy best-first
 /// search with h_FF over all actions as the complete fallback. The "ff" plugin is a thin
-/// wrapper around ffSearch(); it lives in core so that tests and benchmarks link it.
+/// wrapper around ffSearch(); it lives in this plugin so that tests and benchmarks link it.
 
 #include "ff_task/grounding.h"
 #include "refinery/deadline.h"

@@ -37,7 +37,7 @@ function(refinery_add_fuzzer name)
 endfunction()
 
 set(src "${PROJECT_SOURCE_DIR}")
-file(GLOB pddl_seeds "${src}/examples/domains/*.pddl" "${src}/tests/bad_inputs/pddl/*.pddl"
+file(GLOB pddl_seeds "${src}/plugins/pick_place/*.pddl" "${src}/plugins/stack/*.pddl" "${src}/tests/bad_inputs/pddl/*.pddl"
      "${src}/tests/reliability/data/*.pddl")
 # Domain and problem in one input, split at the line ";;;; problem" (see fuzz_pddl.cpp).
 set(pair "${fuzz_dir}/pairs")
