@@ -3,7 +3,8 @@
 /// The FF planner (Hoffmann & Nebel 2001) on a grounded task: h_FF from a relaxed
 /// planning graph, enforced hill-climbing with helpful actions, and greedy best-first
 /// search with h_FF over all actions as the complete fallback. The "ff" plugin is a thin
-/// wrapper around ffSearch(); it lives in this plugin so that tests and benchmarks link it.
+/// wrapper around ffSearch(), which lives in the plugin's object library (ff_task_objects)
+/// so that tests and benchmarks link it directly.
 
 #include "ff_task/grounding.h"
 #include "refinery/deadline.h"
