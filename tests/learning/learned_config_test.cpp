@@ -2,6 +2,9 @@
 // file, the line and the valid choices.
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <vector>
+
 #include "plugin_support.h"
 #include "refinery/error.h"
 #include "refinery/parameter_sampler.h"
@@ -10,11 +13,13 @@
 namespace refinery {
 namespace {
 
-PluginPtr<ParameterSampler> makeLearned(const std::string& yaml) {
+PluginPtr<ParameterSampler> makeLearned(
+    const std::string& yaml, std::optional<std::vector<std::string>> plan_roles = std::nullopt) {
   PluginLoader loader(test::buildTreePlugins());
   PluginContext context;
   context.config_file = "run.yaml";
   context.key_path = "plugins.samplers.grasp_pose";
+  context.plan_roles = std::move(plan_roles);
   return loader.create<ParameterSampler>("learned", YAML::Load(yaml), context);
 }
 
@@ -39,6 +44,28 @@ TEST(LearnedConfig, TheLoadedPluginIsLearnableAndUsesTheConfiguredFeatures) {
   EXPECT_EQ(saved["features"].as<std::vector<std::string>>(),
             (std::vector<std::string>{"target_distance", "obstruction_distance", "rbf"}));
   EXPECT_EQ(saved["theta"].size(), 0u);
+}
+
+TEST(LearnedConfig, APlanFeatureTheDomainCannotFeedIsRefusedAtConfigTime) {
+  // A domain whose steps carry no roles (the SDK's visit domain, say).
+  const std::string yaml = "plugin: learned\nfeatures: [target_distance, putdown_alignment]\n";
+  try {
+    makeLearned(yaml, std::vector<std::string>{});
+    FAIL() << "putdown_alignment was accepted for a domain without plan roles";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("run.yaml:2:"), std::string::npos) << message;
+    EXPECT_NE(message.find("plugins.samplers.grasp_pose.features"), std::string::npos) << message;
+    EXPECT_NE(message.find("'putdown_alignment'"), std::string::npos) << message;
+    EXPECT_NE(message.find("role 'object'"), std::string::npos) << message;
+  }
+  // The pick-place domain's roles feed it; features that read no plan need none.
+  EXPECT_NO_THROW(makeLearned(
+      yaml, std::vector<std::string>{"object", "arm", "grasp", "place", "base", "support"}));
+  EXPECT_NO_THROW(makeLearned("plugin: learned\nfeatures: [target_distance, rbf]\n",
+                              std::vector<std::string>{}));
+  const std::string base = configError("plugin: learned\nfeatures: [base_alignment]\n");
+  EXPECT_EQ(base, "no error");  // no domain (a unit test's context): nothing to check against
 }
 
 TEST(LearnedConfig, DefaultsNeedNoSettings) {
