@@ -111,14 +111,9 @@ int generate(const RobotOptions& options, const RobotLoadOptions& load_options) 
   return kExitOk;
 }
 
-int runRobot(const RobotOptions& options) {
-  RobotLoadOptions load_options;
-  load_options.srdf = options.srdf;
-  for (const auto& p : options.mesh_paths) load_options.mesh_search_path.emplace_back(p);
-  if (!options.generate_srdf.empty()) return generate(options, load_options);
-
-  const auto model = RobotModel::load(options.urdf, load_options);
-  const RobotState state = stateFor(model, options.states);
+SelfCollision checkSelfCollision(const RobotOptions& options,
+                                 const std::shared_ptr<const RobotModel>& model,
+                                 const RobotState& state) {
   SelfCollision self;
   if (auto world = collisionWorld(options, model)) {
     world->setRobotState(state);
@@ -127,92 +122,113 @@ int runRobot(const RobotOptions& options) {
     self.in_collision = world->inCollision(&report);
     for (const auto& c : report.contacts) self.pairs.emplace_back(c.body_a, c.body_b);
   }
-  const auto& links = model->links();
-  const auto& joints = model->joints();
-  const auto& names = model->variableNames();
-  const auto& limits = model->variableLimits();
+  return self;
+}
 
-  if (options.json) {
-    nlohmann::json out;
-    out["name"] = model->name();
-    out["urdf"] = model->urdfPath().string();
-    out["srdf"] = model->srdfPath().string();
-    out["links"] = nlohmann::json::array();
-    for (const auto& link : links) {
-      nlohmann::json shapes = nlohmann::json::array();
-      for (const auto& s : link.collision) {
-        nlohmann::json shape = {{"type", toString(s.shape.type)}};
-        if (s.shape.type == Shape::Type::Mesh && s.shape.mesh) {
-          shape["file"] = s.shape.mesh->source;
-          shape["triangles"] = s.shape.mesh->triangles.size();
-        }
-        shapes.push_back(shape);
+nlohmann::json linksJson(const RobotModel& model) {
+  const auto& joints = model.joints();
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& link : model.links()) {
+    nlohmann::json shapes = nlohmann::json::array();
+    for (const auto& s : link.collision) {
+      nlohmann::json shape = {{"type", toString(s.shape.type)}};
+      if (s.shape.type == Shape::Type::Mesh && s.shape.mesh) {
+        shape["file"] = s.shape.mesh->source;
+        shape["triangles"] = s.shape.mesh->triangles.size();
       }
-      out["links"].push_back(
-          {{"name", link.name},
-           {"parent_joint",
-            link.parent_joint >= 0
-                ? nlohmann::json(joints[static_cast<std::size_t>(link.parent_joint)].name)
-                : nlohmann::json()},
-           {"collision", shapes}});
+      shapes.push_back(shape);
     }
-    out["joints"] = nlohmann::json::array();
-    for (const auto& joint : joints) {
-      nlohmann::json j = {{"name", joint.name},
-                          {"type", jointTypeName(joint.type)},
-                          {"parent", links[static_cast<std::size_t>(joint.parent_link)].name},
-                          {"child", links[static_cast<std::size_t>(joint.child_link)].name}};
-      if (joint.first_variable >= 0 && joint.variable_count == 1) {
-        const auto& l = limits[static_cast<std::size_t>(joint.first_variable)];
-        j["limits"] = {
-            {"lower", number(l.lower)}, {"upper", number(l.upper)}, {"bounded", l.bounded}};
-      }
-      if (joint.mimic)
-        j["mimic"] = {{"joint", joints[static_cast<std::size_t>(joint.mimic->joint)].name},
-                      {"multiplier", joint.mimic->multiplier},
-                      {"offset", joint.mimic->offset}};
-      out["joints"].push_back(j);
-    }
-    out["variables"] = nlohmann::json::array();
-    for (std::size_t v = 0; v < names.size(); ++v)
-      out["variables"].push_back(
-          {{"name", names[v]},
-           {"lower", number(limits[v].lower)},
-           {"upper", number(limits[v].upper)},
-           {"bounded", limits[v].bounded},
-           {"default", model->defaultPositions()[static_cast<Eigen::Index>(v)]}});
-    out["groups"] = nlohmann::json::array();
-    for (const auto& g : model->groups()) {
-      nlohmann::json vars = nlohmann::json::array();
-      for (int v : g.variables) vars.push_back(names[static_cast<std::size_t>(v)]);
-      out["groups"].push_back({{"name", g.name},
-                               {"variables", vars},
-                               {"base_link", g.base_link},
-                               {"tip_link", g.tip_link}});
-    }
-    out["end_effectors"] = nlohmann::json::array();
-    for (const auto& ee : model->endEffectors())
-      out["end_effectors"].push_back({{"name", ee.name},
-                                      {"parent_link", ee.parent_link},
-                                      {"parent_group", ee.parent_group},
-                                      {"group", ee.group}});
-    out["group_states"] = nlohmann::json::array();
-    for (const auto& s : model->srdf().group_states)
-      out["group_states"].push_back({{"group", s.group}, {"name", s.name}});
-    out["disabled_pairs"] = model->disabledPairCount();
-    nlohmann::json collision = {{"checked", self.checked}, {"plugin", options.collision}};
-    if (self.checked) {
-      collision["in_collision"] = self.in_collision;
-      collision["pairs"] = self.pairs;
-    }
-    out["self_collision"] = collision;
-    std::cout << out.dump(2) << "\n";
-    return kExitOk;
+    out.push_back({{"name", link.name},
+                   {"parent_joint",
+                    link.parent_joint >= 0
+                        ? nlohmann::json(joints[static_cast<std::size_t>(link.parent_joint)].name)
+                        : nlohmann::json()},
+                   {"collision", shapes}});
   }
+  return out;
+}
 
-  std::cout << fmt::format("robot {} ({})\n", model->name(), model->urdfPath().string());
-  std::cout << fmt::format(
-      "srdf: {}\n", model->srdfPath().empty() ? std::string("none") : model->srdfPath().string());
+nlohmann::json jointsJson(const RobotModel& model) {
+  const auto& links = model.links();
+  const auto& joints = model.joints();
+  const auto& limits = model.variableLimits();
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& joint : joints) {
+    nlohmann::json j = {{"name", joint.name},
+                        {"type", jointTypeName(joint.type)},
+                        {"parent", links[static_cast<std::size_t>(joint.parent_link)].name},
+                        {"child", links[static_cast<std::size_t>(joint.child_link)].name}};
+    if (joint.first_variable >= 0 && joint.variable_count == 1) {
+      const auto& l = limits[static_cast<std::size_t>(joint.first_variable)];
+      j["limits"] = {
+          {"lower", number(l.lower)}, {"upper", number(l.upper)}, {"bounded", l.bounded}};
+    }
+    if (joint.mimic)
+      j["mimic"] = {{"joint", joints[static_cast<std::size_t>(joint.mimic->joint)].name},
+                    {"multiplier", joint.mimic->multiplier},
+                    {"offset", joint.mimic->offset}};
+    out.push_back(j);
+  }
+  return out;
+}
+
+nlohmann::json variablesJson(const RobotModel& model) {
+  const auto& names = model.variableNames();
+  const auto& limits = model.variableLimits();
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t v = 0; v < names.size(); ++v)
+    out.push_back({{"name", names[v]},
+                   {"lower", number(limits[v].lower)},
+                   {"upper", number(limits[v].upper)},
+                   {"bounded", limits[v].bounded},
+                   {"default", model.defaultPositions()[static_cast<Eigen::Index>(v)]}});
+  return out;
+}
+
+nlohmann::json groupsJson(const RobotModel& model) {
+  const auto& names = model.variableNames();
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& g : model.groups()) {
+    nlohmann::json vars = nlohmann::json::array();
+    for (int v : g.variables) vars.push_back(names[static_cast<std::size_t>(v)]);
+    out.push_back({{"name", g.name},
+                   {"variables", vars},
+                   {"base_link", g.base_link},
+                   {"tip_link", g.tip_link}});
+  }
+  return out;
+}
+
+void printJson(const RobotOptions& options, const RobotModel& model, const SelfCollision& self) {
+  nlohmann::json out;
+  out["name"] = model.name();
+  out["urdf"] = model.urdfPath().string();
+  out["srdf"] = model.srdfPath().string();
+  out["links"] = linksJson(model);
+  out["joints"] = jointsJson(model);
+  out["variables"] = variablesJson(model);
+  out["groups"] = groupsJson(model);
+  out["end_effectors"] = nlohmann::json::array();
+  for (const auto& ee : model.endEffectors())
+    out["end_effectors"].push_back({{"name", ee.name},
+                                    {"parent_link", ee.parent_link},
+                                    {"parent_group", ee.parent_group},
+                                    {"group", ee.group}});
+  out["group_states"] = nlohmann::json::array();
+  for (const auto& s : model.srdf().group_states)
+    out["group_states"].push_back({{"group", s.group}, {"name", s.name}});
+  out["disabled_pairs"] = model.disabledPairCount();
+  nlohmann::json collision = {{"checked", self.checked}, {"plugin", options.collision}};
+  if (self.checked) {
+    collision["in_collision"] = self.in_collision;
+    collision["pairs"] = self.pairs;
+  }
+  out["self_collision"] = collision;
+  std::cout << out.dump(2) << "\n";
+}
+
+void printLinks(const RobotModel& model) {
+  const auto& links = model.links();
   std::cout << fmt::format("links ({}):\n", links.size());
   for (const auto& link : links) {
     std::string shapes;
@@ -220,6 +236,11 @@ int runRobot(const RobotOptions& options) {
       shapes += std::string(shapes.empty() ? "" : ", ") + toString(s.shape.type);
     std::cout << fmt::format("  {:<36} {}\n", link.name, shapes.empty() ? "-" : shapes);
   }
+}
+
+void printJoints(const RobotModel& model) {
+  const auto& joints = model.joints();
+  const auto& limits = model.variableLimits();
   std::cout << fmt::format("joints ({}):\n", joints.size());
   for (const auto& joint : joints) {
     std::string range;
@@ -235,11 +256,16 @@ int runRobot(const RobotOptions& options) {
     }
     std::cout << fmt::format("  {:<36} {:<10} {}\n", joint.name, jointTypeName(joint.type), range);
   }
+}
+
+/// Variables, groups and end effectors: what the planners are configured by.
+void printGroups(const RobotModel& model) {
+  const auto& names = model.variableNames();
   std::cout << fmt::format("variables ({}):", names.size());
   for (const auto& n : names) std::cout << " " << n;
   std::cout << "\n";
-  std::cout << fmt::format("groups ({}):\n", model->groups().size());
-  for (const auto& g : model->groups()) {
+  std::cout << fmt::format("groups ({}):\n", model.groups().size());
+  for (const auto& g : model.groups()) {
     std::string vars;
     for (int v : g.variables)
       vars += (vars.empty() ? "" : " ") + names[static_cast<std::size_t>(v)];
@@ -247,11 +273,13 @@ int runRobot(const RobotOptions& options) {
         g.tip_link.empty() ? "" : fmt::format(" [{} -> {}]", g.base_link, g.tip_link);
     std::cout << fmt::format("  {}{}: {}\n", g.name, chain, vars);
   }
-  std::cout << fmt::format("end effectors ({}):\n", model->endEffectors().size());
-  for (const auto& ee : model->endEffectors())
+  std::cout << fmt::format("end effectors ({}):\n", model.endEffectors().size());
+  for (const auto& ee : model.endEffectors())
     std::cout << fmt::format("  {}: group {} on {} ({})\n", ee.name, ee.group, ee.parent_link,
                              ee.parent_group.empty() ? "-" : ee.parent_group);
-  std::cout << fmt::format("disabled collision pairs: {}\n", model->disabledPairCount());
+}
+
+void printSelfCollision(const RobotOptions& options, const SelfCollision& self) {
   const std::string at = options.states.empty() ? "default state" : "given state";
   if (!self.checked) {
     std::cout << "self-collision: not checked (no collision plugin found)\n";
@@ -261,6 +289,33 @@ int runRobot(const RobotOptions& options) {
     std::cout << fmt::format("self-collision at the {}: {} pair(s) ({})\n", at, self.pairs.size(),
                              options.collision);
     for (const auto& [a, b] : self.pairs) std::cout << "  " << a << " - " << b << "\n";
+  }
+}
+
+void printText(const RobotOptions& options, const RobotModel& model, const SelfCollision& self) {
+  std::cout << fmt::format("robot {} ({})\n", model.name(), model.urdfPath().string());
+  std::cout << fmt::format(
+      "srdf: {}\n", model.srdfPath().empty() ? std::string("none") : model.srdfPath().string());
+  printLinks(model);
+  printJoints(model);
+  printGroups(model);
+  std::cout << fmt::format("disabled collision pairs: {}\n", model.disabledPairCount());
+  printSelfCollision(options, self);
+}
+
+int runRobot(const RobotOptions& options) {
+  RobotLoadOptions load_options;
+  load_options.srdf = options.srdf;
+  for (const auto& p : options.mesh_paths) load_options.mesh_search_path.emplace_back(p);
+  if (!options.generate_srdf.empty()) return generate(options, load_options);
+
+  const auto model = RobotModel::load(options.urdf, load_options);
+  const RobotState state = stateFor(model, options.states);
+  const SelfCollision self = checkSelfCollision(options, model, state);
+  if (options.json) {
+    printJson(options, *model, self);
+  } else {
+    printText(options, *model, self);
   }
   return kExitOk;
 }

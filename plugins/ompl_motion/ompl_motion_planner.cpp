@@ -168,6 +168,140 @@ long firstInvalidSegment(const ob::SpaceInformationPtr& si, const og::PathGeomet
   return bad;
 }
 
+/// Why a call ends without a path.
+struct PlanFailure {
+  MotionStatus status;
+  std::string message;
+};
+
+// The steps of one plan() call take this one argument rather than five.
+struct CallContext {
+  const OmplSettings& settings;
+  const ob::SpaceInformationPtr& si;
+  const std::atomic<std::size_t>& checked;
+  const Deadline& deadline;
+  std::string where;  ///< "group '...'", for the messages
+};
+
+// Start and goal must be within bounds and collision-free before any search; `collisions`
+// is left with the contacts of the first one in collision.
+std::optional<PlanFailure> checkEndpoints(const CallContext& call, const GroupSpace& group_space,
+                                          const WorldValidityChecker& checker,
+                                          const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                          CollisionReport& collisions) {
+  const std::string& where = call.where;
+  if (const std::string bad = group_space.outOfBounds(start); !bad.empty())
+    return PlanFailure{MotionStatus::InvalidStart,
+                       "start of " + where + " is out of bounds: " + bad};
+  if (!checker.isValidValues(start, &collisions))
+    return PlanFailure{MotionStatus::InvalidStart,
+                       "start of " + where + " is in collision: " + describeContacts(collisions)};
+  if (const std::string bad = group_space.outOfBounds(goal); !bad.empty())
+    return PlanFailure{MotionStatus::InvalidGoal, "goal of " + where + " is out of bounds: " + bad};
+  collisions.clear();
+  if (!checker.isValidValues(goal, &collisions))
+    return PlanFailure{MotionStatus::InvalidGoal,
+                       "goal of " + where + " is in collision: " + describeContacts(collisions)};
+  return std::nullopt;
+}
+
+// Runs `planner` on `pdef` until it solves it or the time limit, the deadline or the check
+// budget ends it; the failure says which.
+std::optional<PlanFailure> solve(const CallContext& call, ob::Planner& planner,
+                                 const ob::ProblemDefinitionPtr& pdef) {
+  const OmplSettings& settings = call.settings;
+  for (const auto& [key, value] : settings.planner_params) planner.params().setParam(key, value);
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+
+  const Deadline plan_deadline = call.deadline.capped(settings.time_limit);
+  const std::size_t checked_before = call.checked.load();
+  const ob::PlannerStatus status =
+      planner.solve(untilDeadlineOrChecks(plan_deadline, call.checked, settings.max_checks));
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  const bool out_of_checks =
+      settings.max_checks > 0 && call.checked.load() - checked_before >= settings.max_checks;
+  if (out_of_checks || plan_deadline.expired()) {
+    std::ostringstream text;
+    text << settings.planner << " found no path for " << call.where << " within "
+         << (out_of_checks
+                 ? "max_checks " + std::to_string(settings.max_checks) + " collision checks"
+             : call.deadline.expired()
+                 ? "the deadline"
+                 : "time_limit " + std::to_string(settings.time_limit) + " s");
+    return PlanFailure{MotionStatus::Timeout, text.str()};
+  }
+  return PlanFailure{MotionStatus::NoSolution, settings.planner + " found no path for " +
+                                                   call.where +
+                                                   " (OMPL status: " + status.asString() + ")"};
+}
+
+void simplify(const CallContext& call, og::PathGeometric& path, std::uint_fast32_t seed) {
+  SeededSimplifier simplifier(call.si, seed);
+  const Deadline simplify_deadline = call.settings.simplify_time > 0.0
+                                         ? call.deadline.capped(call.settings.simplify_time)
+                                         : call.deadline;
+  simplifyPath(simplifier, path, untilDeadline(simplify_deadline), call.settings.smooth);
+}
+
+// With `interpolate`, the path gets the states the motion validator checks between its
+// waypoints, up to max_waypoints in all.
+void densify(const CallContext& call, og::PathGeometric& path) {
+  if (!call.settings.interpolate) return;
+  std::size_t count = 1;
+  for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
+    count += call.si->getStateSpace()->validSegmentCount(path.getState(k), path.getState(k + 1));
+  if (count > static_cast<std::size_t>(call.settings.max_waypoints))
+    path.interpolate(static_cast<unsigned int>(call.settings.max_waypoints));
+  else
+    path.interpolate();
+}
+
+// Densifies and re-checks `path`, falling back to `unsimplified` (and saying so in `how`)
+// when the simplified path fails.
+std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric& path,
+                                      const std::optional<og::PathGeometric>& unsimplified,
+                                      std::string& how) {
+  densify(call, path);
+  long bad = firstInvalidSegment(call.si, path);
+  if (bad >= 0 && unsimplified) {
+    // Simplification stopped by simplify_time can leave a segment it never checked; the
+    // planner's own path was checked motion by motion, so it is the fallback.
+    const long bad_simplified = bad;
+    const std::size_t simplified_segments = path.getStateCount() - 1;
+    path = *unsimplified;
+    densify(call, path);
+    bad = firstInvalidSegment(call.si, path);
+    if (bad < 0) {
+      how += " (unsimplified: the simplified path failed re-validation on segment " +
+             std::to_string(bad_simplified) + " of " + std::to_string(simplified_segments) + ")";
+    }
+  }
+  if (bad < 0) return std::nullopt;
+  return PlanFailure{MotionStatus::NoSolution, "the path of " + how + " for " + call.where +
+                                                   " failed dense re-validation at resolution " +
+                                                   std::to_string(call.settings.resolution) +
+                                                   " on segment " + std::to_string(bad) + " (of " +
+                                                   std::to_string(path.getStateCount() - 1) + ")"};
+}
+
+// The path as group values, continuous from `start`.
+std::vector<Eigen::VectorXd> groupPath(const GroupSpace& group_space, const og::PathGeometric& path,
+                                       const Eigen::VectorXd& start, const Eigen::VectorXd& goal) {
+  std::vector<Eigen::VectorXd> wrapped(path.getStateCount());
+  for (std::size_t k = 0; k < wrapped.size(); ++k)
+    group_space.fromState(path.getState(k), wrapped[k]);
+  std::vector<Eigen::VectorXd> values = group_space.unwrap(wrapped, start);
+  // OMPL ends at a copy of the goal state: exact for linear variables; an angle may end a
+  // whole number of turns away from the requested value, which is kept.
+  Eigen::VectorXd& last = values.back();
+  for (Eigen::Index i = 0; i < goal.size(); ++i) {
+    const double turns = std::round((last[i] - goal[i]) / (2.0 * kPi));
+    last[i] = goal[i] + turns * 2.0 * kPi;
+  }
+  return values;
+}
+
 }  // namespace
 
 OmplMotionPlanner::OmplMotionPlanner(OmplSettings settings)
@@ -187,6 +321,9 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     result.planning_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return result;
+  };
+  const auto fail = [&](PlanFailure& failure) {
+    return finish(failure.status, std::move(failure.message));
   };
 
   try {
@@ -211,18 +348,9 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     si->setStateValidityCheckingResolution(std::min(1.0, settings_.resolution / extent));
     si->setup();
 
-    const std::string where = "group '" + group.name + "'";
-    if (const std::string bad = group_space.outOfBounds(start); !bad.empty())
-      return finish(MotionStatus::InvalidStart, "start of " + where + " is out of bounds: " + bad);
-    if (!checker->isValidValues(start, &result.collisions))
-      return finish(MotionStatus::InvalidStart, "start of " + where + " is in collision: " +
-                                                    describeContacts(result.collisions));
-    if (const std::string bad = group_space.outOfBounds(goal); !bad.empty())
-      return finish(MotionStatus::InvalidGoal, "goal of " + where + " is out of bounds: " + bad);
-    result.collisions.clear();
-    if (!checker->isValidValues(goal, &result.collisions))
-      return finish(MotionStatus::InvalidGoal, "goal of " + where + " is in collision: " +
-                                                   describeContacts(result.collisions));
+    const CallContext call{settings_, si, checked, deadline, "group '" + group.name + "'"};
+    if (auto failure = checkEndpoints(call, group_space, *checker, start, goal, result.collisions))
+      return fail(*failure);
 
     ob::ScopedState<> start_state(si), goal_state(si);
     group_space.toState(start, start_state.get());
@@ -243,84 +371,16 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       const ob::PlannerPtr planner = makePlanner(settings_.planner, si, planner_seed);
       // LazyPRM (1.5.2) frees its roadmap's states in clear(), not in its destructor.
       const ClearOnExit clear_on_exit{planner};
-      for (const auto& [key, value] : settings_.planner_params)
-        planner->params().setParam(key, value);
-      planner->setProblemDefinition(pdef);
-      planner->setup();
-
-      const Deadline plan_deadline = deadline.capped(settings_.time_limit);
-      const std::size_t checked_before = checked.load();
-      const ob::PlannerStatus status =
-          planner->solve(untilDeadlineOrChecks(plan_deadline, checked, settings_.max_checks));
-      if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-        const bool out_of_checks =
-            settings_.max_checks > 0 && checked.load() - checked_before >= settings_.max_checks;
-        if (out_of_checks || plan_deadline.expired()) {
-          std::ostringstream text;
-          text << settings_.planner << " found no path for " << where << " within "
-               << (out_of_checks
-                       ? "max_checks " + std::to_string(settings_.max_checks) + " collision checks"
-                   : deadline.expired()
-                       ? "the deadline"
-                       : "time_limit " + std::to_string(settings_.time_limit) + " s");
-          return finish(MotionStatus::Timeout, text.str());
-        }
-        return finish(MotionStatus::NoSolution, settings_.planner + " found no path for " + where +
-                                                    " (OMPL status: " + status.asString() + ")");
-      }
+      if (auto failure = solve(call, *planner, pdef)) return fail(*failure);
       path = *pdef->getSolutionPath()->as<og::PathGeometric>();
       if (settings_.simplify) {
         unsimplified = path;
-        SeededSimplifier simplifier(si, simplifier_seed);
-        const Deadline simplify_deadline =
-            settings_.simplify_time > 0.0 ? deadline.capped(settings_.simplify_time) : deadline;
-        simplifyPath(simplifier, path, untilDeadline(simplify_deadline), settings_.smooth);
+        simplify(call, path, simplifier_seed);
       }
     }
-    const auto densify = [&](og::PathGeometric& p) {
-      if (!settings_.interpolate) return;
-      std::size_t count = 1;
-      for (std::size_t k = 0; k + 1 < p.getStateCount(); ++k)
-        count += si->getStateSpace()->validSegmentCount(p.getState(k), p.getState(k + 1));
-      if (count > static_cast<std::size_t>(settings_.max_waypoints))
-        p.interpolate(static_cast<unsigned int>(settings_.max_waypoints));
-      else
-        p.interpolate();
-    };
-    densify(path);
-    long bad = firstInvalidSegment(si, path);
-    if (bad >= 0 && unsimplified) {
-      // Simplification stopped by simplify_time can leave a segment it never checked; the
-      // planner's own path was checked motion by motion, so it is the fallback.
-      const long bad_simplified = bad;
-      const std::size_t simplified_segments = path.getStateCount() - 1;
-      path = *unsimplified;
-      densify(path);
-      bad = firstInvalidSegment(si, path);
-      if (bad < 0) {
-        how += " (unsimplified: the simplified path failed re-validation on segment " +
-               std::to_string(bad_simplified) + " of " + std::to_string(simplified_segments) + ")";
-      }
-    }
-    if (bad >= 0) {
-      return finish(MotionStatus::NoSolution, "the path of " + how + " for " + where +
-                                                  " failed dense re-validation at resolution " +
-                                                  std::to_string(settings_.resolution) +
-                                                  " on segment " + std::to_string(bad) + " (of " +
-                                                  std::to_string(path.getStateCount() - 1) + ")");
-    }
+    if (auto failure = revalidate(call, path, unsimplified, how)) return fail(*failure);
 
-    std::vector<Eigen::VectorXd> wrapped(path.getStateCount());
-    for (std::size_t k = 0; k < wrapped.size(); ++k)
-      group_space.fromState(path.getState(k), wrapped[k]);
-    result.path = group_space.unwrap(wrapped, start);
-    // OMPL ends at a copy of the goal state: exact for linear variables; an angle may end a
-    // whole number of turns away from the requested value, which is kept.
-    Eigen::VectorXd& last = result.path.back();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double turns = std::round((last[i] - goal[i]) / (2.0 * kPi));
-      last[i] = goal[i] + turns * 2.0 * kPi;
-    }
+    result.path = groupPath(group_space, path, start, goal);
     return finish(MotionStatus::Solved, how + " in " + group_space.description() + ": " +
                                             std::to_string(result.path.size()) + " waypoints");
   } catch (const std::exception& e) {

@@ -4,6 +4,8 @@
 refinery_embed_text(pick_place_pddl FILE "${CMAKE_CURRENT_SOURCE_DIR}/pick_place.pddl"
                     SYMBOL kPickPlacePddl)
 add_library(pick_place_objects OBJECT
+  move_base_operator.cpp
+  operator_support.cpp
   operators.cpp
   pick_place_domain.cpp
   pick_place_refinement.cpp

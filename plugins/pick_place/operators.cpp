@@ -1,9 +1,11 @@
+// The grasp and putdown operators; the base motion, which shares only the helpers of
+// operator_support.h with them, is in move_base_operator.cpp.
 #include "pick_place/operators.h"
 
-#include <chrono>
 #include <cmath>
 #include <initializer_list>
 
+#include "pick_place/operator_support.h"
 #include "pick_place/world_sync.h"
 #include "refinery/error.h"
 
@@ -16,7 +18,10 @@ namespace {
 using detail::allowHand;
 using detail::allowSupports;
 using detail::checkSegment;
+using detail::describe;
 using detail::horizontalToolPose;
+using detail::makeTrajectory;
+using detail::planMotion;
 
 StepOutcome violation(std::string predicate, std::vector<int> params, std::string detail_text,
                       CollisionReport report = {}) {
@@ -27,13 +32,6 @@ StepOutcome violation(std::string predicate, std::vector<int> params, std::strin
   out.detail = std::move(detail_text);
   out.collisions = std::move(report);
   return out;
-}
-
-std::string describe(const CollisionReport& report) {
-  std::string out;
-  for (const auto& c : report.contacts)
-    out += (out.empty() ? "" : ", ") + c.body_a + " ~ " + c.body_b;
-  return out.empty() ? "nothing named" : out;
 }
 
 struct GraspPoses {
@@ -96,26 +94,6 @@ bool solveInto(PickPlaceResources& res, RobotState& state, const ArmInfo& arm, c
   return true;
 }
 
-/// Calls the motion planner, timing it; fills the diagnosis of what is in the way when
-/// the planner itself could not say (a straight-line check of the same motion).
-MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
-                            const RobotState& start, const Eigen::VectorXd& goal,
-                            OperatorResult& out) {
-  MotionRequest request{group, start, goal};
-  const auto t0 = std::chrono::steady_clock::now();
-  MotionPlanResult result = res.motion_planner->plan(request, *res.world, res.deadline);
-  out.planner_called = true;
-  out.planner_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!result.solved() && result.collisions.contacts.empty()) {
-    const JointGroup& g = start.model().group(group);
-    if (auto report = checkSegment(*res.world, start, g, start.groupPositions(g), goal,
-                                   res.settings.check_step)) {
-      result.collisions = *report;
-    }
-  }
-  return result;
-}
-
 /// The motion planner may end a transit whole turns of a continuous joint away from the
 /// IK solution it was asked for (the same pose). Shifts the IK states that follow by the
 /// same turns so that the next piece starts exactly where the transit ended.
@@ -124,26 +102,6 @@ void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
   const Eigen::VectorXd shift = reached - states.begin()[0]->groupPositions(group);
   for (RobotState* state : states)
     state->setGroupPositions(group, state->groupPositions(group) + shift);
-}
-
-Trajectory makeTrajectory(const std::string& action, const std::string& phase,
-                          const RobotState& robot, const SceneState& scene,
-                          const std::string& group, std::vector<Eigen::VectorXd> waypoints,
-                          const std::string& object = "", const std::string& arm_group = "") {
-  Trajectory t;
-  t.action = action;
-  t.phase = phase;
-  t.group = group;
-  const JointGroup& g = robot.model().group(group);
-  for (int v : g.variables) t.joint_names.push_back(robot.model().variableNames()[v]);
-  t.waypoints = std::move(waypoints);
-  for (const auto& body : scene.scene().bodies()) {
-    if (const auto* a = scene.attachment(body.name)) t.attached.emplace_back(body.name, a->link);
-  }
-  t.object = object;
-  t.arm_group = arm_group;
-  t.start = std::make_shared<const GeometricState>(GeometricState{robot, scene});
-  return t;
 }
 
 /// A straight joint-space piece of an arm from `from` to `to` (approach, lift, place,
@@ -427,55 +385,6 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
   PutdownBinding b_;
 };
 
-class MoveBaseOperator final : public PickPlaceRefinement::Operator {
- public:
-  MoveBaseOperator(std::string name, MoveBaseBinding b)
-      : Operator(std::move(name), {b.from, b.to}), b_(b) {}
-
-  bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
-                PickPlaceResources& res, std::map<std::string, std::string>& attached) override {
-    if (param != b_.to) return true;
-    // A base pose is feasible when the robot, as it starts, fits there among the tables
-    // and fixed obstacles (movable objects may be cleared by replanning).
-    GeometricState state = initial;
-    detail::setBasePose(state.robot, baseFromParameter(values[b_.to]));
-    detail::syncWorld(*res.world, attached, state, res.arms);
-    CollisionReport report;
-    if (!res.world->inCollision(&report)) return true;
-    const Scene& scene = initial.scene.scene();
-    for (const auto& contact : report.contacts) {
-      for (const auto* name : {&contact.body_a, &contact.body_b}) {
-        const int index = scene.bodyIndex(*name);
-        if (index >= 0 && scene.bodies()[index].kind != BodyKind::Movable) return false;
-      }
-    }
-    return true;
-  }
-
-  OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                       PickPlaceResources& res,
-                       std::map<std::string, std::string>& attached) override {
-    OperatorResult out{{}, start, {}, false, 0.0};
-    const Eigen::Vector3d goal = baseFromParameter(values[b_.to]);
-    detail::syncWorld(*res.world, attached, start, res.arms);
-    const MotionPlanResult motion = planMotion(res, "base", start.robot, goal, out);
-    if (!motion.solved()) {
-      out.outcome.kind = StepOutcome::Kind::MotionFailure;
-      out.outcome.detail = std::string("base motion: ") + toString(motion.status) + " (" +
-                           describe(motion.collisions) + ")";
-      out.outcome.collisions = motion.collisions;
-      return out;
-    }
-    detail::setBasePose(out.end.robot, motion.path.back());  // the heading may be turns away
-    out.trajectories.push_back(
-        makeTrajectory(name(), "base", start.robot, start.scene, "base", motion.path));
-    return out;
-  }
-
- private:
-  MoveBaseBinding b_;
-};
-
 }  // namespace
 
 Eigen::Vector3d baseFromParameter(const PlanParameter& parameter) {
@@ -494,10 +403,6 @@ std::unique_ptr<PickPlaceRefinement::Operator> makeGraspOperator(std::string nam
 std::unique_ptr<PickPlaceRefinement::Operator> makePutdownOperator(std::string name,
                                                                    PutdownBinding binding) {
   return std::make_unique<PutdownOperator>(std::move(name), std::move(binding));
-}
-std::unique_ptr<PickPlaceRefinement::Operator> makeMoveBaseOperator(std::string name,
-                                                                    MoveBaseBinding binding) {
-  return std::make_unique<MoveBaseOperator>(std::move(name), binding);
 }
 
 }  // namespace refinery

@@ -57,6 +57,293 @@ Vec2 worldXy(const Pose& frame, double x, double y) {
   return {p.x(), p.y()};
 }
 
+/// The page's geometry, shared by the heading, every panel and the colour key.
+struct DensityLayout {
+  Vec2 hi;             ///< the world window's upper corner (the panels' origin)
+  double scale = 0.0;  ///< pixels per metre
+  double header = 0.0;
+  double panel_header = 40.0;
+  double gap = 16.0;
+  double legend = 22.0;  ///< the colour key under the panels
+  double width = 0.0;
+  double height = 0.0;
+};
+
+DensityLayout layoutOf(const SampleContext& context, std::size_t panel_count,
+                       const DensityPlotOptions& options) {
+  // The world window: the bounds' corners plus a margin.
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 hi = -lo;
+  for (double u : {0.0, 1.0}) {
+    for (double v : {0.0, 1.0}) {
+      const Eigen::VectorXd x = pointAt(context.bounds, u, v, 0.5);
+      const Vec2 p = worldXy(context.frame, x[0], x[1]);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  lo -= Vec2::Constant(options.margin_m);
+  hi += Vec2::Constant(options.margin_m);
+  const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  DensityLayout layout;
+  layout.hi = hi;
+  layout.scale = options.panel_px / span;
+  layout.header = options.subtitle.empty() ? 40.0 : 58.0;
+  // Wide enough for the title and the colour key even with a single panel.
+  layout.width = std::max(560.0, panel_count * (options.panel_px + layout.gap) + layout.gap);
+  layout.height =
+      layout.header + layout.panel_header + options.panel_px + layout.gap + 24.0 + layout.legend;
+  return layout;
+}
+
+/// Opens the document (left open for the panels) and writes its title lines.
+void openDocument(SvgWriter& svg, const SampleContext& context, const DensityPlotOptions& options,
+                  const DensityLayout& layout) {
+  svg.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  svg.open("svg", {{"xmlns", "http://www.w3.org/2000/svg"},
+                   {"width", svgNumber(layout.width)},
+                   {"height", svgNumber(layout.height)},
+                   {"viewBox", "0 0 " + svgNumber(layout.width) + " " + svgNumber(layout.height)},
+                   {"font-family", "sans-serif"}});
+  svg.leaf("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
+  svg.leaf(
+      "text",
+      {{"x", svgNumber(layout.gap)}, {"y", "24"}, {"font-size", "16"}, {"font-weight", "bold"}},
+      options.title.empty() ? "density of " + context.type : options.title);
+  if (!options.subtitle.empty())
+    svg.leaf("text",
+             {{"x", svgNumber(layout.gap)}, {"y", "44"}, {"font-size", "12"}, {"fill", "#555"}},
+             options.subtitle);
+}
+
+/// The current pose of a body: movable ones from the context's state, when it has one.
+Pose poseOf(const SampleContext& context, const SceneBody& body) {
+  if (body.kind == BodyKind::Movable && context.state != nullptr)
+    return context.state->pose(body.name);
+  return body.pose;
+}
+
+/// One panel's square on the page, so that its layers need not repeat the projection.
+class PanelCanvas {
+ public:
+  PanelCanvas(SvgWriter& svg, const SampleContext& context, const DensityLayout& layout,
+              double left, double top)
+      : svg_(svg),
+        context_(context),
+        hi_(layout.hi),
+        scale_(layout.scale),
+        left_(left),
+        top_(top) {}
+
+  SvgWriter& svg() const { return svg_; }
+  double scale() const { return scale_; }
+
+  /// World x up the page, world y to the left (as in the run picture).
+  Vec2 toSvg(const Vec2& w) const {
+    return Vec2(left_ + (hi_.y() - w.y()) * scale_, top_ + (hi_.x() - w.x()) * scale_);
+  }
+
+  /// The page position of the bounds' point (u, v) at the third axis' midpoint.
+  Vec2 boundsPoint(double u, double v) const {
+    const Eigen::VectorXd x = pointAt(context_.bounds, u, v, 0.5);
+    return toSvg(worldXy(context_.frame, x[0], x[1]));
+  }
+
+  void footprint(const Footprint& f, const SvgAttributes& style, const std::string& cls,
+                 const std::string& name) const {
+    SvgAttributes attributes{{"class", cls}, {"data-name", name}};
+    attributes.insert(attributes.end(), style.begin(), style.end());
+    if (f.circle) {
+      const Vec2 c = toSvg(f.centre);
+      attributes.insert(attributes.begin(), {{"cx", svgNumber(c.x())},
+                                             {"cy", svgNumber(c.y())},
+                                             {"r", svgNumber(f.radius * scale_)}});
+      svg_.leaf("circle", attributes);
+    } else {
+      std::vector<Vec2> points;
+      for (const auto& p : f.polygon) points.push_back(toSvg(p));
+      attributes.insert(attributes.begin(), {"points", pointsOf(points)});
+      svg_.leaf("polygon", attributes);
+    }
+  }
+
+ private:
+  SvgWriter& svg_;
+  const SampleContext& context_;
+  Vec2 hi_;
+  double scale_;
+  double left_;
+  double top_;
+};
+
+void drawTables(const PanelCanvas& canvas, const SampleContext& context) {
+  for (const auto& body : context.scene->bodies()) {
+    if (body.kind != BodyKind::Table) continue;
+    const Pose pose = poseOf(context, body);
+    if (body.surface) {
+      canvas.footprint(detail::rectangleFootprint(pose * body.surface->origin, body.surface->size),
+                       {{"fill", "#efe6d2"}, {"stroke", "#a89770"}}, "table", body.name);
+    }
+  }
+}
+
+void drawRegions(const PanelCanvas& canvas, const Scene& scene) {
+  for (const auto& region : scene.regions()) {
+    canvas.footprint(detail::rectangleFootprint(region.pose, region.size),
+                     {{"fill", "none"}, {"stroke", "#d62728"}, {"stroke-dasharray", "4 3"}},
+                     "region", region.name);
+  }
+}
+
+void drawCells(const PanelCanvas& canvas, const DensityGrid& grid) {
+  const int cells0 = static_cast<int>(grid.values.rows());
+  const int cells1 = static_cast<int>(grid.values.cols());
+  for (int i = 0; i < cells0; ++i) {
+    for (int j = 0; j < cells1; ++j) {
+      std::vector<Vec2> corners;
+      for (const auto& [du, dv] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+        corners.push_back(canvas.boundsPoint(double(i + du) / cells0, double(j + dv) / cells1));
+      }
+      canvas.svg().leaf("polygon", {{"class", "cell"},
+                                    {"points", pointsOf(corners)},
+                                    {"fill", heatColour(grid.values(i, j))},
+                                    {"fill-opacity", "0.85"}});
+    }
+  }
+}
+
+/// Everything but the tables: fixed bodies, the target and the obstructions.
+void drawBodies(const PanelCanvas& canvas, const SampleContext& context) {
+  for (const auto& body : context.scene->bodies()) {
+    if (body.kind == BodyKind::Table) continue;
+    const bool target = body.name == context.target;
+    const SvgAttributes style =
+        body.kind == BodyKind::Fixed ? SvgAttributes{{"fill", "#333333"}, {"stroke", "#000000"}}
+        : target
+            ? SvgAttributes{{"fill", "#ffb000"}, {"stroke", "#7a4a00"}, {"stroke-width", "2"}}
+            : SvgAttributes{{"fill", "#8fb8e0"}, {"stroke", "#2c5d8f"}, {"stroke-width", "1.5"}};
+    const std::string cls = body.kind == BodyKind::Fixed ? "body fixed"
+                            : target                     ? "body movable target"
+                                                         : "body movable obstruction";
+    const Pose pose = poseOf(context, body);
+    for (const auto& s : body.shapes) {
+      const Footprint f = detail::footprintOf(s.shape, pose * s.origin);
+      if (!f.empty()) canvas.footprint(f, style, cls, body.name);
+    }
+  }
+}
+
+void drawBoundsOutline(const PanelCanvas& canvas) {
+  std::vector<Vec2> outline;
+  for (const auto& [u, v] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+    outline.push_back(canvas.boundsPoint(u, v));
+  }
+  canvas.svg().leaf("polygon", {{"class", "bounds"},
+                                {"points", pointsOf(outline)},
+                                {"fill", "none"},
+                                {"stroke", "#333"},
+                                {"stroke-width", "1"}});
+}
+
+void drawPanelTitle(SvgWriter& svg, const DensityPanel& panel, double left,
+                    const DensityLayout& layout) {
+  svg.leaf("text",
+           {{"x", svgNumber(left)},
+            {"y", svgNumber(layout.header + 16)},
+            {"font-size", "13"},
+            {"font-weight", "bold"}},
+           panel.title);
+  if (!panel.note.empty())
+    svg.leaf("text",
+             {{"x", svgNumber(left)},
+              {"y", svgNumber(layout.header + 32)},
+              {"font-size", "11"},
+              {"fill", "#555"}},
+             panel.note);
+}
+
+/// The scene and the density, clipped to the panel's square.
+void drawClippedView(const PanelCanvas& canvas, const SampleContext& context,
+                     const DensityPanel& panel, const std::string& clip, double left, double top,
+                     double size) {
+  SvgWriter& svg = canvas.svg();
+  svg.open("clipPath", {{"id", clip}});
+  svg.leaf("rect", {{"x", svgNumber(left)},
+                    {"y", svgNumber(top)},
+                    {"width", svgNumber(size)},
+                    {"height", svgNumber(size)}});
+  svg.close();
+  svg.open("g", {{"clip-path", "url(#" + clip + ")"}});
+  svg.leaf("rect", {{"x", svgNumber(left)},
+                    {"y", svgNumber(top)},
+                    {"width", svgNumber(size)},
+                    {"height", svgNumber(size)},
+                    {"fill", "#f7f7f7"}});
+  // Tables under the density, objects on top of it.
+  drawTables(canvas, context);
+  drawRegions(canvas, *context.scene);
+  drawCells(canvas, panel.grid);
+  drawBodies(canvas, context);
+  drawBoundsOutline(canvas);
+  svg.close();  // clipped group
+}
+
+/// The panel's border and a 10 cm scale bar under it.
+void drawPanelFrame(const PanelCanvas& canvas, const DensityGrid& grid, double left, double top,
+                    double size) {
+  SvgWriter& svg = canvas.svg();
+  svg.leaf("rect", {{"x", svgNumber(left)},
+                    {"y", svgNumber(top)},
+                    {"width", svgNumber(size)},
+                    {"height", svgNumber(size)},
+                    {"fill", "none"},
+                    {"stroke", "#999"}});
+  const double bar = 0.1 * canvas.scale();
+  const double by = top + size + 14;
+  svg.leaf("line", {{"x1", svgNumber(left)},
+                    {"y1", svgNumber(by)},
+                    {"x2", svgNumber(left + bar)},
+                    {"y2", svgNumber(by)},
+                    {"stroke", "#000"},
+                    {"stroke-width", "2"}});
+  svg.leaf("text",
+           {{"x", svgNumber(left + bar + 6)}, {"y", svgNumber(by + 4)}, {"font-size", "11"}},
+           "10 cm   (log-density range " + svgNumber(grid.log_max - grid.log_min) + ")");
+}
+
+void drawPanel(SvgWriter& svg, const SampleContext& context, const DensityPanel& panel,
+               std::size_t n, const DensityLayout& layout, const DensityPlotOptions& options) {
+  const double left = layout.gap + n * (options.panel_px + layout.gap);
+  const double top = layout.header + layout.panel_header;
+  const PanelCanvas canvas(svg, context, layout, left, top);
+  svg.open("g", {{"class", "panel"}, {"data-title", panel.title}});
+  drawPanelTitle(svg, panel, left, layout);
+  drawClippedView(canvas, context, panel, "clip" + std::to_string(n), left, top, options.panel_px);
+  drawPanelFrame(canvas, panel.grid, left, top, options.panel_px);
+  svg.close();  // panel
+}
+
+/// What the heat ramp means (each panel is scaled to its own maximum).
+void drawColourKey(SvgWriter& svg, const DensityLayout& layout) {
+  const double gap = layout.gap;
+  const double key_y = layout.height - layout.legend;
+  svg.leaf("text", {{"x", svgNumber(gap)}, {"y", svgNumber(key_y + 11)}, {"font-size", "11"}},
+           "less likely");
+  for (int k = 0; k < 8; ++k) {
+    svg.leaf("rect", {{"class", "key"},
+                      {"x", svgNumber(gap + 62 + 14 * k)},
+                      {"y", svgNumber(key_y)},
+                      {"width", "14"},
+                      {"height", "14"},
+                      {"fill", heatColour(k / 7.0)},
+                      {"fill-opacity", "0.85"}});
+  }
+  svg.leaf(
+      "text",
+      {{"x", svgNumber(gap + 62 + 14 * 8 + 6)}, {"y", svgNumber(key_y + 11)}, {"font-size", "11"}},
+      "more likely (each panel scaled to its own maximum)");
+}
+
 }  // namespace
 
 DensityGrid evaluateDensity(const LearnableSampler& sampler, const SampleContext& context,
@@ -90,201 +377,13 @@ std::string renderDensitySvg(const SampleContext& context, const std::vector<Den
                              const DensityPlotOptions& options) {
   if (context.scene == nullptr) throw Error("cannot draw a density without the scene");
   if (panels.empty()) throw Error("cannot draw a density plot without panels");
-  const Bounds& b = context.bounds;
-  const Scene& scene = *context.scene;
-
-  // The world window: the bounds' corners plus a margin.
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
-  Vec2 hi = -lo;
-  for (double u : {0.0, 1.0}) {
-    for (double v : {0.0, 1.0}) {
-      const Eigen::VectorXd x = pointAt(b, u, v, 0.5);
-      const Vec2 p = worldXy(context.frame, x[0], x[1]);
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  lo -= Vec2::Constant(options.margin_m);
-  hi += Vec2::Constant(options.margin_m);
-  const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y());
-  const double scale = options.panel_px / span;
-  const double header = options.subtitle.empty() ? 40.0 : 58.0;
-  const double panel_header = 40.0;
-  const double gap = 16.0;
-  // Wide enough for the title and the colour key even with a single panel.
-  const double width = std::max(560.0, panels.size() * (options.panel_px + gap) + gap);
-  const double legend = 22.0;  // the colour key under the panels
-  const double height = header + panel_header + options.panel_px + gap + 24.0 + legend;
-
+  const DensityLayout layout = layoutOf(context, panels.size(), options);
   SvgWriter svg;
-  svg.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  svg.open("svg", {{"xmlns", "http://www.w3.org/2000/svg"},
-                   {"width", svgNumber(width)},
-                   {"height", svgNumber(height)},
-                   {"viewBox", "0 0 " + svgNumber(width) + " " + svgNumber(height)},
-                   {"font-family", "sans-serif"}});
-  svg.leaf("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "#ffffff"}});
-  svg.leaf("text",
-           {{"x", svgNumber(gap)}, {"y", "24"}, {"font-size", "16"}, {"font-weight", "bold"}},
-           options.title.empty() ? "density of " + context.type : options.title);
-  if (!options.subtitle.empty())
-    svg.leaf("text", {{"x", svgNumber(gap)}, {"y", "44"}, {"font-size", "12"}, {"fill", "#555"}},
-             options.subtitle);
-
+  openDocument(svg, context, options, layout);
   for (std::size_t n = 0; n < panels.size(); ++n) {
-    const DensityPanel& panel = panels[n];
-    const double left = gap + n * (options.panel_px + gap);
-    const double top = header + panel_header;
-    // World x up the page, world y to the left (as in the run picture).
-    auto toSvg = [&](const Vec2& w) {
-      return Vec2(left + (hi.y() - w.y()) * scale, top + (hi.x() - w.x()) * scale);
-    };
-    const std::string clip = "clip" + std::to_string(n);
-    svg.open("g", {{"class", "panel"}, {"data-title", panel.title}});
-    svg.leaf("text",
-             {{"x", svgNumber(left)},
-              {"y", svgNumber(header + 16)},
-              {"font-size", "13"},
-              {"font-weight", "bold"}},
-             panel.title);
-    if (!panel.note.empty())
-      svg.leaf("text",
-               {{"x", svgNumber(left)},
-                {"y", svgNumber(header + 32)},
-                {"font-size", "11"},
-                {"fill", "#555"}},
-               panel.note);
-    svg.open("clipPath", {{"id", clip}});
-    svg.leaf("rect", {{"x", svgNumber(left)},
-                      {"y", svgNumber(top)},
-                      {"width", svgNumber(options.panel_px)},
-                      {"height", svgNumber(options.panel_px)}});
-    svg.close();
-    svg.open("g", {{"clip-path", "url(#" + clip + ")"}});
-    svg.leaf("rect", {{"x", svgNumber(left)},
-                      {"y", svgNumber(top)},
-                      {"width", svgNumber(options.panel_px)},
-                      {"height", svgNumber(options.panel_px)},
-                      {"fill", "#f7f7f7"}});
-
-    auto drawFootprint = [&](const Footprint& f, const SvgAttributes& style, const std::string& cls,
-                             const std::string& name) {
-      SvgAttributes attributes{{"class", cls}, {"data-name", name}};
-      attributes.insert(attributes.end(), style.begin(), style.end());
-      if (f.circle) {
-        const Vec2 c = toSvg(f.centre);
-        attributes.insert(attributes.begin(), {{"cx", svgNumber(c.x())},
-                                               {"cy", svgNumber(c.y())},
-                                               {"r", svgNumber(f.radius * scale)}});
-        svg.leaf("circle", attributes);
-      } else {
-        std::vector<Vec2> points;
-        for (const auto& p : f.polygon) points.push_back(toSvg(p));
-        attributes.insert(attributes.begin(), {"points", pointsOf(points)});
-        svg.leaf("polygon", attributes);
-      }
-    };
-    auto poseOf = [&](const SceneBody& body) {
-      if (body.kind == BodyKind::Movable && context.state != nullptr)
-        return context.state->pose(body.name);
-      return body.pose;
-    };
-    // Tables under the density, objects on top of it.
-    for (const auto& body : scene.bodies()) {
-      if (body.kind != BodyKind::Table) continue;
-      const Pose pose = poseOf(body);
-      if (body.surface) {
-        drawFootprint(detail::rectangleFootprint(pose * body.surface->origin, body.surface->size),
-                      {{"fill", "#efe6d2"}, {"stroke", "#a89770"}}, "table", body.name);
-      }
-    }
-    for (const auto& region : scene.regions()) {
-      drawFootprint(detail::rectangleFootprint(region.pose, region.size),
-                    {{"fill", "none"}, {"stroke", "#d62728"}, {"stroke-dasharray", "4 3"}},
-                    "region", region.name);
-    }
-    const int cells0 = static_cast<int>(panel.grid.values.rows());
-    const int cells1 = static_cast<int>(panel.grid.values.cols());
-    for (int i = 0; i < cells0; ++i) {
-      for (int j = 0; j < cells1; ++j) {
-        std::vector<Vec2> corners;
-        for (const auto& [du, dv] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
-          const Eigen::VectorXd x =
-              pointAt(b, double(i + du) / cells0, double(j + dv) / cells1, 0.5);
-          corners.push_back(toSvg(worldXy(context.frame, x[0], x[1])));
-        }
-        svg.leaf("polygon", {{"class", "cell"},
-                             {"points", pointsOf(corners)},
-                             {"fill", heatColour(panel.grid.values(i, j))},
-                             {"fill-opacity", "0.85"}});
-      }
-    }
-    for (const auto& body : scene.bodies()) {
-      if (body.kind == BodyKind::Table) continue;
-      const bool target = body.name == context.target;
-      const SvgAttributes style =
-          body.kind == BodyKind::Fixed ? SvgAttributes{{"fill", "#333333"}, {"stroke", "#000000"}}
-          : target
-              ? SvgAttributes{{"fill", "#ffb000"}, {"stroke", "#7a4a00"}, {"stroke-width", "2"}}
-              : SvgAttributes{{"fill", "#8fb8e0"}, {"stroke", "#2c5d8f"}, {"stroke-width", "1.5"}};
-      const std::string cls = body.kind == BodyKind::Fixed ? "body fixed"
-                              : target                     ? "body movable target"
-                                                           : "body movable obstruction";
-      const Pose pose = poseOf(body);
-      for (const auto& s : body.shapes) {
-        const Footprint f = detail::footprintOf(s.shape, pose * s.origin);
-        if (!f.empty()) drawFootprint(f, style, cls, body.name);
-      }
-    }
-    // The bounds' outline.
-    std::vector<Vec2> outline;
-    for (const auto& [u, v] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
-      const Eigen::VectorXd x = pointAt(b, u, v, 0.5);
-      outline.push_back(toSvg(worldXy(context.frame, x[0], x[1])));
-    }
-    svg.leaf("polygon", {{"class", "bounds"},
-                         {"points", pointsOf(outline)},
-                         {"fill", "none"},
-                         {"stroke", "#333"},
-                         {"stroke-width", "1"}});
-    svg.close();  // clipped group
-    svg.leaf("rect", {{"x", svgNumber(left)},
-                      {"y", svgNumber(top)},
-                      {"width", svgNumber(options.panel_px)},
-                      {"height", svgNumber(options.panel_px)},
-                      {"fill", "none"},
-                      {"stroke", "#999"}});
-    // Scale bar: 10 cm.
-    const double bar = 0.1 * scale;
-    const double by = top + options.panel_px + 14;
-    svg.leaf("line", {{"x1", svgNumber(left)},
-                      {"y1", svgNumber(by)},
-                      {"x2", svgNumber(left + bar)},
-                      {"y2", svgNumber(by)},
-                      {"stroke", "#000"},
-                      {"stroke-width", "2"}});
-    svg.leaf(
-        "text", {{"x", svgNumber(left + bar + 6)}, {"y", svgNumber(by + 4)}, {"font-size", "11"}},
-        "10 cm   (log-density range " + svgNumber(panel.grid.log_max - panel.grid.log_min) + ")");
-    svg.close();  // panel
+    drawPanel(svg, context, panels[n], n, layout, options);
   }
-  // Colour key: what the heat ramp means (each panel is scaled to its own maximum).
-  const double key_y = height - legend;
-  svg.leaf("text", {{"x", svgNumber(gap)}, {"y", svgNumber(key_y + 11)}, {"font-size", "11"}},
-           "less likely");
-  for (int k = 0; k < 8; ++k) {
-    svg.leaf("rect", {{"class", "key"},
-                      {"x", svgNumber(gap + 62 + 14 * k)},
-                      {"y", svgNumber(key_y)},
-                      {"width", "14"},
-                      {"height", "14"},
-                      {"fill", heatColour(k / 7.0)},
-                      {"fill-opacity", "0.85"}});
-  }
-  svg.leaf(
-      "text",
-      {{"x", svgNumber(gap + 62 + 14 * 8 + 6)}, {"y", svgNumber(key_y + 11)}, {"font-size", "11"}},
-      "more likely (each panel scaled to its own maximum)");
+  drawColourKey(svg, layout);
   svg.close();
   return svg.str();
 }

@@ -1,0 +1,54 @@
+#include "pick_place/operator_support.h"
+
+#include <chrono>
+
+#include "pick_place/world_sync.h"
+
+namespace refinery::detail {
+
+std::string describe(const CollisionReport& report) {
+  std::string out;
+  for (const auto& c : report.contacts)
+    out += (out.empty() ? "" : ", ") + c.body_a + " ~ " + c.body_b;
+  return out.empty() ? "nothing named" : out;
+}
+
+MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
+                            const RobotState& start, const Eigen::VectorXd& goal,
+                            OperatorResult& out) {
+  MotionRequest request{group, start, goal};
+  const auto t0 = std::chrono::steady_clock::now();
+  MotionPlanResult result = res.motion_planner->plan(request, *res.world, res.deadline);
+  out.planner_called = true;
+  out.planner_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!result.solved() && result.collisions.contacts.empty()) {
+    const JointGroup& g = start.model().group(group);
+    if (auto report = checkSegment(*res.world, start, g, start.groupPositions(g), goal,
+                                   res.settings.check_step)) {
+      result.collisions = *report;
+    }
+  }
+  return result;
+}
+
+Trajectory makeTrajectory(const std::string& action, const std::string& phase,
+                          const RobotState& robot, const SceneState& scene,
+                          const std::string& group, std::vector<Eigen::VectorXd> waypoints,
+                          const std::string& object, const std::string& arm_group) {
+  Trajectory t;
+  t.action = action;
+  t.phase = phase;
+  t.group = group;
+  const JointGroup& g = robot.model().group(group);
+  for (int v : g.variables) t.joint_names.push_back(robot.model().variableNames()[v]);
+  t.waypoints = std::move(waypoints);
+  for (const auto& body : scene.scene().bodies()) {
+    if (const auto* a = scene.attachment(body.name)) t.attached.emplace_back(body.name, a->link);
+  }
+  t.object = object;
+  t.arm_group = arm_group;
+  t.start = std::make_shared<const GeometricState>(GeometricState{robot, scene});
+  return t;
+}
+
+}  // namespace refinery::detail

@@ -1,0 +1,28 @@
+#pragma once
+// Helpers the pick-place operators share across their files (operators.cpp,
+// move_base_operator.cpp); private to this folder.
+
+#include <string>
+#include <vector>
+
+#include "pick_place/operators.h"
+
+namespace refinery::detail {
+
+/// The contacts of `report` as "a ~ b, ...", for a failure's detail.
+std::string describe(const CollisionReport& report);
+
+/// Calls the motion planner, timing it; fills the diagnosis of what is in the way when
+/// the planner itself could not say (a straight-line check of the same motion).
+MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
+                            const RobotState& start, const Eigen::VectorXd& goal,
+                            OperatorResult& out);
+
+/// A trajectory of `group` through `waypoints`, starting from `robot` among `scene` (whose
+/// attachments it records).
+Trajectory makeTrajectory(const std::string& action, const std::string& phase,
+                          const RobotState& robot, const SceneState& scene,
+                          const std::string& group, std::vector<Eigen::VectorXd> waypoints,
+                          const std::string& object = "", const std::string& arm_group = "");
+
+}  // namespace refinery::detail
