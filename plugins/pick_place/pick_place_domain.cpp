@@ -29,6 +29,15 @@ PickPlaceTask::PickPlaceTask(PickPlaceProblem problem, std::shared_ptr<const Rob
                              std::vector<ArmInfo> arms)
     : problem_(std::move(problem)), robot_(std::move(robot)), arms_(std::move(arms)) {}
 
+IkOptions feasibilityIkOptions(const ArmInfo& arm) {
+  IkOptions options;
+  options.tip_link = arm.tip_link;
+  options.max_attempts = 6;
+  options.position_tolerance = 1e-3;
+  options.orientation_tolerance = 1e-2;
+  return options;
+}
+
 GeometricState initialState(const PickPlaceProblem& problem,
                             const std::shared_ptr<const RobotModel>& robot) {
   RobotState state(robot);
@@ -68,13 +77,8 @@ PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext
   reader.finish();
   if (!robot_) throw ConfigError(context.key_path + ": the domain needs the run's robot");
   arms_ = findArms(*robot_);
-  IkOptions options;
-  options.max_attempts = 6;  // feasibility checks: a few restarts, most fail fast
-  options.position_tolerance = 1e-3;
-  options.orientation_tolerance = 1e-2;
   for (const auto& arm : arms_) {
-    IkOptions arm_options = options;
-    arm_options.tip_link = arm.tip_link;
+    IkOptions arm_options = feasibilityIkOptions(arm);
     ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
     // Reach is decided once per problem, and a target wrongly judged out of reach is
     // never offered: more restarts than a feasibility check.

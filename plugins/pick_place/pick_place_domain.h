@@ -23,6 +23,10 @@
 
 namespace refinery {
 
+/// The IK options of the operators' feasibility checks for `arm`: a few restarts (most
+/// infeasible samples fail fast) and tolerances a grasp forgives.
+IkOptions feasibilityIkOptions(const ArmInfo& arm);
+
 /// The state a problem starts in: the robot as the scene's robot section sets it.
 GeometricState initialState(const PickPlaceProblem& problem,
                             const std::shared_ptr<const RobotModel>& robot);

@@ -57,10 +57,10 @@ class Reacher {
   Reacher(const GeometricState& initial, CollisionWorld& world, const ReachCheck& check)
       : initial_(initial), world_(world), check_(check), rng_(Rng(1).fork("reach")) {}
 
-  /// Whether an arm reaches `target` with the robot as in `state`, by a collision-free IK
-  /// solution (contacts with movable objects, which can be cleared, are fine). With
-  /// `arms_out`, every arm is tried and those that reach are added to it.
-  bool reaches(const GeometricState& state, const Target& target,
+  /// Whether an arm reaches `target` with the robot as in `state`: an IK solution, which
+  /// with `collision_free` touches no table or fixed body (movable objects can be cleared).
+  /// With `arms_out`, every arm is tried and those that reach are added to it.
+  bool reaches(const GeometricState& state, const Target& target, bool collision_free,
                std::set<std::string>* arms_out = nullptr) {
     const Scene& scene = state.scene.scene();
     const Eigen::Vector2d base = detail::basePose(state.robot).head<2>();
@@ -75,18 +75,12 @@ class Reacher {
         if (arms_out != nullptr && arms_out->count(arm.name) != 0) continue;
         const IkResult result = check_.ik->at(arm.group).solve(tool, state.robot.positions(), rng_);
         if (!result.solved()) continue;
-        RobotState solved = state.robot;
-        solved.setPositions(result.positions);
-        world_.setRobotState(solved);
-        CollisionReport report;
-        if (world_.inCollision(&report) && blockedByScenery(report, scene)) {
-          if (std::getenv("REACH_DEBUG")) {
-            fprintf(stderr, "  %s yaw %.2f %s:", target.name.c_str(), yaw, arm.name.c_str());
-            for (auto& c : report.contacts)
-              fprintf(stderr, " %s~%s", c.body_a.c_str(), c.body_b.c_str());
-            fprintf(stderr, "\n");
-          }
-          continue;
+        if (collision_free) {
+          RobotState solved = state.robot;
+          solved.setPositions(result.positions);
+          world_.setRobotState(solved);
+          CollisionReport report;
+          if (world_.inCollision(&report) && blockedByScenery(report, scene)) continue;
         }
         if (arms_out == nullptr) return true;
         arms_out->insert(arm.name);
@@ -114,7 +108,7 @@ class Reacher {
         world_.setRobotState(state.robot);
         CollisionReport report;
         if (world_.inCollision(&report) && blockedByScenery(report, scene)) continue;
-        if (reaches(state, target)) return true;
+        if (reaches(state, target, /*collision_free=*/true)) return true;
       }
     }
     return false;
@@ -152,7 +146,11 @@ void decideReach(PickPlaceProblem& problem, const GeometricState& initial, Colli
   std::vector<Target> out_of_reach;
   for (const Target& target : targetsOf(problem, initial.scene)) {
     std::set<std::string> arms;
-    if (reacher.reaches(initial, target, &arms)) {
+    // Kinematic reach decides what the start offers: a collision-free IK solution with the
+    // tool frame at a target's centre is a poor stand-in for a real grasp or putdown, which
+    // comes in through the gaps (scenario 4's posts block every such solution of some
+    // environments whose putdowns are fine).
+    if (reacher.reaches(initial, target, /*collision_free=*/false, &arms)) {
       problem.reached_from_start.insert(target.name);
       problem.arms_reaching[target.name] = std::move(arms);
     } else {

@@ -2,11 +2,12 @@
 /// @file
 /// What the robot reaches, decided from the model and the scene instead of a flag: for
 /// every object and region of a pick-place problem, which arms reach it from the robot's
-/// start (a collision-free IK solution for the tool frame there, among the tables and fixed
-/// bodies). If a goal object or goal region is out of reach, the base moves (when the robot
-/// has a base group) to base poses near what it does not reach, and a goal target that no
-/// collision-free base pose near it lets an arm reach is reported at once, by name. Other
-/// objects and regions out of reach are offered to no arm.
+/// start (an IK solution for the tool frame at its centre, at one of several headings). If
+/// a goal object or goal region is out of reach, the base moves (when the robot has a base
+/// group) to base poses near what it does not reach, and a goal target that no
+/// collision-free base pose near it lets an arm reach without touching a table or fixed
+/// body (walled in) is reported at once, by name. Other objects and regions out of reach
+/// are offered to no arm.
 
 #include <map>
 #include <string>

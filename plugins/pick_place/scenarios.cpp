@@ -39,11 +39,7 @@ bool onTable(const PaperTableLayout& table, const Eigen::Vector2d& p) {
 /// `{scene: FILE, goal: [...] | object: O, region: R, stash_regions: [...]}`.
 PickPlaceProblem sceneProblem(ConfigReader& reader, const std::string& config_dir) {
   PickPlaceProblem problem;
-  const std::filesystem::path file = reader.getPath("scene", config_dir, true);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    reader.failAt("scene", "file not found: " + file.string());
-  problem.scene = Scene::load(file);
+  problem.scene = loadSceneAt(reader, config_dir);
   const Scene& scene = *problem.scene;
   if (reader.has("goal") && (reader.has("object") || reader.has("region"))) {
     reader.fail("give either 'goal' (a list of placements) or 'object' and 'region', not both");
@@ -97,6 +93,30 @@ PickPlaceProblem sceneProblem(ConfigReader& reader, const std::string& config_di
 
 }  // namespace
 
+void addPaperTable(SceneBuilder& builder, const PaperTableLayout& layout) {
+  TableSpec table;
+  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
+  table.thickness = layout.table_thickness;
+  table.height = layout.table_legs;
+  builder.addTable("table", table, Pose(Eigen::Translation3d(layout.table_x, 0.0, 0.0)));
+}
+
+SceneRobotInit paperRobotInit(const Eigen::Vector3d& base, const PaperTableLayout& layout) {
+  SceneRobotInit robot;
+  robot.base = base;
+  robot.torso = layout.torso;
+  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
+  return robot;
+}
+
+std::shared_ptr<const Scene> loadSceneAt(ConfigReader& reader, const std::string& config_dir) {
+  const std::filesystem::path file = reader.getPath("scene", config_dir, true);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    reader.failAt("scene", "file not found: " + file.string());
+  return Scene::load(file);
+}
+
 ScenarioSpec paperScenario(int number, std::uint64_t seed) {
   ScenarioSpec spec;
   spec.seed = seed;
@@ -134,11 +154,7 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
   const PaperTableLayout layout;
   Rng rng = Rng(spec.seed).fork("scenario");
   SceneBuilder builder;
-  TableSpec table;
-  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
-  table.thickness = layout.table_thickness;
-  table.height = layout.table_legs;
-  builder.addTable("table", table, Pose(Eigen::Translation3d(layout.table_x, 0.0, 0.0)));
+  addPaperTable(builder, layout);
 
   const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
   const Eigen::Vector2d target(rng.uniform(kCanXMin, kCanXMax), rng.uniform(kCanYMin, kCanYMax));
@@ -192,11 +208,8 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
       throw Error("scenario generator: could not place obstruction " + std::to_string(i + 1));
   }
 
-  SceneRobotInit robot;
-  robot.base = Eigen::Vector3d(spec.robot_out_of_reach ? kOutOfReachBaseX : 0.0, 0.0, 0.0);
-  robot.torso = layout.torso;
-  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
-  builder.setRobotInit(robot);
+  builder.setRobotInit(paperRobotInit(
+      Eigen::Vector3d(spec.robot_out_of_reach ? kOutOfReachBaseX : 0.0, 0.0, 0.0), layout));
 
   problem.scene = builder.build();
   problem.goal = {{"can1", "target"}};

@@ -15,6 +15,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "refinery/config.h"
+
 #include "pick_place/problem.h"
 
 namespace refinery {
@@ -60,5 +62,15 @@ struct PaperTableLayout {
   double can_height = 0.25;
   double torso = 0.3;
 };
+
+/// Adds the paper's table ("table", centred `table_x` ahead of the origin) to `builder`.
+void addPaperTable(SceneBuilder& builder, const PaperTableLayout& layout = {});
+/// The robot as every generated scenario starts it: base at `base`, torso lifted, both arms
+/// untucked.
+SceneRobotInit paperRobotInit(const Eigen::Vector3d& base = Eigen::Vector3d::Zero(),
+                              const PaperTableLayout& layout = {});
+/// The scene file of a config's `scene:` key (relative to `config_dir`); a missing file is
+/// a ConfigError located at the key.
+std::shared_ptr<const Scene> loadSceneAt(ConfigReader& reader, const std::string& config_dir);
 
 }  // namespace refinery

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 #include "pick_place/scenarios.h"
@@ -43,11 +42,7 @@ void setGoalBodies(StackProblem& problem) {
 
 StackProblem sceneProblem(ConfigReader& reader, const std::string& config_dir) {
   StackProblem problem;
-  const std::filesystem::path file = reader.getPath("scene", config_dir, true);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    reader.failAt("scene", "file not found: " + file.string());
-  problem.base.scene = Scene::load(file);
+  problem.base.scene = loadSceneAt(reader, config_dir);
   problem.base.goal.clear();
   const Scene& scene = *problem.base.scene;
   const auto tower = reader.require<std::vector<std::string>>("tower");
@@ -70,11 +65,7 @@ StackProblem generateTower(int blocks, std::uint64_t seed) {
   const PaperTableLayout layout;
   Rng rng = Rng(seed).fork("tower");
   SceneBuilder builder;
-  TableSpec table;
-  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
-  table.thickness = layout.table_thickness;
-  table.height = layout.table_legs;
-  builder.addTable("table", table, Pose(Eigen::Translation3d(layout.table_x, 0.0, 0.0)));
+  addPaperTable(builder, layout);
   const Shape block = Shape::cylinder(kBlockRadius, kBlockHeight);
   // Rejection sampling of the whole layout: a block that does not fit starts it over (one
   // at a time can paint itself into a corner).
@@ -111,11 +102,7 @@ StackProblem generateTower(int blocks, std::uint64_t seed) {
                         Eigen::Vector2d(kSpareSize, kSpareSize));
     problem.base.stash_regions.push_back(name);
   }
-  SceneRobotInit robot;
-  robot.base = Eigen::Vector3d::Zero();
-  robot.torso = layout.torso;
-  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
-  builder.setRobotInit(robot);
+  builder.setRobotInit(paperRobotInit(Eigen::Vector3d::Zero(), layout));
   problem.base.scene = builder.build();
   problem.base.goal.clear();
   problem.on = towerOf(names);

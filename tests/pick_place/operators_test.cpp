@@ -21,27 +21,12 @@ using test::valueOf;
 constexpr double kTableX = 1.0;
 
 /// The paper's table, can1 at (can_x, can_y), the target square at (0.80, -0.24), and
-/// whatever `extra` adds; the robot at the origin with its arms untucked.
+/// whatever `extra` adds; the robot at `base` with its arms untucked.
 PickPlaceProblem tableProblem(double can_x, double can_y,
                               const std::function<void(SceneBuilder&)>& extra = nullptr,
                               const Eigen::Vector3d& base = Eigen::Vector3d::Zero(),
                               bool base_motion = false) {
-  const PaperTableLayout layout;
-  SceneBuilder builder;
-  TableSpec table;
-  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
-  builder.addTable("table", table, Pose(Eigen::Translation3d(kTableX, 0.0, 0.0)));
-  const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
-  builder.addMovable("can1", can, builder.poseOn("table", can, can_x, can_y));
-  builder.addRegionOn("target", "table", 0.80, -0.24, Eigen::Vector2d(0.12, 0.12));
-  if (extra) extra(builder);
-  SceneRobotInit robot;
-  robot.base = base;
-  robot.torso = layout.torso;
-  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
-  builder.setRobotInit(robot);
-  PickPlaceProblem problem;
-  problem.scene = builder.build();
+  PickPlaceProblem problem = test::paperTableProblem(can_x, can_y, 0.80, -0.24, extra, base);
   problem.base_motion = base_motion;
   return problem;
 }

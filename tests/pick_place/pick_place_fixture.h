@@ -4,6 +4,7 @@
 // the pick-place domain builds them), for tests that drive PickPlaceRefinement directly.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -13,8 +14,10 @@
 
 #include "pick_place/pick_place_domain.h"
 #include "pick_place/pick_place_refinement.h"
+#include "pick_place/scenarios.h"
 #include "plugin_support.h"
 #include "refinery/collision_world.h"
+#include "refinery/error.h"
 #include "refinery/inverse_kinematics.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
@@ -33,6 +36,45 @@ inline std::filesystem::path pr2LiteUrdf() {
 
 inline std::filesystem::path pickPlaceDomain() {
   return sourceDir() / "plugins/pick_place/pick_place.pddl";
+}
+
+/// The paper's table with can1 at (can_x, can_y) and the region "target" (12 cm square) at
+/// (goal_x, goal_y); `extra` adds more; the robot at `base` with its arms untucked.
+inline PickPlaceProblem paperTableProblem(double can_x, double can_y, double goal_x = 0.80,
+                                          double goal_y = -0.24,
+                                          const std::function<void(SceneBuilder&)>& extra = nullptr,
+                                          const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
+  const PaperTableLayout layout;
+  SceneBuilder builder;
+  addPaperTable(builder, layout);
+  const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
+  builder.addMovable("can1", can, builder.poseOn("table", can, can_x, can_y));
+  builder.addRegionOn("target", "table", goal_x, goal_y, Eigen::Vector2d(0.12, 0.12));
+  if (extra) extra(builder);
+  builder.setRobotInit(paperRobotInit(base, layout));
+  PickPlaceProblem problem;
+  problem.scene = builder.build();
+  return problem;
+}
+
+/// The IK solvers of `arms` with the options the pick-place domain uses for feasibility.
+inline std::map<std::string, IkSolver> feasibilityIk(const std::shared_ptr<const RobotModel>& robot,
+                                                     const std::vector<ArmInfo>& arms) {
+  std::map<std::string, IkSolver> ik;
+  for (const auto& arm : arms)
+    ik.emplace(arm.group, IkSolver(robot, arm.group, feasibilityIkOptions(arm)));
+  return ik;
+}
+
+/// What `call` throws as a ConfigError, or "" when it throws nothing.
+template <class Call>
+std::string configErrorOf(Call&& call) {
+  try {
+    call();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 /// Creates plugin `name` of interface I with the YAML mapping `yaml` (`plugin:` added).
@@ -69,15 +111,7 @@ class OperatorRig {
     initial_ = std::make_unique<GeometricState>(initialState(problem, robot_));
     populateCollisionWorld(initial_->scene, *world_);
 
-    IkOptions options;
-    options.max_attempts = 6;
-    options.position_tolerance = 1e-3;
-    options.orientation_tolerance = 1e-2;
-    for (const auto& arm : arms_) {
-      IkOptions arm_options = options;
-      arm_options.tip_link = arm.tip_link;
-      ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
-    }
+    ik_ = feasibilityIk(robot_, arms_);
 
     resources_.robot = robot_;
     resources_.arms = arms_;

@@ -11,28 +11,10 @@
 namespace refinery {
 namespace {
 
-/// The paper's table with can1 at (can_x, can_y) and a goal region at (goal_x, goal_y);
-/// `extra` adds more; the robot at `base` with its arms untucked.
 PickPlaceProblem problemWith(double can_x, double can_y, double goal_x, double goal_y,
                              const std::function<void(SceneBuilder&)>& extra = nullptr,
                              const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
-  const PaperTableLayout layout;
-  SceneBuilder builder;
-  TableSpec table;
-  table.top = Eigen::Vector2d(layout.table_depth, layout.table_width);
-  builder.addTable("table", table, Pose(Eigen::Translation3d(1.0, 0.0, 0.0)));
-  const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
-  builder.addMovable("can1", can, builder.poseOn("table", can, can_x, can_y));
-  builder.addRegionOn("target", "table", goal_x, goal_y, Eigen::Vector2d(0.12, 0.12));
-  if (extra) extra(builder);
-  SceneRobotInit robot;
-  robot.base = base;
-  robot.torso = layout.torso;
-  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
-  builder.setRobotInit(robot);
-  PickPlaceProblem problem;
-  problem.scene = builder.build();
-  return problem;
+  return test::paperTableProblem(can_x, can_y, goal_x, goal_y, extra, base);
 }
 
 class Reach : public ::testing::Test {
@@ -41,15 +23,7 @@ class Reach : public ::testing::Test {
     test::OperatorRig rig(problem);
     ReachCheck check;
     check.arms = &rig.arms();
-    std::map<std::string, IkSolver> ik;
-    IkOptions options;
-    options.max_attempts = 6;
-    options.position_tolerance = 1e-3;
-    options.orientation_tolerance = 1e-2;
-    for (const auto& arm : rig.arms()) {
-      options.tip_link = arm.tip_link;
-      ik.emplace(arm.group, IkSolver(rig.robot(), arm.group, options));
-    }
+    const std::map<std::string, IkSolver> ik = test::feasibilityIk(rig.robot(), rig.arms());
     check.ik = &ik;
     decideReach(problem, rig.initial(), rig.world(), check, "test.yaml: problem");
   }

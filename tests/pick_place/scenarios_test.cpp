@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "pick_place/pick_place_fixture.h"
 #include "pick_place/scenarios.h"
 #include "pick_place/symbols.h"
 #include "refinery/error.h"
@@ -228,14 +229,7 @@ TEST(ProblemFromConfig, SceneFilesAreCheckedToo) {
   const auto problem = load("{scene: blocked_can.yaml, object: can1, region: target}");
   EXPECT_EQ(problem.goal.front().object, "can1");
   EXPECT_EQ(problem.stash_regions, std::vector<std::string>{"stash1"});
-  auto message = [&](const std::string& yaml) -> std::string {
-    try {
-      load(yaml);
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "";
-  };
+  auto message = [&](const std::string& yaml) { return test::configErrorOf([&] { load(yaml); }); };
   const std::string unknown = message("{scene: blocked_can.yaml, colour: red}");
   EXPECT_NE(unknown.find("colour"), std::string::npos) << unknown;
   const std::string fixed = message("{scene: blocked_can.yaml, object: post_left}");
@@ -268,14 +262,7 @@ TEST(ProblemFromConfig, AGoalIsAListOfPlacements) {
   const std::string pddl = pickPlaceProblemPddl(problem, {}, {});
   EXPECT_NE(pddl.find("(:goal (and (at cup cup_mat) (at jar jar_mat)))"), std::string::npos)
       << pddl;
-  auto message = [&](const std::string& yaml) -> std::string {
-    try {
-      load(yaml);
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "";
-  };
+  auto message = [&](const std::string& yaml) { return test::configErrorOf([&] { load(yaml); }); };
   const std::string twice = message(
       "{scene: set_table.yaml, goal: [{object: cup, region: cup_mat}, {object: cup, region: "
       "jar_mat}]}");

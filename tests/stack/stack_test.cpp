@@ -2,9 +2,6 @@
 // goals, scene files with a `tower:`, and a tower built by the Pipeline through the plugin.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "pick_place/pick_place_fixture.h"
 #include "pick_place/scenarios.h"
 #include "refinery/error.h"
@@ -16,13 +13,6 @@
 
 namespace refinery {
 namespace {
-
-std::string readText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 TEST(TowerGenerator, IsDeterministicAndKeepsTheBlocksApart) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
@@ -54,8 +44,9 @@ TEST(StackPddl, TheTowerIsPlannedAsTwoStacksAndTheValidatorAgrees) {
   EXPECT_NE(text.find("(:goal (and (on block1 block2) (on block2 block3)))"), std::string::npos)
       << text;
   EXPECT_NE(text.find("(clear block3)"), std::string::npos) << text;
-  const pddl::Task task = pddl::Task::fromStrings(
-      readText(test::sourceDir() / "plugins/stack/stack.pddl"), text, "stack.pddl", "generated");
+  const pddl::Task task =
+      pddl::Task::fromStrings(test::readTextFile(test::sourceDir() / "plugins/stack/stack.pddl"),
+                              text, "stack.pddl", "generated");
   PluginLoader loader(test::buildTreePlugins());
   const auto ff = test::makePlugin<TaskPlanner>(loader, "ff", "{}", robot, "plugins.task_planner");
   const TaskPlanResult plan = ff->plan(task, Deadline::in(10.0));
@@ -85,14 +76,7 @@ TEST(StackProblemFromConfig, SceneFilesNameTheirTowerAndBadOnesAreLocated) {
   ASSERT_EQ(problem.on.size(), 2u);
   EXPECT_EQ(problem.on[0].first, "red");
   EXPECT_EQ(problem.base.stash_regions, std::vector<std::string>{"spare1"});
-  auto message = [&](const std::string& yaml) -> std::string {
-    try {
-      load(yaml);
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "";
-  };
+  auto message = [&](const std::string& yaml) { return test::configErrorOf([&] { load(yaml); }); };
   EXPECT_NE(message("{scene: three_blocks.yaml, tower: [red]}").find("at least two"),
             std::string::npos);
   EXPECT_NE(message("{scene: three_blocks.yaml, tower: [red, table]}").find("'table'"),

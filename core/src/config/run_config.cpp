@@ -93,10 +93,10 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
   requireFile(top, "robot", config.robot);
   if (top.has("domain")) {
     if (!top.node()["domain"].IsMap()) {
-      // Before domains were plugins, `domain:` named the pick-place PDDL file.
-      top.failAt("domain",
-                 "expected the domain plugin, e.g. {plugin: pick_place} (a domain's PDDL file "
-                 "now ships with its plugin; `refinery plugins` lists the domains)");
+      // Before domains were plugins, `domain:` named a PDDL file.
+      top.failAt("domain", "expected the domain plugin, e.g. {plugin: " + defaultPlugin("domain") +
+                               "} (a domain's PDDL file now ships with its plugin; `refinery "
+                               "plugins` lists the domains)");
     }
     config.domain = readPluginSpec(top, "domain", PluginInterface::Domain);
   } else {
