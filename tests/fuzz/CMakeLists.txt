@@ -66,3 +66,10 @@ file(GLOB weights_seeds "${src}/examples/pick_place/weights/*.yaml"
 refinery_add_fuzzer(fuzz_weights SOURCES fuzz_weights.cpp SEEDS ${weights_seeds})
 # The learned sampler's load() is fuzzed too: link its objects (not the plugin module).
 target_link_libraries(fuzz_weights PRIVATE learned_samplers_objects)
+
+file(GLOB problem_seeds "${src}/examples/pick_place/*.yaml" "${src}/examples/stack/*.yaml"
+     "${src}/tests/bad_inputs/config/*.yaml" "${src}/tests/pick_place/data/run_*.yaml")
+refinery_add_fuzzer(fuzz_problem SOURCES fuzz_problem.cpp SEEDS ${problem_seeds})
+# The problem readers live in the domain plugins: link their objects (not the modules).
+target_link_libraries(fuzz_problem PRIVATE stack_objects pick_place_objects)
+target_compile_definitions(fuzz_problem PRIVATE REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
