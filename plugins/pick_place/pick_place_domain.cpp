@@ -101,18 +101,8 @@ std::vector<std::string> PickPlaceDomain::planRoles() const {
           std::string(roles::kBase),   std::string(roles::kArm),   std::string(roles::kSupport)};
 }
 
-PickPlaceProblem PickPlaceDomain::readProblem(const ProblemSource& source) const {
-  return problemFromConfig(source.settings, source.config_file, source.config_dir.string(),
-                           source.seed);
-}
-
-std::unique_ptr<DomainProblem> PickPlaceDomain::wrap(PickPlaceProblem problem) const {
-  return std::make_unique<PickPlaceTask>(std::move(problem), robot_, arms_);
-}
-
-std::unique_ptr<DomainProblem> PickPlaceDomain::makeProblem(const ProblemSource& source,
-                                                            CollisionWorld& world) const {
-  PickPlaceProblem problem = readProblem(source);
+void PickPlaceDomain::decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
+                                    CollisionWorld& world) const {
   const GeometricState initial = initialState(problem, robot_);
   populateCollisionWorld(initial.scene, world);
   ReachCheck check;
@@ -120,7 +110,14 @@ std::unique_ptr<DomainProblem> PickPlaceDomain::makeProblem(const ProblemSource&
   check.ik = &reach_ik_;
   decideReach(problem, initial, world, check,
               nodeLocation(source.config_file, source.settings) + ": problem");
-  return wrap(std::move(problem));
+}
+
+std::unique_ptr<DomainProblem> PickPlaceDomain::makeProblem(const ProblemSource& source,
+                                                            CollisionWorld& world) const {
+  PickPlaceProblem problem = problemFromConfig(source.settings, source.config_file,
+                                               source.config_dir.string(), source.seed);
+  decideReachOf(problem, source, world);
+  return std::make_unique<PickPlaceTask>(std::move(problem), robot_, arms_);
 }
 
 const PickPlaceProblem& PickPlaceDomain::problemOf(const DomainProblem& problem) const {

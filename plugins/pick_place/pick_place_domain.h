@@ -75,10 +75,10 @@ class PickPlaceDomain : public Domain {
   PickPlaceResources resourcesFor(const BindContext& context) const;
 
  protected:
-  /// Reads the `problem:` mapping into a problem (before reach is decided).
-  virtual PickPlaceProblem readProblem(const ProblemSource& source) const;
-  /// Wraps a checked problem for the pipeline.
-  virtual std::unique_ptr<DomainProblem> wrap(PickPlaceProblem problem) const;
+  /// Decides what the robot reaches in `problem` (reach.h), with `world` (empty) filled
+  /// with its scene; a goal out of reach from anywhere is a ConfigError at `source`.
+  void decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
+                     CollisionWorld& world) const;
   const PickPlaceProblem& problemOf(const DomainProblem& problem) const;
 
   std::shared_ptr<const RobotModel> robot_;

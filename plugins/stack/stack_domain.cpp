@@ -3,8 +3,6 @@
 // (grasp, putdown, stack as a putdown onto an object, base motion), reach, validation and
 // the failure facts are pick-place's own.
 #include "pick_place/pick_place_domain.h"
-#include "pick_place/reach.h"
-#include "refinery/config.h"
 #include "refinery/sdk/register.h"
 #include "stack/stack_problem.h"
 
@@ -44,13 +42,7 @@ class StackDomain final : public PickPlaceDomain {
                                              CollisionWorld& world) const override {
     StackProblem problem = stackProblemFromConfig(source.settings, source.config_file,
                                                   source.config_dir.string(), source.seed);
-    const GeometricState initial = initialState(problem.base, robot_);
-    populateCollisionWorld(initial.scene, world);
-    ReachCheck check;
-    check.arms = &arms_;
-    check.ik = &reach_ik_;
-    decideReach(problem.base, initial, world, check,
-                nodeLocation(source.config_file, source.settings) + ": problem");
+    decideReachOf(problem.base, source, world);
     return std::make_unique<StackTask>(std::move(problem), robot_, arms_);
   }
 };
