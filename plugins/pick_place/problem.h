@@ -30,19 +30,21 @@ struct PickPlaceProblem {
   /// Regions other objects may be put in when they are in the way (no goal region is one).
   std::vector<std::string> stash_regions;
   /// When false the robot stays where it starts and must reach everything from there; when
-  /// true it may move its base to reach what is not in `reached_from_start`. Decided from
+  /// true it may move its base to reach what is not reached from the start. Decided from
   /// the robot (a base group) and the scene (reach.h), never set by hand in a config.
   bool base_motion = false;
-  /// The objects and regions an arm reaches from the start (with base motion, the plan
-  /// needs no base pose for these), and which arms reach each: the PDDL offers a grasp or
-  /// putdown only to an arm that reaches its target (with base motion, to every arm).
-  std::set<std::string> reached_from_start;
+  /// Which arms reach each object and region from the start (an empty set: none; a target
+  /// missing: reach was not decided). The PDDL offers a grasp or putdown only to an arm
+  /// that reaches its target, and with base motion the plan needs no base pose for a
+  /// target some arm reaches (reachedFromStart).
   std::map<std::string, std::set<std::string>> arms_reaching;
   std::string description;  ///< for people, e.g. "2 obstruction(s), seed 7"
 
   /// Where the goal places `object` ("" when it places it nowhere).
   std::string goalRegionOf(const std::string& object) const;
   bool isGoalRegion(const std::string& region) const;
+  /// Whether some arm reaches `target` from the start (arms_reaching).
+  bool reachedFromStart(const std::string& target) const;
 };
 
 }  // namespace refinery

@@ -135,13 +135,11 @@ void decideReach(PickPlaceProblem& problem, const GeometricState& initial, Colli
     CollisionReport report;
     world.setRobotState(initial.robot);
     if (world.inCollision(&report) && blockedByScenery(report, initial.scene.scene())) {
-      problem.reached_from_start.clear();
       problem.arms_reaching.clear();
       problem.base_motion = false;
       return;
     }
   }
-  problem.reached_from_start.clear();
   problem.arms_reaching.clear();
   std::vector<Target> out_of_reach;
   for (const Target& target : targetsOf(problem, initial.scene)) {
@@ -151,7 +149,6 @@ void decideReach(PickPlaceProblem& problem, const GeometricState& initial, Colli
     // comes in through the gaps (scenario 4's posts block every such solution of some
     // environments whose putdowns are fine).
     if (reacher.reaches(initial, target, /*collision_free=*/false, &arms)) {
-      problem.reached_from_start.insert(target.name);
       problem.arms_reaching[target.name] = std::move(arms);
     } else {
       out_of_reach.push_back(target);

@@ -29,7 +29,7 @@ struct ReachCheck {
   int yaws = 8;                   ///< hand headings tried at a target
 };
 
-/// Sets problem.reached_from_start and problem.base_motion. `world` holds the scene.
+/// Sets problem.arms_reaching and problem.base_motion. `world` holds the scene.
 /// Throws ConfigError (naming `where`, the target and why) for a goal target out of reach
 /// from the start when the robot cannot move its base, or out of reach from anywhere.
 void decideReach(PickPlaceProblem& problem, const GeometricState& initial, CollisionWorld& world,

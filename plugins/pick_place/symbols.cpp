@@ -14,6 +14,11 @@ std::string PickPlaceProblem::goalRegionOf(const std::string& object) const {
   return "";
 }
 
+bool PickPlaceProblem::reachedFromStart(const std::string& target) const {
+  const auto it = arms_reaching.find(target);
+  return it != arms_reaching.end() && !it->second.empty();
+}
+
 bool PickPlaceProblem::isGoalRegion(const std::string& region) const {
   for (const auto& placement : goal) {
     if (placement.region == region) return true;
@@ -39,8 +44,7 @@ bool armReaches(const PickPlaceProblem& problem, const std::string& arm,
 }
 
 std::string reachingBase(const PickPlaceProblem& problem, const std::string& target) {
-  if (!problem.base_motion || problem.reached_from_start.count(target) != 0)
-    return startBaseSymbol();
+  if (!problem.base_motion || problem.reachedFromStart(target)) return startBaseSymbol();
   return baseSymbol(target);
 }
 

@@ -33,8 +33,8 @@ TEST_F(Reach, EverythingWithinReachOfTheStartNeedsNoBaseMotion) {
   PickPlaceProblem problem = problemWith(0.78, 0.05, 0.80, -0.24);
   decide(problem);
   EXPECT_FALSE(problem.base_motion);
-  EXPECT_EQ(problem.reached_from_start.count("can1"), 1u);
-  EXPECT_EQ(problem.reached_from_start.count("target"), 1u);
+  EXPECT_TRUE(problem.reachedFromStart("can1"));
+  EXPECT_TRUE(problem.reachedFromStart("target"));
   EXPECT_EQ(problem.arms_reaching.at("can1").count("left"), 1u);
 }
 
@@ -44,7 +44,7 @@ TEST_F(Reach, AGoalOutOfReachMovesTheBaseThereAndOnlyThere) {
       problemWith(0.74, 0.62, 0.80, -0.62, nullptr, Eigen::Vector3d(0.0, 0.62, 0.0));
   decide(problem);
   EXPECT_TRUE(problem.base_motion);
-  EXPECT_EQ(problem.reached_from_start.count("target"), 0u);
+  EXPECT_FALSE(problem.reachedFromStart("target"));
   EXPECT_EQ(reachingBase(problem, "target"), "bp_target");
   EXPECT_EQ(reachingBase(problem, "can1"), "bp_start");
 }
@@ -54,7 +54,7 @@ TEST_F(Reach, PaperScenarioFiveMovesTheBaseAndScenarioOneDoesNot) {
     PickPlaceProblem five = generateScenario(paperScenario(5, seed));
     decide(five);
     EXPECT_TRUE(five.base_motion) << seed;
-    EXPECT_TRUE(five.reached_from_start.empty()) << seed;
+    for (const auto& [target, arms] : five.arms_reaching) EXPECT_TRUE(arms.empty()) << target;
     PickPlaceProblem one = generateScenario(paperScenario(1, seed));
     decide(one);
     EXPECT_FALSE(one.base_motion) << seed;
@@ -65,7 +65,7 @@ TEST_F(Reach, AnArmThatDoesNotReachATargetIsNotOfferedIt) {
   // Far to the robot's left: the left arm reaches it, the right arm does not.
   PickPlaceProblem problem = problemWith(0.74, 0.50, 0.80, 0.30);
   decide(problem);
-  ASSERT_EQ(problem.reached_from_start.count("can1"), 1u);
+  ASSERT_TRUE(problem.reachedFromStart("can1"));
   EXPECT_EQ(problem.arms_reaching.at("can1").count("left"), 1u);
   EXPECT_EQ(problem.arms_reaching.at("can1").count("right"), 0u);
   EXPECT_TRUE(armReaches(problem, "left", "can1"));
