@@ -81,7 +81,9 @@ int runCheck(const CheckOptions& options) {
 const RegisterCommand registration(20, [](CLI::App& root) {
   auto options = std::make_shared<CheckOptions>();
   auto* app = root.add_subcommand(
-      "check", "Validate a run config: every key, and every plugin it names with its settings");
+      "check",
+      "Validate a run config: every key, every plugin it names with its settings, the robot "
+      "and the problem (what `run` would refuse, `check` refuses)");
   app->add_option("config", options->config, "Run config (YAML)")->required();
   return Command{app, [options] { return runCheck(*options); }};
 });
