@@ -33,6 +33,24 @@ function(step name)
   endif()
 endfunction()
 
+# What a user does with an installed template: copy share/refinery/<template> to
+# WORK_DIR/<dest>, build it against the prefix and run its tests, which must all pass. Sets
+# <dest>_build to its build folder.
+function(build_user_copy name template dest)
+  file(COPY "${prefix}/share/refinery/${template}/" DESTINATION "${WORK_DIR}/${dest}")
+  set(build "${WORK_DIR}/${dest}/build")
+  step(configure_${name} COMMAND "${CMAKE_COMMAND}" -S "${WORK_DIR}/${dest}" -B "${build}"
+    -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+    ${TEMPLATE_CMAKE_ARGS})
+  step(build_${name} COMMAND "${CMAKE_COMMAND}" --build "${build}")
+  step(tests_${name} COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${build}" --output-on-failure
+    OUTPUT ctest_out)
+  if(NOT ctest_out MATCHES "100% tests passed")
+    message(FATAL_ERROR "the ${template}'s tests:\n${ctest_out}")
+  endif()
+  set(${dest}_build "${build}" PARENT_SCOPE)
+endfunction()
+
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
@@ -90,13 +108,10 @@ foreach(i RANGE ${last})
   endif()
 endforeach()
 
-# 4. A user copies the installed template and builds it against the prefix.
-file(COPY "${prefix}/share/refinery/sdk-template/" DESTINATION "${WORK_DIR}/ring_plugin")
-set(tbuild "${WORK_DIR}/ring_plugin/build")
-step(configure COMMAND "${CMAKE_COMMAND}" -S "${WORK_DIR}/ring_plugin" -B "${tbuild}"
-  -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
-  ${TEMPLATE_CMAKE_ARGS})
-step(build COMMAND "${CMAKE_COMMAND}" --build "${tbuild}")
+# 4. A user copies the installed template, builds it against the prefix and runs its
+# tests (the SDK's sampler conformance suite on the plugin).
+build_user_copy(template sdk-template ring_plugin)
+set(tbuild "${ring_plugin_build}")
 if(NOT EXISTS "${tbuild}/librefinery_ring.so")
   message(FATAL_ERROR "the template did not build ${tbuild}/librefinery_ring.so")
 endif()
@@ -109,11 +124,6 @@ if(NM)
      OR exports MATCHES "ring_sampler::")
     message(FATAL_ERROR "librefinery_ring.so exports the wrong symbols:\n${exports}")
   endif()
-endif()
-step(template_tests COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${tbuild}" --output-on-failure
-  OUTPUT ctest_out)
-if(NOT ctest_out MATCHES "100% tests passed")
-  message(FATAL_ERROR "the template's tests:\n${ctest_out}")
 endif()
 
 # 4b. The same plugin built out of tree for another plugin ABI: the installed loader
@@ -191,17 +201,8 @@ message(STATUS "installed, built the template against ${prefix}, and solved scen
 
 # 6. The domain template, the same way: copied, built against the prefix, its conformance
 # suite run, and the installed CLI solving its problem with the domain from its build folder.
-file(COPY "${prefix}/share/refinery/sdk-domain-template/" DESTINATION "${WORK_DIR}/visit_domain")
-set(dbuild "${WORK_DIR}/visit_domain/build")
-step(configure_domain COMMAND "${CMAKE_COMMAND}" -S "${WORK_DIR}/visit_domain" -B "${dbuild}"
-  -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
-  ${TEMPLATE_CMAKE_ARGS})
-step(build_domain COMMAND "${CMAKE_COMMAND}" --build "${dbuild}")
-step(domain_tests COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${dbuild}" --output-on-failure
-  OUTPUT domain_ctest_out)
-if(NOT domain_ctest_out MATCHES "100% tests passed")
-  message(FATAL_ERROR "the domain template's tests:\n${domain_ctest_out}")
-endif()
+build_user_copy(domain sdk-domain-template visit_domain)
+set(dbuild "${visit_domain_build}")
 step(plugins_visit COMMAND "${prefix}/bin/refinery" plugins --path "${dbuild}" OUTPUT visit_plugins)
 if(NOT visit_plugins MATCHES "domain +visit")
   message(FATAL_ERROR "the installed refinery does not list the visit domain:\n${visit_plugins}")
