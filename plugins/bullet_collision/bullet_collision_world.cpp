@@ -324,6 +324,9 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
     }
   }
   if (!touching) return;
+  if (settings_.padding > 0.0 && table_.body(a).isPadded() && table_.body(b).isPadded() &&
+      !selfClearanceViolated(a, b, &deepest))
+    return;  // two robot parts: their padding guards against the world, not each other
   found_ = true;
   if (report_ != nullptr) {
     auto names = BodyTable::orderedPair(table_.body(a).name, table_.body(b).name);
@@ -358,15 +361,14 @@ bool BulletCollisionWorld::inCollision(CollisionReport* report) {
   return found_;
 }
 
-double BulletCollisionWorld::distance(const std::string& body_a, const std::string& body_b) {
-  const std::size_t a = table_.require(body_a, "distance");
-  const std::size_t b = table_.require(body_b, "distance");
+namespace {
+
+// The signed distance between two bodies' convex pieces (negative: penetration depth).
+double signedDistance(const BulletCollisionWorld::Geometry& ga, const btTransform& ta,
+                      const BulletCollisionWorld::Geometry& gb, const btTransform& tb) {
   double best = std::numeric_limits<double>::infinity();
-  if (a == b || !objects_[a].geometry || !objects_[b].geometry) return best;
-  const btTransform ta = toBt(table_.body(a).pose);
-  const btTransform tb = toBt(table_.body(b).pose);
-  for (const auto& [sa, la] : objects_[a].geometry->convex) {
-    for (const auto& [sb, lb] : objects_[b].geometry->convex) {
+  for (const auto& [sa, la] : ga.convex) {
+    for (const auto& [sb, lb] : gb.convex) {
       btGjkEpaSolver2::sResults r;
       const btTransform wa = ta * la;
       const btTransform wb = tb * lb;
@@ -380,6 +382,31 @@ double BulletCollisionWorld::distance(const std::string& body_a, const std::stri
     }
   }
   return best;
+}
+
+}  // namespace
+
+double BulletCollisionWorld::distance(const std::string& body_a, const std::string& body_b) {
+  const std::size_t a = table_.require(body_a, "distance");
+  const std::size_t b = table_.require(body_b, "distance");
+  if (a == b || !objects_[a].geometry || !objects_[b].geometry)
+    return std::numeric_limits<double>::infinity();
+  return signedDistance(*objects_[a].geometry, toBt(table_.body(a).pose), *objects_[b].geometry,
+                        toBt(table_.body(b).pose));
+}
+
+const BulletCollisionWorld::Geometry& BulletCollisionWorld::bareGeometry(std::size_t id) {
+  BodyObject& o = objects_[id];
+  if (!o.unpadded)
+    o.unpadded = makeGeometry(table_.body(id).shapes, 0.0, settings_.hull_max_vertices);
+  return *o.unpadded;
+}
+
+bool BulletCollisionWorld::selfClearanceViolated(std::size_t a, std::size_t b, double* depth) {
+  const double d = signedDistance(bareGeometry(a), toBt(table_.body(a).pose), bareGeometry(b),
+                                  toBt(table_.body(b).pose));
+  *depth = settings_.self_padding - d;
+  return *depth > settings_.penetration_tolerance;
 }
 
 std::unique_ptr<CollisionWorld> BulletCollisionWorld::clone() const {

@@ -64,6 +64,11 @@ class BulletCollisionWorld final : public CollisionWorld {
   /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
   void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
+  /// The body's shapes without padding (built once, then shared with clones).
+  const Geometry& bareGeometry(std::size_t id);
+  /// For two robot parts whose padded shapes touch: whether the bare shapes are closer
+  /// than self_padding, and by how much (the depth to report).
+  bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
   void reindexFrom(std::size_t id);
   static void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
                            const btDispatcherInfo& info);

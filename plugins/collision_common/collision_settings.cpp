@@ -11,6 +11,7 @@ CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginC
   reader.allow("plugin");
   CollisionSettings settings;
   settings.padding = reader.getPositive("padding", settings.padding, true);
+  settings.self_padding = reader.getPositive("self_padding", settings.self_padding, true);
   settings.penetration_tolerance =
       reader.getPositive("penetration_tolerance", settings.penetration_tolerance, true);
   const std::string mesh_as = reader.getChoice("mesh_as", "convex_hull", mesh_modes);
@@ -19,6 +20,10 @@ CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginC
   if (settings.hull_max_vertices > 0 && settings.hull_max_vertices < 8)
     reader.failAt("hull_max_vertices", "must be 0 (exact hulls) or at least 8");
   reader.finish();
+  if (settings.self_padding > 2.0 * settings.padding)
+    reader.failAt("self_padding", "collision plugin '" + plugin +
+                                      "': self_padding must be at most 2 x padding (it is "
+                                      "measured with the padded shapes of both robot parts)");
   if (settings.mesh_as == MeshMode::Mesh && settings.padding > 0.0)
     reader.failAt("padding", "collision plugin '" + plugin +
                                  "': padding needs mesh_as: convex_hull (a triangle surface "

@@ -5,6 +5,10 @@
 //   padding: 0.0                 # metres added around every ROBOT LINK shape and every
 //                                # object while ATTACHED to a link (>= 0); free objects
 //                                # are never padded
+//   self_padding: 0.0            # clearance kept between two parts of the robot (links
+//                                # and held objects), from 0 to 2 x padding: padding
+//                                # guards against the world, and a robot whose tucked
+//                                # arms sit millimetres apart must not collide with itself
 //   penetration_tolerance: 1e-5  # contacts shallower than this (metres) do not count, so
 //                                # objects resting on a surface are not "in collision"
 //   mesh_as: convex_hull         # how meshes collide; "convex_hull" (both plugins) or
@@ -25,6 +29,7 @@ enum class MeshMode { ConvexHull, Mesh };
 
 struct CollisionSettings {
   double padding = 0.0;
+  double self_padding = 0.0;
   double penetration_tolerance = 1e-5;
   MeshMode mesh_as = MeshMode::ConvexHull;
   int hull_max_vertices = 0;  ///< 0: exact hulls

@@ -222,6 +222,9 @@ bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd*
     }
   }
   if (deepest <= settings_.penetration_tolerance) return false;
+  if (settings_.padding > 0.0 && table_.body(a).isPadded() && table_.body(b).isPadded() &&
+      !selfClearanceViolated(a, b, &deepest))
+    return false;  // two robot parts: their padding guards against the world, not each other
   found_ = true;
   if (report_ == nullptr) return true;  // the verdict is known: stop the broadphase
   reported_.push_back(key);
@@ -255,29 +258,53 @@ bool FclCollisionWorld::inCollision(CollisionReport* report) {
   return found_;
 }
 
-double FclCollisionWorld::distance(const std::string& body_a, const std::string& body_b) {
-  const std::size_t a = table_.require(body_a, "distance");
-  const std::size_t b = table_.require(body_b, "distance");
+namespace {
+
+// The signed distance between two bodies' parts (negative: the deepest penetration).
+double signedDistance(const FclCollisionWorld::Geometry& ga, const Pose& pa,
+                      const FclCollisionWorld::Geometry& gb, const Pose& pb) {
   double best = std::numeric_limits<double>::infinity();
-  if (a == b) return best;
   const fcl::DistanceRequestd request(false, true);
-  fcl::CollisionRequestd penetration(1, true);
-  for (const auto& sa : objects_[a].shapes) {
-    for (const auto& sb : objects_[b].shapes) {
+  const fcl::CollisionRequestd penetration(1, true);
+  for (const auto& part_a : ga) {
+    for (const auto& part_b : gb) {
+      const Pose ta = pa * part_a.origin;
+      const Pose tb = pb * part_b.origin;
       fcl::DistanceResultd result;
-      fcl::distance(sa->object.get(), sb->object.get(), request, result);
+      fcl::distance(part_a.geometry.get(), ta, part_b.geometry.get(), tb, request, result);
       double d = result.min_distance;
       if (d <= 0.0) {
         // Touching or penetrating: FCL's signed distance is not available for every pair,
         // the contact's penetration depth is.
         fcl::CollisionResultd contact;
-        fcl::collide(sa->object.get(), sb->object.get(), penetration, contact);
+        fcl::collide(part_a.geometry.get(), ta, part_b.geometry.get(), tb, penetration, contact);
         d = contact.numContacts() > 0 ? -contact.getContact(0).penetration_depth : 0.0;
       }
       best = std::min(best, d);
     }
   }
   return best;
+}
+
+}  // namespace
+
+double FclCollisionWorld::distance(const std::string& body_a, const std::string& body_b) {
+  const std::size_t a = table_.require(body_a, "distance");
+  const std::size_t b = table_.require(body_b, "distance");
+  if (a == b || !objects_[a].geometry || !objects_[b].geometry)
+    return std::numeric_limits<double>::infinity();
+  return signedDistance(*objects_[a].geometry, table_.body(a).pose, *objects_[b].geometry,
+                        table_.body(b).pose);
+}
+
+bool FclCollisionWorld::selfClearanceViolated(std::size_t a, std::size_t b, double* depth) {
+  for (const std::size_t id : {a, b})
+    if (!objects_[id].unpadded)
+      objects_[id].unpadded = makeGeometry(table_.body(id).shapes, 0.0, settings_);
+  const double d = signedDistance(*objects_[a].unpadded, table_.body(a).pose, *objects_[b].unpadded,
+                                  table_.body(b).pose);
+  *depth = settings_.self_padding - d;
+  return *depth > settings_.penetration_tolerance;
 }
 
 std::unique_ptr<CollisionWorld> FclCollisionWorld::clone() const {

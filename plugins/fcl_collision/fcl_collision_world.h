@@ -67,6 +67,9 @@ class FclCollisionWorld final : public CollisionWorld {
   /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
   void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
+  /// For two robot parts whose padded shapes touch: whether the bare shapes are closer
+  /// than self_padding, and by how much (the depth to report).
+  bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
   static bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data);
   bool onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2);
 

@@ -11,6 +11,7 @@
 #include "refinery/error.h"
 #include "refinery/robot_state.h"
 #include "refinery/sdk/conformance/collision_test_helpers.h"
+#include "test_robots.h"
 
 namespace refinery {
 namespace {
@@ -39,8 +40,9 @@ TEST_P(CollisionSettings, UnknownKeysAndBadValuesAreLocatedConfigErrors) {
   EXPECT_NE(m.find("run.yaml:2:1"), std::string::npos) << m;
   EXPECT_NE(m.find("plugins.collision_world"), std::string::npos) << m;
   EXPECT_NE(m.find("unknown key 'paddding'"), std::string::npos) << m;
-  EXPECT_NE(m.find("hull_max_vertices, mesh_as, padding, penetration_tolerance, plugin"),
-            std::string::npos)
+  EXPECT_NE(
+      m.find("hull_max_vertices, mesh_as, padding, penetration_tolerance, plugin, self_padding"),
+      std::string::npos)
       << m;
   m = errorOf(GetParam(), "padding: -0.01\n");
   EXPECT_NE(m.find("run.yaml:2:10"), std::string::npos) << m;
@@ -126,6 +128,35 @@ TEST_P(CollisionSettings, PaddingGrowsObjectsOnlyWhileAttached) {
       EXPECT_FALSE(world->inCollision()) << "padding " << p << ", detached again";
     }
   }
+}
+
+// pr2_lite's tucked arms sit millimetres apart. Padding guards against the world only:
+// self_padding (default 0) is the clearance two robot parts keep, so the tucked pose is
+// free with 4 mm of padding, and collides when 8 mm between the arms are asked for.
+TEST_P(CollisionSettings, SelfPaddingIsSeparateFromPadding) {
+  const auto urdf = test::pr2LiteUrdf();
+  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
+  auto robot = RobotModel::load(urdf);
+  RobotState state(robot);
+  for (const auto& [variable, value] : robot->groupState("arms", "tucked"))
+    state.setPosition(variable, value);
+  for (const double self : {0.0, 0.008}) {
+    auto w = test::makePluginWorld(GetParam(), robot,
+                                   "{padding: 0.004, self_padding: " + std::to_string(self) + "}");
+    w->setRobotState(state);
+    CollisionReport report;
+    EXPECT_EQ(w->inCollision(&report), self > 0.0) << "self_padding " << self;
+    for (const auto& c : report.contacts)
+      EXPECT_TRUE(robot->linkIndex(c.body_a) >= 0 && robot->linkIndex(c.body_b) >= 0)
+          << c.body_a << " ~ " << c.body_b;
+    // A post 3 mm from the base: padding still guards against the world.
+    const Pose base = state.linkPose(robot->linkIndex("base_link"));
+    w->addObject("post", single(Shape::box(0.1, 0.1, 0.2)), base * at(0.0, 0.0, -0.1 - 0.003));
+    EXPECT_TRUE(w->inCollision(&report));
+    EXPECT_TRUE(report.involves("post")) << "self_padding " << self;
+  }
+  const std::string m = errorOf(GetParam(), "padding: 0.004\nself_padding: 0.01\n");
+  EXPECT_NE(m.find("self_padding must be at most 2 x padding"), std::string::npos) << m;
 }
 
 TEST_P(CollisionSettings, PenetrationToleranceIgnoresShallowContacts) {
