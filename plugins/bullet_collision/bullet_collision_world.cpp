@@ -132,6 +132,7 @@ BulletCollisionWorld::BulletCollisionWorld(const BulletCollisionWorld& other, in
     objects_.push_back(makeObject(i, other.objects_[i].geometry));
     objects_.back().unpadded = other.objects_[i].unpadded;
     objects_.back().padded = other.objects_[i].padded;
+    objects_.back().self_padded = other.objects_[i].self_padded;
   }
 }
 
@@ -395,17 +396,47 @@ double BulletCollisionWorld::distance(const std::string& body_a, const std::stri
                         toBt(table_.body(b).pose));
 }
 
-const BulletCollisionWorld::Geometry& BulletCollisionWorld::bareGeometry(std::size_t id) {
+const BulletCollisionWorld::Geometry& BulletCollisionWorld::selfGeometry(std::size_t id) {
   BodyObject& o = objects_[id];
-  if (!o.unpadded)
-    o.unpadded = makeGeometry(table_.body(id).shapes, 0.0, settings_.hull_max_vertices);
-  return *o.unpadded;
+  if (!o.self_padded)
+    o.self_padded = makeGeometry(table_.body(id).shapes, 0.5 * settings_.self_padding,
+                                 settings_.hull_max_vertices);
+  return *o.self_padded;
+}
+
+double BulletCollisionWorld::deepestContact(const Geometry& ga, const Pose& pa, const Geometry& gb,
+                                            const Pose& pb) {
+  // Two throw-away objects through the same contact algorithms as processPair, so that a
+  // self pair is judged exactly as a world without padding judges it (GJK distances on
+  // margin-rounded shapes differ from the box-box contacts by up to a millimetre).
+  btCollisionObject oa;
+  btCollisionObject ob;
+  oa.setCollisionShape(ga.root);
+  ob.setCollisionShape(gb.root);
+  oa.setWorldTransform(toBt(pa));
+  ob.setWorldTransform(toBt(pb));
+  btCollisionObjectWrapper wa(nullptr, ga.root, &oa, oa.getWorldTransform(), -1, -1);
+  btCollisionObjectWrapper wb(nullptr, gb.root, &ob, ob.getWorldTransform(), -1, -1);
+  btCollisionAlgorithm* algorithm =
+      dispatcher_->findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+  if (algorithm == nullptr) return 0.0;
+  btManifoldResult result(&wa, &wb);
+  btDispatcherInfo info;
+  algorithm->processCollision(&wa, &wb, info, &result);
+  btManifoldArray manifolds;
+  algorithm->getAllContactManifolds(manifolds);
+  double deepest = 0.0;
+  for (int i = 0; i < manifolds.size(); ++i)
+    for (int k = 0; k < manifolds[i]->getNumContacts(); ++k)
+      deepest = std::max(deepest, -manifolds[i]->getContactPoint(k).getDistance());
+  algorithm->~btCollisionAlgorithm();
+  dispatcher_->freeCollisionAlgorithm(algorithm);
+  return deepest;
 }
 
 bool BulletCollisionWorld::selfClearanceViolated(std::size_t a, std::size_t b, double* depth) {
-  const double d = signedDistance(bareGeometry(a), toBt(table_.body(a).pose), bareGeometry(b),
-                                  toBt(table_.body(b).pose));
-  *depth = settings_.self_padding - d;
+  *depth =
+      deepestContact(selfGeometry(a), table_.body(a).pose, selfGeometry(b), table_.body(b).pose);
   return *depth > settings_.penetration_tolerance;
 }
 

@@ -55,7 +55,8 @@ class BulletCollisionWorld final : public CollisionWorld {
     /// Objects with padding > 0: each variant once built, so that attaching and detaching
     /// again only swaps (shared with clones).
     std::shared_ptr<const Geometry> unpadded, padded;
-    std::unique_ptr<btCollisionObject> object;  // null for a body without shapes
+    std::shared_ptr<const Geometry> self_padded;  ///< robot parts: see selfGeometry
+    std::unique_ptr<btCollisionObject> object;    // null for a body without shapes
   };
 
   BulletCollisionWorld(const BulletCollisionWorld& other, int /*clone tag*/);
@@ -64,11 +65,13 @@ class BulletCollisionWorld final : public CollisionWorld {
   /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
   void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
-  /// The body's shapes without padding (built once, then shared with clones).
-  const Geometry& bareGeometry(std::size_t id);
-  /// For two robot parts whose padded shapes touch: whether the bare shapes are closer
-  /// than self_padding, and by how much (the depth to report).
+  /// The body's shapes padded by self_padding / 2 (built once, then shared with clones).
+  const Geometry& selfGeometry(std::size_t id);
+  /// For two robot parts whose padded shapes touch: whether their self geometries
+  /// collide (the bare shapes are closer than self_padding), and how deep.
   bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
+  /// The deepest contact between two geometries, by the narrowphase inCollision uses.
+  double deepestContact(const Geometry& ga, const Pose& pa, const Geometry& gb, const Pose& pb);
   void reindexFrom(std::size_t id);
   static void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
                            const btDispatcherInfo& info);

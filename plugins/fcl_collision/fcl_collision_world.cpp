@@ -299,11 +299,19 @@ double FclCollisionWorld::distance(const std::string& body_a, const std::string&
 
 bool FclCollisionWorld::selfClearanceViolated(std::size_t a, std::size_t b, double* depth) {
   for (const std::size_t id : {a, b})
-    if (!objects_[id].unpadded)
-      objects_[id].unpadded = makeGeometry(table_.body(id).shapes, 0.0, settings_);
-  const double d = signedDistance(*objects_[a].unpadded, table_.body(a).pose, *objects_[b].unpadded,
-                                  table_.body(b).pose);
-  *depth = settings_.self_padding - d;
+    if (!objects_[id].self_padded)
+      objects_[id].self_padded =
+          makeGeometry(table_.body(id).shapes, 0.5 * settings_.self_padding, settings_);
+  *depth = 0.0;
+  for (const Part& part_a : *objects_[a].self_padded) {
+    for (const Part& part_b : *objects_[b].self_padded) {
+      result_.clear();
+      fcl::collide(part_a.geometry.get(), table_.body(a).pose * part_a.origin,
+                   part_b.geometry.get(), table_.body(b).pose * part_b.origin, request_, result_);
+      for (std::size_t i = 0; i < result_.numContacts(); ++i)
+        *depth = std::max(*depth, result_.getContact(i).penetration_depth);
+    }
+  }
   return *depth > settings_.penetration_tolerance;
 }
 
@@ -315,6 +323,7 @@ std::unique_ptr<CollisionWorld> FclCollisionWorld::clone() const {
     copy->objects_.push_back(copy->makeObjects(i, objects_[i].geometry));
     copy->objects_.back().unpadded = objects_[i].unpadded;
     copy->objects_.back().padded = objects_[i].padded;
+    copy->objects_.back().self_padded = objects_[i].self_padded;
   }
   return copy;
 }

@@ -60,6 +60,7 @@ class FclCollisionWorld final : public CollisionWorld {
     /// Objects with padding > 0: each variant once built, so that attaching and detaching
     /// again only swaps (shared with clones).
     std::shared_ptr<const Geometry> unpadded, padded;
+    std::shared_ptr<const Geometry> self_padded;  ///< robot parts: padded by self_padding / 2
     std::vector<std::unique_ptr<ShapeObject>> shapes;
   };
 
@@ -67,8 +68,8 @@ class FclCollisionWorld final : public CollisionWorld {
   /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
   void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
-  /// For two robot parts whose padded shapes touch: whether the bare shapes are closer
-  /// than self_padding, and by how much (the depth to report).
+  /// For two robot parts whose padded shapes touch: whether their shapes padded by
+  /// self_padding / 2 collide (the bare shapes are closer than self_padding), how deep.
   bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
   static bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data);
   bool onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2);

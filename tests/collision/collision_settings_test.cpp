@@ -132,7 +132,7 @@ TEST_P(CollisionSettings, PaddingGrowsObjectsOnlyWhileAttached) {
 
 // pr2_lite's tucked arms sit millimetres apart. Padding guards against the world only:
 // self_padding (default 0) is the clearance two robot parts keep, so the tucked pose is
-// free with 4 mm of padding, and collides when 8 mm between the arms are asked for.
+// free with 4 mm of padding (they are about 1 mm apart), and collides when 2 mm are asked for.
 TEST_P(CollisionSettings, SelfPaddingIsSeparateFromPadding) {
   const auto urdf = test::pr2LiteUrdf();
   if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
@@ -140,7 +140,7 @@ TEST_P(CollisionSettings, SelfPaddingIsSeparateFromPadding) {
   RobotState state(robot);
   for (const auto& [variable, value] : robot->groupState("arms", "tucked"))
     state.setPosition(variable, value);
-  for (const double self : {0.0, 0.008}) {
+  for (const double self : {0.0, 0.002, 0.008}) {
     auto w = test::makePluginWorld(GetParam(), robot,
                                    "{padding: 0.004, self_padding: " + std::to_string(self) + "}");
     w->setRobotState(state);
