@@ -1,5 +1,7 @@
 #include "run_output.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace refinery::cli {
@@ -16,6 +18,17 @@ nlohmann::json statsJson(const RefinementStats& s) {
           {"precondition_violations", s.precondition_violations}};
 }
 
+nlohmann::json pathLengthJson(const PathLength& p) {
+  const double ratio = p.ratio();
+  nlohmann::json out = {{"length", p.length},
+                        {"length_unit", p.planar_base ? "m" : "rad"},
+                        {"straight_line", p.straight},
+                        // JSON has no infinity: a loop back to the start has no ratio.
+                        {"length_ratio", std::isfinite(ratio) ? nlohmann::json(ratio) : nullptr}};
+  if (p.planar_base) out["rotation"] = p.rotation;
+  return out;
+}
+
 nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
   nlohmann::json plan = nlohmann::json::array();
   for (const auto& step : outcome.plan) plan.push_back(step.toString());
@@ -30,11 +43,13 @@ nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
     nlohmann::json waypoints = nlohmann::json::array();
     for (const auto& w : t.waypoints)
       waypoints.push_back(std::vector<double>(w.data(), w.data() + w.size()));
-    trajectories.push_back({{"action", t.action},
+    nlohmann::json piece = {{"action", t.action},
                             {"phase", t.phase},
                             {"group", t.group},
                             {"joint_names", t.joint_names},
-                            {"waypoints", waypoints}});
+                            {"waypoints", waypoints}};
+    if (t.start) piece.update(pathLengthJson(pathLength(t, t.start->robot.model())));
+    trajectories.push_back(std::move(piece));
   }
   return {{"solved", outcome.solved},
           {"status", outcome.status},

@@ -3,6 +3,7 @@ refinery_add_test(robot_errors_test LABELS sanitize SOURCES robot_errors_test.cp
 refinery_add_test(robot_shared_data_test SOURCES robot_shared_data_test.cpp)
 refinery_add_test(inverse_kinematics_test SOURCES inverse_kinematics_test.cpp)
 refinery_add_test(disabled_pairs_test SOURCES disabled_pairs_test.cpp)
+refinery_add_test(path_length_test LABELS sanitize SOURCES path_length_test.cpp)
 refinery_add_test(robot_cli_test SOURCES robot_cli_test.cpp LINK_LIBRARIES nlohmann_json::nlohmann_json)
 add_dependencies(robot_cli_test refinery)
 if(TARGET bullet_collision)

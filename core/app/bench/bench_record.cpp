@@ -1,6 +1,7 @@
 #include "bench/bench_record.h"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,16 @@ std::string BenchRunRecord::jsonLine() const {
   json["mp_time_s"] = mp_time_s;
   json["wall_time_s"] = wall_time_s;
   json["task_plans"] = task_plans;
+  nlohmann::ordered_json path_list = nlohmann::ordered_json::array();
+  for (const auto& p : paths) {
+    nlohmann::ordered_json path;
+    path["phase"] = p.phase;
+    path["group"] = p.group;
+    path["length"] = std::round(p.length * 1e4) / 1e4;
+    path["straight_line"] = std::round(p.straight * 1e4) / 1e4;
+    path_list.push_back(std::move(path));
+  }
+  json["paths"] = std::move(path_list);
   return json.dump();
 }
 

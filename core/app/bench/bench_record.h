@@ -8,6 +8,14 @@
 
 namespace refinery {
 
+/// The path quality of one piece of a solved run's motion (refinery/path_length.h).
+struct BenchPathRecord {
+  std::string phase;
+  std::string group;
+  double length = 0.0;    ///< metres (planar base) or radians
+  double straight = 0.0;  ///< the straight line's, the lower bound
+};
+
 /// One system on one test environment. The counts are those of the final refinement
 /// (RunOutcome::final_refinement, as Table I measures).
 struct BenchRunRecord {
@@ -25,10 +33,12 @@ struct BenchRunRecord {
   double mp_time_s = 0.0;
   double wall_time_s = 0.0;
   int task_plans = 0;
+  std::vector<BenchPathRecord> paths;  ///< of the final trajectories, in plan order
 
   bool ran() const { return status != "not_run"; }
   /// One line of JSON (no newline): system, scenario, env, env_seed, batch, status, solved,
-  /// mp_calls, mp_time_s, wall_time_s, task_plans.
+  /// mp_calls, mp_time_s, wall_time_s, task_plans, paths ([{phase, group, length,
+  /// straight_line}], rounded to 0.1 mm / 0.1 mrad so that the line is stable).
   std::string jsonLine() const;
 };
 

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "refinery/learning/trainer.h"
+#include "refinery/path_length.h"
 #include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 
@@ -215,6 +216,11 @@ class BenchScheduler {
     record.mp_time_s = outcome.final_refinement.mp_time_s;
     record.wall_time_s = outcome.wall_time_s;
     record.task_plans = outcome.task_plans;
+    for (const Trajectory& t : outcome.trajectories) {
+      if (!t.start) continue;
+      const PathLength p = pathLength(t, t.start->robot.model());
+      record.paths.push_back({t.phase, t.group, p.length, p.straight});
+    }
     runs_[task.batch][task.slot] = record;
     if (callbacks_.on_run) callbacks_.on_run(record);
   }

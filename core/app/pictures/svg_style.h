@@ -40,6 +40,7 @@ struct PhaseStyle {
 inline constexpr PhaseStyle kPhases[] = {
     {"transit", "#1f77b4"}, {"approach", "#ff7f0e"}, {"lift", "#2ca02c"},
     {"place", "#9467bd"},   {"retreat", "#8c564b"},  {"base", "#7f7f7f"},
+    {"tuck", "#17becf"},    {"carry", "#bcbd22"},    {"untuck", "#aec7e8"},
 };
 inline constexpr const char* kOtherPhaseColour = "#e7298a";
 
