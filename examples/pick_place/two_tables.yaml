@@ -2,7 +2,7 @@
 # the goal is out of reach from the start, so the plan moves the base; nothing in this
 # file asks for that. Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: pick_place}
+domain: {plugin: pick_place, base_motion_arms: {free: tucked, holding: carry}}  # tuck to drive, carry what is held
 problem: {scene: ../scenes/two_tables.yaml, object: mug, region: shelf_spot}
 seed: 1
 plugins:

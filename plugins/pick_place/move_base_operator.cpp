@@ -25,13 +25,82 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
                 PickPlaceResources& res, std::map<std::string, std::string>& attached) override {
     if (param != b_.to) return true;
     // A base pose is feasible when the robot, as it starts, fits there among the tables
-    // and fixed obstacles (movable objects may be cleared by replanning).
+    // and fixed obstacles (movable objects may be cleared by replanning). With arms tucked
+    // for base motion it must fit there tucked too: it arrives so, and then unfolds.
     GeometricState state = initial;
     detail::setBasePose(state.robot, baseFromParameter(values[b_.to]));
+    if (!fitsAmongFixedBodies(state, res, attached)) return false;
+    if (res.settings.tuck_state.empty()) return true;
+    for (const ArmInfo& arm : res.arms) {
+      // Which arm holds what later in the plan is not known here: as at the start.
+      const bool holding = holdsSomething(state.scene, arm);
+      for (const auto& [variable, value] : res.robot->groupState(
+               arm.group, holding ? res.settings.carry_state : res.settings.tuck_state))
+        state.robot.setPosition(variable, value);
+    }
+    return fitsAmongFixedBodies(state, res, attached);
+  }
+
+  OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
+                       PickPlaceResources& res,
+                       std::map<std::string, std::string>& attached) override {
+    OperatorResult out{{}, start, {}, 0, 0.0};
+    const Eigen::Vector3d goal = baseFromParameter(values[b_.to]);
+    detail::syncWorld(*res.world, attached, start, res.arms);
+    const RobotState arms_before = out.end.robot;
+    if (!armsForBaseMotion(res, out)) return out;
+    const MotionPlanResult motion = planMotion(res, "base", out.end.robot, goal, out);
+    if (!motion.solved()) {
+      out.outcome.kind = StepOutcome::Kind::MotionFailure;
+      out.outcome.detail = std::string("base motion: ") + toString(motion.status) + " (" +
+                           describe(motion.collisions) + ")";
+      out.outcome.collisions = motion.collisions;
+      return out;
+    }
+    const RobotState before = out.end.robot;
+    detail::setBasePose(out.end.robot, motion.path.back());  // the heading may be turns away
+    out.trajectories.push_back(
+        makeTrajectory(name(), "base", before, start.scene, "base", motion.path));
+    untuckArms(res, arms_before, out);
+    return out;
+  }
+
+ private:
+  // Before the base moves, each arm takes its base-motion pose (OperatorSettings): the
+  // free arms tuck first, so that the arm that holds an object has room to fold it in.
+  // False, with the failure in `out`, when an arm cannot get there.
+  bool armsForBaseMotion(PickPlaceResources& res, OperatorResult& out) const {
+    if (res.settings.tuck_state.empty()) return true;
+    for (const bool holding : {false, true}) {
+      for (const ArmInfo& arm : res.arms) {
+        if (holdsSomething(out.end.scene, arm) != holding) continue;
+        const std::string& state = holding ? res.settings.carry_state : res.settings.tuck_state;
+        if (!moveArmTo(res, arm, state, holding ? "carry" : "tuck", out)) return false;
+      }
+    }
+    return true;
+  }
+
+  // After the base motion, the free arms unfold again to the joint values they had before
+  // tucking: the next grasp's transit and IK start from a manipulation posture, as they
+  // would without tucking. The arm that carries stays in its carry pose.
+  void untuckArms(PickPlaceResources& res, const RobotState& before, OperatorResult& out) const {
+    if (res.settings.tuck_state.empty()) return;
+    // In the reverse order of tucking: tucked arms may fold one over the other.
+    for (auto it = res.arms.rbegin(); it != res.arms.rend(); ++it) {
+      const ArmInfo& arm = *it;
+      if (holdsSomething(out.end.scene, arm)) continue;
+      const JointGroup& group = res.robot->group(arm.group);
+      if (!moveArm(res, arm, before.groupPositions(group), "untuck", out)) return;
+    }
+  }
+
+  static bool fitsAmongFixedBodies(const GeometricState& state, PickPlaceResources& res,
+                                   std::map<std::string, std::string>& attached) {
     detail::syncWorld(*res.world, attached, state, res.arms);
     CollisionReport report;
     if (!res.world->inCollision(&report)) return true;
-    const Scene& scene = initial.scene.scene();
+    const Scene& scene = state.scene.scene();
     for (const auto& contact : report.contacts) {
       for (const auto* name : {&contact.body_a, &contact.body_b}) {
         const int index = scene.bodyIndex(*name);
@@ -41,27 +110,44 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
     return true;
   }
 
-  OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                       PickPlaceResources& res,
-                       std::map<std::string, std::string>& attached) override {
-    OperatorResult out{{}, start, {}, false, 0.0};
-    const Eigen::Vector3d goal = baseFromParameter(values[b_.to]);
-    detail::syncWorld(*res.world, attached, start, res.arms);
-    const MotionPlanResult motion = planMotion(res, "base", start.robot, goal, out);
-    if (!motion.solved()) {
-      out.outcome.kind = StepOutcome::Kind::MotionFailure;
-      out.outcome.detail = std::string("base motion: ") + toString(motion.status) + " (" +
-                           describe(motion.collisions) + ")";
-      out.outcome.collisions = motion.collisions;
-      return out;
+  static bool holdsSomething(const SceneState& scene, const ArmInfo& arm) {
+    for (const auto& body : scene.scene().bodies()) {
+      const auto* held = scene.attachment(body.name);
+      if (held != nullptr && held->link == arm.tip_link) return true;
     }
-    detail::setBasePose(out.end.robot, motion.path.back());  // the heading may be turns away
-    out.trajectories.push_back(
-        makeTrajectory(name(), "base", start.robot, start.scene, "base", motion.path));
-    return out;
+    return false;
   }
 
- private:
+  bool moveArmTo(PickPlaceResources& res, const ArmInfo& arm, const std::string& state,
+                 const char* phase, OperatorResult& out) const {
+    const RobotModel& model = *res.robot;
+    const JointGroup& group = model.group(arm.group);
+    RobotState target = out.end.robot;
+    for (const auto& [variable, value] : model.groupState(arm.group, state))
+      target.setPosition(variable, value);
+    return moveArm(res, arm, target.groupPositions(group), phase, out);
+  }
+
+  // Plans `arm` from out.end to `goal` (nothing when it is there), appending the piece.
+  bool moveArm(PickPlaceResources& res, const ArmInfo& arm, const Eigen::VectorXd& goal,
+               const char* phase, OperatorResult& out) const {
+    const JointGroup& group = res.robot->group(arm.group);
+    if ((out.end.robot.groupPositions(group) - goal).cwiseAbs().maxCoeff() < 1e-9) return true;
+    const MotionPlanResult motion = planMotion(res, arm.group, out.end.robot, goal, out);
+    if (!motion.solved()) {
+      out.outcome.kind = StepOutcome::Kind::MotionFailure;
+      out.outcome.detail = std::string(phase) + " " + arm.name +
+                           " arm for base motion: " + toString(motion.status) + " (" +
+                           describe(motion.collisions) + ")";
+      out.outcome.collisions = motion.collisions;
+      return false;
+    }
+    out.trajectories.push_back(makeTrajectory(name(), phase, out.end.robot, out.end.scene,
+                                              arm.group, motion.path, "", arm.group));
+    out.end.robot.setGroupPositions(group, motion.path.back());
+    return true;
+  }
+
   MoveBaseBinding b_;
 };
 

@@ -19,8 +19,9 @@ MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
   MotionRequest request{group, start, goal};
   const auto t0 = std::chrono::steady_clock::now();
   MotionPlanResult result = res.motion_planner->plan(request, *res.world, res.deadline);
-  out.planner_called = true;
-  out.planner_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++out.planner_calls;
+  out.planner_time_s +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!result.solved() && result.collisions.contacts.empty()) {
     const JointGroup& g = start.model().group(group);
     if (auto report = checkSegment(*res.world, start, g, start.groupPositions(g), goal,

@@ -177,7 +177,7 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
                        PickPlaceResources& res,
                        std::map<std::string, std::string>& attached) override {
-    OperatorResult out{{}, start, {}, false, 0.0};
+    OperatorResult out{{}, start, {}, 0, 0.0};
     const int gp = b_.grasp;
     if (!start.scene.heldBy(b_.arm.tip_link).empty()) {
       out.outcome =
@@ -289,7 +289,7 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
                        PickPlaceResources& res,
                        std::map<std::string, std::string>& attached) override {
-    OperatorResult out{{}, start, {}, false, 0.0};
+    OperatorResult out{{}, start, {}, 0, 0.0};
     const int pd = b_.putdown;
     std::vector<int> blame{pd};
     if (b_.grasp >= 0) blame.push_back(b_.grasp);

@@ -14,7 +14,7 @@ struct OperatorResult {
   StepOutcome outcome;
   GeometricState end;
   std::vector<Trajectory> trajectories;
-  bool planner_called = false;
+  int planner_calls = 0;  ///< MotionPlanner::plan calls made
   double planner_time_s = 0.0;
 };
 

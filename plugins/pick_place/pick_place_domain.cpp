@@ -74,9 +74,10 @@ PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext
     pddl_text_ = readText(path, reader);
     pddl_source_ = path.string();
   }
-  reader.finish();
   if (!robot_) throw ConfigError(context.key_path + ": the domain needs the run's robot");
   arms_ = findArms(*robot_);
+  readBaseMotionArms(reader);
+  reader.finish();
   for (const auto& arm : arms_) {
     IkOptions arm_options = feasibilityIkOptions(arm);
     ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
@@ -84,6 +85,29 @@ PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext
     // never offered: more restarts than a feasibility check.
     arm_options.max_attempts = 30;
     reach_ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
+  }
+}
+
+void PickPlaceDomain::readBaseMotionArms(ConfigReader& reader) {
+  if (!reader.has("base_motion_arms")) {
+    reader.allow("base_motion_arms");
+    return;
+  }
+  ConfigReader arms = reader.childReader("base_motion_arms");
+  operator_settings_.tuck_state = arms.require<std::string>("free");
+  operator_settings_.carry_state = arms.require<std::string>("holding");
+  arms.finish();
+  for (const ArmInfo& arm : arms_) {
+    for (const auto& [key, state] : {std::pair{"free", operator_settings_.tuck_state},
+                                     std::pair{"holding", operator_settings_.carry_state}}) {
+      try {
+        robot_->groupState(arm.group, state);
+      } catch (const ModelError&) {
+        arms.failAt(key, "the robot's SRDF has no group_state '" + state + "' for the group '" +
+                             arm.group + "' (add <group_state name=\"" + state + "\" group=\"" +
+                             arm.group + "\"> with a value for each of its joints)");
+      }
+    }
   }
 }
 
@@ -140,6 +164,7 @@ PickPlaceResources PickPlaceDomain::resourcesFor(const BindContext& context) con
   resources.samplers = context.samplers;
   resources.deadline = context.deadline;
   resources.rng = context.rng;
+  resources.settings = operator_settings_;
   if (context.world_memo != nullptr) {
     // One record of what the world has attached, kept across the binds on that world.
     if (!*context.world_memo)

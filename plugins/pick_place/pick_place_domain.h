@@ -17,6 +17,7 @@
 #include "pick_place/pick_place_refinement.h"
 #include "pick_place/problem.h"
 #include "refinery/arms.h"
+#include "refinery/config.h"
 #include "refinery/domain.h"
 #include "refinery/inverse_kinematics.h"
 #include "refinery/plugin_context.h"
@@ -80,6 +81,9 @@ class PickPlaceDomain : public Domain {
   void decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
                      CollisionWorld& world) const;
   const PickPlaceProblem& problemOf(const DomainProblem& problem) const;
+  /// `base_motion_arms: {free: STATE, holding: STATE}`: the SRDF group_states of every arm
+  /// for base motion (OperatorSettings::tuck_state, carry_state).
+  void readBaseMotionArms(ConfigReader& reader);
 
   std::shared_ptr<const RobotModel> robot_;
   std::vector<ArmInfo> arms_;
@@ -87,6 +91,7 @@ class PickPlaceDomain : public Domain {
   std::map<std::string, IkSolver> reach_ik_;  ///< the same with more restarts (reach.h)
   std::string pddl_text_;
   std::string pddl_source_;
+  OperatorSettings operator_settings_;
 };
 
 }  // namespace refinery

@@ -300,14 +300,14 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
   auto fresh = std::make_unique<Cached>(Cached{
       std::move(inputs), start_serial, ++next_serial,
       ops_[op]->apply(startStateOf(op), params_, resources_, *resources_.world_attachments)});
-  if (fresh->result.planner_called) {
-    ++stats_.mp_calls;
+  if (fresh->result.planner_calls > 0) {
+    stats_.mp_calls += static_cast<std::size_t>(fresh->result.planner_calls);
     stats_.mp_time_s += fresh->result.planner_time_s;
   }
   const StepOutcome& outcome = fresh->result.outcome;
   if (outcome.kind == StepOutcome::Kind::MotionFailure) ++stats_.mp_failures;
   if (outcome.kind == StepOutcome::Kind::PreconditionViolation) ++stats_.precondition_violations;
-  if (observer_ != nullptr && fresh->result.planner_called)
+  if (observer_ != nullptr && fresh->result.planner_calls > 0)
     observer_->onMotion(static_cast<int>(op), outcome);
   cached = std::move(fresh);
   return cached->result.outcome;

@@ -52,6 +52,11 @@ struct OperatorSettings {
   double min_standoff = 0.02;         ///< pre-grasp at least this far outside the object
   double check_step = 0.02;           ///< rad: collision checks along straight joint segments
   double grasp_height_margin = 0.03;  ///< grasp at least this far inside the object's height
+  /// The SRDF group_states each arm moves to before the base moves (as a PR2 tucks its arms
+  /// to drive): `tuck_state` for an arm that holds nothing, `carry_state` for one that holds
+  /// an object. Empty: the arms stay as they are.
+  std::string tuck_state;
+  std::string carry_state;
 };
 
 /// Everything the operators share during one refinement. Not owned.

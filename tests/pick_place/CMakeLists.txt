@@ -7,5 +7,6 @@ refinery_add_test(pick_place_test LABELS sanitize SOURCES scenarios_test.cpp pro
 refinery_add_test(pick_place_operators_test LABELS sanitize SOURCES operators_test.cpp
   LINK_LIBRARIES pick_place_objects)
 refinery_add_test(pick_place_replanning_test LABELS sanitize SOURCES replanning_test.cpp
+  base_motion_arms_test.cpp
   LINK_LIBRARIES pick_place_objects)
 refinery_add_test(pick_place_cli_test LABELS sanitize SOURCES cli_run_test.cpp)

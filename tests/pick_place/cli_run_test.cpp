@@ -166,7 +166,7 @@ TEST(CliRunDomains, AGoalOutOfReachMovesTheBaseWithoutAFlag) {
   std::ifstream in(config);
   std::stringstream text;
   text << in.rdbuf();
-  ASSERT_EQ(text.str().find("base_motion"), std::string::npos);
+  ASSERT_EQ(text.str().find("base_motion:"), std::string::npos);
   const auto result = test::runCommand(run(quoted(config) + " --validate-with fcl"));
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("(move-base bp_start bp_shelf_spot)"), std::string::npos)
