@@ -1,41 +1,122 @@
-// The arms of a robot, from its SRDF end effectors.
+// The arms of a robot, from its SRDF end effectors, as MoveIt's setup assistant writes
+// them: the arm group named by parent_group, or (where it is omitted) the chain that ends
+// at or above the end effector's parent link; the tool frame a link of the hand.
+#include <algorithm>
 #include <functional>
+#include <optional>
 
 #include "refinery/arms.h"
 #include "refinery/error.h"
 
 namespace refinery {
 
+namespace {
+
+int parentLink(const RobotModel& robot, int link) {
+  const int joint = robot.links()[static_cast<std::size_t>(link)].parent_joint;
+  return joint < 0 ? -1 : robot.joints()[static_cast<std::size_t>(joint)].parent_link;
+}
+
+bool isAncestorOrSelf(const RobotModel& robot, int ancestor, int link) {
+  for (int l = link; l >= 0; l = parentLink(robot, l))
+    if (l == ancestor) return true;
+  return false;
+}
+
+// The chain group an end effector without parent_group hangs from: a chain whose tip is
+// the parent link, above it (a wrist, with the palm below) or in the hand below it; the
+// shortest such chain (MoveIt SRDFs also list "arm_and_torso" chains to the same wrist).
+const JointGroup* armChainOf(const RobotModel& robot, const EndEffector& ee) {
+  const int parent = robot.linkIndex(ee.parent_link);
+  const JointGroup* best = nullptr;
+  for (const JointGroup& group : robot.groups()) {
+    if (group.tip_link.empty() || group.variables.empty()) continue;
+    const int tip = robot.linkIndex(group.tip_link);
+    if (tip < 0 || !(isAncestorOrSelf(robot, tip, parent) || isAncestorOrSelf(robot, parent, tip)))
+      continue;
+    if (best == nullptr || group.variables.size() < best->variables.size()) best = &group;
+  }
+  return best;
+}
+
+bool isToolFrameName(std::string name) {
+  std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+  for (const char* word : {"tool", "tcp", "grasp"})
+    if (name.find(word) != std::string::npos) return true;
+  return false;
+}
+
+// A frame of the hand that says where grasps are centred: a link without geometry, fixed
+// to the hand (reached from `hand` through fixed joints only), named like a tool frame
+// (PR2's r_gripper_tool_frame, Panda's panda_grasptarget, "*_tcp").
+std::optional<int> toolFrameBelow(const RobotModel& robot, int hand) {
+  std::optional<int> found;
+  std::function<void(int)> visit = [&](int link) {
+    const RobotLink& l = robot.links()[static_cast<std::size_t>(link)];
+    if (!found && l.collision.empty() && isToolFrameName(l.name)) found = link;
+    for (int j : l.child_joints) {
+      const RobotJoint& joint = robot.joints()[static_cast<std::size_t>(j)];
+      if (joint.type == JointType::Fixed) visit(joint.child_link);
+    }
+  };
+  visit(hand);
+  return found;
+}
+
+std::string exampleEndEffector(const RobotModel& robot) {
+  for (const JointGroup& group : robot.groups())
+    if (!group.tip_link.empty())
+      return "<end_effector name=\"" + group.name + "_eef\" parent_link=\"" + group.tip_link +
+             "\" group=\"" + group.name + "_gripper\" parent_group=\"" + group.name + "\"/>";
+  return "<group name=\"arm\"><chain base_link=\"BASE\" tip_link=\"WRIST\"/></group> and "
+         "<end_effector name=\"eef\" parent_link=\"WRIST\" group=\"gripper\" "
+         "parent_group=\"arm\"/>";
+}
+
+}  // namespace
+
 std::vector<ArmInfo> findArms(const RobotModel& robot) {
   std::vector<ArmInfo> arms;
+  const std::string srdf = robot.srdfPath().empty() ? "no SRDF" : robot.srdfPath().string();
   for (const auto& ee : robot.endEffectors()) {
-    if (!robot.hasGroup(ee.parent_group)) continue;
-    const JointGroup& group = robot.group(ee.parent_group);
-    if (group.tip_link.empty()) continue;
+    const JointGroup* group = nullptr;
+    if (!ee.parent_group.empty()) {
+      group = &robot.group(ee.parent_group);
+    } else if ((group = armChainOf(robot, ee)) == nullptr) {
+      throw ModelError(srdf + ": end_effector '" + ee.name + "': no chain group ends at or above '" +
+                       ee.parent_link + "'; add parent_group=\"ARM\" naming its arm's chain");
+    }
+    if (group->tip_link.empty()) continue;  // a gripper on a non-chain group: not an arm
     ArmInfo arm;
-    arm.group = group.name;
-    arm.name = group.name;
+    arm.group = group->name;
+    arm.name = group->name;
     const auto suffix = arm.name.rfind("_arm");
     if (suffix != std::string::npos && suffix + 4 == arm.name.size()) arm.name.resize(suffix);
-    arm.tip_link = group.tip_link;
-    arm.gripper_group = ee.group;
-    // The hand: everything below the tip's parent link (the palm).
-    const int tip = robot.linkIndex(group.tip_link);
-    int palm = tip;
-    if (tip >= 0 && robot.links()[tip].parent_joint >= 0) {
-      palm = robot.joints()[robot.links()[tip].parent_joint].parent_link;
+    // The tool frame: the chain's tip when the chain reaches into the hand (pr2_lite's
+    // ends at l_gripper_tool_frame), else a tool frame fixed to the hand, else the tip.
+    const int chain_tip = robot.linkIndex(group->tip_link);
+    const int hand = robot.linkIndex(ee.parent_link);
+    int tool = chain_tip;
+    if (isAncestorOrSelf(robot, chain_tip, hand) || !isToolFrameName(group->tip_link)) {
+      if (const auto frame = toolFrameBelow(robot, hand)) tool = *frame;
     }
+    arm.tip_link = robot.links()[static_cast<std::size_t>(tool)].name;
+    arm.gripper_group = ee.group;
+    // The hand: everything below the tool frame's parent link (the palm).
+    const int palm = parentLink(robot, tool) >= 0 ? parentLink(robot, tool) : tool;
     std::function<void(int)> collect = [&](int link) {
-      arm.hand_links.push_back(robot.links()[link].name);
-      for (int j : robot.links()[link].child_joints) collect(robot.joints()[j].child_link);
+      arm.hand_links.push_back(robot.links()[static_cast<std::size_t>(link)].name);
+      for (int j : robot.links()[static_cast<std::size_t>(link)].child_joints)
+        collect(robot.joints()[static_cast<std::size_t>(j)].child_link);
     };
-    if (palm >= 0) collect(palm);
+    collect(palm);
     arms.push_back(arm);
   }
   if (arms.empty()) {
-    throw ModelError(
-        "robot '" + robot.name() +
-        "': no arm found (the SRDF needs an end_effector whose parent_group is a chain)");
+    throw ModelError("robot '" + robot.name() + "' (" + srdf +
+                     "): no arm found: the SRDF needs an end_effector on each arm's chain, "
+                     "e.g. " +
+                     exampleEndEffector(robot));
   }
   return arms;
 }
