@@ -6,6 +6,7 @@
 /// a RobotState holds their values.
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,6 +54,10 @@ struct VariableLimits {
   double lower = 0.0;
   double upper = 0.0;
   bool bounded = true;
+  /// The URDF's `<limit velocity=...>` (m/s or rad/s); +inf where the URDF gives none or 0
+  /// (planar and floating joints, limits without a velocity). Trajectory timing fills the
+  /// gaps from the run config's `timing:` (time_parameterization.h).
+  double max_velocity = std::numeric_limits<double>::infinity();
 };
 
 /// A named set of variables (an SRDF group): an arm as a chain, or the planar base.

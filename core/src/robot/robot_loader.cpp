@@ -43,6 +43,14 @@ class ConsoleCapture : public console_bridge::OutputHandler {
   std::vector<std::string> errors_;
 };
 
+/// A `<limit velocity=...>`: 0 (urdfdom's value when the attribute is absent) means none.
+double readVelocity(const std::string& at, double velocity) {
+  if (std::isnan(velocity) || velocity < 0.0)
+    throw ModelError(at + ": limit velocity must be a number >= 0 (got " +
+                     std::to_string(velocity) + ")");
+  return velocity > 0.0 ? velocity : kInf;
+}
+
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml, std::string& error) {
   static std::mutex console_mutex;
   std::lock_guard<std::mutex> lock(console_mutex);
@@ -225,6 +233,7 @@ class UrdfLoader {
                          std::to_string(hi));
       limits_[in.name] = {lo, hi, true};
     }
+    if (in.limits) velocities_[in.name] = readVelocity(at, in.limits->velocity);
     const int index = static_cast<int>(impl_->joints.size());
     if (impl_->joint_index.count(j.name) != 0)
       throw ModelError(at + ": name is used twice (the SRDF's virtual_joint has it)");
@@ -313,6 +322,12 @@ class UrdfLoader {
     }
   }
 
+  VariableLimits withVelocity(VariableLimits limits, const std::string& joint) const {
+    const auto it = velocities_.find(joint);
+    if (it != velocities_.end()) limits.max_velocity = it->second;
+    return limits;
+  }
+
   void assignVariables() {
     auto& impl = *impl_;
     impl.mimic.assign(impl.joints.size(), {});
@@ -332,11 +347,11 @@ class UrdfLoader {
         case JointType::Revolute:
         case JointType::Prismatic:
           joint.variable_count = 1;
-          addVariable(ji, joint.name, limits_.at(joint.name));
+          addVariable(ji, joint.name, withVelocity(limits_.at(joint.name), joint.name));
           break;
         case JointType::Continuous:
           joint.variable_count = 1;
-          addVariable(ji, joint.name, {-kPi, kPi, false});
+          addVariable(ji, joint.name, withVelocity({-kPi, kPi, false}, joint.name));
           break;
         case JointType::Planar: {
           joint.variable_count = 3;
@@ -384,6 +399,7 @@ class UrdfLoader {
   std::map<std::string, int> joint_lines_;
   std::vector<std::string> mimic_names_;  // per joint, "" when it mimics nothing
   std::map<std::string, VariableLimits> limits_;
+  std::map<std::string, double> velocities_;  ///< joint -> URDF velocity limit (+inf: none)
   std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes_;
 };
 
