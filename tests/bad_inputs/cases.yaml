@@ -102,6 +102,9 @@ cases:
   - name: config_negative_iterations
     args: 'check config/negative_iterations.yaml'
     error: 'config/negative_iterations\.yaml:4:\d+.*max_iterations'
+  - name: config_timing_negative_acceleration
+    args: 'check config/timing_negative_acceleration.yaml'
+    error: 'config/timing_negative_acceleration\.yaml:4:\d+: timing\.acceleration\.angular: must be a finite number > 0'
   - name: config_infinite_time_limit
     args: 'check config/infinite_time_limit.yaml'
     error: 'config/infinite_time_limit\.yaml:4:\d+.*time_limit'

@@ -27,6 +27,10 @@ struct Trajectory {
   std::string group;
   std::vector<std::string> joint_names;
   std::vector<Eigen::VectorXd> waypoints;
+  /// Seconds from the piece's start at each waypoint, aligned with `waypoints` (empty:
+  /// untimed). The Pipeline times every final trajectory (trajectory_timing.h): at rest at
+  /// both ends and at every corner, within the robot's velocity and acceleration limits.
+  std::vector<double> times;
   /// Objects attached to robot links while this piece runs (object -> link).
   std::vector<std::pair<std::string, std::string>> attached;
   /// The object the piece handles ("" for base motion): the hand may touch it while

@@ -18,6 +18,7 @@
 ///   training:   {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05,
 ///                rewards: {ik_infeasible: -1, ik_feasible: 3, motion_failure: -3, motion_success:
 ///                5}}
+///   timing: {acceleration: 1.5}       # limits of the timed trajectories; optional
 ///   weights: weights/scenario1.yaml   # trained by `refinery train`; optional
 
 #include <cstdint>
@@ -81,6 +82,34 @@ struct TrainingSettings {
   static TrainingSettings read(ConfigReader& training);
 };
 
+/// `timing:` — the limits the final trajectories are timed under (trajectory_timing.h).
+/// Velocities come from the URDF's `<limit velocity>`; URDFs have no accelerations.
+///
+///   timing:
+///     velocity: {linear: 0.5, angular: 1.0}      # m/s, rad/s where the URDF gives none
+///     acceleration: {linear: 1.0, angular: 1.5}  # m/s², rad/s² of every variable
+///     joints:                                    # a joint (all its variables) or a variable
+///       torso_lift_joint: {velocity: 0.01, acceleration: 0.1}
+///
+/// `velocity` and `acceleration` also take one number for both kinds. A joint's
+/// `velocity` may lower its URDF limit, not raise it. Every number must be > 0.
+struct TimingSettings {
+  double velocity_linear = 0.5;
+  double velocity_angular = 1.0;
+  double acceleration_linear = 1.0;
+  double acceleration_angular = 1.5;
+  struct Joint {
+    double velocity = 0.0;      ///< 0: not set
+    double acceleration = 0.0;  ///< 0: not set
+    std::string where;          ///< "file:line:col: timing.joints.NAME", for errors
+  };
+  std::map<std::string, Joint> joints;  ///< by joint or variable name
+
+  /// Reads a `timing:` mapping on top of the defaults. Names under `joints:` are checked
+  /// against the robot later (robotTimingLimits), when it is loaded.
+  static TimingSettings read(ConfigReader& timing);
+};
+
 struct RunConfig {
   std::filesystem::path file;  ///< the config file itself
   std::filesystem::path dir;   ///< its folder (relative paths resolve here)
@@ -95,6 +124,7 @@ struct RunConfig {
   std::map<std::string, PluginSpec> samplers;  ///< by parameter type
   RefinementSettings refinement;
   TrainingSettings training;
+  TimingSettings timing;
   /// The trained weights the learned samplers start from (`refinery train --out`); empty
   /// for none (theta = 0: uniform). `refinery run --weights` replaces it.
   std::filesystem::path weights;

@@ -75,6 +75,50 @@ TrainingSettings TrainingSettings::read(ConfigReader& training) {
   return t;
 }
 
+namespace {
+
+/// `key: NUMBER` (both kinds) or `key: {linear: NUMBER, angular: NUMBER}`.
+void readLinearAngular(ConfigReader& timing, const std::string& key, double& linear,
+                       double& angular) {
+  if (!timing.has(key)) return;
+  if (timing.node()[key].IsMap()) {
+    ConfigReader both = timing.childReader(key);
+    linear = both.getPositive("linear", linear);
+    angular = both.getPositive("angular", angular);
+    both.finish();
+    return;
+  }
+  linear = angular = timing.getPositive(key, linear);
+}
+
+}  // namespace
+
+TimingSettings TimingSettings::read(ConfigReader& timing) {
+  TimingSettings t;
+  readLinearAngular(timing, "velocity", t.velocity_linear, t.velocity_angular);
+  readLinearAngular(timing, "acceleration", t.acceleration_linear, t.acceleration_angular);
+  if (timing.has("joints")) {
+    ConfigReader joints = timing.childReader("joints");
+    for (const auto& item : joints.node()) {
+      const std::string name = joints.keyText(item.first);
+      ConfigReader entry = joints.childReader(name);
+      Joint joint;
+      joint.velocity = entry.getPositive("velocity", 0.0, true);
+      joint.acceleration = entry.getPositive("acceleration", 0.0, true);
+      if (entry.has("velocity") && joint.velocity == 0.0)
+        entry.failAt("velocity", "must be a finite number > 0, got 0");
+      if (entry.has("acceleration") && joint.acceleration == 0.0)
+        entry.failAt("acceleration", "must be a finite number > 0, got 0");
+      entry.finish();
+      joint.where = nodeLocation(joints.file(), item.first) + ": " + joints.qualified(name);
+      t.joints[name] = joint;
+    }
+    joints.finish();
+  }
+  timing.finish();
+  return t;
+}
+
 RunConfig RunConfig::load(const fs::path& file) {
   return load(file, true);
 }
@@ -163,6 +207,11 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
   if (top.has("training")) {
     ConfigReader training = top.childReader("training");
     config.training = TrainingSettings::read(training);
+  }
+
+  if (top.has("timing")) {
+    ConfigReader timing = top.childReader("timing");
+    config.timing = TimingSettings::read(timing);
   }
 
   top.finish();

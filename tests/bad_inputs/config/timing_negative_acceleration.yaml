@@ -1,0 +1,4 @@
+robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
+domain: {plugin: pick_place}
+problem: {scenario: paper, number: 1}
+timing: {acceleration: {linear: 1.0, angular: -2}}
