@@ -35,6 +35,10 @@ nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
                             {"group", t.group},
                             {"joint_names", t.joint_names},
                             {"waypoints", waypoints}});
+    // Seconds from the piece's start at each waypoint (trajectory_timing.h); null if untimed.
+    trajectories.back()["times"] = t.times;
+    trajectories.back()["duration"] =
+        t.times.empty() ? nlohmann::json() : nlohmann::json(t.times.back());
   }
   return {{"solved", outcome.solved},
           {"status", outcome.status},

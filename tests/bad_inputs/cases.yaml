@@ -105,6 +105,9 @@ cases:
   - name: config_timing_negative_acceleration
     args: 'check config/timing_negative_acceleration.yaml'
     error: 'config/timing_negative_acceleration\.yaml:4:\d+: timing\.acceleration\.angular: must be a finite number > 0'
+  - name: config_timing_unknown_joint
+    args: 'check config/timing_unknown_joint.yaml'
+    error: 'config/timing_unknown_joint\.yaml:6:\d+: timing\.joints\.l_elbow_flx_joint: robot ''pr2_lite'' has no joint or variable'
   - name: config_infinite_time_limit
     args: 'check config/infinite_time_limit.yaml'
     error: 'config/infinite_time_limit\.yaml:4:\d+.*time_limit'

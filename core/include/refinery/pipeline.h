@@ -22,6 +22,7 @@
 #include "refinery/refinement/refiner.h"
 #include "refinery/run_config.h"
 #include "refinery/task_planner.h"
+#include "refinery/time_parameterization.h"
 
 namespace refinery {
 
@@ -40,7 +41,7 @@ struct RunOutcome {
   RefinementStats all_refinements;        ///< summed over every plan
   std::vector<std::string> facts;         ///< failure facts learned, in order
   std::vector<PlanParameter> parameters;  ///< the last refinement's values
-  std::vector<Trajectory> trajectories;   ///< valid when solved
+  std::vector<Trajectory> trajectories;   ///< valid when solved; timed (Trajectory::times)
   std::shared_ptr<const Scene> scene;
   std::unique_ptr<GeometricState> initial_state;
   std::unique_ptr<GeometricState> final_state;  ///< valid when solved
@@ -101,6 +102,7 @@ class Pipeline {
   RunConfig config_;
   PluginLoader& loader_;
   std::shared_ptr<const RobotModel> robot_;
+  MotionLimits timing_limits_;  ///< of every variable, for the final trajectories
   PluginPtr<Domain> domain_;
   std::vector<std::string> plan_roles_;
   PluginPtr<TaskPlanner> task_planner_;

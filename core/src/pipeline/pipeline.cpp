@@ -10,6 +10,7 @@
 #include "refinery/learning/weights_file.h"
 #include "refinery/pddl/task.h"
 #include "refinery/robot_model.h"
+#include "refinery/trajectory_timing.h"
 
 namespace refinery {
 
@@ -33,6 +34,7 @@ Pipeline::Pipeline(const RunConfig& config, PluginLoader& loader)
   if (config_.robot.empty())
     throw ConfigError(config_.file.string() + ": missing required key 'robot'");
   robot_ = RobotModel::load(config_.robot);
+  timing_limits_ = robotTimingLimits(*robot_, config_.timing);  // a bad `timing:` fails early
   domain_ = loader_.create<Domain>(config_.domain.plugin, config_.domain.settings,
                                    contextFor(config_.domain.key_path, config_.seed));
   plan_roles_ = domain_->planRoles();
@@ -236,6 +238,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     if (result.solved) {
       outcome.solved = true;
       outcome.trajectories = bound->trajectories();
+      for (Trajectory& t : outcome.trajectories) timeTrajectory(t, *robot_, timing_limits_);
       outcome.final_state = std::make_unique<GeometricState>(bound->finalState());
       return finish("solved", "");
     }

@@ -1,0 +1,6 @@
+robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
+domain: {plugin: pick_place}
+problem: {scenario: paper, number: 1}
+timing:
+  joints:
+    l_elbow_flx_joint: {acceleration: 2.0}
