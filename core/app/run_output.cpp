@@ -48,6 +48,9 @@ nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
                             {"group", t.group},
                             {"joint_names", t.joint_names},
                             {"waypoints", waypoints}};
+    // Seconds from the piece's start at each waypoint (trajectory_timing.h); null if untimed.
+    piece["times"] = t.times;
+    piece["duration"] = t.times.empty() ? nlohmann::json() : nlohmann::json(t.times.back());
     if (t.start) piece.update(pathLengthJson(pathLength(t, t.start->robot.model())));
     trajectories.push_back(std::move(piece));
   }
