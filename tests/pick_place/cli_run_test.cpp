@@ -193,5 +193,26 @@ TEST(CliRunDomains, FixedWallsThatMeetAreNoStartCollision) {
   expectSolvesAndValidates(config);
 }
 
+// The real PR2 with MoveIt's SRDF as it is: its arms are found (end effectors without
+// parent_group), and the paper scenario's start pose, which that SRDF lacks, is exit 2
+// naming the element to add.
+TEST(CliRunDomains, RealPr2WithItsOwnSrdfNamesTheMissingState) {
+  REFINERY_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  const auto config = dir.write(
+      "pr2.yaml", "robot: " + (test::sharedDataDir() / "robots/pr2/pr2.urdf").string() +
+                      "\ndomain: {plugin: pick_place}\nproblem: {scenario: paper, number: 1}\n"
+                      "plugins:\n  samplers:\n    grasp_pose: {plugin: baseline}\n"
+                      "    putdown_pose: {plugin: baseline}\n    base_pose: {plugin: baseline}\n");
+  const auto result = test::runCommand(run(quoted(config)));
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("pr2.srdf: group 'left_arm' has no group_state 'untucked'"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("add <group_state name=\"untucked\" group=\"left_arm\">"),
+            std::string::npos)
+      << result.output;
+}
+
 }  // namespace
 }  // namespace refinery

@@ -4,7 +4,10 @@
 // that are not there).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "../support/test_support.h"
+#include "refinery/arms.h"
 #include "refinery/error.h"
 #include "refinery/mesh_io.h"
 #include "refinery/robot_model.h"
@@ -55,6 +58,54 @@ TEST(SharedRobots, Pr2WithSrdf) {
   RobotState state(model);
   state.setPosition("world_joint/x", 2.0);
   EXPECT_NEAR(state.linkPose(model->linkIndex("base_footprint")).translation().x(), 2.0, 1e-12);
+}
+
+// MoveIt's PR2 SRDF, unmodified: its end effectors name no parent_group and its arm chains
+// end at the wrists. The arms are the shortest chains there (not *_arm_and_torso), and the
+// tool frame is the gripper's r/l_gripper_tool_frame.
+TEST(SharedRobots, Pr2ArmsFromMoveItSrdf) {
+  REFINERY_REQUIRE_SHARED_DATA();
+  RobotLoadOptions options;
+  options.load_meshes = false;
+  const auto model = RobotModel::load(robots() / "pr2" / "pr2.urdf", options);
+  const std::vector<ArmInfo> arms = findArms(*model);
+  ASSERT_EQ(arms.size(), 2u);
+  for (const auto& [arm, side] : {std::pair{arms[0], "r"}, std::pair{arms[1], "l"}}) {
+    EXPECT_EQ(arm.group, std::string(side == std::string("r") ? "right" : "left") + "_arm");
+    EXPECT_EQ(arm.tip_link, std::string(side) + "_gripper_tool_frame");
+    EXPECT_EQ(arm.gripper_group,
+              std::string(side == std::string("r") ? "right" : "left") + "_gripper");
+    EXPECT_NE(std::find(arm.hand_links.begin(), arm.hand_links.end(),
+                        std::string(side) + "_gripper_l_finger_tip_link"),
+              arm.hand_links.end());
+    EXPECT_EQ(std::find(arm.hand_links.begin(), arm.hand_links.end(),
+                        std::string(side) + "_wrist_roll_link"),
+              arm.hand_links.end())
+        << "the wrist is not part of the hand";
+  }
+}
+
+// An SRDF without end effectors: the error names the SRDF and shows the element to add.
+TEST(SharedRobots, NoEndEffectorShowsTheElementToAdd) {
+  REFINERY_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  const auto srdf = dir.write("panda.srdf", R"(<robot name="panda">
+  <group name="arm"><chain base_link="panda_link0" tip_link="panda_link8"/></group>
+</robot>)");
+  RobotLoadOptions options;
+  options.srdf = srdf;
+  options.load_meshes = false;
+  const auto model = RobotModel::load(robots() / "franka_panda" / "panda.urdf", options);
+  try {
+    findArms(*model);
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(srdf.string()), std::string::npos) << m;
+    EXPECT_NE(m.find("<end_effector name=\"arm_eef\" parent_link=\"panda_link8\""),
+              std::string::npos)
+        << m;
+  }
 }
 
 TEST(SharedRobots, Pr2ModifiedWithDoubleDashComment) {

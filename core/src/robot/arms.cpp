@@ -83,8 +83,9 @@ std::vector<ArmInfo> findArms(const RobotModel& robot) {
     if (!ee.parent_group.empty()) {
       group = &robot.group(ee.parent_group);
     } else if ((group = armChainOf(robot, ee)) == nullptr) {
-      throw ModelError(srdf + ": end_effector '" + ee.name + "': no chain group ends at or above '" +
-                       ee.parent_link + "'; add parent_group=\"ARM\" naming its arm's chain");
+      throw ModelError(srdf + ": end_effector '" + ee.name +
+                       "': no chain group ends at or above '" + ee.parent_link +
+                       "'; add parent_group=\"ARM\" naming its arm's chain");
     }
     if (group->tip_link.empty()) continue;  // a gripper on a non-chain group: not an arm
     ArmInfo arm;

@@ -115,11 +115,11 @@ std::vector<std::pair<std::string, double>> RobotModel::groupState(std::string_v
   std::string known;
   for (const auto& gs : impl_->srdf.group_states)
     if (gs.group == group_name) known += (known.empty() ? "" : ", ") + gs.name;
-  throw ModelError(impl_->srdf_path.string() + ": group '" + std::string(group_name) +
-                   "' has no group_state '" + std::string(state) +
-                   "' (states: " + (known.empty() ? "none" : known) + "); add <group_state name=\"" +
-                   std::string(state) + "\" group=\"" + std::string(group_name) +
-                   "\"> with a <joint name=\"...\" value=\"...\"/> for each of its joints");
+  throw ModelError(
+      impl_->srdf_path.string() + ": group '" + std::string(group_name) + "' has no group_state '" +
+      std::string(state) + "' (states: " + (known.empty() ? "none" : known) +
+      "); add <group_state name=\"" + std::string(state) + "\" group=\"" + std::string(group_name) +
+      "\"> with a <joint name=\"...\" value=\"...\"/> for each of its joints");
 }
 
 bool RobotModel::collisionAllowed(int link_a, int link_b) const {
