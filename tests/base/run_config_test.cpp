@@ -104,6 +104,16 @@ TEST_F(RunConfigTest, ARobotThatIsAFolderIsRefused) {
   EXPECT_NE(message.find("robot: not a file"), std::string::npos) << message;
 }
 
+TEST_F(RunConfigTest, TheSrdfMayBeNamedAndMustBeAFile) {
+  std::ofstream(dir_ / "models" / "mine.srdf") << "<robot name='r'/>";
+  const RunConfig config =
+      RunConfig::load(write("robot: ../models/robot.urdf\nsrdf: ../models/mine.srdf\n"));
+  EXPECT_EQ(config.srdf, (dir_ / "models" / "mine.srdf").lexically_normal());
+  EXPECT_TRUE(RunConfig::load(write("robot: ../models/robot.urdf\n")).srdf.empty());
+  const std::string message = errorOf("robot: ../models/robot.urdf\nsrdf: ../models/no.srdf\n");
+  EXPECT_NE(message.find("run.yaml:2:7: srdf: file not found"), std::string::npos) << message;
+}
+
 TEST_F(RunConfigTest, EmptyFileIsAnError) {
   EXPECT_NE(errorOf("").find("the config is empty"), std::string::npos);
 }

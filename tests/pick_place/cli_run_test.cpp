@@ -214,5 +214,26 @@ TEST(CliRunDomains, RealPr2WithItsOwnSrdfNamesTheMissingState) {
       << result.output;
 }
 
+// A URDF whose SRDF is elsewhere: `srdf:` names it; without it the robot has no arms.
+TEST(CliRunDomains, TheConfigNamesTheSrdf) {
+  test::TempDir dir;
+  fs::copy_file(test::sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf",
+                dir.path() / "robot.urdf");
+  const std::string body = "domain: {plugin: pick_place}\nproblem: {scenario: paper, number: 1}\n";
+  const auto without = dir.write("without.yaml", "robot: robot.urdf\n" + body);
+  const auto with = dir.write(
+      "with.yaml", "robot: robot.urdf\nsrdf: " +
+                       (test::sourceDir() / "examples/models/pr2_lite/pr2_lite.srdf").string() +
+                       "\n" + body);
+  const auto check = [](const fs::path& config) {
+    return test::runCommand(quoted(test::cliPath()) + " check " + quoted(config));
+  };
+  const auto no_srdf = check(without);
+  EXPECT_EQ(no_srdf.exit_code, 2) << no_srdf.output;
+  EXPECT_NE(no_srdf.output.find("no arm found"), std::string::npos) << no_srdf.output;
+  const auto named = check(with);
+  EXPECT_EQ(named.exit_code, 0) << named.output;
+}
+
 }  // namespace
 }  // namespace refinery

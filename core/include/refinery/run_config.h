@@ -114,6 +114,8 @@ struct RunConfig {
   std::filesystem::path file;  ///< the config file itself
   std::filesystem::path dir;   ///< its folder (relative paths resolve here)
   std::filesystem::path robot;
+  /// The robot's SRDF (`srdf:`); empty: "<urdf stem>.srdf" beside the URDF, if there.
+  std::filesystem::path srdf;
   PluginSpec domain;  ///< the domain plugin (`domain: {plugin: NAME, ...}`)
   ProblemSpec problem;
   std::uint64_t seed = 1;

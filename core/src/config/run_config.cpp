@@ -135,6 +135,12 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
 
   config.robot = top.getPath("robot", config.dir);
   requireFile(top, "robot", config.robot);
+  if (top.has("srdf")) {
+    config.srdf = top.getPath("srdf", config.dir);
+    requireFile(top, "srdf", config.srdf);
+  } else {
+    top.allow("srdf");
+  }
   if (top.has("domain")) {
     if (!top.node()["domain"].IsMap()) {
       // Before domains were plugins, `domain:` named a PDDL file.

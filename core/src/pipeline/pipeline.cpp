@@ -33,7 +33,9 @@ Pipeline::Pipeline(const RunConfig& config, PluginLoader& loader)
     : config_(config), loader_(loader) {
   if (config_.robot.empty())
     throw ConfigError(config_.file.string() + ": missing required key 'robot'");
-  robot_ = RobotModel::load(config_.robot);
+  RobotLoadOptions robot_options;
+  robot_options.srdf = config_.srdf;
+  robot_ = RobotModel::load(config_.robot, robot_options);
   timing_limits_ = robotTimingLimits(*robot_, config_.timing);  // a bad `timing:` fails early
   domain_ = loader_.create<Domain>(config_.domain.plugin, config_.domain.settings,
                                    contextFor(config_.domain.key_path, config_.seed));
