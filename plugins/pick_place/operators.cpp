@@ -39,7 +39,8 @@ struct GraspPoses {
 };
 
 std::optional<GraspPoses> graspPoses(const Eigen::VectorXd& value, const Pose& object,
-                                     const SceneBody& body, const OperatorSettings& settings) {
+                                     const SceneBody& body, const ArmInfo& arm,
+                                     const OperatorSettings& settings) {
   const Eigen::Vector3d centre = object.translation();
   const Eigen::Vector3d pre = centre + value.head<3>();
   const Eigen::Vector2d toward = centre.head<2>() - pre.head<2>();
@@ -49,8 +50,9 @@ std::optional<GraspPoses> graspPoses(const Eigen::VectorXd& value, const Pose& o
   const double margin = std::min(settings.grasp_height_margin, 0.9 * half);
   const double z = std::clamp(pre.z(), centre.z() - half + margin, centre.z() + half - margin);
   GraspPoses poses;
-  poses.pre = horizontalToolPose(pre, yaw);
-  poses.grasp = horizontalToolPose(Eigen::Vector3d(centre.x(), centre.y(), z), yaw);
+  poses.pre = horizontalToolPose(pre, yaw, arm.approach_axis);
+  poses.grasp =
+      horizontalToolPose(Eigen::Vector3d(centre.x(), centre.y(), z), yaw, arm.approach_axis);
   poses.lift = poses.grasp;
   poses.lift.translation().z() += settings.lift_height;
   return poses;
@@ -61,15 +63,17 @@ struct PlacePoses {
 };
 
 PlacePoses placePoses(const Eigen::VectorXd& value, const Eigen::Vector3d& rest,
-                      const Pose& link_T_object, const OperatorSettings& settings) {
+                      const Pose& link_T_object, const ArmInfo& arm,
+                      const OperatorSettings& settings) {
   const Eigen::Vector3d pre = rest + value.head<3>();
   const Eigen::Vector2d toward = rest.head<2>() - pre.head<2>();
   const double yaw = toward.norm() > 1e-9 ? std::atan2(toward.y(), toward.x()) : 0.0;
   PlacePoses poses;
-  poses.pre = horizontalToolPose(pre, yaw);
+  poses.pre = horizontalToolPose(pre, yaw, arm.approach_axis);
   const Eigen::Matrix3d rotation = poses.pre.linear();
   const Eigen::Vector3d target = rest + Eigen::Vector3d(0, 0, settings.place_clearance);
-  poses.place = horizontalToolPose(target - rotation * link_T_object.translation(), yaw);
+  poses.place =
+      horizontalToolPose(target - rotation * link_T_object.translation(), yaw, arm.approach_axis);
   return poses;
 }
 
@@ -163,7 +167,7 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     if (param != b_.grasp) return true;
     const SceneBody& body = initial.scene.scene().body(b_.object);
     const auto poses = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object),
-                                  body, res.settings);
+                                  body, b_.arm, res.settings);
     if (!poses) return false;
     RobotState state = nominalState(initial, values, b_.base);
     return solveInto(res, state, b_.arm, poses->pre) && solveInto(res, state, b_.arm, poses->grasp);
@@ -191,7 +195,7 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     }
     const SceneBody& body = start.scene.scene().body(b_.object);
     const Pose object = start.scene.pose(b_.object);
-    const auto poses = graspPoses(values[gp].value.values, object, body, res.settings);
+    const auto poses = graspPoses(values[gp].value.values, object, body, b_.arm, res.settings);
     if (!poses) {
       out.outcome = violation("(valid-grasp " + values[gp].name + ")", {gp},
                               "the pre-grasp lies inside the object");
@@ -272,11 +276,11 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     Pose link_T_object = Pose::Identity();
     if (b_.grasp >= 0 && values[b_.grasp].assigned) {
       const auto grasp = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object),
-                                    body, res.settings);
+                                    body, b_.arm, res.settings);
       if (grasp) link_T_object = grasp->grasp.inverse() * initial.scene.pose(b_.object);
     }
     const auto poses =
-        placePoses(values[b_.putdown].value.values, b_.rest, link_T_object, res.settings);
+        placePoses(values[b_.putdown].value.values, b_.rest, link_T_object, b_.arm, res.settings);
     RobotState state = nominalState(initial, values, b_.base);
     return solveInto(res, state, b_.arm, poses.pre) && solveInto(res, state, b_.arm, poses.place);
   }
@@ -301,7 +305,7 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     }
     const Eigen::Vector3d rest_point = restPointIn(start.scene);
     const PlacePoses poses =
-        placePoses(values[pd].value.values, rest_point, held->link_T_object, res.settings);
+        placePoses(values[pd].value.values, rest_point, held->link_T_object, b_.arm, res.settings);
     RobotState pre = start.robot;
     RobotState place = start.robot;
     if (!solveInto(res, pre, b_.arm, poses.pre) ||

@@ -70,8 +70,8 @@ class Reacher {
       // Headings from facing the target straight on outward, alternating sides.
       const int step = (k + 1) / 2;
       const double yaw = facing + (k % 2 == 0 ? 1 : -1) * step * (2 * M_PI / check_.yaws);
-      const Pose tool = detail::horizontalToolPose(target.point, yaw);
       for (const ArmInfo& arm : *check_.arms) {
+        const Pose tool = detail::horizontalToolPose(target.point, yaw, arm.approach_axis);
         if (arms_out != nullptr && arms_out->count(arm.name) != 0) continue;
         const IkResult result = check_.ik->at(arm.group).solve(tool, state.robot.positions(), rng_);
         if (!result.solved()) continue;

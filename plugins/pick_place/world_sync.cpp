@@ -6,14 +6,25 @@
 
 namespace refinery::detail {
 
-Pose horizontalToolPose(const Eigen::Vector3d& position, double yaw) {
+Pose horizontalToolPose(const Eigen::Vector3d& position, double yaw,
+                        const Eigen::Vector3d& approach) {
+  // world_R_tool at yaw 0 has the approach along world x and `up` along world z; its rows
+  // are the tool axes that land on world x, y and z.
+  const Eigen::Vector3d up = std::abs(approach.x()) > 0.5 ? Eigen::Vector3d::UnitZ().eval()
+                                                          : Eigen::Vector3d::UnitX().eval();
+  Eigen::Matrix3d convention;
+  convention.row(0) = approach.transpose();
+  convention.row(1) = up.cross(approach).transpose();
+  convention.row(2) = up.transpose();
   Pose pose = Pose::Identity();
-  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * convention;
   pose.translation() = position;
   return pose;
 }
 
 Eigen::Vector3d basePose(const RobotState& state) {
+  // A fixed-base robot stands where its root link is: the world origin.
+  if (!state.model().hasGroup("base")) return Eigen::Vector3d::Zero();
   const JointGroup& base = state.model().group("base");
   if (base.variables.size() != 3)
     throw ModelError("robot group 'base' must have 3 variables (x, y, theta)");
@@ -21,6 +32,12 @@ Eigen::Vector3d basePose(const RobotState& state) {
 }
 
 void setBasePose(RobotState& state, const Eigen::Vector3d& base) {
+  if (!state.model().hasGroup("base")) {
+    // Only the start's base pose is ever asked of a robot without a base (reach.h).
+    if (base.norm() > 1e-9)
+      throw Error("robot '" + state.model().name() + "' has no 'base' group and cannot move");
+    return;
+  }
   state.setGroupPositions(state.model().group("base"), base);
 }
 

@@ -10,8 +10,12 @@
 
 namespace refinery::detail {
 
-/// Tool-frame pose: at `position`, pointing horizontally along `yaw` (x forward, z up).
-Pose horizontalToolPose(const Eigen::Vector3d& position, double yaw);
+/// Tool-frame pose: at `position`, the tool's `approach` axis (ArmInfo::approach_axis)
+/// pointing horizontally along `yaw`. The tool axis that points up is z for an x approach
+/// (a PR2 gripper: x forward, z up) and x for any other (a Panda hand approaching along z
+/// has its x up, its fingers closing horizontally).
+Pose horizontalToolPose(const Eigen::Vector3d& position, double yaw,
+                        const Eigen::Vector3d& approach = Eigen::Vector3d::UnitX());
 
 /// The robot's base as (x, y, theta), from the SRDF group "base".
 Eigen::Vector3d basePose(const RobotState& state);

@@ -5,6 +5,7 @@
 refinery_add_test(pick_place_test LABELS sanitize SOURCES scenarios_test.cpp problem_pddl_test.cpp
   reach_test.cpp LINK_LIBRARIES pick_place_objects)
 refinery_add_test(pick_place_operators_test LABELS sanitize SOURCES operators_test.cpp
+  tool_pose_test.cpp
   LINK_LIBRARIES pick_place_objects)
 refinery_add_test(pick_place_replanning_test LABELS sanitize SOURCES replanning_test.cpp
   base_motion_arms_test.cpp

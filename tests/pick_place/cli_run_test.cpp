@@ -156,6 +156,18 @@ TEST(CliRunDomains, SetTheTableWithThreePlacementsSolvesAndValidates) {
   expectSolvesAndValidates(example("set_table.yaml"));
 }
 
+// A fixed-base, one-armed robot: no base motion, one grasp and one putdown type, a hand
+// that approaches along its z axis.
+TEST(CliRunDomains, APandaPicksPastObstructionsAndStacksATower) {
+  for (const fs::path config :
+       {example("panda_tabletop.yaml"), test::sourceDir() / "examples/stack/panda_tower.yaml"}) {
+    expectSolvesAndValidates(config);
+    const auto result = test::runCommand(run(quoted(config)));
+    EXPECT_EQ(result.output.find("move-base"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("grasp_pose_arm"), std::string::npos) << result.output;
+  }
+}
+
 TEST(CliRunDomains, AThreeBlockTowerOfTheStackDomainSolvesAndValidates) {
   expectSolvesAndValidates(test::sourceDir() / "examples/stack/three_blocks.yaml");
   expectSolvesAndValidates(test::sourceDir() / "examples/stack/tower.yaml");

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "refinery/robot_model.h"
 
 namespace refinery {
@@ -19,6 +21,10 @@ struct ArmInfo {
   /// Links that may touch an object the arm grasps: the subtree of the tip link's parent
   /// (palm, fingers, tool frame).
   std::vector<std::string> hand_links;
+  /// The tool frame's axis that points at what it grasps (x for a PR2 gripper, z for a
+  /// Panda hand): from the SRDF's hand, the direction from the tool frame's parent link to
+  /// the tool frame, snapped to the nearest axis; x when that offset is zero.
+  Eigen::Vector3d approach_axis = Eigen::Vector3d::UnitX();
 };
 
 /// The arms of `robot`. Throws ModelError when it has none.

@@ -73,6 +73,21 @@ std::string exampleEndEffector(const RobotModel& robot) {
          "parent_group=\"arm\"/>";
 }
 
+// The tool frame's offset from its parent, in the tool frame, snapped to the nearest
+// signed axis: grippers put their tool frame ahead of the palm, along the approach.
+Eigen::Vector3d approachAxisOf(const RobotModel& robot, int tool) {
+  const int joint = robot.links()[static_cast<std::size_t>(tool)].parent_joint;
+  if (joint < 0) return Eigen::Vector3d::UnitX();
+  const Pose& origin = robot.joints()[static_cast<std::size_t>(joint)].origin;
+  const Eigen::Vector3d offset = origin.linear().transpose() * origin.translation();
+  if (offset.norm() < 1e-6) return Eigen::Vector3d::UnitX();
+  Eigen::Index axis = 0;
+  offset.cwiseAbs().maxCoeff(&axis);
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  out[axis] = offset[axis] > 0 ? 1.0 : -1.0;
+  return out;
+}
+
 }  // namespace
 
 std::vector<ArmInfo> findArms(const RobotModel& robot) {
@@ -103,6 +118,7 @@ std::vector<ArmInfo> findArms(const RobotModel& robot) {
     }
     arm.tip_link = robot.links()[static_cast<std::size_t>(tool)].name;
     arm.gripper_group = ee.group;
+    arm.approach_axis = approachAxisOf(robot, tool);
     // The hand: everything below the tool frame's parent link (the palm).
     const int palm = parentLink(robot, tool) >= 0 ? parentLink(robot, tool) : tool;
     std::function<void(int)> collect = [&](int link) {
