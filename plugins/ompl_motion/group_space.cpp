@@ -248,6 +248,19 @@ void GroupSpace::fromState(const ob::State* state, Eigen::VectorXd& values) cons
   for (std::size_t k = 0; k < reals.size(); ++k) values[real_to_group_[k]] = reals[k];
 }
 
+double GroupSpace::stepDistance(const ob::State* a, const ob::State* b) const {
+  std::vector<double> ra, rb;
+  space_->copyToReals(ra, a);
+  space_->copyToReals(rb, b);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < ra.size(); ++k) {
+    double d = rb[k] - ra[k];
+    if (angular_[static_cast<std::size_t>(real_to_group_[k])]) d = wrapAngle(d);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
 std::string GroupSpace::outOfBounds(const Eigen::VectorXd& values) const {
   for (std::size_t i = 0; i < names_.size(); ++i) {
     if (angular_[i]) continue;

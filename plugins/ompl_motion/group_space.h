@@ -46,6 +46,11 @@ class GroupSpace {
   /// OMPL state -> group values (angles in [-pi, pi)).
   void fromState(const ompl::base::State* state, Eigen::VectorXd& values) const;
 
+  /// The Euclidean length of the motion from a to b over the group's variables, angles the
+  /// short way round: radians for revolute and continuous joints (a base's heading too),
+  /// metres for prismatic ones (a base's x and y). Motions are checked at steps of this length.
+  double stepDistance(const ompl::base::State* a, const ompl::base::State* b) const;
+
   /// "" when the values lie inside the space's bounds, else which variable is outside which
   /// interval.
   std::string outOfBounds(const Eigen::VectorXd& values) const;

@@ -18,6 +18,7 @@
 #include <ompl/geometric/PathSimplifier.h>
 
 #include "group_space.h"
+#include "motion_validation.h"
 #include "planner_registry.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
@@ -128,46 +129,6 @@ ob::PlannerTerminationCondition untilDeadlineOrChecks(const Deadline& deadline,
   });
 }
 
-// Checks every state of the path: each waypoint and, on each segment, the states OMPL's
-// discrete motion validator places there (StateSpace::validSegmentCount: steps of at most
-// the checking resolution in every component of the space). Returns the index of the
-// first segment with a colliding or out-of-bounds state, or -1 when the path is valid.
-// This catches anything simplification or interpolation did not check; it cannot see
-// between those states (a path pulled tight by shortcutting may graze an obstacle there by
-// less than one step's motion: give the collision world some padding for a margin).
-long firstInvalidSegment(const ob::SpaceInformationPtr& si, const og::PathGeometric& path) {
-  const auto& space = si->getStateSpace();
-  ob::State* probe = si->allocState();
-  // Within bounds up to rounding (SO2 interpolation can land a hair past pi, which OMPL's
-  // satisfiesBounds refuses although the angle is fine).
-  const auto in_bounds = [&](const ob::State* state) {
-    si->copyState(probe, state);
-    space->enforceBounds(probe);
-    return space->distance(probe, state) < 1e-9;
-  };
-  long bad = -1;
-  const std::size_t count = path.getStateCount();
-  for (std::size_t k = 0; bad < 0 && k < count; ++k) {
-    if (!in_bounds(path.getState(k))) bad = static_cast<long>(k == 0 ? 0 : k - 1);
-  }
-  if (bad < 0 && count > 0 && !si->isValid(path.getState(0))) bad = 0;
-  for (std::size_t k = 0; bad < 0 && k + 1 < count; ++k) {
-    const ob::State* a = path.getState(k);
-    const ob::State* b = path.getState(k + 1);
-    const unsigned int steps = std::max(1u, space->validSegmentCount(a, b));
-    for (unsigned int j = 1; j <= steps; ++j) {
-      space->interpolate(a, b, static_cast<double>(j) / static_cast<double>(steps), probe);
-      space->enforceBounds(probe);
-      if (!si->isValid(probe)) {
-        bad = static_cast<long>(k);
-        break;
-      }
-    }
-  }
-  si->freeState(probe);
-  return bad;
-}
-
 /// Why a call ends without a path.
 struct PlanFailure {
   MotionStatus status;
@@ -178,6 +139,7 @@ struct PlanFailure {
 struct CallContext {
   const OmplSettings& settings;
   const ob::SpaceInformationPtr& si;
+  StepMotionValidator& validator;
   const std::atomic<std::size_t>& checked;
   const Deadline& deadline;
   std::string where;  ///< "group '...'", for the messages
@@ -244,17 +206,11 @@ void simplify(const CallContext& call, og::PathGeometric& path, std::uint_fast32
   simplifyPath(simplifier, path, untilDeadline(simplify_deadline), call.settings.smooth);
 }
 
-// With `interpolate`, the path gets the states the motion validator checks between its
+// With `interpolate`, the path gets the states the final check visits between its
 // waypoints, up to max_waypoints in all.
 void densify(const CallContext& call, og::PathGeometric& path) {
   if (!call.settings.interpolate) return;
-  std::size_t count = 1;
-  for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
-    count += call.si->getStateSpace()->validSegmentCount(path.getState(k), path.getState(k + 1));
-  if (count > static_cast<std::size_t>(call.settings.max_waypoints))
-    path.interpolate(static_cast<unsigned int>(call.settings.max_waypoints));
-  else
-    path.interpolate();
+  densifyPath(call.validator, path, call.settings.resolution, call.settings.max_waypoints);
 }
 
 // Densifies and re-checks `path`, falling back to `unsimplified` (and saying so in `how`)
@@ -263,7 +219,7 @@ std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric
                                       const std::optional<og::PathGeometric>& unsimplified,
                                       std::string& how) {
   densify(call, path);
-  long bad = firstInvalidSegment(call.si, path);
+  long bad = firstInvalidSegment(call.si, call.validator, path, call.settings.resolution);
   if (bad >= 0 && unsimplified) {
     // Simplification stopped by simplify_time can leave a segment it never checked; the
     // planner's own path was checked motion by motion, so it is the fallback.
@@ -271,7 +227,7 @@ std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric
     const std::size_t simplified_segments = path.getStateCount() - 1;
     path = *unsimplified;
     densify(call, path);
-    bad = firstInvalidSegment(call.si, path);
+    bad = firstInvalidSegment(call.si, call.validator, path, call.settings.resolution);
     if (bad < 0) {
       how += " (unsimplified: the simplified path failed re-validation on segment " +
              std::to_string(bad_simplified) + " of " + std::to_string(simplified_segments) + ")";
@@ -344,11 +300,16 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     auto checker = std::make_shared<WorldValidityChecker>(si, group_space, group,
                                                           request.start_state, world, checked);
     si->setStateValidityChecker(checker);
+    auto validator = std::make_shared<StepMotionValidator>(si, group_space, settings_.resolution);
+    si->setMotionValidator(validator);
+    // What OMPL itself still steps by (PathGeometric::interpolate() without a count, which
+    // the plugin does not call): about the same step on the longest component.
     const double extent = group_space.space()->getMaximumExtent();
     si->setStateValidityCheckingResolution(std::min(1.0, settings_.resolution / extent));
     si->setup();
 
-    const CallContext call{settings_, si, checked, deadline, "group '" + group.name + "'"};
+    const CallContext call{settings_, si,       *validator,
+                           checked,   deadline, "group '" + group.name + "'"};
     if (auto failure = checkEndpoints(call, group_space, *checker, start, goal, result.collisions))
       return fail(*failure);
 
