@@ -91,7 +91,10 @@ void simplifyPath(og::PathSimplifier& simplifier, og::PathGeometric& path,
   if (!ptc) simplifier.collapseCloseVertices(path);
   for (int times = 0; more && times < 5 && !ptc; ++times) more = simplifier.reduceVertices(path);
   for (int times = 0; times < 5 && !ptc; ++times) {
-    const bool shortcut = simplifier.shortcutPath(path);
+    // Shortcuts between any two points of the path (rangeRatio 1), not only nearby ones:
+    // at the search's coarse step they are cheap, and a shorter path costs fewer checks
+    // in the final re-validation.
+    const bool shortcut = simplifier.shortcutPath(path, 0, 0, 1.0);
     if (!(simplifier.reduceVertices(path) || shortcut)) break;
   }
   if (smooth && !ptc) simplifier.smoothBSpline(path, 3, path.length() / 100.0);
@@ -133,6 +136,7 @@ ob::PlannerTerminationCondition untilDeadlineOrChecks(const Deadline& deadline,
 struct PlanFailure {
   MotionStatus status;
   std::string message;
+  bool revalidation = false;  ///< a path was found but failed the final check
 };
 
 // The steps of one plan() call take this one argument rather than five.
@@ -222,7 +226,8 @@ std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric
   long bad = firstInvalidSegment(call.si, call.validator, path, call.settings.resolution);
   if (bad >= 0 && unsimplified) {
     // Simplification stopped by simplify_time can leave a segment it never checked; the
-    // planner's own path was checked motion by motion, so it is the fallback.
+    // planner's own path was checked motion by motion (at the search's step), so it is the
+    // fallback.
     const long bad_simplified = bad;
     const std::size_t simplified_segments = path.getStateCount() - 1;
     path = *unsimplified;
@@ -234,11 +239,43 @@ std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric
     }
   }
   if (bad < 0) return std::nullopt;
-  return PlanFailure{MotionStatus::NoSolution, "the path of " + how + " for " + call.where +
-                                                   " failed dense re-validation at resolution " +
-                                                   std::to_string(call.settings.resolution) +
-                                                   " on segment " + std::to_string(bad) + " (of " +
-                                                   std::to_string(path.getStateCount() - 1) + ")"};
+  return PlanFailure{
+      MotionStatus::NoSolution,
+      "the path of " + how + " for " + call.where + " failed dense re-validation at resolution " +
+          std::to_string(call.settings.resolution) + " on segment " + std::to_string(bad) +
+          " (of " + std::to_string(path.getStateCount() - 1) + ")",
+      true};
+}
+
+struct Seeds {
+  std::uint_fast32_t planner, simplifier;
+};
+
+// Searches with motions checked every `step`, simplifies at that step, then re-validates at
+// `resolution` (the validator is left at `resolution`).
+std::optional<PlanFailure> searchPath(const CallContext& call, const ob::ProblemDefinitionPtr& pdef,
+                                      double step, const Seeds& seeds, og::PathGeometric& path,
+                                      std::string& how) {
+  call.validator.setStep(step);
+  struct FineOnExit {
+    const CallContext& call;
+    ~FineOnExit() { call.validator.setStep(call.settings.resolution); }
+  } fine_on_exit{call};
+  pdef->clearSolutionPaths();
+  std::optional<og::PathGeometric> unsimplified;  // the planner's path, when simplified
+  {
+    const ob::PlannerPtr planner = makePlanner(call.settings.planner, call.si, seeds.planner);
+    // LazyPRM (1.5.2) frees its roadmap's states in clear(), not in its destructor.
+    const ClearOnExit clear_on_exit{planner};
+    if (auto failure = solve(call, *planner, pdef)) return failure;
+    path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  }
+  if (call.settings.simplify) {
+    unsimplified = path;
+    simplify(call, path, seeds.simplifier);
+  }
+  call.validator.setStep(call.settings.resolution);
+  return revalidate(call, path, unsimplified, how);
 }
 
 // The path as group values, continuous from `start`.
@@ -322,24 +359,30 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     const std::uint_fast32_t planner_seed = seed32(call_rng);
     const std::uint_fast32_t simplifier_seed = seed32(call_rng);
     og::PathGeometric path(si);
-    std::optional<og::PathGeometric> unsimplified;  // the planner's path, when simplified
     std::string how = settings_.planner;
     if (settings_.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
-      // The straight motion is free: no search, nothing to simplify.
+      // The straight motion is free (checked at `resolution`): no search, nothing to simplify.
       path = og::PathGeometric(si, start_state.get(), goal_state.get());
       how = "direct motion";
+      if (auto failure = revalidate(call, path, std::nullopt, how)) return fail(*failure);
     } else {
-      const ob::PlannerPtr planner = makePlanner(settings_.planner, si, planner_seed);
-      // LazyPRM (1.5.2) frees its roadmap's states in clear(), not in its destructor.
-      const ClearOnExit clear_on_exit{planner};
-      if (auto failure = solve(call, *planner, pdef)) return fail(*failure);
-      path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-      if (settings_.simplify) {
-        unsimplified = path;
-        simplify(call, path, simplifier_seed);
+      const Seeds seeds{planner_seed, simplifier_seed};
+      const double coarse = std::max(settings_.resolution, settings_.search_resolution);
+      auto failure = searchPath(call, pdef, coarse, seeds, path, how);
+      if (failure && failure->revalidation && coarse > settings_.resolution) {
+        // The coarse search stepped over an obstacle that the final check found: search
+        // again at the final step, which costs more but gives the same answer every run.
+        const std::string coarse_failure = failure->message;
+        how = settings_.planner;
+        failure = searchPath(call, pdef, settings_.resolution, seeds, path, how);
+        const std::string again = "searched again at resolution after " + coarse_failure;
+        if (failure)
+          failure->message = again + "; then " + failure->message;
+        else
+          how += " (" + again + ")";
       }
+      if (failure) return fail(*failure);
     }
-    if (auto failure = revalidate(call, path, unsimplified, how)) return fail(*failure);
 
     result.path = groupPath(group_space, path, start, goal);
     return finish(MotionStatus::Solved, how + " in " + group_space.description() + ": " +

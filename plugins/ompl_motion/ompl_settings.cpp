@@ -86,6 +86,7 @@ OmplSettings parseOmplSettings(const YAML::Node& config, const PluginContext& co
   s.time_limit = reader.getPositive("time_limit", s.time_limit);
   s.max_checks = static_cast<std::size_t>(reader.getInt("max_checks", 0, 0, 1000000000000LL));
   s.resolution = reader.getPositive("resolution", s.resolution);
+  s.search_resolution = reader.getPositive("search_resolution", s.search_resolution);
   s.direct_first = reader.get<bool>("direct_first", s.direct_first);
   s.simplify = reader.get<bool>("simplify", s.simplify);
   s.smooth = reader.get<bool>("smooth", s.smooth);

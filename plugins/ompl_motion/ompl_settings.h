@@ -24,7 +24,13 @@ struct OmplSettings {
   /// Collision checks at most per search; 0: no limit. Unlike time_limit, a search cut by
   /// this budget ends at the same point on any machine, so the run stays reproducible.
   std::size_t max_checks = 0;
-  double resolution = 0.02;  ///< longest step between checked states, in the space's metric
+  /// Longest step between checked states of the final path (and of a direct motion): a
+  /// Euclidean length over the group's variables (GroupSpace::stepDistance).
+  double resolution = 0.02;
+  /// Longest step while searching and simplifying; the path found is then re-checked at
+  /// `resolution` (and searched for again at `resolution` if it fails). Below `resolution`
+  /// it counts as `resolution`.
+  double search_resolution = 0.1;
   bool direct_first = true;  ///< try the straight motion before searching
   bool simplify = true;
   bool smooth = false;  ///< B-spline smoothing after shortcutting

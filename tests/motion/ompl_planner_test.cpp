@@ -287,15 +287,55 @@ class TurningWorld final : public CollisionWorld {
 TEST_F(OmplPlanner, APathThatFailsReValidationIsNoSolution) {
   const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
   const MotionRequest request{"arm", start, Eigen::Vector3d(1.2, 0.0, 0.0)};
-  const auto honest = makeOmpl("{simplify: false}", 3)->plan(request, *world_, Deadline::never());
+  // One pass: the search checks at the final resolution, so there is no second search.
+  const std::string settings = "{simplify: false, search_resolution: 0.02}";
+  const auto honest = makeOmpl(settings, 3)->plan(request, *world_, Deadline::never());
   ASSERT_TRUE(honest.solved()) << honest.message;
   // The same seeded run, but the very last check (the path's re-validation) now collides.
   TurningWorld turning(*world_, honest.states_checked - 1);
-  const auto failed = makeOmpl("{simplify: false}", 3)->plan(request, turning, Deadline::never());
+  const auto failed = makeOmpl(settings, 3)->plan(request, turning, Deadline::never());
   EXPECT_EQ(failed.status, MotionStatus::NoSolution);
   EXPECT_NE(failed.message.find("re-validation"), std::string::npos) << failed.message;
   EXPECT_TRUE(failed.path.empty());
   EXPECT_EQ(failed.states_checked, honest.states_checked);
+}
+
+// A coarse search whose path fails the final check is not the answer: the plugin searches
+// again at `resolution`, and says so when that fails too.
+TEST_F(OmplPlanner, ACoarsePathThatFailsReValidationIsSearchedForAgainAtTheResolution) {
+  const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  const MotionRequest request{"arm", start, Eigen::Vector3d(1.2, 0.0, 0.0)};
+  const std::string settings = "{simplify: false, search_resolution: 0.1}";
+  const auto honest = makeOmpl(settings, 3)->plan(request, *world_, Deadline::never());
+  ASSERT_TRUE(honest.solved()) << honest.message;
+  TurningWorld turning(*world_, honest.states_checked - 1);
+  const auto failed = makeOmpl(settings, 3)->plan(request, turning, Deadline::never());
+  EXPECT_EQ(failed.status, MotionStatus::NoSolution);
+  EXPECT_NE(failed.message.find("searched again at resolution after"), std::string::npos)
+      << failed.message;
+  EXPECT_NE(failed.message.find("re-validation"), std::string::npos) << failed.message;
+  EXPECT_TRUE(failed.path.empty());
+  EXPECT_GT(failed.states_checked, honest.states_checked);
+}
+
+// A search step far coarser than the post is thick steps through it; the final check at
+// `resolution` must not let such a path through, whatever the search did.
+TEST_F(OmplPlanner, AVeryCoarseSearchStillGivesACollisionFreePath) {
+  const RobotState start = robot_.state(0, 0, 0, -1.2, 0.0, 0.0);
+  const Eigen::Vector3d goal(1.2, 0.0, 0.0);
+  auto check_world = makePluginWorld("fcl", robot_.model());
+  check_world->addObject("post", boxShape(0.1, 0.1, 1.0), at(0.8, 0.0, 0.5));
+  int searched_again = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto result =
+        plan("{resolution: 0.01, search_resolution: 3.0}", start, goal, "arm", seed);
+    ASSERT_EQ(result.status, MotionStatus::Solved) << result.message;
+    searched_again += result.message.find("searched again") != std::string::npos ? 1 : 0;
+    EXPECT_EQ(firstCollision(*check_world, start, "arm", result.path, 0.0025), "")
+        << result.message;
+  }
+  // Seeded: the same seeds step through the post every run, so the fallback is exercised.
+  EXPECT_GT(searched_again, 0);
 }
 
 TEST_F(OmplPlanner, EnclosedGoalGivesNoSolutionOrTimeout) {
