@@ -6,7 +6,7 @@
 //
 // Counters (per call, averaged): plan_ms (MotionPlanResult::planning_time_s, which includes
 // simplification and the dense re-validation), states_checked, waypoints, success (fraction
-// of calls that returned Solved).
+// of calls that returned Solved), and for the base xy_m (metres driven in x, y).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -20,7 +20,7 @@ namespace {
 void runPlans(benchmark::State& state, const std::string& group, const RobotState& start,
               const Eigen::VectorXd& goal, CollisionWorld& world, const std::string& settings) {
   auto planner = makeOmpl(settings, 1);
-  double plan_s = 0.0, checked = 0.0, waypoints = 0.0, solved = 0.0;
+  double plan_s = 0.0, checked = 0.0, waypoints = 0.0, solved = 0.0, xy = 0.0;
   for (auto _ : state) {
     const MotionPlanResult result = planner->plan({group, start, goal}, world, Deadline::never());
     benchmark::DoNotOptimize(result.path.data());
@@ -28,12 +28,15 @@ void runPlans(benchmark::State& state, const std::string& group, const RobotStat
     checked += static_cast<double>(result.states_checked);
     waypoints += static_cast<double>(result.path.size());
     solved += result.solved() ? 1.0 : 0.0;
+    for (std::size_t k = 0; group == "base" && k + 1 < result.path.size(); ++k)
+      xy += (result.path[k + 1].head<2>() - result.path[k].head<2>()).norm();
   }
   const auto avg = benchmark::Counter::kAvgIterations;
   state.counters["plan_ms"] = benchmark::Counter(1e3 * plan_s, avg);
   state.counters["states_checked"] = benchmark::Counter(checked, avg);
   state.counters["waypoints"] = benchmark::Counter(waypoints, avg);
   state.counters["success"] = benchmark::Counter(solved, avg);
+  if (group == "base") state.counters["xy_m"] = benchmark::Counter(xy, avg);
 }
 
 void BM_OmplPr2ArmReachOverTable(benchmark::State& state, const std::string& plugin) {
