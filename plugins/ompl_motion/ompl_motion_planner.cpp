@@ -17,6 +17,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
+#include "base_shortcut.h"
 #include "group_space.h"
 #include "motion_validation.h"
 #include "planner_registry.h"
@@ -31,6 +32,9 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 constexpr double kPi = 3.14159265358979323846;
+// Random shortcut attempts on a base path after OMPL's simplification; each costs a few
+// checks at the search's step when it fails, and base paths have few waypoints.
+constexpr int kBaseShortcutAttempts = 30;
 
 std::uint_fast32_t seed32(Rng& rng) {
   const auto seed = static_cast<std::uint_fast32_t>(rng.next() & 0xffffffffULL);
@@ -144,6 +148,7 @@ struct CallContext {
   const OmplSettings& settings;
   const ob::SpaceInformationPtr& si;
   StepMotionValidator& validator;
+  bool base_shortcuts;  ///< an SE2 base with base_shortcuts on (base_shortcut.h)
   const std::atomic<std::size_t>& checked;
   const Deadline& deadline;
   std::string where;  ///< "group '...'", for the messages
@@ -217,28 +222,15 @@ void densify(const CallContext& call, og::PathGeometric& path) {
   densifyPath(call.validator, path, call.settings.resolution, call.settings.max_waypoints);
 }
 
-// Densifies and re-checks `path`, falling back to `unsimplified` (and saying so in `how`)
-// when the simplified path fails.
-std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric& path,
-                                      const std::optional<og::PathGeometric>& unsimplified,
-                                      std::string& how) {
+// Densifies `path` and checks it at `resolution`: the index of its first invalid segment,
+// or -1.
+long recheck(const CallContext& call, og::PathGeometric& path) {
   densify(call, path);
-  long bad = firstInvalidSegment(call.si, call.validator, path, call.settings.resolution);
-  if (bad >= 0 && unsimplified) {
-    // Simplification stopped by simplify_time can leave a segment it never checked; the
-    // planner's own path was checked motion by motion (at the search's step), so it is the
-    // fallback.
-    const long bad_simplified = bad;
-    const std::size_t simplified_segments = path.getStateCount() - 1;
-    path = *unsimplified;
-    densify(call, path);
-    bad = firstInvalidSegment(call.si, call.validator, path, call.settings.resolution);
-    if (bad < 0) {
-      how += " (unsimplified: the simplified path failed re-validation on segment " +
-             std::to_string(bad_simplified) + " of " + std::to_string(simplified_segments) + ")";
-    }
-  }
-  if (bad < 0) return std::nullopt;
+  return firstInvalidSegment(call.si, call.validator, path, call.settings.resolution);
+}
+
+PlanFailure revalidationFailure(const CallContext& call, const og::PathGeometric& path, long bad,
+                                const std::string& how) {
   return PlanFailure{
       MotionStatus::NoSolution,
       "the path of " + how + " for " + call.where + " failed dense re-validation at resolution " +
@@ -247,12 +239,36 @@ std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric
       true};
 }
 
+// Densifies and re-checks a path with nothing to fall back to (a direct motion).
+std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric& path,
+                                      const std::string& how) {
+  const long bad = recheck(call, path);
+  if (bad < 0) return std::nullopt;
+  return revalidationFailure(call, path, bad, how);
+}
+
 struct Seeds {
   std::uint_fast32_t planner, simplifier;
 };
 
-// Searches with motions checked every `step`, simplifies at that step, then re-validates at
-// `resolution` (the validator is left at `resolution`).
+// OMPL's simplification, then (for a planar base) the base shortcuts, with motions checked
+// at the validator's current step.
+void shorten(const CallContext& call, og::PathGeometric& path, const Seeds& seeds,
+             int base_attempts) {
+  simplify(call, path, seeds.simplifier);
+  if (call.base_shortcuts) {
+    ompl::RNG rng;
+    rng.setLocalSeed(seeds.simplifier);
+    shortcutBase(call.si, path, rng, base_attempts, untilDeadline(call.deadline));
+  }
+}
+
+// Searches with motions checked every `step`, shortens the path at that step, then
+// re-validates it at `resolution` (the validator is left at `resolution`). When the
+// shortened path fails (shortcuts pull a path tight against obstacles, where a coarse step
+// can miss a graze; or simplify_time cut a step short), the planner's own path is shortened
+// again at `resolution`, and failing that the planner's own path itself (checked motion by
+// motion at `step`) is re-validated.
 std::optional<PlanFailure> searchPath(const CallContext& call, const ob::ProblemDefinitionPtr& pdef,
                                       double step, const Seeds& seeds, og::PathGeometric& path,
                                       std::string& how) {
@@ -262,7 +278,6 @@ std::optional<PlanFailure> searchPath(const CallContext& call, const ob::Problem
     ~FineOnExit() { call.validator.setStep(call.settings.resolution); }
   } fine_on_exit{call};
   pdef->clearSolutionPaths();
-  std::optional<og::PathGeometric> unsimplified;  // the planner's path, when simplified
   {
     const ob::PlannerPtr planner = makePlanner(call.settings.planner, call.si, seeds.planner);
     // LazyPRM (1.5.2) frees its roadmap's states in clear(), not in its destructor.
@@ -270,12 +285,35 @@ std::optional<PlanFailure> searchPath(const CallContext& call, const ob::Problem
     if (auto failure = solve(call, *planner, pdef)) return failure;
     path = *pdef->getSolutionPath()->as<og::PathGeometric>();
   }
-  if (call.settings.simplify) {
-    unsimplified = path;
-    simplify(call, path, seeds.simplifier);
+  if (!call.settings.simplify) {
+    call.validator.setStep(call.settings.resolution);
+    return revalidate(call, path, how);
   }
+  const og::PathGeometric found = path;
+  shorten(call, path, seeds, kBaseShortcutAttempts);
   call.validator.setStep(call.settings.resolution);
-  return revalidate(call, path, unsimplified, how);
+  long bad = recheck(call, path);
+  if (bad < 0) return std::nullopt;
+  const std::string first_failure = "the simplified path failed re-validation on segment " +
+                                    std::to_string(bad) + " of " +
+                                    std::to_string(path.getStateCount() - 1);
+  if (step > call.settings.resolution) {
+    path = found;
+    // Fewer random base shortcuts: at `resolution` each costs about five times as much.
+    shorten(call, path, seeds, kBaseShortcutAttempts / 3);
+    bad = recheck(call, path);
+    if (bad < 0) {
+      how += " (simplified again at resolution: " + first_failure + ")";
+      return std::nullopt;
+    }
+  }
+  path = found;
+  bad = recheck(call, path);
+  if (bad < 0) {
+    how += " (unsimplified: " + first_failure + ")";
+    return std::nullopt;
+  }
+  return revalidationFailure(call, path, bad, how);
 }
 
 // The path as group values, continuous from `start`.
@@ -345,8 +383,9 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     si->setStateValidityCheckingResolution(std::min(1.0, settings_.resolution / extent));
     si->setup();
 
-    const CallContext call{settings_, si,       *validator,
-                           checked,   deadline, "group '" + group.name + "'"};
+    const bool base_shortcuts = settings_.base_shortcuts && group_space.isPlanarBase();
+    const CallContext call{
+        settings_, si, *validator, base_shortcuts, checked, deadline, "group '" + group.name + "'"};
     if (auto failure = checkEndpoints(call, group_space, *checker, start, goal, result.collisions))
       return fail(*failure);
 
@@ -360,11 +399,19 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     const std::uint_fast32_t simplifier_seed = seed32(call_rng);
     og::PathGeometric path(si);
     std::string how = settings_.planner;
+    std::optional<og::PathGeometric> direct;
     if (settings_.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
-      // The straight motion is free (checked at `resolution`): no search, nothing to simplify.
-      path = og::PathGeometric(si, start_state.get(), goal_state.get());
+      direct = og::PathGeometric(si, start_state.get(), goal_state.get());
       how = "direct motion";
-      if (auto failure = revalidate(call, path, std::nullopt, how)) return fail(*failure);
+    } else if (settings_.direct_first && call.base_shortcuts) {
+      // A base that cannot turn while it drives may still turn before or after.
+      direct = connectBase(si, start_state.get(), goal_state.get());
+      if (direct) how = "direct base motion (drive and turn)";
+    }
+    if (direct) {
+      // A free direct motion (checked at `resolution`): no search, nothing to simplify.
+      path = *direct;
+      if (auto failure = revalidate(call, path, how)) return fail(*failure);
     } else {
       const Seeds seeds{planner_seed, simplifier_seed};
       const double coarse = std::max(settings_.resolution, settings_.search_resolution);

@@ -89,6 +89,7 @@ OmplSettings parseOmplSettings(const YAML::Node& config, const PluginContext& co
   s.search_resolution = reader.getPositive("search_resolution", s.search_resolution);
   s.direct_first = reader.get<bool>("direct_first", s.direct_first);
   s.simplify = reader.get<bool>("simplify", s.simplify);
+  s.base_shortcuts = reader.get<bool>("base_shortcuts", s.base_shortcuts);
   s.smooth = reader.get<bool>("smooth", s.smooth);
   s.simplify_time = reader.getPositive("simplify_time", s.simplify_time, /*allow_zero=*/true);
   s.interpolate = reader.get<bool>("interpolate", s.interpolate);

@@ -33,6 +33,9 @@ struct OmplSettings {
   double search_resolution = 0.1;
   bool direct_first = true;  ///< try the straight motion before searching
   bool simplify = true;
+  /// For a planar base: try drive-and-turn connections directly (with direct_first) and
+  /// shortcut with them after simplifying (base_shortcut.h).
+  bool base_shortcuts = true;
   bool smooth = false;  ///< B-spline smoothing after shortcutting
   /// Seconds, at most, spent simplifying; 0: no limit of its own (only the call's Deadline).
   /// Simplification is bounded work anyway; a time limit that bites makes the path depend on
