@@ -98,7 +98,6 @@ std::optional<og::PathGeometric> connectBase(const ob::SpaceInformationPtr& si, 
   return through(si, a, b, {{ax, ay, heading}, {bx, by, heading}});
 }
 
-// Why this long: three passes (ends, waypoints, random points) share the splicing code.
 void shortcutBase(const ob::SpaceInformationPtr& si, og::PathGeometric& path, ompl::RNG& rng,
                   int attempts, const ob::PlannerTerminationCondition& ptc) {
   if (path.getStateCount() < 2) return;

@@ -32,8 +32,9 @@ std::optional<ompl::geometric::PathGeometric> connectBase(
     const ompl::base::State* b, double max_cost = std::numeric_limits<double>::infinity());
 
 /// Shortens `path` (an SE2 path from its first to its last state, both kept) with
-/// connectBase: first between its ends, then from each waypoint to the farthest one it
-/// connects to, then `attempts` times between two random points along it. A connection
+/// connectBase: first between its ends, then from each waypoint to the one after next,
+/// then up to `attempts` times between two random points along it (stopping after 10 in a
+/// row that shorten nothing). A connection
 /// replaces the stretch it spans when it costs less: x,y metres + 0.1 x radians turned (a
 /// turn counts as the motion of a point 10 cm from the axis, so driving dominates and
 /// needless turning still costs). Reproducible from `rng`'s seed.

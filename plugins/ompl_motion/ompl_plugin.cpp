@@ -12,17 +12,23 @@
 //                          budget ends, ends alike on every machine, so the run stays
 //                          reproducible; with a budget that binds before time_limit, the
 //                          time limit is only a safety net.
-//   resolution: 0.02       longest step between collision-checked states along a motion, in
-//                          the state space's distance: radians (Euclidean over the joint
-//                          angles) for an arm; metres + radians (|dxy| + 0.5|dtheta|) for an
-//                          SE2 base. OMPL gets it as the fraction resolution / maximum
-//                          extent and steps every component of the space at that fraction
-//                          of its own extent (so at most `resolution`); the returned path
-//                          is re-checked at those same states before it counts as solved.
+//   resolution: 0.02       longest step between collision-checked states of the final path
+//                          (and of a direct motion), as a Euclidean length over the group's
+//                          variables: radians for joint angles (a base's heading too, i.e.
+//                          as metres at 1 m from its axis), metres for prismatic joints (a
+//                          base's x and y). The returned path is re-checked at this step
+//                          before it counts as solved.
+//   search_resolution: 0.1 the same step while searching and shortening (coarser is
+//                          cheaper); the path found is then re-checked at `resolution`, and
+//                          if it fails, shortened again and, failing that, searched for
+//                          again at `resolution`. Below `resolution` it counts as that.
 //   direct_first: true     check the straight motion from start to goal first; when it is
 //                          free the path is just [start, goal] and no planner runs.
 //   simplify: true         shorten the path (OMPL PathSimplifier: vertex reduction, close
 //                          vertex collapsing, shortcutting) ...
+//   base_shortcuts: true   ... and for a planar base also try drive-and-turn connections
+//                          (drive then turn, turn then drive, face the drive) directly and
+//                          as shortcuts, which keeps base paths from wandering ...
 //   smooth: false          ... then smooth it with B-splines (costly, many more waypoints) ...
 //   simplify_time: 0       ... for at most this many seconds; 0: only the Deadline bounds it
 //                          (the work is bounded anyway; a limit that bites costs reproducibility).

@@ -27,9 +27,9 @@ struct OmplSettings {
   /// Longest step between checked states of the final path (and of a direct motion): a
   /// Euclidean length over the group's variables (GroupSpace::stepDistance).
   double resolution = 0.02;
-  /// Longest step while searching and simplifying; the path found is then re-checked at
-  /// `resolution` (and searched for again at `resolution` if it fails). Below `resolution`
-  /// it counts as `resolution`.
+  /// Longest step while searching and shortening; the path found is then re-checked at
+  /// `resolution` (if it fails: shortened again at `resolution`, then the planner's own
+  /// path, then a search at `resolution`). Below `resolution` it counts as `resolution`.
   double search_resolution = 0.1;
   bool direct_first = true;  ///< try the straight motion before searching
   bool simplify = true;
