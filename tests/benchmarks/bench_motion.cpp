@@ -1,8 +1,9 @@
 // OMPL motion planning on pr2_lite at the paper's table (tests/motion/motion_worlds.h): the
 // right arm reaching over the table around a wall, and the base driving around the table,
 // with the "bullet" and the "fcl" collision plugin. One iteration is one plan() call with
-// the plugin's default settings (RRTConnect, resolution 0.02, simplify) and a 5 s limit; the
-// planner instance lives across iterations, so each call draws new seeds.
+// the plugin's default settings (RRTConnect, search_resolution 0.1, resolution 0.02,
+// simplify, base_shortcuts) and a 5 s limit; the planner instance lives across iterations,
+// so each call draws new seeds.
 //
 // Counters (per call, averaged): plan_ms (MotionPlanResult::planning_time_s, which includes
 // simplification and the dense re-validation), states_checked, waypoints, success (fraction
