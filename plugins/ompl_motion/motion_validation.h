@@ -5,7 +5,7 @@
 //
 // Why not OMPL's DiscreteMotionValidator: it steps every component of a compound space at
 // one fraction of that component's own extent, so on pr2_lite's arm (R^5 x SO2^2) the two
-// continuous wrist joints were checked every 4.8 mrad and the other joints every 12.7 mrad
+// continuous wrist joints were checked every 4.8 mrad and the other joints every 10.3 mrad
 // for a `resolution` of 0.02, and the SE2 base turned in steps of 2 mrad. The step here is
 // the same bound on every variable, and it can be changed between the search (coarse,
 // `search_resolution`) and the final re-validation (fine, `resolution`).
