@@ -17,7 +17,9 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
+#include "base_shortcut.h"
 #include "group_space.h"
+#include "motion_validation.h"
 #include "planner_registry.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
@@ -30,6 +32,9 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 constexpr double kPi = 3.14159265358979323846;
+// Random shortcut attempts on a base path after OMPL's simplification; each costs a few
+// checks at the search's step when it fails, and base paths have few waypoints.
+constexpr int kBaseShortcutAttempts = 30;
 
 std::uint_fast32_t seed32(Rng& rng) {
   const auto seed = static_cast<std::uint_fast32_t>(rng.next() & 0xffffffffULL);
@@ -90,7 +95,10 @@ void simplifyPath(og::PathSimplifier& simplifier, og::PathGeometric& path,
   if (!ptc) simplifier.collapseCloseVertices(path);
   for (int times = 0; more && times < 5 && !ptc; ++times) more = simplifier.reduceVertices(path);
   for (int times = 0; times < 5 && !ptc; ++times) {
-    const bool shortcut = simplifier.shortcutPath(path);
+    // Shortcuts between any two points of the path (rangeRatio 1), not only nearby ones:
+    // at the search's coarse step they are cheap, and a shorter path costs fewer checks
+    // in the final re-validation.
+    const bool shortcut = simplifier.shortcutPath(path, 0, 0, 1.0);
     if (!(simplifier.reduceVertices(path) || shortcut)) break;
   }
   if (smooth && !ptc) simplifier.smoothBSpline(path, 3, path.length() / 100.0);
@@ -128,56 +136,19 @@ ob::PlannerTerminationCondition untilDeadlineOrChecks(const Deadline& deadline,
   });
 }
 
-// Checks every state of the path: each waypoint and, on each segment, the states OMPL's
-// discrete motion validator places there (StateSpace::validSegmentCount: steps of at most
-// the checking resolution in every component of the space). Returns the index of the
-// first segment with a colliding or out-of-bounds state, or -1 when the path is valid.
-// This catches anything simplification or interpolation did not check; it cannot see
-// between those states (a path pulled tight by shortcutting may graze an obstacle there by
-// less than one step's motion: give the collision world some padding for a margin).
-long firstInvalidSegment(const ob::SpaceInformationPtr& si, const og::PathGeometric& path) {
-  const auto& space = si->getStateSpace();
-  ob::State* probe = si->allocState();
-  // Within bounds up to rounding (SO2 interpolation can land a hair past pi, which OMPL's
-  // satisfiesBounds refuses although the angle is fine).
-  const auto in_bounds = [&](const ob::State* state) {
-    si->copyState(probe, state);
-    space->enforceBounds(probe);
-    return space->distance(probe, state) < 1e-9;
-  };
-  long bad = -1;
-  const std::size_t count = path.getStateCount();
-  for (std::size_t k = 0; bad < 0 && k < count; ++k) {
-    if (!in_bounds(path.getState(k))) bad = static_cast<long>(k == 0 ? 0 : k - 1);
-  }
-  if (bad < 0 && count > 0 && !si->isValid(path.getState(0))) bad = 0;
-  for (std::size_t k = 0; bad < 0 && k + 1 < count; ++k) {
-    const ob::State* a = path.getState(k);
-    const ob::State* b = path.getState(k + 1);
-    const unsigned int steps = std::max(1u, space->validSegmentCount(a, b));
-    for (unsigned int j = 1; j <= steps; ++j) {
-      space->interpolate(a, b, static_cast<double>(j) / static_cast<double>(steps), probe);
-      space->enforceBounds(probe);
-      if (!si->isValid(probe)) {
-        bad = static_cast<long>(k);
-        break;
-      }
-    }
-  }
-  si->freeState(probe);
-  return bad;
-}
-
 /// Why a call ends without a path.
 struct PlanFailure {
   MotionStatus status;
   std::string message;
+  bool revalidation = false;  ///< a path was found but failed the final check
 };
 
 // The steps of one plan() call take this one argument rather than five.
 struct CallContext {
   const OmplSettings& settings;
   const ob::SpaceInformationPtr& si;
+  StepMotionValidator& validator;
+  bool base_shortcuts;  ///< an SE2 base with base_shortcuts on (base_shortcut.h)
   const std::atomic<std::size_t>& checked;
   const Deadline& deadline;
   std::string where;  ///< "group '...'", for the messages
@@ -244,45 +215,105 @@ void simplify(const CallContext& call, og::PathGeometric& path, std::uint_fast32
   simplifyPath(simplifier, path, untilDeadline(simplify_deadline), call.settings.smooth);
 }
 
-// With `interpolate`, the path gets the states the motion validator checks between its
+// With `interpolate`, the path gets the states the final check visits between its
 // waypoints, up to max_waypoints in all.
 void densify(const CallContext& call, og::PathGeometric& path) {
   if (!call.settings.interpolate) return;
-  std::size_t count = 1;
-  for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
-    count += call.si->getStateSpace()->validSegmentCount(path.getState(k), path.getState(k + 1));
-  if (count > static_cast<std::size_t>(call.settings.max_waypoints))
-    path.interpolate(static_cast<unsigned int>(call.settings.max_waypoints));
-  else
-    path.interpolate();
+  densifyPath(call.validator, path, call.settings.resolution, call.settings.max_waypoints);
 }
 
-// Densifies and re-checks `path`, falling back to `unsimplified` (and saying so in `how`)
-// when the simplified path fails.
-std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric& path,
-                                      const std::optional<og::PathGeometric>& unsimplified,
-                                      std::string& how) {
+// Densifies `path` and checks it at `resolution`: the index of its first invalid segment,
+// or -1.
+long recheck(const CallContext& call, og::PathGeometric& path) {
   densify(call, path);
-  long bad = firstInvalidSegment(call.si, path);
-  if (bad >= 0 && unsimplified) {
-    // Simplification stopped by simplify_time can leave a segment it never checked; the
-    // planner's own path was checked motion by motion, so it is the fallback.
-    const long bad_simplified = bad;
-    const std::size_t simplified_segments = path.getStateCount() - 1;
-    path = *unsimplified;
-    densify(call, path);
-    bad = firstInvalidSegment(call.si, path);
+  return firstInvalidSegment(call.si, call.validator, path, call.settings.resolution);
+}
+
+PlanFailure revalidationFailure(const CallContext& call, const og::PathGeometric& path, long bad,
+                                const std::string& how) {
+  return PlanFailure{
+      MotionStatus::NoSolution,
+      "the path of " + how + " for " + call.where + " failed dense re-validation at resolution " +
+          std::to_string(call.settings.resolution) + " on segment " + std::to_string(bad) +
+          " (of " + std::to_string(path.getStateCount() - 1) + ")",
+      true};
+}
+
+// Densifies and re-checks a path with nothing to fall back to (a direct motion).
+std::optional<PlanFailure> revalidate(const CallContext& call, og::PathGeometric& path,
+                                      const std::string& how) {
+  const long bad = recheck(call, path);
+  if (bad < 0) return std::nullopt;
+  return revalidationFailure(call, path, bad, how);
+}
+
+struct Seeds {
+  std::uint_fast32_t planner, simplifier;
+};
+
+// OMPL's simplification, then (for a planar base) the base shortcuts, with motions checked
+// at the validator's current step.
+void shorten(const CallContext& call, og::PathGeometric& path, const Seeds& seeds,
+             int base_attempts) {
+  simplify(call, path, seeds.simplifier);
+  if (call.base_shortcuts) {
+    ompl::RNG rng;
+    rng.setLocalSeed(seeds.simplifier);
+    shortcutBase(call.si, path, rng, base_attempts, untilDeadline(call.deadline));
+  }
+}
+
+// Searches with motions checked every `step`, shortens the path at that step, then
+// re-validates it at `resolution` (the validator is left at `resolution`). When the
+// shortened path fails (shortcuts pull a path tight against obstacles, where a coarse step
+// can miss a graze; or simplify_time cut a step short), the planner's own path is shortened
+// again at `resolution`, and failing that the planner's own path itself (checked motion by
+// motion at `step`) is re-validated.
+std::optional<PlanFailure> searchPath(const CallContext& call, const ob::ProblemDefinitionPtr& pdef,
+                                      double step, const Seeds& seeds, og::PathGeometric& path,
+                                      std::string& how) {
+  call.validator.setStep(step);
+  struct FineOnExit {
+    const CallContext& call;
+    ~FineOnExit() { call.validator.setStep(call.settings.resolution); }
+  } fine_on_exit{call};
+  pdef->clearSolutionPaths();
+  {
+    const ob::PlannerPtr planner = makePlanner(call.settings.planner, call.si, seeds.planner);
+    // LazyPRM (1.5.2) frees its roadmap's states in clear(), not in its destructor.
+    const ClearOnExit clear_on_exit{planner};
+    if (auto failure = solve(call, *planner, pdef)) return failure;
+    path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  }
+  if (!call.settings.simplify) {
+    call.validator.setStep(call.settings.resolution);
+    return revalidate(call, path, how);
+  }
+  const og::PathGeometric found = path;
+  shorten(call, path, seeds, kBaseShortcutAttempts);
+  call.validator.setStep(call.settings.resolution);
+  long bad = recheck(call, path);
+  if (bad < 0) return std::nullopt;
+  const std::string first_failure = "the simplified path failed re-validation on segment " +
+                                    std::to_string(bad) + " of " +
+                                    std::to_string(path.getStateCount() - 1);
+  if (step > call.settings.resolution) {
+    path = found;
+    // Fewer random base shortcuts: at `resolution` each costs about five times as much.
+    shorten(call, path, seeds, kBaseShortcutAttempts / 3);
+    bad = recheck(call, path);
     if (bad < 0) {
-      how += " (unsimplified: the simplified path failed re-validation on segment " +
-             std::to_string(bad_simplified) + " of " + std::to_string(simplified_segments) + ")";
+      how += " (simplified again at resolution: " + first_failure + ")";
+      return std::nullopt;
     }
   }
-  if (bad < 0) return std::nullopt;
-  return PlanFailure{MotionStatus::NoSolution, "the path of " + how + " for " + call.where +
-                                                   " failed dense re-validation at resolution " +
-                                                   std::to_string(call.settings.resolution) +
-                                                   " on segment " + std::to_string(bad) + " (of " +
-                                                   std::to_string(path.getStateCount() - 1) + ")"};
+  path = found;
+  bad = recheck(call, path);
+  if (bad < 0) {
+    how += " (unsimplified: " + first_failure + ")";
+    return std::nullopt;
+  }
+  return revalidationFailure(call, path, bad, how);
 }
 
 // The path as group values, continuous from `start`.
@@ -344,11 +375,17 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     auto checker = std::make_shared<WorldValidityChecker>(si, group_space, group,
                                                           request.start_state, world, checked);
     si->setStateValidityChecker(checker);
+    auto validator = std::make_shared<StepMotionValidator>(si, group_space, settings_.resolution);
+    si->setMotionValidator(validator);
+    // What OMPL itself still steps by (PathGeometric::interpolate() without a count, which
+    // the plugin does not call): about the same step on the longest component.
     const double extent = group_space.space()->getMaximumExtent();
     si->setStateValidityCheckingResolution(std::min(1.0, settings_.resolution / extent));
     si->setup();
 
-    const CallContext call{settings_, si, checked, deadline, "group '" + group.name + "'"};
+    const bool base_shortcuts = settings_.base_shortcuts && group_space.isPlanarBase();
+    const CallContext call{
+        settings_, si, *validator, base_shortcuts, checked, deadline, "group '" + group.name + "'"};
     if (auto failure = checkEndpoints(call, group_space, *checker, start, goal, result.collisions))
       return fail(*failure);
 
@@ -361,24 +398,38 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     const std::uint_fast32_t planner_seed = seed32(call_rng);
     const std::uint_fast32_t simplifier_seed = seed32(call_rng);
     og::PathGeometric path(si);
-    std::optional<og::PathGeometric> unsimplified;  // the planner's path, when simplified
     std::string how = settings_.planner;
+    std::optional<og::PathGeometric> direct;
     if (settings_.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
-      // The straight motion is free: no search, nothing to simplify.
-      path = og::PathGeometric(si, start_state.get(), goal_state.get());
+      direct = og::PathGeometric(si, start_state.get(), goal_state.get());
       how = "direct motion";
-    } else {
-      const ob::PlannerPtr planner = makePlanner(settings_.planner, si, planner_seed);
-      // LazyPRM (1.5.2) frees its roadmap's states in clear(), not in its destructor.
-      const ClearOnExit clear_on_exit{planner};
-      if (auto failure = solve(call, *planner, pdef)) return fail(*failure);
-      path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-      if (settings_.simplify) {
-        unsimplified = path;
-        simplify(call, path, simplifier_seed);
-      }
+    } else if (settings_.direct_first && call.base_shortcuts) {
+      // A base that cannot turn while it drives may still turn before or after.
+      direct = connectBase(si, start_state.get(), goal_state.get());
+      if (direct) how = "direct base motion (drive and turn)";
     }
-    if (auto failure = revalidate(call, path, unsimplified, how)) return fail(*failure);
+    if (direct) {
+      // A free direct motion (checked at `resolution`): no search, nothing to simplify.
+      path = *direct;
+      if (auto failure = revalidate(call, path, how)) return fail(*failure);
+    } else {
+      const Seeds seeds{planner_seed, simplifier_seed};
+      const double coarse = std::max(settings_.resolution, settings_.search_resolution);
+      auto failure = searchPath(call, pdef, coarse, seeds, path, how);
+      if (failure && failure->revalidation && coarse > settings_.resolution) {
+        // The coarse search stepped over an obstacle that the final check found: search
+        // again at the final step, which costs more but gives the same answer every run.
+        const std::string coarse_failure = failure->message;
+        how = settings_.planner;
+        failure = searchPath(call, pdef, settings_.resolution, seeds, path, how);
+        const std::string again = "searched again at resolution after " + coarse_failure;
+        if (failure)
+          failure->message = again + "; then " + failure->message;
+        else
+          how += " (" + again + ")";
+      }
+      if (failure) return fail(*failure);
+    }
 
     result.path = groupPath(group_space, path, start, goal);
     return finish(MotionStatus::Solved, how + " in " + group_space.description() + ": " +
