@@ -41,6 +41,15 @@ std::vector<ParameterValue> HandCodedSampler::enumerate(const SampleContext& con
                                     settings_.grasp_standoff * std::sin(angle), height)));
       }
     }
+    if (settings_.top_grasps) {
+      // Straight above; the millimetre of horizontal offset only says which way the hand
+      // faces (the operator derives the orientation from the value's direction).
+      for (double angle : {M_PI, M_PI / 2, 0.0, -M_PI / 2}) {
+        values.push_back(
+            clampedInto(bounds, Eigen::Vector3d(1e-3 * std::cos(angle), 1e-3 * std::sin(angle),
+                                                settings_.top_grasp_height)));
+      }
+    }
   } else if (startsWith(context.type, "putdown_pose")) {
     if (bounds.dimension() != 3)
       throw PluginError("baseline sampler: putdown_pose needs 3 dimensions");
@@ -70,7 +79,8 @@ ParameterValue HandCodedSampler::sample(const SampleContext& context, Rng& rng) 
 }
 
 /// Settings (all optional): grasp_approaches (8), grasp_standoff (0.10 m), grasp_heights
-/// ([0, 0.05] m above the object's centre), putdown_standoff (0.10 m), putdown_height
+/// ([0, 0.05] m above the object's centre), top_grasps (false), top_grasp_height (0.15 m
+/// above the object's centre), putdown_standoff (0.10 m), putdown_height
 /// (0.03 m), base_distance (0.5 m).
 class HandCodedSamplerFactory final : public SamplerFactory {
  public:
@@ -88,6 +98,8 @@ class HandCodedSamplerFactory final : public SamplerFactory {
     s.grasp_standoff = reader.getPositive("grasp_standoff", s.grasp_standoff);
     s.grasp_heights = reader.get<std::vector<double>>("grasp_heights", s.grasp_heights);
     if (s.grasp_heights.empty()) reader.failAt("grasp_heights", "needs at least one height");
+    s.top_grasps = reader.get<bool>("top_grasps", s.top_grasps);
+    s.top_grasp_height = reader.getPositive("top_grasp_height", s.top_grasp_height);
     s.putdown_standoff = reader.getPositive("putdown_standoff", s.putdown_standoff);
     s.putdown_height = reader.get<double>("putdown_height", s.putdown_height);
     s.base_distance = reader.getPositive("base_distance", s.base_distance);

@@ -3,7 +3,8 @@
 // (Srivastava et al. 2014), as the paper's baseline uses them. What it proposes depends on
 // the parameter type it serves:
 //   grasp_pose*:   a fixed set of approaches around the object (every 360/n degrees, the
-//                  robot's side first), at a fixed standoff, at a few heights;
+//                  robot's side first), at a fixed standoff, at a few heights; with
+//                  top_grasps, four grasps from straight above;
 //   putdown_pose*: approaches only from the four cardinal directions (-x, +y, -y, +x);
 //   base_pose:     a fixed set of base positions around what the robot approaches.
 // sample() draws uniformly from the set; enumerate() lists it, for backtracking.
@@ -18,6 +19,10 @@ struct HandCodedSettings {
   int grasp_approaches = 8;
   double grasp_standoff = 0.10;
   std::vector<double> grasp_heights{0.0, 0.05};
+  /// Also grasp from above (for domains with `grasps: [side, top]`): straight over the
+  /// object at this height above its centre, the hand turned to four headings.
+  bool top_grasps = false;
+  double top_grasp_height = 0.15;
   double putdown_standoff = 0.10;
   double putdown_height = 0.03;
   double base_distance = 0.5;

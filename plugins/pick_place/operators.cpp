@@ -19,6 +19,7 @@ using detail::allowHand;
 using detail::allowSupports;
 using detail::checkSegment;
 using detail::describe;
+using detail::downwardToolPose;
 using detail::horizontalToolPose;
 using detail::makeTrajectory;
 using detail::planMotion;
@@ -44,18 +45,49 @@ std::optional<GraspPoses> graspPoses(const Eigen::VectorXd& value, const Pose& o
   const Eigen::Vector3d centre = object.translation();
   const Eigen::Vector3d pre = centre + value.head<3>();
   const Eigen::Vector2d toward = centre.head<2>() - pre.head<2>();
-  if (toward.norm() < horizontalRadius(body) + settings.min_standoff) return std::nullopt;
-  const double yaw = std::atan2(toward.y(), toward.x());
   const double half = std::max(body.bottom_offset, 1e-3);
   const double margin = std::min(settings.grasp_height_margin, 0.9 * half);
-  const double z = std::clamp(pre.z(), centre.z() - half + margin, centre.z() + half - margin);
   GraspPoses poses;
-  poses.pre = horizontalToolPose(pre, yaw, arm.approach_axis);
-  poses.grasp =
-      horizontalToolPose(Eigen::Vector3d(centre.x(), centre.y(), z), yaw, arm.approach_axis);
+  if (toward.norm() < horizontalRadius(body) + settings.min_standoff) {
+    // Not beside the object: from above it, if the gripper may, else no grasp.
+    const double top = centre.z() + half;
+    if (!settings.top_grasps || pre.z() < top + settings.min_standoff) return std::nullopt;
+    // The sample's horizontal offset, however small, turns the hand about the vertical.
+    const double yaw = toward.norm() > 1e-9 ? std::atan2(-toward.y(), -toward.x()) : 0.0;
+    poses.pre =
+        downwardToolPose(Eigen::Vector3d(centre.x(), centre.y(), pre.z()), yaw, arm.approach_axis);
+    poses.grasp = downwardToolPose(Eigen::Vector3d(centre.x(), centre.y(), top - margin), yaw,
+                                   arm.approach_axis);
+  } else {
+    const double yaw = std::atan2(toward.y(), toward.x());
+    const double z = std::clamp(pre.z(), centre.z() - half + margin, centre.z() + half - margin);
+    poses.pre = horizontalToolPose(pre, yaw, arm.approach_axis);
+    poses.grasp =
+        horizontalToolPose(Eigen::Vector3d(centre.x(), centre.y(), z), yaw, arm.approach_axis);
+  }
   poses.lift = poses.grasp;
   poses.lift.translation().z() += settings.lift_height;
   return poses;
+}
+
+/// How an object is held when the plan does not say (no grasp of it yet): at the tool
+/// frame's origin, upright, as a side grasp holds it.
+Pose defaultHold(const ArmInfo& arm) {
+  return horizontalToolPose(Eigen::Vector3d::Zero(), 0.0, arm.approach_axis).inverse();
+}
+
+/// The tool orientation that sets the object held as `link_T_object` down upright, the
+/// hand heading along `yaw`: its approach axis horizontal along `yaw` when it holds the
+/// object from the side, or the axis that is up in a side grasp when from above.
+Eigen::Matrix3d uprightToolRotation(const Pose& link_T_object, double yaw, const ArmInfo& arm) {
+  const Eigen::Matrix3d object_R_tool = link_T_object.linear().transpose();
+  Eigen::Vector3d along = object_R_tool * arm.approach_axis;  // in the object's frame
+  if (along.head<2>().norm() < 0.5) {
+    const Pose side = horizontalToolPose(Eigen::Vector3d::Zero(), 0.0, arm.approach_axis);
+    along = object_R_tool * (side.linear().transpose() * Eigen::Vector3d::UnitZ());
+  }
+  const double object_yaw = yaw - std::atan2(along.y(), along.x());
+  return Eigen::AngleAxisd(object_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * object_R_tool;
 }
 
 struct PlacePoses {
@@ -65,15 +97,21 @@ struct PlacePoses {
 PlacePoses placePoses(const Eigen::VectorXd& value, const Eigen::Vector3d& rest,
                       const Pose& link_T_object, const ArmInfo& arm,
                       const OperatorSettings& settings) {
-  const Eigen::Vector3d pre = rest + value.head<3>();
-  const Eigen::Vector2d toward = rest.head<2>() - pre.head<2>();
-  const double yaw = toward.norm() > 1e-9 ? std::atan2(toward.y(), toward.x()) : 0.0;
+  const Eigen::Vector3d toward = -value.head<3>();
+  const double yaw = toward.head<2>().norm() > 1e-9 ? std::atan2(toward.y(), toward.x()) : 0.0;
   PlacePoses poses;
-  poses.pre = horizontalToolPose(pre, yaw, arm.approach_axis);
-  const Eigen::Matrix3d rotation = poses.pre.linear();
+  const Eigen::Matrix3d rotation = uprightToolRotation(link_T_object, yaw, arm);
+  const Eigen::Vector3d held = rotation * link_T_object.translation();  // tool -> object
   const Eigen::Vector3d target = rest + Eigen::Vector3d(0, 0, settings.place_clearance);
-  poses.place =
-      horizontalToolPose(target - rotation * link_T_object.translation(), yaw, arm.approach_axis);
+  Eigen::Vector3d pre = rest + value.head<3>();
+  // The pre-place keeps the object off its surface: a value that rests it exactly there
+  // is a place from the side, not a collision with the support.
+  pre.z() = std::max(pre.z(), rest.z() + 2.0 * settings.place_clearance - held.z());
+  poses.pre = Pose::Identity();
+  poses.pre.linear() = rotation;
+  poses.pre.translation() = pre;
+  poses.place = poses.pre;
+  poses.place.translation() = target - held;
   return poses;
 }
 
@@ -273,7 +311,7 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     const SceneBody& body = initial.scene.scene().body(b_.object);
     // The object is held as the plan's grasp of it holds it (or, without one, at the
     // tool frame's origin).
-    Pose link_T_object = Pose::Identity();
+    Pose link_T_object = defaultHold(b_.arm);
     if (b_.grasp >= 0 && values[b_.grasp].assigned) {
       const auto grasp = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object),
                                     body, b_.arm, res.settings);
@@ -331,6 +369,12 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     // Release: the object comes to rest on the surface below where it was let go.
     Pose rest = place.linkPose(place.model().linkIndex(b_.arm.tip_link)) * held->link_T_object;
     rest.translation().z() = rest_point.z();
+    if (rest.linear()(2, 2) > 0.9) {
+      // Set down upright, it settles flat on the surface: the IK's orientation tolerance
+      // does not tilt where it rests.
+      const double yaw = std::atan2(rest.linear()(1, 0), rest.linear()(0, 0));
+      rest.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    }
     if (!restsWhereWanted(start.scene, rest.translation(), rest_point)) {
       allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, false);
       const std::string where = b_.support.empty() ? b_.region : b_.support;

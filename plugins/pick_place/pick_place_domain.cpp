@@ -1,5 +1,6 @@
 #include "pick_place/pick_place_domain.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -77,6 +78,7 @@ PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext
   if (!robot_) throw ConfigError(context.key_path + ": the domain needs the run's robot");
   arms_ = findArms(*robot_);
   readBaseMotionArms(reader);
+  readGrasps(reader);
   reader.finish();
   for (const auto& arm : arms_) {
     IkOptions arm_options = feasibilityIkOptions(arm);
@@ -86,6 +88,20 @@ PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext
     arm_options.max_attempts = 30;
     reach_ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
   }
+}
+
+void PickPlaceDomain::readGrasps(ConfigReader& reader) {
+  const auto kinds = reader.get<std::vector<std::string>>("grasps", {"side"});
+  if (kinds.empty()) reader.failAt("grasps", "name at least one of: side, top");
+  for (const std::string& kind : kinds) {
+    if (kind != "side" && kind != "top")
+      reader.failAt("grasps", "unknown grasp '" + kind + "' (grasps: side, top)");
+  }
+  if (std::find(kinds.begin(), kinds.end(), "side") == kinds.end())
+    reader.failAt("grasps",
+                  "side grasps cannot be turned off: a grasp value beside the object "
+                  "is always a side grasp");
+  operator_settings_.top_grasps = std::find(kinds.begin(), kinds.end(), "top") != kinds.end();
 }
 
 void PickPlaceDomain::readBaseMotionArms(ConfigReader& reader) {

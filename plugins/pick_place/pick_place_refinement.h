@@ -57,6 +57,9 @@ struct OperatorSettings {
   /// an object. Empty: the arms stay as they are.
   std::string tuck_state;
   std::string carry_state;
+  /// Top grasps (the domain's `grasps: [side, top]`): a grasp value above the object, not
+  /// beside it, grasps it from above, the approach axis pointing down.
+  bool top_grasps = false;
 };
 
 /// Everything the operators share during one refinement. Not owned.

@@ -22,6 +22,19 @@ Pose horizontalToolPose(const Eigen::Vector3d& position, double yaw,
   return pose;
 }
 
+Pose downwardToolPose(const Eigen::Vector3d& position, double yaw,
+                      const Eigen::Vector3d& approach) {
+  // The side-grasp convention at yaw 0 (approach along world x), tipped forward a quarter
+  // turn about world y: the approach goes down, the side grasp's up goes along x.
+  const Pose side = horizontalToolPose(Eigen::Vector3d::Zero(), 0.0, approach);
+  Pose pose = Pose::Identity();
+  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                  Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                  side.linear();
+  pose.translation() = position;
+  return pose;
+}
+
 Eigen::Vector3d basePose(const RobotState& state) {
   // A fixed-base robot stands where its root link is: the world origin.
   if (!state.model().hasGroup("base")) return Eigen::Vector3d::Zero();

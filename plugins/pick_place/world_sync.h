@@ -17,6 +17,11 @@ namespace refinery::detail {
 Pose horizontalToolPose(const Eigen::Vector3d& position, double yaw,
                         const Eigen::Vector3d& approach = Eigen::Vector3d::UnitX());
 
+/// Tool-frame pose for a top grasp: at `position`, the `approach` axis pointing straight
+/// down, and the axis that is up in a side grasp pointing horizontally along `yaw`.
+Pose downwardToolPose(const Eigen::Vector3d& position, double yaw,
+                      const Eigen::Vector3d& approach = Eigen::Vector3d::UnitX());
+
 /// The robot's base as (x, y, theta), from the SRDF group "base".
 Eigen::Vector3d basePose(const RobotState& state);
 void setBasePose(RobotState& state, const Eigen::Vector3d& base);
