@@ -4,7 +4,7 @@
 # its z axis (inferred from the tool frame, panda_grasptarget). Uniform samplers,
 # randomized refinement; obstructions in the way are learned as facts and moved.
 robot: ../models/panda/panda.urdf
-domain: {plugin: pick_place}
+domain: {plugin: pick_place, grasps: [side, top]}  # the usual Panda grasp is from above
 problem: {scene: ../scenes/panda_table.yaml, object: can1, region: target}
 seed: 1
 plugins:

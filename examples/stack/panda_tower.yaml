@@ -1,8 +1,9 @@
 # The stack domain on a fixed-base, one-armed robot: the Franka Panda stacks the blocks of
-# examples/scenes/panda_blocks.yaml into one tower, red on green on blue. Uniform samplers,
+# examples/scenes/panda_blocks.yaml into one tower, red on green on blue, grasping from above
+# (side grasps of blocks this close are blocked by their neighbours). Uniform samplers,
 # randomized refinement.
 robot: ../models/panda/panda.urdf
-domain: {plugin: stack}
+domain: {plugin: stack, grasps: [side, top]}  # from above: the blocks stand close for a Panda hand
 problem: {scene: ../scenes/panda_blocks.yaml, tower: [red, green, blue]}
 seed: 1
 plugins:
