@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "refinery/arms.h"
 #include "refinery/collision_world.h"
 #include "refinery/default_config.h"
 #include "refinery/disabled_pairs.h"
@@ -199,6 +200,13 @@ nlohmann::json groupsJson(const RobotModel& model) {
   return out;
 }
 
+/// "+x", "-z": an axis of ArmInfo::approach_axis.
+std::string axisName(const Eigen::Vector3d& axis) {
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(axis[i]) > 0.5) return std::string(axis[i] > 0 ? "+" : "-") + "xyz"[i];
+  return "?";
+}
+
 void printJson(const RobotOptions& options, const RobotModel& model, const SelfCollision& self) {
   nlohmann::json out;
   out["name"] = model.name();
@@ -214,6 +222,16 @@ void printJson(const RobotOptions& options, const RobotModel& model, const SelfC
                                     {"parent_link", ee.parent_link},
                                     {"parent_group", ee.parent_group},
                                     {"group", ee.group}});
+  out["arms"] = nlohmann::json::array();
+  try {
+    for (const auto& arm : findArms(model))
+      out["arms"].push_back({{"name", arm.name},
+                             {"group", arm.group},
+                             {"tool_frame", arm.tip_link},
+                             {"approach_axis", axisName(arm.approach_axis)}});
+  } catch (const ModelError&) {
+    // No arms: an empty list (the text output says why).
+  }
   out["group_states"] = nlohmann::json::array();
   for (const auto& s : model.srdf().group_states)
     out["group_states"].push_back({{"group", s.group}, {"name", s.name}});
@@ -258,6 +276,21 @@ void printJoints(const RobotModel& model) {
   }
 }
 
+/// The arms the domains act with (refinery/arms.h): what findArms infers from the SRDF.
+void printArms(const RobotModel& model) {
+  std::vector<ArmInfo> arms;
+  try {
+    arms = findArms(model);
+  } catch (const ModelError& e) {
+    std::cout << "arms: none (" << e.what() << ")\n";
+    return;
+  }
+  std::cout << fmt::format("arms ({}):\n", arms.size());
+  for (const auto& arm : arms)
+    std::cout << fmt::format("  {}: group {}, tool frame {}, approach {}\n", arm.name, arm.group,
+                             arm.tip_link, axisName(arm.approach_axis));
+}
+
 /// Variables, groups and end effectors: what the planners are configured by.
 void printGroups(const RobotModel& model) {
   const auto& names = model.variableNames();
@@ -277,6 +310,7 @@ void printGroups(const RobotModel& model) {
   for (const auto& ee : model.endEffectors())
     std::cout << fmt::format("  {}: group {} on {} ({})\n", ee.name, ee.group, ee.parent_link,
                              ee.parent_group.empty() ? "-" : ee.parent_group);
+  printArms(model);
 }
 
 void printSelfCollision(const RobotOptions& options, const SelfCollision& self) {

@@ -39,7 +39,8 @@ TEST(RobotCli, Pr2LiteText) {
        {"robot pr2_lite", "pr2_lite.srdf", "l_gripper_tool_frame", "torso_lift_joint",
         "prismatic  [0, 0.33]", "r_gripper_r_finger_joint", "mimics r_gripper_l_finger_joint",
         "base: x y theta", "left_arm [torso_lift_link -> l_gripper_tool_frame]",
-        "left_eef: group left_gripper", "disabled collision pairs: "}) {
+        "left_eef: group left_gripper", "disabled collision pairs: ",
+        "left: group left_arm, tool frame l_gripper_tool_frame, approach +x"}) {
     EXPECT_NE(r.output.find(expected), std::string::npos) << expected << " in\n" << r.output;
   }
   if (bulletBuilt()) {
@@ -70,6 +71,9 @@ TEST(RobotCli, Pr2LiteJsonAndTuckedState) {
   }
   EXPECT_TRUE(torso);
   EXPECT_GT(j["disabled_pairs"].get<int>(), 20);
+  ASSERT_EQ(j["arms"].size(), 2u);
+  EXPECT_EQ(j["arms"][1]["tool_frame"], "r_gripper_tool_frame");
+  EXPECT_EQ(j["arms"][1]["approach_axis"], "+x");
   if (bulletBuilt()) {
     EXPECT_TRUE(j["self_collision"]["checked"].get<bool>());
     EXPECT_FALSE(j["self_collision"]["in_collision"].get<bool>()) << j["self_collision"].dump();
