@@ -81,7 +81,9 @@ TEST_F(BaseShortcuts, ABasePathAroundAWallComesOutShort) {
       EXPECT_EQ(firstCollision(*check_world_, start, "base", result.path, 0.0025), "");
       (shortcuts ? with : without) += xyLength(result.path);
       // Seeded, so this holds every run; without the shortcuts seeds 1 and 8 drive 5.1-5.7 m.
-      if (shortcuts) EXPECT_LT(xyLength(result.path), 5.0) << "seed " << seed;
+      if (shortcuts) {
+        EXPECT_LT(xyLength(result.path), 5.0) << "seed " << seed;
+      }
     }
   }
   // In all (measured: 35.6 m with them, 39.4 m without).

@@ -159,7 +159,7 @@ TEST(CliRunDomains, SetTheTableWithThreePlacementsSolvesAndValidates) {
 // A fixed-base, one-armed robot: no base motion, one grasp and one putdown type, a hand
 // that approaches along its z axis.
 TEST(CliRunDomains, APandaPicksPastObstructionsAndStacksATower) {
-  for (const fs::path config :
+  for (const fs::path& config :
        {example("panda_tabletop.yaml"), test::sourceDir() / "examples/stack/panda_tower.yaml"}) {
     expectSolvesAndValidates(config);
     const auto result = test::runCommand(run(quoted(config)));
