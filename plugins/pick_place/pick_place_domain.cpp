@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "pick_place/reach.h"
@@ -77,6 +78,7 @@ PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext
   }
   if (!robot_) throw ConfigError(context.key_path + ": the domain needs the run's robot");
   arms_ = findArms(*robot_);
+  readArmOverrides(reader);
   readBaseMotionArms(reader);
   readGrasps(reader);
   reader.finish();
@@ -88,6 +90,53 @@ PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext
     arm_options.max_attempts = 30;
     reach_ik_.emplace(arm.group, IkSolver(robot_, arm.group, arm_options));
   }
+}
+
+namespace {
+
+// "+x", "x", "-z", ...: a signed axis of the tool frame.
+std::optional<Eigen::Vector3d> axisNamed(const std::string& text) {
+  std::string t = text;
+  double sign = 1.0;
+  if (!t.empty() && (t[0] == '+' || t[0] == '-')) {
+    sign = t[0] == '-' ? -1.0 : 1.0;
+    t = t.substr(1);
+  }
+  if (t.size() != 1 || t[0] < 'x' || t[0] > 'z') return std::nullopt;
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+  axis[t[0] - 'x'] = sign;
+  return axis;
+}
+
+}  // namespace
+
+void PickPlaceDomain::readArmOverrides(ConfigReader& reader) {
+  if (!reader.has("arms")) {
+    reader.allow("arms");
+    return;
+  }
+  ConfigReader arms = reader.childReader("arms");
+  for (ArmInfo& arm : arms_) {
+    if (!arms.has(arm.name)) {
+      arms.allow(arm.name);
+      continue;
+    }
+    ConfigReader one = arms.childReader(arm.name);
+    if (one.has("tool_frame")) {
+      try {
+        setToolFrame(arm, *robot_, one.require<std::string>("tool_frame"));
+      } catch (const ModelError& e) {
+        one.failAt("tool_frame", e.what());
+      }
+    }
+    if (one.has("approach_axis")) {
+      const auto axis = axisNamed(one.require<std::string>("approach_axis"));
+      if (!axis) one.failAt("approach_axis", "expected one of +x, -x, +y, -y, +z, -z");
+      arm.approach_axis = *axis;
+    }
+    one.finish();
+  }
+  arms.finish();  // an arm the robot does not have is an unknown key, listing the arms
 }
 
 void PickPlaceDomain::readGrasps(ConfigReader& reader) {

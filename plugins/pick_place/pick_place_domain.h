@@ -84,6 +84,8 @@ class PickPlaceDomain : public Domain {
   /// `base_motion_arms: {free: STATE, holding: STATE}`: the SRDF group_states of every arm
   /// for base motion (OperatorSettings::tuck_state, carry_state).
   void readBaseMotionArms(ConfigReader& reader);
+  /// `arms: {ARM: {tool_frame: LINK, approach_axis: +z}}`: what findArms inferred, overridden.
+  void readArmOverrides(ConfigReader& reader);
   /// `grasps: [side, top]` (default [side]): OperatorSettings::top_grasps.
   void readGrasps(ConfigReader& reader);
 

@@ -5,8 +5,10 @@
 
 #include <cmath>
 
+#include "pick_place/pick_place_domain.h"
 #include "pick_place/world_sync.h"
 #include "refinery/arms.h"
+#include "refinery/error.h"
 #include "test_support.h"
 
 namespace refinery {
@@ -48,6 +50,43 @@ TEST(ToolPose, TheApproachAxisPointsAlongTheHeadingAndTheFingersCloseHorizontall
   EXPECT_TRUE(detail::horizontalToolPose(at, yaw, Eigen::Vector3d::UnitX())
                   .linear()
                   .isApprox(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
+}
+
+// The domain's `arms:` setting overrides what findArms inferred; a link that is not the
+// robot's, or not below the arm's chain, an axis that is not one, and an arm the robot
+// does not have are ConfigErrors naming the key.
+std::string domainError(const std::string& arms_yaml, std::vector<ArmInfo>* arms = nullptr) {
+  auto robot = RobotModel::load(test::sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf");
+  PluginContext context;
+  context.robot = robot;
+  context.config_file = "run.yaml";
+  context.key_path = "domain";
+  const YAML::Node settings = YAML::Load("{plugin: pick_place, arms: " + arms_yaml + "}");
+  try {
+    PickPlaceDomain domain(settings, context, "(define (domain d))", "builtin");
+    if (arms != nullptr) *arms = domain.arms();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ToolPose, TheDomainsArmsSettingOverridesToolFrameAndApproachAxis) {
+  std::vector<ArmInfo> arms;
+  ASSERT_EQ(domainError("{left: {tool_frame: l_gripper_palm_link, approach_axis: -y}}", &arms), "");
+  ASSERT_EQ(arms.size(), 2u);
+  EXPECT_EQ(arms[0].tip_link, "l_gripper_palm_link");
+  EXPECT_EQ(arms[0].approach_axis, Eigen::Vector3d(0, -1, 0));
+  EXPECT_EQ(arms[1].tip_link, "r_gripper_tool_frame") << "the right arm keeps what was inferred";
+  for (const auto& [yaml, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"{left: {tool_frame: no_link}}", "tool frame 'no_link' is not a link"},
+           {"{left: {tool_frame: base_link}}", "is not on or below the chain's tip"},
+           {"{left: {approach_axis: w}}", "expected one of +x, -x, +y, -y, +z, -z"},
+           {"{middle: {approach_axis: x}}", "unknown key 'middle'"}}) {
+    const std::string m = domainError(yaml);
+    EXPECT_NE(m.find(expected), std::string::npos) << yaml << ": " << m;
+    EXPECT_NE(m.find("run.yaml:1:"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

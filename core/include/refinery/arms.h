@@ -30,6 +30,11 @@ struct ArmInfo {
 /// The arms of `robot`. Throws ModelError when it has none.
 std::vector<ArmInfo> findArms(const RobotModel& robot);
 
+/// Makes `link` the arm's tool frame: its hand becomes the subtree of the link's parent,
+/// and its approach axis the one inferred for that frame. Throws ModelError when the link
+/// does not exist or does not hang below the arm's chain (IK could not place it).
+void setToolFrame(ArmInfo& arm, const RobotModel& robot, const std::string& link);
+
 /// The arm whose group is `group`, or null.
 const ArmInfo* armOfGroup(const std::vector<ArmInfo>& arms, const std::string& group);
 

@@ -116,17 +116,8 @@ std::vector<ArmInfo> findArms(const RobotModel& robot) {
     if (isAncestorOrSelf(robot, chain_tip, hand) || !isToolFrameName(group->tip_link)) {
       if (const auto frame = toolFrameBelow(robot, hand)) tool = *frame;
     }
-    arm.tip_link = robot.links()[static_cast<std::size_t>(tool)].name;
     arm.gripper_group = ee.group;
-    arm.approach_axis = approachAxisOf(robot, tool);
-    // The hand: everything below the tool frame's parent link (the palm).
-    const int palm = parentLink(robot, tool) >= 0 ? parentLink(robot, tool) : tool;
-    std::function<void(int)> collect = [&](int link) {
-      arm.hand_links.push_back(robot.links()[static_cast<std::size_t>(link)].name);
-      for (int j : robot.links()[static_cast<std::size_t>(link)].child_joints)
-        collect(robot.joints()[static_cast<std::size_t>(j)].child_link);
-    };
-    collect(palm);
+    setToolFrame(arm, robot, robot.links()[static_cast<std::size_t>(tool)].name);
     arms.push_back(arm);
   }
   if (arms.empty()) {
@@ -136,6 +127,32 @@ std::vector<ArmInfo> findArms(const RobotModel& robot) {
                      exampleEndEffector(robot));
   }
   return arms;
+}
+
+void setToolFrame(ArmInfo& arm, const RobotModel& robot, const std::string& link) {
+  const int tool = robot.linkIndex(link);
+  const std::string where = "arm '" + arm.name + "' (group " + arm.group + ")";
+  if (tool < 0) throw ModelError(where + ": tool frame '" + link + "' is not a link of the robot");
+  const JointGroup& group = robot.group(arm.group);
+  const int chain_tip = robot.linkIndex(group.tip_link);
+  // Below the chain's tip, or on the chain past its base: where the arm's joints move it.
+  const int chain_base = robot.linkIndex(group.base_link);
+  const bool on_chain = isAncestorOrSelf(robot, tool, chain_tip) && tool != chain_base &&
+                        isAncestorOrSelf(robot, chain_base, tool);
+  if (!isAncestorOrSelf(robot, chain_tip, tool) && !on_chain)
+    throw ModelError(where + ": tool frame '" + link + "' is not on or below the chain's tip '" +
+                     group.tip_link + "'");
+  arm.tip_link = link;
+  arm.approach_axis = approachAxisOf(robot, tool);
+  // The hand: everything below the tool frame's parent link (the palm).
+  const int palm = parentLink(robot, tool) >= 0 ? parentLink(robot, tool) : tool;
+  arm.hand_links.clear();
+  std::function<void(int)> collect = [&](int l) {
+    arm.hand_links.push_back(robot.links()[static_cast<std::size_t>(l)].name);
+    for (int j : robot.links()[static_cast<std::size_t>(l)].child_joints)
+      collect(robot.joints()[static_cast<std::size_t>(j)].child_link);
+  };
+  collect(palm);
 }
 
 const ArmInfo* armOfGroup(const std::vector<ArmInfo>& arms, const std::string& group) {
