@@ -20,11 +20,13 @@ unsigned int StepMotionValidator::segments(const ob::State* a, const ob::State* 
   return std::max(1u, static_cast<unsigned int>(std::ceil(d / step - 1e-9)));
 }
 
+bool StepMotionValidator::counted(bool ok) const {
+  ++(ok ? valid_ : invalid_);
+  return ok;
+}
+
 bool StepMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-  if (!si_->isValid(s2)) {
-    ++invalid_;
-    return false;
-  }
+  if (!si_->isValid(s2)) return counted(false);
   const unsigned int n = segments(s1, s2, step_);
   bool ok = true;
   if (n >= 2) {
@@ -42,11 +44,7 @@ bool StepMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) 
     }
     si_->freeState(probe);
   }
-  if (ok)
-    ++valid_;
-  else
-    ++invalid_;
-  return ok;
+  return counted(ok);
 }
 
 bool StepMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
@@ -65,11 +63,7 @@ bool StepMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     }
   }
   si_->freeState(probe);
-  if (ok)
-    ++valid_;
-  else
-    ++invalid_;
-  return ok;
+  return counted(ok);
 }
 
 // The re-validation after simplification and interpolation: it catches whatever those did

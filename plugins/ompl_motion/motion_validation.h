@@ -40,6 +40,10 @@ class StepMotionValidator final : public ompl::base::MotionValidator {
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
  private:
+  /// Counts one checked motion as valid or invalid (OMPL's getValidMotionCount and
+  /// getInvalidMotionCount), returning `ok`.
+  bool counted(bool ok) const;
+
   const GroupSpace& space_;
   double step_;
 };

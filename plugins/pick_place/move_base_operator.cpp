@@ -33,10 +33,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
     if (res.settings.tuck_state.empty()) return true;
     for (const ArmInfo& arm : res.arms) {
       // Which arm holds what later in the plan is not known here: as at the start.
-      const bool holding = holdsSomething(state.scene, arm);
-      for (const auto& [variable, value] : res.robot->groupState(
-               arm.group, holding ? res.settings.carry_state : res.settings.tuck_state))
-        state.robot.setPosition(variable, value);
+      setArmState(state.robot, arm, baseMotionState(res, state.scene, arm));
     }
     return fitsAmongFixedBodies(state, res, attached);
   }
@@ -73,9 +70,10 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
     if (res.settings.tuck_state.empty()) return true;
     for (const bool holding : {false, true}) {
       for (const ArmInfo& arm : res.arms) {
-        if (holdsSomething(out.end.scene, arm) != holding) continue;
-        const std::string& state = holding ? res.settings.carry_state : res.settings.tuck_state;
-        if (!moveArmTo(res, arm, state, holding ? "carry" : "tuck", out)) return false;
+        if (holds(out.end.scene, arm) != holding) continue;
+        if (!moveArmTo(res, arm, baseMotionState(res, out.end.scene, arm),
+                       holding ? "carry" : "tuck", out))
+          return false;
       }
     }
     return true;
@@ -89,7 +87,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
     // In the reverse order of tucking: tucked arms may fold one over the other.
     for (auto it = res.arms.rbegin(); it != res.arms.rend(); ++it) {
       const ArmInfo& arm = *it;
-      if (holdsSomething(out.end.scene, arm)) continue;
+      if (holds(out.end.scene, arm)) continue;
       const JointGroup& group = res.robot->group(arm.group);
       if (!moveArm(res, arm, before.groupPositions(group), "untuck", out)) return;
     }
@@ -110,22 +108,26 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
     return true;
   }
 
-  static bool holdsSomething(const SceneState& scene, const ArmInfo& arm) {
-    for (const auto& body : scene.scene().bodies()) {
-      const auto* held = scene.attachment(body.name);
-      if (held != nullptr && held->link == arm.tip_link) return true;
-    }
-    return false;
+  static bool holds(const SceneState& scene, const ArmInfo& arm) {
+    return !scene.heldBy(arm.tip_link).empty();
+  }
+
+  // The SRDF group_state `arm` takes for base motion: carry when it holds something.
+  static const std::string& baseMotionState(const PickPlaceResources& res, const SceneState& scene,
+                                            const ArmInfo& arm) {
+    return holds(scene, arm) ? res.settings.carry_state : res.settings.tuck_state;
+  }
+
+  static void setArmState(RobotState& robot, const ArmInfo& arm, const std::string& state) {
+    for (const auto& [variable, value] : robot.model().groupState(arm.group, state))
+      robot.setPosition(variable, value);
   }
 
   bool moveArmTo(PickPlaceResources& res, const ArmInfo& arm, const std::string& state,
                  const char* phase, OperatorResult& out) const {
-    const RobotModel& model = *res.robot;
-    const JointGroup& group = model.group(arm.group);
     RobotState target = out.end.robot;
-    for (const auto& [variable, value] : model.groupState(arm.group, state))
-      target.setPosition(variable, value);
-    return moveArm(res, arm, target.groupPositions(group), phase, out);
+    setArmState(target, arm, state);
+    return moveArm(res, arm, target.groupPositions(res.robot->group(arm.group)), phase, out);
   }
 
   // Plans `arm` from out.end to `goal` (nothing when it is there), appending the piece.
