@@ -5,10 +5,9 @@
 // SRDF lacks is a located ConfigError.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "pick_place_fixture.h"
 #include "refinery/run_config.h"
+#include "robot/temp_files.h"
 
 namespace refinery {
 namespace {
@@ -61,27 +60,16 @@ TEST(BaseMotionArms, ArmsTuckAndCarryWhileTheBaseMoves) {
   EXPECT_GE(base_motions, 1);
   EXPECT_GE(carrying, 1) << "the mug is carried to the shelf's table";
 
-  for (const std::string plugin : {"fcl", "bullet"}) {
-    YAML::Node settings(YAML::NodeType::Map);
-    settings["plugin"] = plugin;
-    auto world = session.makeWorld(plugin, settings);
-    populateCollisionWorld(outcome.initial_state->scene, *world);
-    const TrajectoryValidation validation =
-        session.domain().validate(*problem, outcome.trajectories, *world);
-    EXPECT_TRUE(validation.valid) << plugin << ": " << validation.first_failure;
-  }
+  test::expectValidInBothPlugins(session, *problem, outcome);
 }
 
 TEST(BaseMotionArms, AStateTheSrdfLacksIsALocatedConfigError) {
-  const auto dir = std::filesystem::temp_directory_path() / "refinery_base_motion_arms_test";
-  std::filesystem::create_directories(dir);
-  const auto file = dir / "run.yaml";
-  {
-    std::ofstream out(file);
-    out << "robot: " << (test::sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf").string()
-        << "\ndomain: {plugin: pick_place, base_motion_arms: {free: tucked, holding: hug}}\n"
-        << "problem: {scenario: paper, number: 1}\n";
-  }
+  test::TempDir dir;
+  const auto file = dir.write(
+      "run.yaml",
+      "robot: " + (test::sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf").string() +
+          "\ndomain: {plugin: pick_place, base_motion_arms: {free: tucked, holding: hug}}\n"
+          "problem: {scenario: paper, number: 1}\n");
   const RunConfig config = RunConfig::load(file);
   PluginLoader loader(test::buildTreePlugins());
   try {
@@ -93,7 +81,6 @@ TEST(BaseMotionArms, AStateTheSrdfLacksIsALocatedConfigError) {
     EXPECT_NE(m.find("base_motion_arms.holding"), std::string::npos) << m;
     EXPECT_NE(m.find("no group_state 'hug' for the group 'left_arm'"), std::string::npos) << m;
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

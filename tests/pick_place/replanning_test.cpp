@@ -71,16 +71,7 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
 
   // Four operators, three pieces each.
   EXPECT_EQ(outcome.trajectories.size(), 3 * plan.size());
-  for (const std::string plugin : {"fcl", "bullet"}) {
-    YAML::Node settings(YAML::NodeType::Map);
-    settings["plugin"] = plugin;
-    auto world = session.makeWorld(plugin, settings);
-    populateCollisionWorld(outcome.initial_state->scene, *world);
-    const TrajectoryValidation validation =
-        session.domain().validate(*problem, outcome.trajectories, *world);
-    EXPECT_TRUE(validation.valid) << plugin << ": " << validation.first_failure;
-    EXPECT_GT(validation.states_checked, 100u);
-  }
+  EXPECT_GT(test::expectValidInBothPlugins(session, *problem, outcome), 100u);
 }
 
 // Seeds 2, 7, 8 and 10 once failed validation in fcl: the carried can skimmed a post by
