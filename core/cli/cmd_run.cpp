@@ -1,9 +1,12 @@
 // `refinery run CONFIG [--seed N] [--json FILE] [--validate-with PLUGIN] [--svg FILE]
-//  [--time-limit S] [--weights WEIGHTS]`: one run of the TAMP loop, in the config's domain.
+//  [--html FILE] [--time-limit S] [--weights WEIGHTS]`: one run of the TAMP loop, in the config's
+//  domain.
 #include <iostream>
 #include <memory>
 
 #include "command.h"
+#include "pictures/replay/replay_page.h"
+#include "pictures/replay/sample_recorder.h"
 #include "pictures/svg_render.h"
 #include "refinery/arms.h"
 #include "refinery/atomic_file.h"
@@ -21,6 +24,7 @@ struct RunOptions {
   std::string json;
   std::string validate_with;
   std::string svg;
+  std::string html;
   double time_limit = 0.0;
   std::string weights;
 };
@@ -38,7 +42,10 @@ int runRun(const RunOptions& options) {
   Pipeline pipeline(config, loader);
   const std::uint64_t seed = options.seed.value_or(config.seed);
   const std::unique_ptr<DomainProblem> problem = pipeline.problem(seed);
-  const RunOutcome outcome = pipeline.run(*problem, seed, deadline);
+  // The replay shows rejected samples: record them (observing changes nothing in the run).
+  SampleRecorder recorder;
+  const RunOutcome outcome =
+      pipeline.run(*problem, seed, deadline, options.html.empty() ? nullptr : &recorder);
   printRun(std::cout, outcome);
 
   nlohmann::json json = runJson(outcome, seed);
@@ -64,13 +71,18 @@ int runRun(const RunOptions& options) {
     json["validation"] = detail;
   }
   if (!options.json.empty()) writeFileAtomically(options.json, json.dump(2) + "\n");
+  const std::string description = problem->description();
+  const std::string subtitle = (description.empty() ? "" : description + "  \xc2\xb7  ") +
+                               options.config + "  \xc2\xb7  run seed " + std::to_string(seed);
   if (!options.svg.empty()) {
     SvgRenderOptions svg_options = svgOptionsFor(problem->pictureHints());
-    const std::string description = problem->description();
-    svg_options.subtitle = (description.empty() ? "" : description + "  \xc2\xb7  ") +
-                           options.config + "  \xc2\xb7  run seed " + std::to_string(seed);
+    svg_options.subtitle = subtitle;
     writeFileAtomically(options.svg, renderRunSvg(outcome, *pipeline.robot(),
                                                   findArms(*pipeline.robot()), svg_options));
+  }
+  if (!options.html.empty()) {
+    writeFileAtomically(options.html,
+                        renderRunReplay(pipeline, *problem, outcome, seed, &recorder, subtitle));
   }
   return outcome.solved ? kExitOk : kExitNoSolution;
 }
@@ -87,6 +99,9 @@ const RegisterCommand registration(40, [](CLI::App& root) {
   app->add_option("--svg", options->svg,
                   "Draw the run from above as SVG into this file (atomically): scene, robot, "
                   "sampled values, tool-frame paths");
+  app->add_option("--html", options->html,
+                  "Write a 3-D replay of the run as one self-contained HTML page into this file "
+                  "(atomically; docs/viewer.md)");
   app->add_option("--time-limit", options->time_limit,
                   "Bound the whole run, in seconds (default: the config's)")
       ->check(CLI::NonNegativeNumber);
