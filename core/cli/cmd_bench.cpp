@@ -1,7 +1,8 @@
 // `refinery bench CONFIG --out DIR [--quick] [--jobs N] [--time-limit S] [--quiet]`: the
 // experiments of Chitnis et al. 2016, Sec. VI-A (Table I). Writes DIR/runs.jsonl (line by line as
 // runs finish, sorted at the end), DIR/table1.md, DIR/table1.csv, DIR/table1.svg and the
-// trained weights under DIR/weights/.
+// trained weights under DIR/weights/. With `--html FILE --run SYSTEM/SCENARIO/ENV` it benches
+// nothing and writes the browser replay of that one run (bench/bench_replay.h).
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "bench/bench_config.h"
 #include "bench/bench_plan.h"
 #include "bench/bench_plot.h"
+#include "bench/bench_replay.h"
 #include "bench/bench_runner.h"
 #include "bench/bench_table.h"
 #include "command.h"
@@ -39,6 +41,8 @@ struct BenchOptions {
   int jobs = 0;
   double time_limit = 0.0;
   bool quiet = false;
+  std::string html;
+  std::string run;
 };
 
 // A signal handler can only reach a flag with static storage. It is set once per Ctrl-C
@@ -77,6 +81,15 @@ int runBenchCommand(const BenchOptions& options) {
   BenchConfig config = BenchConfig::load(options.config);
   if (options.quick) config = config.quickVersion();
   const BenchPlan plan = makeBenchPlan(config);
+  if (!options.html.empty() || !options.run.empty()) {
+    if (options.html.empty() || options.run.empty())
+      throw ConfigError("--html and --run go together: --html FILE --run SYSTEM/SCENARIO/ENV");
+    const BenchRunChoice choice = parseBenchRunChoice(options.run, config);
+    writeFileAtomically(options.html,
+                        benchRunReplay(config, plan, choice, fs::path(options.out) / "weights"));
+    std::cout << "wrote " << options.html << ": the replay of run " << options.run << "\n";
+    return kExitOk;
+  }
   const int jobs = options.jobs > 0
                        ? options.jobs
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -194,6 +207,10 @@ const RegisterCommand registration(50, [](CLI::App& root) {
                   "Bound the whole bench, in seconds; unfinished runs are reported as not run")
       ->check(CLI::NonNegativeNumber);
   app->add_flag("--quiet", options->quiet, "No progress bar");
+  app->add_option("--html", options->html,
+                  "Bench nothing: write the browser replay of the run --run names into this file "
+                  "(a learning system's weights come from --out's weights/)");
+  app->add_option("--run", options->run, "The run --html replays: SYSTEM/SCENARIO/ENV, e.g. L/5/0");
   return Command{app, [options] { return runBenchCommand(*options); }};
 });
 
