@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -73,7 +74,7 @@ TEST(ReplayPage, Scenario1HoldsTheRunAndEverythingItNeeds) {
   // Self-contained: three.js and the viewer inside, nothing referred to.
   EXPECT_NE(page.find("REVISION=\"111\""), std::string::npos);
   EXPECT_NE(page.find("THREE.OrbitControls"), std::string::npos);
-  EXPECT_NE(page.find("RefineryReplay.makePlayer"), std::string::npos);
+  EXPECT_NE(page.find("R.makePlayer = function"), std::string::npos);  // viewer/player.js
   EXPECT_EQ(page.find(" src="), std::string::npos);
   EXPECT_EQ(page.find("<link"), std::string::npos);
 
@@ -132,11 +133,15 @@ TEST(ReplayPage, Scenario1HoldsTheRunAndEverythingItNeeds) {
 }
 
 TEST(ReplayPage, AFileThatCannotBeWrittenIsBadInput) {
+  // Below a plain file no folder can be made, not even by root.
+  const fs::path dir = test::scratchDir("replay", "unwritable");
+  std::ofstream(dir / "plain") << "x";
+  const fs::path html = dir / "plain" / "replay.html";
   const fs::path config = test::sourceDir() / "examples/pick_place/scenario1.yaml";
   const auto r = test::runCommand(test::cliPath().string() + " run '" + config.string() +
-                                  "' --html /nonexistent-folder/replay.html");
+                                  "' --html '" + html.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("/nonexistent-folder/replay.html"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(html.string()), std::string::npos) << r.output;
 }
 
 }  // namespace

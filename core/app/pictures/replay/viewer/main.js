@@ -42,8 +42,9 @@
     const world = R.buildWorld(data, scene);
     const view = { player: R.makePlayer(data, world), overlays: R.makeOverlays(data, scene) };
 
-    // The camera looks at the scene's middle from behind and to the right of a robot at the
-    // origin facing +x, from above.
+    // The camera looks at the scene's middle from high above the far side of the tables (a
+    // robot at the origin faces +x, towards them), so that the robot never hides a table
+    // top and what is put on it.
     const box = new THREE.Box3();
     for (const name of Object.keys(world.bodies)) box.expandByObject(world.bodies[name]);
     for (const link of world.links) box.expandByObject(link);
@@ -51,7 +52,7 @@
     const size = Math.max(box.getSize(new THREE.Vector3()).length(), 1);
     const camera = new THREE.PerspectiveCamera(40, 1, 0.02, 200);
     camera.up.set(0, 0, 1);
-    camera.position.copy(centre).add(new THREE.Vector3(-0.55, -0.75, 0.65).multiplyScalar(size));
+    camera.position.copy(centre).add(new THREE.Vector3(0.6, -0.5, 0.9).multiplyScalar(size));
     const controls = new THREE.OrbitControls(camera, renderer.domElement);
     controls.target.copy(centre);
     controls.screenSpacePanning = true;
