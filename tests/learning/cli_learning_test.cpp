@@ -107,6 +107,40 @@ TEST(CliLearning, TrainRunWithWeightsAndPlotTheHistory) {
   EXPECT_EQ(hand_coded.exit_code, 2) << hand_coded.output;
 }
 
+/// The content of the first `<text ...>CONTENT</text>` at or after `from`; moves `from` past it.
+std::string textAfter(const std::string& svg, std::size_t& from) {
+  const std::size_t open = svg.find("<text", from);
+  if (open == std::string::npos) return "";
+  const std::size_t start = svg.find('>', open) + 1;
+  const std::size_t end = svg.find("</text>", start);
+  from = end;
+  return svg.substr(start, end - start);
+}
+
+// The one-panel picture of scenario 1's grasp_pose_left used to cut its title and subtitle
+// off at the right edge: the page must be wide enough for both at a common sans-serif's
+// average character width (0.6 em bold, 0.55 em regular).
+TEST(CliLearning, PlotSamplerPageFitsItsTitleAndSubtitle) {
+  const fs::path dir = test::scratchDir("cli-learning", "title");
+  const fs::path config = test::sourceDir() / "examples/pick_place/scenario1_learned.yaml";
+  const fs::path svg = dir / "grasp.svg";
+  const auto plot =
+      test::runCommand(cli() + " plot-sampler '" + config.string() +
+                       "' --parameter grasp_pose_left --svg '" + svg.string() + "' --cells 8");
+  ASSERT_EQ(plot.exit_code, 0) << plot.output;
+  const std::string text = test::readTextFile(svg);
+  const std::size_t width_at = text.find("width=\"", text.find("<svg"));
+  const double width = std::stod(text.substr(width_at + 7));
+  std::size_t at = 0;
+  const std::string title = textAfter(text, at);
+  const std::string subtitle = textAfter(text, at);
+  ASSERT_NE(title.find("grasp_pose_left"), std::string::npos) << text.substr(0, 800);
+  ASSERT_NE(subtitle.find("scenario1_learned.yaml"), std::string::npos) << subtitle;
+  const double left = 16.0;  // where both lines start
+  EXPECT_GE(width, left + 0.6 * 16.0 * static_cast<double>(title.size())) << title;
+  EXPECT_GE(width, left + 0.55 * 12.0 * static_cast<double>(subtitle.size())) << subtitle;
+}
+
 TEST(CliLearning, TimeLimitStopsTrainingAndStillWritesTheWeights) {
   const fs::path dir = test::scratchDir("cli-learning", "time-limit");
   const fs::path config = writeConfig(dir);

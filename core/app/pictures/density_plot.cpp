@@ -35,6 +35,15 @@ std::string heatColour(double t) {
   return text;
 }
 
+/// A generous estimate of a line's width in pixels: no font metrics here, so every
+/// character counts as wide as an average one of DejaVu Sans (the usual sans-serif on
+/// Linux), bold or not. UTF-8 continuation bytes do not count.
+double textWidth(const std::string& text, double font_px, bool bold) {
+  std::size_t characters = 0;
+  for (const char c : text) characters += (static_cast<unsigned char>(c) & 0xc0u) != 0x80u;
+  return static_cast<double>(characters) * font_px * (bold ? 0.66 : 0.6);
+}
+
 std::string pointsOf(const std::vector<Vec2>& points) {
   std::string text;
   for (const auto& p : points) {
@@ -89,8 +98,11 @@ DensityLayout layoutOf(const SampleContext& context, std::size_t panel_count,
   layout.hi = hi;
   layout.scale = options.panel_px / span;
   layout.header = options.subtitle.empty() ? 40.0 : 58.0;
-  // Wide enough for the title and the colour key even with a single panel.
-  layout.width = std::max(560.0, panel_count * (options.panel_px + layout.gap) + layout.gap);
+  // Wide enough for the title, the subtitle and the colour key even with a single panel.
+  const std::string title = options.title.empty() ? "density of " + context.type : options.title;
+  layout.width = std::max({560.0, panel_count * (options.panel_px + layout.gap) + layout.gap,
+                           2.0 * layout.gap + textWidth(title, 16.0, true),
+                           2.0 * layout.gap + textWidth(options.subtitle, 12.0, false)});
   layout.height =
       layout.header + layout.panel_header + options.panel_px + layout.gap + 24.0 + layout.legend;
   return layout;
