@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -130,6 +131,32 @@ TEST(ReplayPage, Scenario1HoldsTheRunAndEverythingItNeeds) {
   std::size_t sampled = 0;
   for (const auto& [name, p] : run["parameters"].items()) sampled += p["fixed"].get<bool>() ? 0 : 1;
   EXPECT_EQ(data["samples"]["final"].size(), sampled);
+}
+
+// The Panda's links have <visual> meshes: they are drawn from those, each mesh once, with
+// every triangle's indices within its vertices.
+TEST(ReplayPage, PandaIsDrawnFromItsVisualMeshes) {
+  const fs::path dir = test::scratchDir("replay", "panda");
+  const fs::path html = dir / "replay.html";
+  const fs::path config = test::sourceDir() / "examples/pick_place/panda_tabletop.yaml";
+  const auto r = test::runCommand(test::cliPath().string() + " run '" + config.string() +
+                                  "' --html '" + html.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json data = pageData(test::readTextFile(html));
+  ASSERT_FALSE(data.is_null());
+  std::size_t visual = 0;
+  for (const auto& link : data["robot"]["links"]) visual += link["visual"].get<bool>() ? 1 : 0;
+  EXPECT_GE(visual, 8u);  // link0 .. link7 and the hand at least
+  ASSERT_FALSE(data["meshes"].empty());
+  for (const auto& mesh : data["meshes"]) {
+    const std::vector<float> positions = floats(mesh["positions"]);
+    const std::vector<float> raw = floats(mesh["indices"]);  // the bytes of uint32s
+    std::vector<std::uint32_t> indices(raw.size());
+    std::memcpy(indices.data(), raw.data(), raw.size() * sizeof(float));
+    ASSERT_FALSE(positions.empty()) << mesh["source"];
+    ASSERT_EQ(indices.size() % 3, 0u) << mesh["source"];
+    for (const std::uint32_t i : indices) ASSERT_LT(i, positions.size() / 3) << mesh["source"];
+  }
 }
 
 TEST(ReplayPage, AFileThatCannotBeWrittenIsBadInput) {

@@ -49,7 +49,7 @@ nlohmann::json MeshPool::shape(const PlacedShape& placed, const std::vector<doub
     case Shape::Type::Mesh: {
       if (s.mesh == nullptr || s.mesh->triangles.empty()) return nullptr;
       const auto [it, inserted] = index_.emplace(s.mesh.get(), static_cast<int>(order_.size()));
-      if (inserted) order_.push_back(s.mesh.get());
+      if (inserted) order_.push_back(s.mesh);
       out["mesh"] = it->second;
       break;
     }
@@ -60,7 +60,7 @@ nlohmann::json MeshPool::shape(const PlacedShape& placed, const std::vector<doub
 
 nlohmann::json MeshPool::meshes() const {
   nlohmann::json out = nlohmann::json::array();
-  for (const TriangleMesh* mesh : order_) {
+  for (const auto& mesh : order_) {
     // float32 is ample for drawing (0.1 mm at 1 km) and halves the page.
     std::vector<float> positions;
     positions.reserve(mesh->vertices.size() * 3);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,8 @@ class MeshPool {
 
  private:
   std::map<const TriangleMesh*, int> index_;
-  std::vector<const TriangleMesh*> order_;
+  /// Held, not only pointed to: the visual meshes live no longer than robotDrawing().
+  std::vector<std::shared_ptr<const TriangleMesh>> order_;
   std::size_t bytes_ = 0;
 };
 
