@@ -29,12 +29,16 @@ window.RefineryReplay = window.RefineryReplay || {};
     return g;
   }
 
-  // White (density 0) through orange to dark red (the grid's maximum), transparent where low.
+  // The ramp of `plot-sampler` (density_plot.cpp): pale yellow (low) to dark red (the
+  // grid's maximum), nearly opaque so that it reads on the beige table.
+  const heatStops = [[255, 255, 229], [254, 227, 145], [254, 153, 41], [217, 72, 1], [127, 39, 4]];
   function heatColor(v) {
-    const r = 255;
-    const g = Math.round(255 * (1 - 0.8 * v));
-    const b = Math.round(255 * (1 - v) * 0.6);
-    return [v > 0.95 ? 160 : r, g, b, Math.round(60 + 180 * v)];
+    const s = Math.min(Math.max(v, 0), 1) * 4;
+    const i = Math.min(3, Math.floor(s));
+    const f = s - i;
+    const a = heatStops[i];
+    const b = heatStops[i + 1];
+    return [0, 1, 2].map((k) => Math.round(a[k] + f * (b[k] - a[k]))).concat([220]);
   }
 
   function heatMap(density) {
