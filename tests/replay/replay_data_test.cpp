@@ -159,6 +159,33 @@ TEST(ReplayPage, PandaIsDrawnFromItsVisualMeshes) {
   }
 }
 
+// `bench --html FILE --run SYSTEM/SCENARIO/ENV` writes the replay of that one run and benches
+// nothing; a run the bench does not have is bad input that lists what it has.
+TEST(ReplayPage, BenchReplaysTheChosenRun) {
+  const fs::path dir = test::scratchDir("replay", "bench");
+  const fs::path html = dir / "run.html";
+  const std::string bench = test::cliPath().string() + " bench '" +
+                            (test::sourceDir() / "examples/bench/table1.yaml").string() +
+                            "' --quick --out '" + dir.string() + "'";
+  const auto r = test::runCommand(bench + " --html '" + html.string() + "' --run B+R/2/1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "runs.jsonl")) << "benched anyway";
+  const nlohmann::json data = pageData(test::readTextFile(html));
+  ASSERT_FALSE(data.is_null());
+  EXPECT_NE(data["subtitle"].get<std::string>().find("system B+R, scenario 2, environment 1"),
+            std::string::npos)
+      << data["subtitle"];
+  EXPECT_GT(data["frames"]["count"].get<int>(), 1);
+
+  const auto unknown = test::runCommand(bench + " --html '" + html.string() + "' --run Z/2/1");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("systems: B, L, U, B+R"), std::string::npos) << unknown.output;
+  const auto beyond = test::runCommand(bench + " --html '" + html.string() + "' --run B/2/2");
+  EXPECT_EQ(beyond.exit_code, 2) << beyond.output;  // --quick has environments 0 and 1
+  const auto alone = test::runCommand(bench + " --html '" + html.string() + "'");
+  EXPECT_EQ(alone.exit_code, 2) << alone.output;
+}
+
 TEST(ReplayPage, AFileThatCannotBeWrittenIsBadInput) {
   // Below a plain file no folder can be made, not even by root.
   const fs::path dir = test::scratchDir("replay", "unwritable");
