@@ -2,8 +2,16 @@
 /// @file
 /// Everything the browser replay shows, as one JSON document: the scene, the robot's
 /// drawing, the frames of the final trajectories, the plan steps, the sampled and the
-/// rejected parameter values, and the learned densities. replay_page.h wraps it in the page;
-/// viewer/README.md describes its keys for whoever reads it in JavaScript.
+/// rejected parameter values, and the learned densities. replay_page.h wraps it in the page.
+///
+/// Keys: title, subtitle, solved, status, message, plan (operators), goal {objects,
+/// regions}, scene {bodies [{name, kind, role, pose, shapes}], regions [{name, kind, pose,
+/// size, color}]}, robot {name, links [{name, visual, shapes}]}, meshes [{positions,
+/// indices, source}] (shapes of type "mesh" refer to them by index), frames {count, times,
+/// objects, link_poses, object_poses} (base64 float32; poses [x y z qx qy qz qw] per frame,
+/// per link of robot.links or object of frames.objects), steps [{action, start, end}],
+/// samples {final, rejected [{name, type, role, position, reason, plan}]}, densities
+/// (replay_density.h).
 
 #include <filesystem>
 #include <string>

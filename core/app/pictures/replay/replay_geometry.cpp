@@ -178,8 +178,8 @@ std::vector<LinkDrawing> robotDrawing(const RobotModel& robot, const std::filesy
         std::vector<double> color;
         if (visual->material != nullptr) {
           const auto& c = visual->material->color;
-          // urdfdom leaves an unset colour at (0, 0, 0, 1)... and a material may have only
-          // a texture: draw those in the default colour rather than black.
+          // A material that names only a texture, or refers to one defined nowhere, comes
+          // back black from urdfdom: draw it in the default colour instead.
           if (c.r + c.g + c.b > 0.0f) color = {c.r, c.g, c.b, c.a};
         }
         nlohmann::json shape = meshes.shape(visualShape(*visual, urdf, cache), color);

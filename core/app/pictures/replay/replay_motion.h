@@ -23,7 +23,7 @@ struct ReplayStep {
 };
 
 struct ReplayFrames {
-  std::vector<double> times;         ///< seconds from the start, increasing
+  std::vector<double> times;         ///< seconds from the start, non-decreasing
   std::vector<std::string> objects;  ///< movable objects, in scene order
   std::vector<float> link_poses;     ///< per frame, per drawn link: poseArray (7 floats)
   std::vector<float> object_poses;   ///< per frame, per object: poseArray (7 floats)

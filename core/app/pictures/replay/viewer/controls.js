@@ -52,7 +52,7 @@ window.RefineryReplay = window.RefineryReplay || {};
     $('prev-step').addEventListener('click', () => jump(-1));
     $('next-step').addEventListener('click', () => jump(1));
     document.addEventListener('keydown', (e) => {
-      if (e.target.tagName === 'SELECT' || e.target.tagName === 'INPUT' && e.target.type !== 'checkbox') return;
+      if (e.target.tagName === 'SELECT' || (e.target.tagName === 'INPUT' && e.target.type !== 'checkbox')) return;
       if (e.key === ' ') { view.setPlaying(!view.playing); e.preventDefault(); }
       if (e.key === 'PageUp') jump(-1);
       if (e.key === 'PageDown') jump(1);
