@@ -133,6 +133,25 @@ TEST(ReplayPage, Scenario1HoldsTheRunAndEverythingItNeeds) {
   EXPECT_EQ(data["samples"]["final"].size(), sampled);
 }
 
+// A run is reproducible from (config, seed), and so is its page: nothing in it depends on the
+// clock (no wall or motion-planning times) or on addresses.
+TEST(ReplayPage, SameConfigAndSeedGiveTheSamePage) {
+  const fs::path dir = test::scratchDir("replay", "twice");
+  const fs::path config = test::sourceDir() / "examples/pick_place/scenario1_learned.yaml";
+  std::string pages[2];
+  for (int i = 0; i < 2; ++i) {
+    const fs::path html = dir / ("run" + std::to_string(i) + ".html");
+    const auto r = test::runCommand(test::cliPath().string() + " run '" + config.string() +
+                                    "' --html '" + html.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    pages[i] = test::readTextFile(html);
+  }
+  EXPECT_FALSE(pages[0].empty());
+  EXPECT_TRUE(pages[0] == pages[1]);
+  // The learned samplers' density is in it.
+  EXPECT_FALSE(pageData(pages[0])["densities"].empty());
+}
+
 // The Panda's links have <visual> meshes: they are drawn from those, each mesh once, with
 // every triangle's indices within its vertices.
 TEST(ReplayPage, PandaIsDrawnFromItsVisualMeshes) {
