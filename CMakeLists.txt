@@ -16,6 +16,15 @@ option(REFINERY_BUILD_TESTS "Build the test suite" ON)
 option(REFINERY_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
 option(REFINERY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REFINERY_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only) instead of the tests" OFF)
+# The Python module (python/). Off by default in sanitizer and fuzz builds: an extension
+# built with ASan cannot be imported by an interpreter that was not.
+if(REFINERY_SANITIZE OR REFINERY_BUILD_FUZZERS)
+  set(REFINERY_PYTHON_DEFAULT OFF)
+else()
+  set(REFINERY_PYTHON_DEFAULT ON)
+endif()
+option(REFINERY_BUILD_PYTHON "Build the Python module `refinery` (pybind11) into build/python"
+       ${REFINERY_PYTHON_DEFAULT})
 
 # The executable lands in build/bin, the plugins in build/lib/refinery/plugins: the
 # loader looks in ../lib/refinery/plugins relative to the executable, so the build tree
@@ -59,6 +68,9 @@ endif()
 add_subdirectory(core)
 add_subdirectory(sdk)
 add_subdirectory(plugins)
+if(REFINERY_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(REFINERY_BUILD_FUZZERS)
   enable_testing()

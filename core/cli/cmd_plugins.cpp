@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "plugins_output.h"
 #include "refinery/plugin_loader.h"
 
 namespace refinery::cli {
@@ -24,25 +25,7 @@ int runPlugins(const PluginsOptions& options) {
   const auto plugins = loader.list();
 
   if (options.json) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& info : plugins) {
-      out.push_back({{"name", info.name},
-                     {"interface", toString(info.interface)},
-                     {"library", info.library.string()},
-                     {"abi_version", info.abi_version},
-                     {"description", info.description}});
-    }
-    if (options.verbose) {
-      nlohmann::json attempts = nlohmann::json::array();
-      for (const auto& attempt : loader.attempts()) {
-        attempts.push_back({{"library", attempt.path.string()},
-                            {"accepted", attempt.accepted},
-                            {"outcome", attempt.outcome}});
-      }
-      nlohmann::json paths = nlohmann::json::array();
-      for (const auto& dir : loader.searchPath()) paths.push_back(dir.string());
-      out = {{"plugins", out}, {"search_path", paths}, {"libraries", attempts}};
-    }
+    const nlohmann::json out = pluginsJson(loader, options.verbose);
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }

@@ -2,12 +2,12 @@
 // line and exit 2; "no solution within the limits" is exit 1, decided by each subcommand.
 #include <algorithm>
 #include <iostream>
-#include <sstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "command.h"
+#include "error_text.h"
 #include "refinery/error.h"
 #include "refinery/version.h"
 
@@ -21,24 +21,6 @@ std::vector<RegisteredCommand>& commandRegistry() {
 RegisterCommand::RegisterCommand(int order, CommandSetup setup) {
   commandRegistry().push_back({order, std::move(setup)});
 }
-
-namespace {
-
-/// The message on one line: a library's or a plugin's text may span several, but the
-/// CLI promises one error line (scripts grep it). Line breaks become " / ".
-std::string oneLine(const std::string& message) {
-  std::string out;
-  std::istringstream in(message);
-  for (std::string line; std::getline(in, line);) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos) continue;
-    const auto last = line.find_last_not_of(" \t\r");
-    out += (out.empty() ? "" : " / ") + line.substr(first, last - first + 1);
-  }
-  return out;
-}
-
-}  // namespace
 
 }  // namespace refinery::cli
 

@@ -141,6 +141,7 @@ class BenchScheduler {
       PluginLoader::Options loader_options;
       loader_options.paths = run.plugin_paths;
       loader = std::make_unique<PluginLoader>(loader_options);
+      if (options_.prepare_loader) options_.prepare_loader(*loader);
     }
     return *loader;
   }

@@ -16,6 +16,7 @@
 #include "bench/bench_plan.h"
 #include "bench/bench_record.h"
 #include "refinery/deadline.h"
+#include "refinery/plugin_loader.h"
 
 namespace refinery {
 
@@ -27,6 +28,9 @@ struct BenchRunOptions {
   const std::atomic<bool>* stop = nullptr;
   /// Folder for the trained weights files (created).
   std::filesystem::path weights_dir;
+  /// Called on each worker's new PluginLoader before it creates anything (the Python
+  /// module adds its in-process samplers there). Must be safe to call from any worker.
+  std::function<void(PluginLoader&)> prepare_loader;
 };
 
 /// Called on whichever worker finished, one at a time (serialized by the runner).

@@ -9,7 +9,8 @@
 /// the core library (<libdir>/refinery/plugins, which is build/lib/refinery/plugins in a
 /// build tree and <prefix>/lib/refinery/plugins when installed, wherever it was moved),
 /// the folder beside the executable (../lib/refinery/plugins), and the install prefix
-/// configured at build time.
+/// configured at build time. Factories added in-process with addFactory() (an application
+/// that defines plugins in its own code, e.g. a Python sampler) come before all of these.
 
 #include <cstdint>
 #include <filesystem>
@@ -108,6 +109,15 @@ class PluginLoader {
 
   /// Whether a plugin of that interface and name can be found.
   bool has(PluginInterface interface, const std::string& plugin_name);
+
+  /// Registers a factory that lives in this process rather than in a plugin library (the
+  /// Python module's samplers). It is found before any library's plugin of the same
+  /// interface and name, and replaces an earlier in-process one. `origin` stands where
+  /// `refinery plugins` shows a library (e.g. "python:my_module.MyRing"). Objects it
+  /// creates hold `factory` alive through their deleter, as a library's hold their library.
+  void addFactory(PluginInterface interface, const std::string& plugin_name,
+                  std::shared_ptr<const PluginFactoryBase> factory, const std::string& origin,
+                  const std::string& description = "");
 
  private:
   struct Created {

@@ -136,6 +136,14 @@ struct RunConfig {
   /// As load(file), but a `weights:` file that does not exist yet is accepted when
   /// `weights_must_exist` is false (`refinery train` writes it).
   static RunConfig load(const std::filesystem::path& file, bool weights_must_exist);
+  /// As load(file, weights_must_exist), with `overrides` (a mapping, e.g. from the Python
+  /// module) merged into the file's mapping key by key before anything is read, and then
+  /// checked as strictly as the file: mappings merge recursively, anything else replaces
+  /// the file's value, and a plugin entry whose `plugin:` names another plugin replaces
+  /// the file's entry whole (its settings belong to the other plugin). Errors in an
+  /// override name the file and the key path (an override has no line).
+  static RunConfig load(const std::filesystem::path& file, bool weights_must_exist,
+                        const YAML::Node& overrides);
   /// Every plugin of the run, in a fixed order (domain, task planner, motion planner,
   /// collision world, samplers by type).
   std::vector<PluginSpec> pluginSpecs() const;

@@ -123,13 +123,51 @@ RunConfig RunConfig::load(const fs::path& file) {
   return load(file, true);
 }
 
+namespace {
+
+/// Merges `overrides` into `base` (both mappings) as RunConfig::load(file, ..., overrides)
+/// documents; `key_path` names where, for errors.
+void mergeOverrides(YAML::Node base, const YAML::Node& overrides, const std::string& file,
+                    const std::string& key_path) {
+  for (const auto& item : overrides) {
+    if (!item.first.IsScalar()) {
+      throw ConfigError(file + ": overrides" + (key_path.empty() ? "" : " of " + key_path) +
+                        ": a key must be a string");
+    }
+    const std::string key = item.first.as<std::string>();
+    const YAML::Node value = item.second;
+    YAML::Node existing = base[key];
+    const bool other_plugin = value.IsMap() && existing.IsMap() && value["plugin"].IsDefined() &&
+                              existing["plugin"].IsDefined() &&
+                              value["plugin"].Scalar() != existing["plugin"].Scalar();
+    if (value.IsMap() && existing.IsMap() && !other_plugin) {
+      mergeOverrides(existing, value, file, key_path.empty() ? key : key_path + "." + key);
+    } else {
+      base[key] = YAML::Clone(value);
+    }
+  }
+}
+
+}  // namespace
+
 RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
+  return load(file, weights_must_exist, YAML::Node());
+}
+
+RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist,
+                          const YAML::Node& overrides) {
   RunConfig config;
   config.file = file;
   config.dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  const YAML::Node root = loadYamlFile(file);
+  YAML::Node root = loadYamlFile(file);
   if (!root.IsDefined() || root.IsNull()) {
     throw ConfigError(file.string() + ": the config is empty");
+  }
+  if (overrides.IsDefined() && !overrides.IsNull()) {
+    if (!overrides.IsMap() || !root.IsMap()) {
+      throw ConfigError(file.string() + ": overrides: expected a mapping of keys to values");
+    }
+    mergeOverrides(root, overrides, file.string(), "");
   }
   ConfigReader top(root, file.string(), "");
 

@@ -33,7 +33,10 @@ const char* toString(PluginInterface interface) {
 struct PluginLoader::Found {
   PluginInfo info;
   const PluginFactoryBase* factory = nullptr;
-  std::shared_ptr<const boost::dll::shared_library> library;
+  /// What must stay alive while an object of the factory lives: its shared library, or
+  /// for an in-process factory the factory itself.
+  std::shared_ptr<const void> library;
+  bool in_process = false;
 };
 
 namespace {
@@ -197,8 +200,36 @@ std::vector<PluginInfo> PluginLoader::list() {
   scan();
   std::vector<PluginInfo> out;
   out.reserve(found_.size());
-  for (const auto& found : found_) out.push_back(found.info);
+  for (const auto& found : found_) {
+    // An in-process factory added after the scan shadows a library's plugin of its name.
+    const bool shadowed = std::any_of(out.begin(), out.end(), [&](const PluginInfo& earlier) {
+      return earlier.interface == found.info.interface && earlier.name == found.info.name;
+    });
+    if (!shadowed) out.push_back(found.info);
+  }
   return out;
+}
+
+void PluginLoader::addFactory(PluginInterface interface, const std::string& plugin_name,
+                              std::shared_ptr<const PluginFactoryBase> factory,
+                              const std::string& origin, const std::string& description) {
+  if (!factory) throw PluginError("addFactory('" + plugin_name + "'): no factory");
+  Found entry;
+  entry.info = PluginInfo{plugin_name, interface, fs::path(origin), REFINERY_PLUGIN_ABI_VERSION,
+                          description.empty() ? factory->description() : description};
+  entry.factory = factory.get();
+  entry.library = std::move(factory);
+  entry.in_process = true;
+  found_.erase(std::remove_if(found_.begin(), found_.end(),
+                              [&](const Found& f) {
+                                return f.in_process && f.info.interface == interface &&
+                                       f.info.name == plugin_name;
+                              }),
+               found_.end());
+  // In-process factories stay in front, in the order they were added.
+  const auto first_library =
+      std::find_if(found_.begin(), found_.end(), [](const Found& f) { return !f.in_process; });
+  found_.insert(first_library, std::move(entry));
 }
 
 std::vector<LoadAttempt> PluginLoader::attempts() {

@@ -1,0 +1,209 @@
+// refinery.run, refinery.train and refinery.bench: the CLI's `run`, `train` and `bench`
+// without the printing. Each drives the same Pipeline, Trainer and bench runner the CLI
+// does and returns the same fields (run: runJson, the JSON of `run --json`), with the GIL
+// released while it works and Ctrl-C stopping it at the cancel points of interrupt.h.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include "bench/bench_config.h"
+#include "bench/bench_plan.h"
+#include "bench/bench_runner.h"
+#include "bench/bench_table.h"
+#include "bindings.h"
+#include "interrupt.h"
+#include "python_sampler.h"
+#include "refinery/atomic_file.h"
+#include "refinery/deadline.h"
+#include "refinery/learning/trainer.h"
+#include "refinery/pipeline.h"
+#include "refinery/plugin_loader.h"
+#include "run_output.h"
+#include "yaml_python.h"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace refinery::python {
+
+namespace {
+
+/// A loader as the CLI makes one for `config` (its plugin_paths first), with the Python
+/// samplers registered in front.
+std::unique_ptr<PluginLoader> loaderFor(const RunConfig& config,
+                                        const std::vector<RegisteredSampler>& samplers) {
+  PluginLoader::Options options;
+  options.paths = config.plugin_paths;
+  auto loader = std::make_unique<PluginLoader>(options);
+  addRegisteredSamplers(*loader, samplers);
+  return loader;
+}
+
+/// `refinery run CONFIG [--seed N] [--time-limit S] [--weights W] --json FILE`, as data.
+py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_option,
+               double time_limit, const std::optional<std::string>& weights) {
+  const std::vector<RegisteredSampler> samplers = registeredSamplers();
+  std::string json;
+  {
+    SigintGuard guard;
+    py::gil_scoped_release release;
+    const Deadline deadline = Deadline::in(time_limit);  // counts loading too, as in the CLI
+    RunConfig config = weights ? loaded.forTraining() : loaded.forRun();
+    if (weights) config.weights = *weights;
+    const auto loader = loaderFor(config, samplers);
+    Pipeline pipeline(config, *loader);
+    const std::uint64_t seed = seed_option.value_or(config.seed);
+    const std::unique_ptr<DomainProblem> problem = pipeline.problem(seed);
+    // Only cancel points: a RefinementObserver changes no draw and no result.
+    InterruptObserver cancel_points;
+    const RunOutcome outcome = pipeline.run(*problem, seed, deadline, &cancel_points);
+    json = cli::runJson(outcome, seed).dump();
+  }
+  return jsonToPython(json);
+}
+
+/// `refinery train CONFIG --out WEIGHTS [--seed N] [--time-limit S]`; `progress` is
+/// called after every training problem with what the CLI's progress bar shows.
+py::object train(const LoadedConfig& loaded, const std::optional<std::string>& out,
+                 std::optional<std::uint64_t> seed_option, double time_limit,
+                 const std::function<void(py::dict)>& progress) {
+  const std::vector<RegisteredSampler> samplers = registeredSamplers();
+  TrainingResult result;
+  std::uint64_t seed = 0;
+  {
+    SigintGuard guard;
+    py::gil_scoped_release release;
+    // As `refinery train`: the weights file may not exist yet, and training starts from
+    // theta = 0.
+    RunConfig config = loaded.forTraining();
+    config.weights.clear();
+    const auto loader = loaderFor(config, samplers);
+    Pipeline pipeline(config, *loader);
+    Trainer trainer(pipeline);
+    seed = seed_option.value_or(config.seed);
+    result = trainer.train(seed, Deadline::in(time_limit), [&](const TrainingProgress& p) {
+      SigintGuard::check();  // a cancel point between problems
+      if (!progress) return;
+      py::gil_scoped_acquire gil;
+      py::dict report;
+      report["problems_done"] = p.problems_done;
+      report["problems_total"] = p.problems_total;
+      report["resamples"] = p.resamples;
+      report["recent_mean_reward"] = p.recent_mean_reward;
+      report["recent_episodes"] = p.recent_episodes;
+      progress(report);
+    });
+    if (out) {
+      WeightsFile weights = result.weights;
+      weights.config = loaded.file.string();
+      weights.write(*out);
+    }
+  }
+  py::dict answer;
+  answer["seed"] = seed;
+  answer["problems_done"] = result.problems_done;
+  answer["timed_out"] = result.timed_out;
+  py::list episodes, rewards;
+  for (const EpisodeRecord& e : result.episodes) {
+    py::dict episode;
+    episode["problem"] = e.problem;
+    episode["reward"] = e.reward;
+    episode["rewards"] = e.rewards;
+    episode["resamples"] = e.resamples;
+    episodes.append(episode);
+    rewards.append(e.reward);
+  }
+  answer["episodes"] = episodes;
+  answer["rewards"] = rewards;  // R(xi) of every episode, in order: the reward trace
+  answer["stats"] = jsonToPython(cli::statsJson(result.stats).dump());
+  answer["updates"] = result.updates;
+  answer["wall_time_s"] = result.wall_time_s;
+  answer["first_quarter_mean_reward"] = result.firstQuarterMeanReward();
+  answer["last_quarter_mean_reward"] = result.lastQuarterMeanReward();
+  py::dict weights;
+  for (const auto& [key, node] : result.weights.samplers) weights[py::str(key)] = fromYaml(node);
+  answer["weights"] = weights;
+  answer["out"] = out ? py::object(py::str(*out)) : py::object(py::none());
+  return std::move(answer);
+}
+
+/// `refinery bench CONFIG --out DIR [--quick] [--jobs N] [--time-limit S]`: writes the
+/// same runs.jsonl, table1.md and table1.csv and returns Table I's rows. Ctrl-C schedules
+/// no new run (as in the CLI), then raises KeyboardInterrupt.
+py::object bench(const std::string& file, const std::string& out, bool quick, int jobs,
+                 double time_limit) {
+  const std::vector<RegisteredSampler> samplers = registeredSamplers();
+  std::vector<BenchTableRow> rows;
+  bool stopped = false;
+  {
+    SigintGuard guard;
+    py::gil_scoped_release release;
+    BenchConfig config = BenchConfig::load(file);
+    if (quick) config = config.quickVersion();
+    const BenchPlan plan = makeBenchPlan(config);
+    fs::create_directories(out);
+    BenchRunOptions options;
+    options.jobs = std::max(1, jobs);
+    options.deadline = Deadline::in(time_limit);
+    options.stop = SigintGuard::flag();
+    options.weights_dir = fs::path(out) / "weights";
+    options.prepare_loader = [&samplers](PluginLoader& loader) {
+      addRegisteredSamplers(loader, samplers);
+    };
+    const BenchOutcome outcome = runBench(config, plan, options);
+    std::string jsonl;
+    for (const BenchRunRecord& record : outcome.runs) jsonl += record.jsonLine() + "\n";
+    writeFileAtomically(fs::path(out) / "runs.jsonl", jsonl);
+    rows = benchTable(config, outcome.runs);
+    std::vector<std::string> notes{"refinery.bench('" + file + "', out='" + out + "'" +
+                                   (quick ? ", quick=True" : "") + ", jobs=" +
+                                   std::to_string(options.jobs) + "): " +
+                                   std::to_string(outcome.finished()) + " of " +
+                                   std::to_string(outcome.runs.size()) + " runs finished."};
+    if (outcome.stopped) notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
+    if (outcome.timed_out) notes.push_back("Cut by the time limit: the tables cover the finished runs only.");
+    writeFileAtomically(fs::path(out) / "table1.md",
+                        "# Table I (refinery bench)\n\n" + benchTableMarkdown(config, rows, notes));
+    writeFileAtomically(fs::path(out) / "table1.csv", benchTableCsv(rows));
+    stopped = outcome.stopped;
+  }
+  if (stopped) throw Interrupted{};
+  auto optional = [](const std::optional<double>& v) {
+    return v ? py::object(py::float_(*v)) : py::object(py::none());
+  };
+  py::list answer;
+  for (const BenchTableRow& row : rows) {
+    py::dict r;
+    r["system"] = row.system;
+    r["scenario"] = row.scenario;
+    r["n_envs"] = row.n_envs;
+    r["not_run"] = row.not_run;
+    r["solved"] = row.solved;
+    r["solved_pct"] = row.solved_pct;
+    r["n_averaged"] = row.n_averaged;
+    r["avg_mp_time_s"] = optional(row.avg_mp_time_s);
+    r["avg_mp_calls"] = optional(row.avg_mp_calls);
+    r["ci95_mp_calls"] = optional(row.ci95_mp_calls);
+    r["median_wall_s"] = optional(row.median_wall_s);
+    answer.append(r);
+  }
+  return std::move(answer);
+}
+
+}  // namespace
+
+void bindRun(py::module_& m) {
+  m.def("run", &run, py::arg("config"), py::arg("seed") = py::none(), py::arg("time_limit") = 0.0,
+        py::arg("weights") = py::none());
+  m.def("train", &train, py::arg("config"), py::arg("out") = py::none(),
+        py::arg("seed") = py::none(), py::arg("time_limit") = 0.0,
+        py::arg("progress") = nullptr);
+  m.def("bench", &bench, py::arg("config"), py::arg("out"), py::arg("quick") = false,
+        py::arg("jobs") = 1, py::arg("time_limit") = 0.0);
+}
+
+}  // namespace refinery::python

@@ -1,0 +1,38 @@
+"""refinery.train with a Python learnable sampler, refinery.bench's Table I rows."""
+
+import numpy as np
+
+import refinery
+
+SHORT = {"problems": 2, "samples_per_problem": 8, "episode_length": 4, "step_size": 0.5}
+
+
+def test_a_python_learnable_sampler_learns(examples, tmp_path):
+    config = refinery.load_config(
+        examples / "pick_place" / "scenario1_learned.yaml",
+        overrides={"plugins": {"samplers": {"grasp_pose": {"plugin": "learned_ring"}}},
+                   "training": SHORT})
+    reports = []
+    out = tmp_path / "weights.yaml"
+    result = refinery.train(config, out=out, seed=2, progress=reports.append)
+    assert result.problems_done == 2 and not result.timed_out
+    assert len(result.rewards) == len(result.episodes) >= 2  # the reward trace
+    assert result.updates >= 1
+    theta = result.weights["grasp_pose"]["theta"]
+    assert any(np.any(np.asarray(w) != 0.0) for w in theta.values())  # from theta = 0
+    assert [r["problems_done"] for r in reports][-1] == 2
+    assert "learned_ring" not in out.read_text() or "theta" in out.read_text()
+    # The written file is a weights file a run takes back (load() of the Python sampler).
+    ran = refinery.run(config, weights=out)
+    assert ran.status in ("solved", "refinement_failed", "timeout")
+
+
+def test_bench_returns_the_table_i_rows(examples, tmp_path):
+    bench = tmp_path / "bench.yaml"
+    scenario = (examples / "pick_place" / "scenario{N}_randomized.yaml").as_posix()
+    bench.write_text(f"seed: 1\nscenarios: [1]\nenvironments: 1\nbatch_size: 1\n"
+                     f"systems:\n  - {{name: R, config: \"{scenario}\"}}\n")
+    rows = refinery.bench(bench, out=tmp_path / "out")
+    assert [(r.system, r.scenario, r.n_envs) for r in rows] == [("R", 1, 1)]
+    assert 0.0 <= rows[0].solved_pct <= 100.0
+    assert (tmp_path / "out" / "table1.csv").read_text().startswith("system,scenario")
