@@ -69,6 +69,7 @@ add_subdirectory(core)
 add_subdirectory(sdk)
 add_subdirectory(plugins)
 if(REFINERY_BUILD_PYTHON)
+  include(RefineryPython)
   add_subdirectory(python)
 endif()
 

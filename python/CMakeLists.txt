@@ -3,18 +3,8 @@
 # `PYTHONPATH=build/python python3 -c "import refinery"` works from the build tree, and
 # installed into <prefix>/lib/python3.X/site-packages.
 #
-# Debian's interpreter is the one with numpy, pybind11 and pytest (python3-numpy,
-# pybind11-dev, python3-pytest): prefer /usr/bin/python3 over whatever python3 comes
-# first on PATH (a pyenv or a venv would not see those packages). -DPython3_EXECUTABLE=...
-# chooses another.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
-endif()
-# Development.Embed: the C++ test that runs the SDK's sampler suite on a Python sampler
-# embeds the interpreter.
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
-# With Python3_FOUND set, pybind11's config uses this Python (its FindPython mode).
-find_package(pybind11 2.6 CONFIG REQUIRED)
+# The interpreter and pybind11 are found by cmake/RefineryPython.cmake (at the top level, so
+# that tests/python sees pybind11::embed too).
 
 set(REFINERY_PYTHON_BUILD_DIR "${PROJECT_BINARY_DIR}/python" CACHE INTERNAL "")
 set(REFINERY_PYTHON_INSTALL_DIR

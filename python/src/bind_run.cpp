@@ -68,41 +68,9 @@ py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_opt
 
 /// `refinery train CONFIG --out WEIGHTS [--seed N] [--time-limit S]`; `progress` is
 /// called after every training problem with what the CLI's progress bar shows.
-py::object train(const LoadedConfig& loaded, const std::optional<std::string>& out,
-                 std::optional<std::uint64_t> seed_option, double time_limit,
-                 const std::function<void(py::dict)>& progress) {
-  const std::vector<RegisteredSampler> samplers = registeredSamplers();
-  TrainingResult result;
-  std::uint64_t seed = 0;
-  {
-    SigintGuard guard;
-    py::gil_scoped_release release;
-    // As `refinery train`: the weights file may not exist yet, and training starts from
-    // theta = 0.
-    RunConfig config = loaded.forTraining();
-    config.weights.clear();
-    const auto loader = loaderFor(config, samplers);
-    Pipeline pipeline(config, *loader);
-    Trainer trainer(pipeline);
-    seed = seed_option.value_or(config.seed);
-    result = trainer.train(seed, Deadline::in(time_limit), [&](const TrainingProgress& p) {
-      SigintGuard::check();  // a cancel point between problems
-      if (!progress) return;
-      py::gil_scoped_acquire gil;
-      py::dict report;
-      report["problems_done"] = p.problems_done;
-      report["problems_total"] = p.problems_total;
-      report["resamples"] = p.resamples;
-      report["recent_mean_reward"] = p.recent_mean_reward;
-      report["recent_episodes"] = p.recent_episodes;
-      progress(report);
-    });
-    if (out) {
-      WeightsFile weights = result.weights;
-      weights.config = loaded.file.string();
-      weights.write(*out);
-    }
-  }
+/// What refinery.train returns (needs the GIL).
+py::dict trainingAnswer(const TrainingResult& result, std::uint64_t seed,
+                        const std::optional<std::string>& out) {
   py::dict answer;
   answer["seed"] = seed;
   answer["problems_done"] = result.problems_done;
@@ -128,7 +96,51 @@ py::object train(const LoadedConfig& loaded, const std::optional<std::string>& o
   for (const auto& [key, node] : result.weights.samplers) weights[py::str(key)] = fromYaml(node);
   answer["weights"] = weights;
   answer["out"] = out ? py::object(py::str(*out)) : py::object(py::none());
-  return std::move(answer);
+  return answer;
+}
+
+/// `refinery train CONFIG --out WEIGHTS [--seed N] [--time-limit S]`; `progress` is
+/// called after every training problem with what the CLI's progress bar shows.
+py::object train(const LoadedConfig& loaded, const std::optional<std::string>& out,
+                 std::optional<std::uint64_t> seed_option, double time_limit,
+                 const std::function<void(py::dict)>& progress) {
+  const std::vector<RegisteredSampler> samplers = registeredSamplers();
+  py::object answer;
+  {
+    SigintGuard guard;
+    py::gil_scoped_release release;
+    // As `refinery train`: the weights file may not exist yet, and training starts from
+    // theta = 0.
+    RunConfig config = loaded.forTraining();
+    config.weights.clear();
+    const auto loader = loaderFor(config, samplers);
+    Pipeline pipeline(config, *loader);
+    Trainer trainer(pipeline);
+    const std::uint64_t seed = seed_option.value_or(config.seed);
+    // Declared after the pipeline, so destroyed before it: the weights' YAML nodes may have
+    // been made by plugin code, which must still be loaded when they go.
+    const TrainingResult result =
+        trainer.train(seed, Deadline::in(time_limit), [&](const TrainingProgress& p) {
+          SigintGuard::check();  // a cancel point between problems
+          if (!progress) return;
+          py::gil_scoped_acquire gil;
+          py::dict report;
+          report["problems_done"] = p.problems_done;
+          report["problems_total"] = p.problems_total;
+          report["resamples"] = p.resamples;
+          report["recent_mean_reward"] = p.recent_mean_reward;
+          report["recent_episodes"] = p.recent_episodes;
+          progress(report);
+        });
+    if (out) {
+      WeightsFile weights = result.weights;
+      weights.config = loaded.file.string();
+      weights.write(*out);
+    }
+    py::gil_scoped_acquire gil;
+    answer = trainingAnswer(result, seed, out);
+  }
+  return answer;
 }
 
 /// `refinery bench CONFIG --out DIR [--quick] [--jobs N] [--time-limit S]`: writes the

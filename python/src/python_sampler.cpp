@@ -36,7 +36,9 @@ void rethrowPython(py::error_already_set& error, const std::string& where) {
   if (error.matches(module.attr("ConfigError"))) throw ConfigError(py::str(error.value()));
   if (error.matches(module.attr("ModelError"))) throw ModelError(py::str(error.value()));
   if (error.matches(module.attr("PddlError"))) throw PddlError(py::str(error.value()));
-  throw PythonError(where + ": " + describePython(error), std::move(error));
+  // The message first: the argument that moves `error` may be evaluated before it.
+  const std::string message = where + ": " + describePython(error);
+  throw PythonError(message, std::move(error));
 }
 
 namespace {

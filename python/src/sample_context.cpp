@@ -34,8 +34,10 @@ void bindSampleTypes(py::module_& m) {
              return Bounds{std::move(lower), std::move(upper)};
            }),
            py::arg("lower"), py::arg("upper"))
-      .def_readwrite("lower", &Bounds::lower)
-      .def_readwrite("upper", &Bounds::upper)
+      // Copies: a view into the refiner's own bounds would outlive them in a sampler
+      // that keeps what it was given.
+      .def_property_readonly("lower", [](const Bounds& b) { return Eigen::VectorXd(b.lower); })
+      .def_property_readonly("upper", [](const Bounds& b) { return Eigen::VectorXd(b.upper); })
       .def_property_readonly("dimension", &Bounds::dimension)
       .def("contains", &Bounds::contains, py::arg("x"));
 

@@ -27,3 +27,5 @@ refinery_add_test(python_sampler_conformance_test
 target_compile_definitions(python_sampler_conformance_test PRIVATE
   REFINERY_PYTHON_BUILD_DIR="${REFINERY_PYTHON_BUILD_DIR}")
 add_dependencies(python_sampler_conformance_test refinery_python)
+# pybind11's namespace is hidden; what holds its objects must be too.
+set_target_properties(python_sampler_conformance_test PROPERTIES CXX_VISIBILITY_PRESET hidden)
