@@ -27,31 +27,19 @@ def test_the_model_has_groups_and_forward_kinematics(robot):
 
 
 def test_ik_reaches_a_pose_fk_gives(robot):
-    arm = next(name for name in robot.groups if "arm" in name)
     q = robot.default_positions.copy()
-    lower, upper = robot.lower_limits, robot.upper_limits
-    names = robot.variable_names
-    for name in robot.groups[arm]:  # a reachable target: FK of another arm configuration
+    names, lower, upper = robot.variable_names, robot.lower_limits, robot.upper_limits
+    for name in robot.groups["left_arm"]:  # a reachable target: FK of another configuration
         i = names.index(name)
-        q[i] = 0.5 * (lower[i] + upper[i]) if np.isfinite(lower[i]) else 0.3
-    solution = robot.ik(arm, target_of(robot, arm, q), rng_seed=1)
+        q[i] = 0.5 * (lower[i] + upper[i]) + 0.1
+    tip = robot.tip_link("left_arm")
+    target = robot.link_pose(q, tip)
+    solution = robot.ik("left_arm", target, rng_seed=1)
     assert solution is not None
-    assert np.allclose(target_of(robot, arm, solution), target_of(robot, arm, q), atol=1e-3)
-
-
-def target_of(robot, arm, q):
-    # The group's tip: the last link of its chain moves with its last variable.
-    poses = robot.fk(q)
-    return poses[tip_link(robot, arm)]
-
-
-def tip_link(robot, arm):
-    q0 = robot.default_positions
-    last = robot.variable_names.index(robot.groups[arm][-1])
-    q1 = q0.copy()
-    q1[last] += 0.1
-    moved = [l for l in robot.links if not np.allclose(robot.fk(q0)[l], robot.fk(q1)[l])]
-    return moved[-1]
+    assert np.allclose(robot.link_pose(solution, tip), target, atol=1e-3)
+    unreachable = target.copy()
+    unreachable[:3, 3] += [5.0, 0.0, 0.0]
+    assert robot.ik("left_arm", unreachable, rng_seed=1) is None
 
 
 def test_a_bad_urdf_is_a_model_error(tmp_path):
@@ -62,16 +50,24 @@ def test_a_bad_urdf_is_a_model_error(tmp_path):
         refinery.RobotModel(str(urdf))
 
 
-def test_plan_pddl_plans_and_refuses_bad_pddl(examples, tmp_path):
-    data = examples.parent / "tests" / "reliability" / "data"
-    result = refinery.plan_pddl(str(data / "switches_domain.pddl"),
-                                str(data / "switches_problem.pddl"))
-    assert result["status"] == "solved" and result["plan"]
+DOMAIN = """(define (domain lights) (:requirements :strips)
+  (:predicates (on ?l) (off ?l))
+  (:action switch :parameters (?l) :precondition (off ?l) :effect (and (on ?l) (not (off ?l)))))"""
+PROBLEM = """(define (problem two) (:domain lights) (:objects a b)
+  (:init (off a) (off b)) (:goal (and (on a) (on b))))"""
+
+
+def test_plan_pddl_plans_and_refuses_bad_pddl(tmp_path):
+    domain, problem = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+    domain.write_text(DOMAIN)
+    problem.write_text(PROBLEM)
+    result = refinery.plan_pddl(str(domain), str(problem))
+    assert result["status"] == "solved"
+    assert sorted(result["plan"]) == ["(switch a)", "(switch b)"]
     bad = tmp_path / "bad.pddl"
-    bad.write_text("(define (domain d) (:predicates (p)) (:action a :parameters () "
-                   ":precondition (q) :effect (p)))")
+    bad.write_text(DOMAIN.replace("(off ?l) :effect", "(dark ?l) :effect"))
     with pytest.raises(refinery.PddlError, match="bad.pddl"):
-        refinery.plan_pddl(str(bad), str(data / "switches_problem.pddl"))
+        refinery.plan_pddl(str(bad), str(problem))
 
 
 def test_make_sampler_gives_cpp_and_python_samplers_alike():
