@@ -95,7 +95,8 @@ void bindRobot(py::module_& m) {
           },
           "SRDF group -> its variables, in chain order")
       .def(
-          "tip_link", [](const PyRobot& r, const std::string& group) { return r.model->group(group).tip_link; },
+          "tip_link",
+          [](const PyRobot& r, const std::string& group) { return r.model->group(group).tip_link; },
           py::arg("group"), "the link a chain group ends at (what ik() places by default)")
       .def_property_readonly("end_effectors",
                              [](const PyRobot& r) {

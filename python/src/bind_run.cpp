@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
+#include <nlohmann/json.hpp>
 
 #include "bench/bench_config.h"
 #include "bench/bench_plan.h"
@@ -171,13 +171,14 @@ py::object bench(const std::string& file, const std::string& out, bool quick, in
     for (const BenchRunRecord& record : outcome.runs) jsonl += record.jsonLine() + "\n";
     writeFileAtomically(fs::path(out) / "runs.jsonl", jsonl);
     rows = benchTable(config, outcome.runs);
-    std::vector<std::string> notes{"refinery.bench('" + file + "', out='" + out + "'" +
-                                   (quick ? ", quick=True" : "") + ", jobs=" +
-                                   std::to_string(options.jobs) + "): " +
-                                   std::to_string(outcome.finished()) + " of " +
-                                   std::to_string(outcome.runs.size()) + " runs finished."};
-    if (outcome.stopped) notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
-    if (outcome.timed_out) notes.push_back("Cut by the time limit: the tables cover the finished runs only.");
+    std::vector<std::string> notes{
+        "refinery.bench('" + file + "', out='" + out + "'" + (quick ? ", quick=True" : "") +
+        ", jobs=" + std::to_string(options.jobs) + "): " + std::to_string(outcome.finished()) +
+        " of " + std::to_string(outcome.runs.size()) + " runs finished."};
+    if (outcome.stopped)
+      notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
+    if (outcome.timed_out)
+      notes.push_back("Cut by the time limit: the tables cover the finished runs only.");
     writeFileAtomically(fs::path(out) / "table1.md",
                         "# Table I (refinery bench)\n\n" + benchTableMarkdown(config, rows, notes));
     writeFileAtomically(fs::path(out) / "table1.csv", benchTableCsv(rows));
@@ -212,8 +213,7 @@ void bindRun(py::module_& m) {
   m.def("run", &run, py::arg("config"), py::arg("seed") = py::none(), py::arg("time_limit") = 0.0,
         py::arg("weights") = py::none());
   m.def("train", &train, py::arg("config"), py::arg("out") = py::none(),
-        py::arg("seed") = py::none(), py::arg("time_limit") = 0.0,
-        py::arg("progress") = nullptr);
+        py::arg("seed") = py::none(), py::arg("time_limit") = 0.0, py::arg("progress") = nullptr);
   m.def("bench", &bench, py::arg("config"), py::arg("out"), py::arg("quick") = false,
         py::arg("jobs") = 1, py::arg("time_limit") = 0.0);
 }

@@ -20,8 +20,10 @@ extern "C" void onSigint(int) {
 
 bool onMainThread() {
   // Python delivers signals to its main thread only; the GIL is held here.
-  return PyThread_get_thread_ident() ==
-         pybind11::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+  return PyThread_get_thread_ident() == pybind11::module_::import("threading")
+                                            .attr("main_thread")()
+                                            .attr("ident")
+                                            .cast<unsigned long>();
 }
 
 }  // namespace
@@ -45,12 +47,16 @@ SigintGuard::~SigintGuard() {
   restore_on_first.store(nullptr);
 }
 
-bool SigintGuard::interrupted() { return sigint_seen.load(); }
+bool SigintGuard::interrupted() {
+  return sigint_seen.load();
+}
 
 void SigintGuard::check() {
   if (sigint_seen.load()) throw Interrupted{};
 }
 
-const std::atomic<bool>* SigintGuard::flag() { return &sigint_seen; }
+const std::atomic<bool>* SigintGuard::flag() {
+  return &sigint_seen;
+}
 
 }  // namespace refinery::python

@@ -6,17 +6,17 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+#include <nlohmann/json.hpp>
 
 #include "bindings.h"
 #include "error_text.h"
 #include "interrupt.h"
 #include "plugins_output.h"
 #include "python_sampler.h"
-#include "refinery/default_config.h"
 #include "refinery/deadline.h"
+#include "refinery/default_config.h"
 #include "refinery/error.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/pddl/task.h"
@@ -128,14 +128,15 @@ std::shared_ptr<ParameterSampler> makeSampler(const std::string& plugin, const p
 }  // namespace
 
 void bindErrors(py::module_& m) {
-  error_class = newErrorClass(m, "Error", PyExc_RuntimeError,
-                              "Bad input or a broken setup; the message names the file, line or key.");
-  config_error_class = newErrorClass(m, "ConfigError", error_class,
-                                     "A config, scene or weights file is malformed.");
+  error_class =
+      newErrorClass(m, "Error", PyExc_RuntimeError,
+                    "Bad input or a broken setup; the message names the file, line or key.");
+  config_error_class =
+      newErrorClass(m, "ConfigError", error_class, "A config, scene or weights file is malformed.");
   plugin_error_class = newErrorClass(m, "PluginError", error_class,
                                      "A plugin could not be found, loaded or created.");
-  model_error_class = newErrorClass(m, "ModelError", error_class,
-                                    "A robot model (URDF, SRDF, mesh) is malformed.");
+  model_error_class =
+      newErrorClass(m, "ModelError", error_class, "A robot model (URDF, SRDF, mesh) is malformed.");
   pddl_error_class =
       newErrorClass(m, "PddlError", error_class, "A PDDL domain or problem is malformed.");
   py::register_exception_translator([](std::exception_ptr failure) {
@@ -177,26 +178,27 @@ PYBIND11_MODULE(_refinery, m) {
       .def_property_readonly("srdf", [](const LoadedConfig& c) { return c.config.srdf.string(); })
       .def_property_readonly("weights",
                              [](const LoadedConfig& c) { return c.config.weights.string(); })
-      .def_property_readonly("samplers",
-                             [](const LoadedConfig& c) {
-                               std::map<std::string, std::string> out;
-                               for (const auto& [type, spec] : c.config.samplers)
-                                 out[type] = spec.plugin;
-                               return out;
-                             },
-                             "parameter type -> sampler plugin name")
+      .def_property_readonly(
+          "samplers",
+          [](const LoadedConfig& c) {
+            std::map<std::string, std::string> out;
+            for (const auto& [type, spec] : c.config.samplers) out[type] = spec.plugin;
+            return out;
+          },
+          "parameter type -> sampler plugin name")
       .def_property_readonly("overrides",
                              [](const LoadedConfig& c) { return fromYaml(c.overrides); })
       .def("__repr__", [](const LoadedConfig& c) {
-        return "<refinery.Config " + c.file.string() + (c.overrides.IsDefined() ? " with overrides>" : ">");
+        return "<refinery.Config " + c.file.string() +
+               (c.overrides.IsDefined() ? " with overrides>" : ">");
       });
   m.def("load_config", &loadConfig, py::arg("file"), py::arg("overrides") = py::none());
   m.def("plugins", &plugins, py::arg("paths") = std::vector<std::string>{},
         py::arg("verbose") = false);
   m.def("plan_pddl", &planPddl, py::arg("domain"), py::arg("problem"),
         py::arg("planner") = py::none(), py::arg("time_limit") = 0.0);
-  m.def("default_plugin", [](const std::string& key) { return defaultPlugin(key); },
-        py::arg("key"));
+  m.def(
+      "default_plugin", [](const std::string& key) { return defaultPlugin(key); }, py::arg("key"));
   py::class_<ParameterSampler, std::shared_ptr<ParameterSampler>>(
       m, "Sampler", "A sampler made by the plugin loader (refinery.make_sampler), C++ or Python")
       .def(

@@ -16,11 +16,15 @@ PythonError::PythonError(const std::string& message, py::error_already_set error
 
 PythonError::~PythonError() = default;
 
-void PythonError::restore() const { error_->restore(); }
+void PythonError::restore() const {
+  error_->restore();
+}
 
 namespace {
 
-py::module_ bindingModule() { return py::module_::import("refinery._refinery"); }
+py::module_ bindingModule() {
+  return py::module_::import("refinery._refinery");
+}
 
 std::string describePython(py::error_already_set& error) {
   std::string text = py::str(error.type().attr("__name__")).cast<std::string>();
@@ -201,15 +205,15 @@ std::unique_ptr<ParameterSampler> wrapPythonSampler(py::object instance, const s
 PythonSamplerFactory::PythonSamplerFactory(std::string name, py::object factory)
     : name_(std::move(name)), factory_(std::make_unique<py::object>(std::move(factory))) {
   const py::object module = py::getattr(*factory_, "__module__", py::str("?"));
-  const py::object qualname =
-      py::getattr(*factory_, "__qualname__", py::repr(*factory_));
-  origin_ = "python:" + py::str(module).cast<std::string>() + "." +
-            py::str(qualname).cast<std::string>();
+  const py::object qualname = py::getattr(*factory_, "__qualname__", py::repr(*factory_));
+  origin_ =
+      "python:" + py::str(module).cast<std::string>() + "." + py::str(qualname).cast<std::string>();
   const py::object doc = py::getattr(*factory_, "__doc__", py::none());
   if (!doc.is_none()) {
     const std::string text = py::str(doc).cast<std::string>();
     const auto first = text.find_first_not_of(" \n\t");
-    if (first != std::string::npos) description_ = text.substr(first, text.find('\n', first) - first);
+    if (first != std::string::npos)
+      description_ = text.substr(first, text.find('\n', first) - first);
   }
 }
 
@@ -218,15 +222,17 @@ PythonSamplerFactory::~PythonSamplerFactory() {
   factory_.reset();
 }
 
-std::unique_ptr<ParameterSampler> PythonSamplerFactory::create(
-    const std::string& name, const YAML::Node& config, const PluginContext& context) const {
+std::unique_ptr<ParameterSampler> PythonSamplerFactory::create(const std::string& name,
+                                                               const YAML::Node& config,
+                                                               const PluginContext& context) const {
   py::gil_scoped_acquire gil;
   ConfigReader reader(config, context.config_file, context.key_path);
   reader.allow("plugin");
   py::dict kwargs;
   const py::object defaults = py::getattr(*factory_, "settings", py::dict());
   if (!py::isinstance<py::dict>(defaults)) {
-    throw PluginError(origin_ + ": `settings` must be a dict of the keys it takes and their defaults");
+    throw PluginError(origin_ +
+                      ": `settings` must be a dict of the keys it takes and their defaults");
   }
   for (const auto& item : defaults.cast<py::dict>()) {
     const std::string key = py::str(item.first).cast<std::string>();
@@ -234,9 +240,8 @@ std::unique_ptr<ParameterSampler> PythonSamplerFactory::create(
     if (reader.has(key)) kwargs[py::str(key)] = fromYaml(reader.node()[key]);
   }
   reader.finish();  // any other key is an error that names its line and the valid keys
-  const std::string label =
-      (context.key_path.empty() ? std::string() : context.key_path + ": ") + "Python sampler '" +
-      name + "' (" + origin_ + ")";
+  const std::string label = (context.key_path.empty() ? std::string() : context.key_path + ": ") +
+                            "Python sampler '" + name + "' (" + origin_ + ")";
   py::object instance;
   try {
     instance = (*factory_)(**kwargs);

@@ -15,7 +15,9 @@ namespace refinery::python {
 
 namespace {
 
-Eigen::Matrix4d matrixOf(const Pose& pose) { return pose.matrix(); }
+Eigen::Matrix4d matrixOf(const Pose& pose) {
+  return pose.matrix();
+}
 
 template <class T>
 py::list referencesTo(const std::vector<T>* items, py::handle owner) {
@@ -68,9 +70,10 @@ void bindSampleTypes(py::module_& m) {
 
   py::class_<SceneBody>(m, "SceneBody")
       .def_readonly("name", &SceneBody::name)
-      .def_property_readonly("kind", [](const SceneBody& b) { return std::string(toString(b.kind)); })
-      .def_property_readonly("pose", [](const SceneBody& b) { return matrixOf(b.pose); },
-                             "initial world pose, 4x4")
+      .def_property_readonly("kind",
+                             [](const SceneBody& b) { return std::string(toString(b.kind)); })
+      .def_property_readonly(
+          "pose", [](const SceneBody& b) { return matrixOf(b.pose); }, "initial world pose, 4x4")
       .def_readonly("bottom_offset", &SceneBody::bottom_offset);
   py::class_<SceneRegion>(m, "SceneRegion")
       .def_readonly("name", &SceneRegion::name)
@@ -78,13 +81,17 @@ void bindSampleTypes(py::module_& m) {
       .def("contains", &SceneRegion::contains, py::arg("point"), py::arg("tolerance") = 1e-3);
   py::class_<Scene>(m, "Scene")
       .def_property_readonly(
-          "bodies", [](py::object self) { return referencesTo(&self.cast<const Scene&>().bodies(), self); })
+          "bodies",
+          [](py::object self) { return referencesTo(&self.cast<const Scene&>().bodies(), self); })
       .def_property_readonly(
-          "regions", [](py::object self) { return referencesTo(&self.cast<const Scene&>().regions(), self); })
+          "regions",
+          [](py::object self) { return referencesTo(&self.cast<const Scene&>().regions(), self); })
       .def("body", &Scene::body, py::arg("name"), py::return_value_policy::reference_internal);
   py::class_<SceneState>(m, "SceneState", "Where the scene's bodies are at the plan's start")
-      .def("pose", [](const SceneState& s, const std::string& body) { return matrixOf(s.pose(body)); },
-           py::arg("body"), "world pose of a body, 4x4")
+      .def(
+          "pose",
+          [](const SceneState& s, const std::string& body) { return matrixOf(s.pose(body)); },
+          py::arg("body"), "world pose of a body, 4x4")
       .def("held_by", &SceneState::heldBy, py::arg("link"));
 
   py::class_<PlanParameter>(m, "PlanParameter")
@@ -125,15 +132,19 @@ void bindSampleTypes(py::module_& m) {
       .def_readonly("target", &SampleContext::target)
       .def_readonly("role", &SampleContext::role)
       .def_readonly("bounds", &SampleContext::bounds)
-      .def_property_readonly("frame", [](const SampleContext& c) { return matrixOf(c.frame); },
-                             "world pose of the bounds' frame, 4x4")
       .def_property_readonly(
-          "scene", [](const SampleContext& c) { return c.scene; }, py::return_value_policy::reference)
+          "frame", [](const SampleContext& c) { return matrixOf(c.frame); },
+          "world pose of the bounds' frame, 4x4")
       .def_property_readonly(
-          "state", [](const SampleContext& c) { return c.state; }, py::return_value_policy::reference)
+          "scene", [](const SampleContext& c) { return c.scene; },
+          py::return_value_policy::reference)
+      .def_property_readonly(
+          "state", [](const SampleContext& c) { return c.state; },
+          py::return_value_policy::reference)
       .def_property_readonly("parameters",
                              [](py::object self) {
-                               return referencesTo(self.cast<const SampleContext&>().parameters, self);
+                               return referencesTo(self.cast<const SampleContext&>().parameters,
+                                                   self);
                              })
       .def_readonly("index", &SampleContext::index)
       .def_property_readonly("steps", [](py::object self) {

@@ -48,8 +48,8 @@ YAML::Node toYaml(const py::handle& value, const std::string& where) {
     for (const auto& item : value) seq.push_back(toYaml(item, where));
     return seq;
   }
-  throw ConfigError(where + ": cannot be written in a config: " +
-                    py::repr(value).cast<std::string>() +
+  throw ConfigError(where +
+                    ": cannot be written in a config: " + py::repr(value).cast<std::string>() +
                     " (use a dict, list, str, int, float, bool or None)");
 }
 

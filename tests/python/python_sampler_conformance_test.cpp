@@ -52,17 +52,16 @@ using refinery::testing::LearnableSamplerConformance;
 using refinery::testing::SamplerConformance;
 using refinery::testing::SamplerFactoryParam;
 
-INSTANTIATE_TEST_SUITE_P(PythonSamplers, SamplerConformance,
-                         ::testing::Values(SamplerFactoryParam{"ring", made("ring"), grasps(), 50},
-                                           SamplerFactoryParam{"ring_discrete", made("ring", 8),
-                                                               grasps(), 50},
-                                           SamplerFactoryParam{"learned_ring",
-                                                               made("learned_ring"), grasps(), 50}),
-                         SamplerFactoryParam::name);
+INSTANTIATE_TEST_SUITE_P(
+    PythonSamplers, SamplerConformance,
+    ::testing::Values(SamplerFactoryParam{"ring", made("ring"), grasps(), 50},
+                      SamplerFactoryParam{"ring_discrete", made("ring", 8), grasps(), 50},
+                      SamplerFactoryParam{"learned_ring", made("learned_ring"), grasps(), 50}),
+    SamplerFactoryParam::name);
 
 INSTANTIATE_TEST_SUITE_P(PythonSamplers, LearnableSamplerConformance,
-                         ::testing::Values(SamplerFactoryParam{"learned_ring",
-                                                               made("learned_ring"), grasps(), 50}),
+                         ::testing::Values(SamplerFactoryParam{"learned_ring", made("learned_ring"),
+                                                               grasps(), 50}),
                          SamplerFactoryParam::name);
 
 }  // namespace
