@@ -9,6 +9,7 @@ set(python_env
   "PYTHONPATH=${REFINERY_PYTHON_BUILD_DIR}"
   "REFINERY_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   "REFINERY_CLI=$<TARGET_FILE:refinery>"
+  "REFINERY_BINARY_DIR=${PROJECT_BINARY_DIR}"
   # Only the build tree's plugins, whatever the environment of the caller says.
   "REFINERY_PLUGIN_PATH=")
 file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
