@@ -19,6 +19,7 @@ refinery_add_plugin(test_missing_dependency SOURCES test_plugins/uses_dependency
 set_target_properties(test_missing_dependency PROPERTIES SKIP_BUILD_RPATH ON)
 
 refinery_add_test(plugin_loader_test LABELS sanitize SOURCES plugin_loader_test.cpp cli_plugins_test.cpp
+  in_process_factory_test.cpp
   uniform_sampler_test.cpp)
 target_compile_definitions(plugin_loader_test PRIVATE TEST_PLUGIN_ROOT="${test_plugin_root}")
 add_dependencies(plugin_loader_test test_good test_throwing test_wrong_abi test_no_registrations
