@@ -36,3 +36,31 @@ def test_bench_returns_the_table_i_rows(examples, tmp_path):
     assert [(r.system, r.scenario, r.n_envs) for r in rows] == [("R", 1, 1)]
     assert 0.0 <= rows[0].solved_pct <= 100.0
     assert (tmp_path / "out" / "table1.csv").read_text().startswith("system,scenario")
+
+
+def test_ctrl_c_stops_training_at_the_end_of_a_problem(examples):
+    import os
+    import signal
+
+    import pytest
+    import ring_sampler
+
+    class Interrupting(ring_sampler.LearnedRing):
+        pressed = False
+
+        def sample(self, context, rng):
+            if not Interrupting.pressed:
+                Interrupting.pressed = True
+                os.kill(os.getpid(), signal.SIGINT)
+            return super().sample(context, rng)
+
+    refinery.register_sampler("interrupting_ring", Interrupting)
+    config = refinery.load_config(
+        examples / "pick_place" / "scenario1_learned.yaml",
+        overrides={"plugins": {"samplers": {"grasp_pose": {"plugin": "interrupting_ring"}}},
+                   "training": dict(SHORT, problems=5)})
+    reports = []
+    with pytest.raises(KeyboardInterrupt):
+        refinery.train(config, seed=2, progress=reports.append)
+    # Stopped where the first problem ended: no later problem was reported.
+    assert [r["problems_done"] for r in reports if r["problems_done"] > 1] == []
