@@ -10,6 +10,8 @@ set(python_env
   "REFINERY_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   "REFINERY_CLI=$<TARGET_FILE:refinery>"
   "REFINERY_BINARY_DIR=${PROJECT_BINARY_DIR}"
+  # No __pycache__ in the source tree (tests/python, examples/python).
+  "PYTHONDONTWRITEBYTECODE=1"
   # Only the build tree's plugins, whatever the environment of the caller says.
   "REFINERY_PLUGIN_PATH=")
 file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
