@@ -64,3 +64,33 @@ def test_ctrl_c_stops_training_at_the_end_of_a_problem(examples):
         refinery.train(config, seed=2, progress=reports.append)
     # Stopped where the first problem ended: no later problem was reported.
     assert [r["problems_done"] for r in reports if r["problems_done"] > 1] == []
+
+
+def test_ctrl_c_in_a_bench_starts_no_new_run(examples, tmp_path):
+    import json
+    import os
+    import signal
+
+    import pytest
+
+    class PressOnce(refinery.ParameterSampler):
+        pressed = False
+
+        def sample(self, context, rng):
+            if not PressOnce.pressed:
+                PressOnce.pressed = True
+                os.kill(os.getpid(), signal.SIGINT)
+            return rng.uniform(context.bounds.lower, context.bounds.upper)
+
+    refinery.register_sampler("press_once", PressOnce)
+    text = (examples / "pick_place" / "scenario1_randomized.yaml").read_text()
+    (tmp_path / "run1.yaml").write_text(
+        text.replace("../models", str(examples / "models"))
+        .replace("grasp_pose: {plugin: baseline}", "grasp_pose: {plugin: press_once}"))
+    bench = tmp_path / "bench.yaml"
+    bench.write_text("seed: 1\nscenarios: [1]\nenvironments: 3\nbatch_size: 3\n"
+                     f"systems:\n  - {{name: P, config: \"{tmp_path.as_posix()}/run{{N}}.yaml\"}}\n")
+    with pytest.raises(KeyboardInterrupt):
+        refinery.bench(bench, out=tmp_path / "out", jobs=1)
+    runs = [json.loads(line) for line in (tmp_path / "out" / "runs.jsonl").read_text().splitlines()]
+    assert [r["status"] != "not_run" for r in runs] == [True, False, False]
