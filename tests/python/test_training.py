@@ -1,0 +1,96 @@
+"""refinery.train with a Python learnable sampler, refinery.bench's Table I rows."""
+
+import numpy as np
+
+import refinery
+
+SHORT = {"problems": 2, "samples_per_problem": 8, "episode_length": 4, "step_size": 0.5}
+
+
+def test_a_python_learnable_sampler_learns(examples, tmp_path):
+    config = refinery.load_config(
+        examples / "pick_place" / "scenario1_learned.yaml",
+        overrides={"plugins": {"samplers": {"grasp_pose": {"plugin": "learned_ring"}}},
+                   "training": SHORT})
+    reports = []
+    out = tmp_path / "weights.yaml"
+    result = refinery.train(config, out=out, seed=2, progress=reports.append)
+    assert result.problems_done == 2 and not result.timed_out
+    assert len(result.rewards) == len(result.episodes) >= 2  # the reward trace
+    assert result.updates >= 1
+    theta = result.weights["grasp_pose"]["theta"]
+    assert any(np.any(np.asarray(w) != 0.0) for w in theta.values())  # from theta = 0
+    assert [r["problems_done"] for r in reports][-1] == 2
+    assert "learned_ring" not in out.read_text() or "theta" in out.read_text()
+    # The written file is a weights file a run takes back (load() of the Python sampler).
+    ran = refinery.run(config, weights=out)
+    assert ran.status in ("solved", "refinement_failed", "timeout")
+
+
+def test_bench_returns_the_table_i_rows(examples, tmp_path):
+    bench = tmp_path / "bench.yaml"
+    scenario = (examples / "pick_place" / "scenario{N}_randomized.yaml").as_posix()
+    bench.write_text(f"seed: 1\nscenarios: [1]\nenvironments: 1\nbatch_size: 1\n"
+                     f"systems:\n  - {{name: R, config: \"{scenario}\"}}\n")
+    rows = refinery.bench(bench, out=tmp_path / "out")
+    assert [(r.system, r.scenario, r.n_envs) for r in rows] == [("R", 1, 1)]
+    assert 0.0 <= rows[0].solved_pct <= 100.0
+    assert (tmp_path / "out" / "table1.csv").read_text().startswith("system,scenario")
+
+
+def test_ctrl_c_stops_training_at_the_end_of_a_problem(examples):
+    import os
+    import signal
+
+    import pytest
+    import ring_sampler
+
+    class Interrupting(ring_sampler.LearnedRing):
+        pressed = False
+
+        def sample(self, context, rng):
+            if not Interrupting.pressed:
+                Interrupting.pressed = True
+                os.kill(os.getpid(), signal.SIGINT)
+            return super().sample(context, rng)
+
+    refinery.register_sampler("interrupting_ring", Interrupting)
+    config = refinery.load_config(
+        examples / "pick_place" / "scenario1_learned.yaml",
+        overrides={"plugins": {"samplers": {"grasp_pose": {"plugin": "interrupting_ring"}}},
+                   "training": dict(SHORT, problems=5)})
+    reports = []
+    with pytest.raises(KeyboardInterrupt):
+        refinery.train(config, seed=2, progress=reports.append)
+    # Stopped where the first problem ended: no later problem was reported.
+    assert [r["problems_done"] for r in reports if r["problems_done"] > 1] == []
+
+
+def test_ctrl_c_in_a_bench_starts_no_new_run(examples, tmp_path):
+    import json
+    import os
+    import signal
+
+    import pytest
+
+    class PressOnce(refinery.ParameterSampler):
+        pressed = False
+
+        def sample(self, context, rng):
+            if not PressOnce.pressed:
+                PressOnce.pressed = True
+                os.kill(os.getpid(), signal.SIGINT)
+            return rng.uniform(context.bounds.lower, context.bounds.upper)
+
+    refinery.register_sampler("press_once", PressOnce)
+    text = (examples / "pick_place" / "scenario1_randomized.yaml").read_text()
+    (tmp_path / "run1.yaml").write_text(
+        text.replace("../models", str(examples / "models"))
+        .replace("grasp_pose: {plugin: baseline}", "grasp_pose: {plugin: press_once}"))
+    bench = tmp_path / "bench.yaml"
+    bench.write_text("seed: 1\nscenarios: [1]\nenvironments: 3\nbatch_size: 3\n"
+                     f"systems:\n  - {{name: P, config: \"{tmp_path.as_posix()}/run{{N}}.yaml\"}}\n")
+    with pytest.raises(KeyboardInterrupt):
+        refinery.bench(bench, out=tmp_path / "out", jobs=1)
+    runs = [json.loads(line) for line in (tmp_path / "out" / "runs.jsonl").read_text().splitlines()]
+    assert [r["status"] != "not_run" for r in runs] == [True, False, False]
