@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "refinery/error.h"
+
 namespace refinery {
 
 std::string BenchRunRecord::jsonLine() const {
@@ -32,6 +34,42 @@ std::string BenchRunRecord::jsonLine() const {
   }
   json["paths"] = std::move(path_list);
   return json.dump();
+}
+
+BenchRunRecord BenchRunRecord::fromJson(const std::string& line) {
+  const nlohmann::json json = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (!json.is_object()) throw Error("not a JSON object");
+  std::string key;
+  try {
+    BenchRunRecord run;
+    auto read = [&](const char* name, auto& field) {
+      key = name;
+      json.at(name).get_to(field);
+    };
+    read("system", run.system);
+    read("scenario", run.scenario);
+    read("env", run.environment);
+    read("env_seed", run.env_seed);
+    read("batch", run.batch);
+    read("status", run.status);
+    read("solved", run.solved);
+    read("mp_calls", run.mp_calls);
+    read("mp_time_s", run.mp_time_s);
+    read("wall_time_s", run.wall_time_s);
+    read("task_plans", run.task_plans);
+    key = "paths";
+    for (const nlohmann::json& path : json.at("paths")) {
+      BenchPathRecord record;
+      path.at("phase").get_to(record.phase);
+      path.at("group").get_to(record.group);
+      path.at("length").get_to(record.length);
+      path.at("straight_line").get_to(record.straight);
+      run.paths.push_back(std::move(record));
+    }
+    return run;
+  } catch (const nlohmann::json::exception&) {
+    throw Error("key '" + key + "' is missing or has the wrong type");
+  }
 }
 
 void sortBenchRuns(std::vector<BenchRunRecord>& runs) {

@@ -40,6 +40,9 @@ struct BenchRunRecord {
   /// mp_calls, mp_time_s, wall_time_s, task_plans, paths ([{phase, group, length,
   /// straight_line}], rounded to 0.1 mm / 0.1 mrad so that the line is stable).
   std::string jsonLine() const;
+  /// The record of a jsonLine() (system_index is not in the line: the caller sets it).
+  /// Throws Error naming the missing or malformed key.
+  static BenchRunRecord fromJson(const std::string& line);
 };
 
 /// Sorts by system order, scenario, environment: the order of every output file.

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "refinery/learning/trainer.h"
 #include "refinery/path_length.h"
@@ -41,8 +42,13 @@ class BenchScheduler {
                  const BenchCallbacks& callbacks)
       : config_(config), plan_(plan), options_(options), callbacks_(callbacks) {
     runs_.resize(plan.batches.size());
+    pending_.resize(plan.batches.size());
     trainings_.resize(plan.batches.size());
     weights_.resize(plan.batches.size());
+    std::map<std::tuple<std::size_t, int, int>, const BenchRunRecord*> finished;
+    for (const BenchRunRecord& run : options.finished) {
+      if (run.ran()) finished[{run.system_index, run.scenario, run.environment}] = &run;
+    }
     // Trainings first, so that their environments are ready early; then the runs of the
     // systems that do not learn.
     for (std::size_t b = 0; b < plan.batches.size(); ++b) {
@@ -56,7 +62,10 @@ class BenchScheduler {
         record.environment = env;
         record.env_seed = benchEnvironmentSeed(config.seed, batch.scenario, env);
         record.batch = batch.batch;
-        runs_[b].push_back(record);
+        const auto done = finished.find({batch.system, batch.scenario, env});
+        const bool kept = done != finished.end() && done->second->env_seed == record.env_seed;
+        runs_[b].push_back(kept ? *done->second : record);
+        pending_[b].push_back(!kept);
       }
       if (batch.train) {
         BenchTrainingRecord& training = trainings_[b];
@@ -64,14 +73,20 @@ class BenchScheduler {
         training.scenario = batch.scenario;
         training.batch = batch.batch;
         training.seed = batch.training_seed;
-        ready_.push_back(Task{true, b, 0});
+        if (std::find(pending_[b].begin(), pending_[b].end(), true) == pending_[b].end()) continue;
+        const fs::path weights =
+            benchWeightsFile(options.weights_dir, system.name, batch.scenario, batch.batch);
+        if (options.reuse_weights && fs::is_regular_file(weights)) {
+          training.finished = true;
+          training.weights_file = weights_[b] = weights.string();
+          queueRuns(b, /*front=*/false);
+        } else {
+          ready_.push_back(Task{true, b, 0});
+        }
       }
     }
     for (std::size_t b = 0; b < plan.batches.size(); ++b) {
-      if (plan.batches[b].train) continue;
-      for (std::size_t slot = 0; slot < plan.batches[b].environments.size(); ++slot) {
-        ready_.push_back(Task{false, b, slot});
-      }
+      if (!plan.batches[b].train) queueRuns(b, /*front=*/false);
     }
   }
 
@@ -132,6 +147,19 @@ class BenchScheduler {
   }
 
  private:
+  /// The runs of batch `b` still to do, in slot order, at the back or the front of the queue.
+  void queueRuns(std::size_t b, bool front) {
+    std::vector<Task> tasks;
+    for (std::size_t slot = 0; slot < pending_[b].size(); ++slot) {
+      if (pending_[b][slot]) tasks.push_back(Task{false, b, slot});
+    }
+    if (front) {
+      ready_.insert(ready_.begin(), tasks.begin(), tasks.end());
+    } else {
+      ready_.insert(ready_.end(), tasks.begin(), tasks.end());
+    }
+  }
+
   PluginLoader& loaderFor(const RunConfig& run,
                           std::map<std::string, std::unique_ptr<PluginLoader>>& loaders) {
     std::string key;
@@ -157,13 +185,8 @@ class BenchScheduler {
     std::string weights_file;
     if (!result.timed_out) {
       fs::create_directories(options_.weights_dir);
-      std::string stem = system.name;
-      for (char& c : stem) {
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      }
       const fs::path file =
-          options_.weights_dir / (stem + "_scenario" + std::to_string(batch.scenario) + "_batch" +
-                                  std::to_string(batch.batch) + ".yaml");
+          benchWeightsFile(options_.weights_dir, system.name, batch.scenario, batch.batch);
       WeightsFile weights = result.weights;
       weights.config = config_.systemConfigPath(system, batch.scenario).string();
       weights.write(file);
@@ -182,10 +205,7 @@ class BenchScheduler {
     if (result.timed_out) {
       timed_out_ = true;
     } else {
-      // Its environments go first: a finished training should not wait behind other work.
-      for (std::size_t slot = batch.environments.size(); slot-- > 0;) {
-        ready_.push_front(Task{false, task.batch, slot});
-      }
+      queueRuns(task.batch, /*front=*/true);  // a finished training should not wait
     }
     if (callbacks_.on_training) callbacks_.on_training(record);
     cv_.notify_all();
@@ -235,6 +255,7 @@ class BenchScheduler {
   std::deque<Task> ready_;
   int training_running_ = 0;
   std::vector<std::vector<BenchRunRecord>> runs_;  ///< by batch, by slot
+  std::vector<std::vector<bool>> pending_;         ///< by batch, by slot: still to run
   std::vector<BenchTrainingRecord> trainings_;     ///< by batch (learning batches)
   std::vector<std::string> weights_;               ///< by batch: its trained weights file
   bool stopped_ = false;
@@ -243,6 +264,16 @@ class BenchScheduler {
 };
 
 }  // namespace
+
+fs::path benchWeightsFile(const fs::path& weights_dir, const std::string& system, int scenario,
+                          int batch) {
+  std::string stem = system;
+  for (char& c : stem) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return weights_dir / (stem + "_scenario" + std::to_string(scenario) + "_batch" +
+                        std::to_string(batch) + ".yaml");
+}
 
 BenchOutcome runBench(const BenchConfig& config, const BenchPlan& plan,
                       const BenchRunOptions& options, const BenchCallbacks& callbacks) {

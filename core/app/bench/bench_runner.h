@@ -27,7 +27,18 @@ struct BenchRunOptions {
   const std::atomic<bool>* stop = nullptr;
   /// Folder for the trained weights files (created).
   std::filesystem::path weights_dir;
+  /// Runs an earlier bench of the same plan finished (`--resume`): kept as they are and not
+  /// run again. A run of the plan is matched by system, scenario and environment.
+  std::vector<BenchRunRecord> finished;
+  /// `--resume`: a learning batch whose weights file is already in weights_dir loads it
+  /// instead of training again. Training is fixed by its seed, and the file is written
+  /// atomically, so it is the file a new training would write.
+  bool reuse_weights = false;
 };
+
+/// The weights file of one training batch in `weights_dir`.
+std::filesystem::path benchWeightsFile(const std::filesystem::path& weights_dir,
+                                       const std::string& system, int scenario, int batch);
 
 /// Called on whichever worker finished, one at a time (serialized by the runner).
 struct BenchCallbacks {

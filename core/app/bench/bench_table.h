@@ -33,6 +33,9 @@ struct BenchTableRow {
   std::optional<double> own_mp_calls;
 };
 
+/// Two-sided 95% quantile of Student's t with `df` degrees of freedom (0 for df <= 0).
+double tQuantile95(int df);
+
 /// The rows, in the config's system order, then by scenario (the paper's order is by
 /// scenario; see benchTableMarkdown).
 std::vector<BenchTableRow> benchTable(const BenchConfig& config,

@@ -1,0 +1,76 @@
+#include "bench/bench_ompl_log.h"
+
+#include <sstream>
+
+#include "refinery/atomic_file.h"
+#include "refinery/version.h"
+
+namespace refinery {
+
+namespace {
+
+/// OMPL's reader splits its header lines at spaces and takes one token as the value.
+std::string oneToken(std::string text) {
+  for (char& c : text) {
+    if (c == ' ' || c == '\t') c = '_';
+  }
+  return text.empty() ? "-" : text;
+}
+
+}  // namespace
+
+std::string benchOmplLog(const BenchConfig& config, int scenario,
+                         const std::vector<BenchRunRecord>& runs, const BenchOmplLogInfo& info) {
+  std::ostringstream log;
+  log.precision(17);  // what the reader gets back is what the bench measured
+  log << "Refinery version " << REFINERY_VERSION_STRING << "\n"
+      << "Experiment "
+      << oneToken(config.file.stem().string() + "_scenario" + std::to_string(scenario)) << "\n"
+      << "Running on " << oneToken(info.hostname) << "\n"
+      << "Starting at " << info.date << "\n"
+      << "<<<|\n"
+      << "refinery bench " << info.config << (config.quick_mode ? " --quick" : "") << ": scenario "
+      << scenario << ", " << config.environments << " environments\n"
+      << "|>>>\n"
+      << "<<<|\n"
+      << "|>>>\n"
+      << config.seed << " is the random seed\n"
+      << 0 << " seconds per run\n"  // each run config sets its own limits
+      << 0 << " MB per run\n"
+      << config.environments << " runs per planner\n"
+      << info.total_time_s << " seconds spent to collect the data\n"
+      << "0 enum types\n"
+      << config.systems.size() << " planners\n";
+  for (std::size_t s = 0; s < config.systems.size(); ++s) {
+    const BenchSystem& system = config.systems[s];
+    std::vector<const BenchRunRecord*> mine;
+    for (const BenchRunRecord& run : runs) {
+      if (run.system_index == s && run.scenario == scenario && run.ran()) mine.push_back(&run);
+    }
+    log << system.name << "\n"
+        << "1 common properties\n"
+        << "config = " << config.systemConfigPath(system, scenario).filename().string()
+        << (system.train ? " (trained per batch)" : "") << "\n"
+        << "6 properties for each run\n"
+        << "time REAL\nsolved BOOLEAN\nmp_calls INTEGER\nmp_time REAL\ntask_plans INTEGER\n"
+        << "environment INTEGER\n"
+        << mine.size() << " runs\n";
+    for (const BenchRunRecord* run : mine) {
+      log << run->wall_time_s << "; " << (run->solved ? 1 : 0) << "; " << run->mp_calls << "; "
+          << run->mp_time_s << "; " << run->task_plans << "; " << run->environment << "; \n";
+    }
+    log << ".\n";
+  }
+  return log.str();
+}
+
+void writeBenchOmplLogs(const std::filesystem::path& dir, const BenchConfig& config,
+                        const std::vector<BenchRunRecord>& runs, const BenchOmplLogInfo& info) {
+  std::filesystem::create_directories(dir);
+  for (int scenario : config.scenarios) {
+    writeFileAtomically(dir / ("scenario" + std::to_string(scenario) + ".log"),
+                        benchOmplLog(config, scenario, runs, info));
+  }
+}
+
+}  // namespace refinery
