@@ -6,3 +6,9 @@ refinery_add_test(bench_table_test SOURCES bench_table_test.cpp bench_plan_test.
 refinery_add_test(cli_bench_test SOURCES cli_bench_test.cpp)
 # --shard, bench merge, --resume, --ompl-log, bench compare, end to end ([G6]).
 refinery_add_test(cli_bench_shard_test SOURCES cli_bench_shard_test.cpp)
+# A real single-node Slurm (started and stopped by the script, as root): the --quick array
+# of examples/bench/slurm/ merged equals the unsharded run. Skips without root or Slurm.
+add_test(NAME bench_slurm_test
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh" "$<TARGET_FILE:refinery>"
+          "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/examples/bench/table1.yaml")
+set_tests_properties(bench_slurm_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
