@@ -14,7 +14,7 @@ namespace {
 BenchConfig twoSystems() {
   BenchConfig config;
   config.scenarios = {1};
-  config.systems = {BenchSystem{"B", "b.yaml", false}, BenchSystem{"L", "l.yaml", true}};
+  config.systems = {BenchSystem{"B", "b.yaml", false, {}}, BenchSystem{"L", "l.yaml", true, {}}};
   config.compare = {"B", "L"};
   return config;
 }

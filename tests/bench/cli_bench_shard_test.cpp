@@ -257,5 +257,24 @@ TEST(CliBenchCompare, AFolderAgainstItselfChangesNothing) {
   EXPECT_NE(missing.output.find("bench.json: not found"), std::string::npos) << missing.output;
 }
 
+TEST(CliBenchSweep, OneCommandRunsEveryCombinationAsANamedSystem) {
+  const fs::path dir = test::scratchDir("cli-bench-sweep", "grid");
+  const fs::path examples = test::sourceDir() / "examples/pick_place";
+  std::ofstream(dir / "sweep.yaml")
+      << "scenarios: [1]\nenvironments: 2\nsystems:\n"
+      << "  - {name: B, config: \"" << (examples / "scenario{N}.yaml").string() << "\"}\n"
+      << "  - name: U\n    config: \"" << (examples / "scenario{N}_uniform.yaml").string()
+      << "\"\n    grid: {refinement.max_iterations: [10, 100], refinement.max_replans: [1, 5]}\n";
+  const auto result =
+      bench((dir / "sweep.yaml").string() + " --jobs 2 --out " + (dir / "out").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto csv = lines(test::readTextFile(dir / "out/table1.csv"));
+  ASSERT_EQ(csv.size(), 1u + 5u);
+  EXPECT_EQ(csv[1].rfind("B,1,", 0), 0u);
+  EXPECT_EQ(csv[2].rfind("U[max_iterations=10,max_replans=1],1,", 0), 0u) << csv[2];
+  EXPECT_EQ(csv[5].rfind("U[max_iterations=100,max_replans=5],1,", 0), 0u) << csv[5];
+  EXPECT_EQ(lines(test::readTextFile(dir / "out/runs.jsonl")).size(), 5u * 2u);
+}
+
 }  // namespace
 }  // namespace refinery

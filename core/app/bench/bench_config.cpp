@@ -5,6 +5,7 @@
 
 #include "refinery/config.h"
 #include "refinery/error.h"
+#include "refinery/run_config_yaml.h"
 
 namespace refinery {
 
@@ -20,7 +21,74 @@ std::string replaceScenario(std::string pattern, int scenario) {
   return pattern;
 }
 
-BenchSystem readSystem(const YAML::Node& node, const std::string& file, std::size_t index) {
+/// A grid value in a system's name: a scalar as written, a list as its items joined by "+".
+std::string valueName(const YAML::Node& value) {
+  if (value.IsScalar()) return value.Scalar();
+  std::string text;
+  if (value.IsSequence()) {
+    for (const YAML::Node& item : value) text += (text.empty() ? "" : "+") + valueName(item);
+    return text;
+  }
+  YAML::Emitter out;
+  out << YAML::Flow << value;
+  return out.c_str();
+}
+
+/// The systems a `grid:` stands for: one per combination of its values, the first key
+/// varying slowest.
+std::vector<BenchSystem> expandGrid(const BenchSystem& base, const YAML::Node& grid,
+                                    const std::string& file, const std::string& path) {
+  if (!grid.IsMap() || grid.size() == 0) {
+    throw ConfigError(nodeLocation(file, grid) + ": " + path +
+                      ".grid: expected a mapping of run config keys to lists of values, e.g. "
+                      "{training.step_size: [0.01, 0.05]}");
+  }
+  std::vector<BenchSystem> systems{base};
+  for (const auto& entry : grid) {
+    const std::string key = entry.first.as<std::string>();
+    const YAML::Node& values = entry.second;
+    if (!values.IsSequence() || values.size() == 0) {
+      throw ConfigError(nodeLocation(file, values) + ": " + path + ".grid." + key +
+                        ": expected a non-empty list of values");
+    }
+    const std::string leaf = key.substr(key.rfind('.') + 1);
+    std::vector<BenchSystem> next;
+    for (const BenchSystem& system : systems) {
+      for (const YAML::Node& value : values) {
+        BenchSystem variant = system;
+        variant.overrides.emplace_back(key, value);
+        const bool first = system.overrides.empty();
+        variant.name =
+            (first ? system.name + "[" : system.name.substr(0, system.name.size() - 1) + ",") +
+            leaf + "=" + valueName(value) + "]";
+        next.push_back(std::move(variant));
+      }
+    }
+    systems = std::move(next);
+  }
+  return systems;
+}
+
+/// `root` with `key` (dotted) set to `value`; missing maps on the way are made.
+void setDotted(YAML::Node& root, const std::string& key, const YAML::Node& value) {
+  YAML::Node node = root;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (dot == std::string::npos) {
+      node[part] = YAML::Clone(value);
+      return;
+    }
+    if (!node[part].IsDefined() || node[part].IsNull())
+      node[part] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[part]);  // rebinds; `node = node[part]` would assign into the map
+    start = dot + 1;
+  }
+}
+
+std::vector<BenchSystem> readSystem(const YAML::Node& node, const std::string& file,
+                                    std::size_t index) {
   const std::string path = "systems[" + std::to_string(index) + "]";
   if (!node.IsMap()) {
     throw ConfigError(nodeLocation(file, node) + ": " + path +
@@ -32,8 +100,14 @@ BenchSystem readSystem(const YAML::Node& node, const std::string& file, std::siz
   if (system.name.empty()) reader.failAt("name", "must not be empty");
   system.config = reader.require<std::string>("config");
   system.train = reader.get<bool>("train", false);
+  if (!reader.has("grid")) {
+    reader.allow("grid");
+    reader.finish();
+    return {system};
+  }
+  reader.allow("grid");
   reader.finish();
-  return system;
+  return expandGrid(system, node["grid"], file, path);
 }
 
 }  // namespace
@@ -81,13 +155,17 @@ BenchConfig BenchConfig::load(const fs::path& file) {
     top.failAt("systems", "expected a non-empty list of {name: ..., config: ...}");
   }
   std::set<std::string> names;
+  std::vector<std::size_t> system_node;  // the systems[] entry each system comes from
   for (std::size_t i = 0; i < systems.size(); ++i) {
-    BenchSystem system = readSystem(systems[i], name, i);
-    if (!names.insert(system.name).second) {
-      throw ConfigError(nodeLocation(name, systems[i]["name"]) + ": systems[" + std::to_string(i) +
-                        "].name: system '" + system.name + "' is named twice");
+    for (BenchSystem& system : readSystem(systems[i], name, i)) {
+      if (!names.insert(system.name).second) {
+        throw ConfigError(nodeLocation(name, systems[i]["name"]) + ": systems[" +
+                          std::to_string(i) + "].name: system '" + system.name +
+                          "' is named twice");
+      }
+      config.systems.push_back(std::move(system));
+      system_node.push_back(i);
     }
-    config.systems.push_back(std::move(system));
   }
 
   const YAML::Node compare = top.child("compare");
@@ -119,16 +197,25 @@ BenchConfig BenchConfig::load(const fs::path& file) {
   top.finish();
 
   // Every run config must load now, not half an hour into the bench.
-  for (std::size_t i = 0; i < config.systems.size(); ++i) {
+  for (std::size_t s = 0; s < config.systems.size(); ++s) {
+    const std::size_t i = system_node[s];
     for (int scenario : config.scenarios) {
-      const fs::path path = config.systemConfigPath(config.systems[i], scenario);
+      const fs::path path = config.systemConfigPath(config.systems[s], scenario);
       const YAML::Node at = systems[i]["config"];
       if (!fs::exists(path)) {
         throw ConfigError(nodeLocation(name, at) + ": systems[" + std::to_string(i) +
                           "].config: file not found for scenario " + std::to_string(scenario) +
                           ": " + path.string());
       }
-      const RunConfig run = RunConfig::load(path, /*weights_must_exist=*/false);
+      RunConfig run;
+      try {
+        run = config.systemConfig(config.systems[s], scenario);
+      } catch (const ConfigError& e) {
+        if (config.systems[s].overrides.empty()) throw;
+        throw ConfigError(nodeLocation(name, systems[i]["grid"]) + ": systems[" +
+                          std::to_string(i) + "].grid: system " + config.systems[s].name + ": " +
+                          e.what());
+      }
       // A problem seed fixed in the run config would make every environment the same.
       if (run.problem.settings.IsMap() && run.problem.settings["seed"].IsDefined()) {
         throw ConfigError(nodeLocation(name, at) + ": systems[" + std::to_string(i) +
@@ -153,7 +240,15 @@ fs::path BenchConfig::systemConfigPath(const BenchSystem& system, int scenario) 
 }
 
 RunConfig BenchConfig::systemConfig(const BenchSystem& system, int scenario) const {
-  RunConfig run = RunConfig::load(systemConfigPath(system, scenario), /*weights_must_exist=*/false);
+  const fs::path path = systemConfigPath(system, scenario);
+  RunConfig run;
+  if (system.overrides.empty()) {
+    run = RunConfig::load(path, /*weights_must_exist=*/false);
+  } else {
+    YAML::Node root = YAML::Clone(loadYamlFile(path));
+    for (const auto& [key, value] : system.overrides) setDotted(root, key, value);
+    run = runConfigFromYaml(root, path, /*weights_must_exist=*/false);
+  }
   if (quick_mode) {
     auto& t = run.training;
     t.problems = std::min(t.problems, quick.training_problems);

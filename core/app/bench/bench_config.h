@@ -14,6 +14,14 @@
 ///     - {name: B, config: "../pick_place/scenario{N}.yaml"}
 ///     - {name: L, config: "../pick_place/scenario{N}_learned.yaml", train: true}
 ///   quick: {environments: 2, training_problems: 3, samples_per_problem: 8}
+///
+/// A sweep: a system with `grid:` (keys of its run config, dotted, each with a list of
+/// values) stands for one system per combination, named after it, e.g.
+///     - name: L
+///       config: "../pick_place/scenario{N}_learned.yaml"
+///       train: true
+///       grid: {training.step_size: [0.01, 0.05], refinement.max_iterations: [50, 100]}
+/// gives L[step_size=0.01,max_iterations=50], L[step_size=0.01,max_iterations=100], ...
 
 #include <cstdint>
 #include <filesystem>
@@ -31,6 +39,8 @@ struct BenchSystem {
   /// Trains the config's learnable samplers per batch (from theta = 0, the config's
   /// `training:` settings) before evaluating the batch's environments.
   bool train = false;
+  /// Set by a `grid:`: run config keys (dotted paths) and the values that replace theirs.
+  std::vector<std::pair<std::string, YAML::Node>> overrides;
 };
 
 /// The numbers --quick uses instead (an integration test, not the protocol).

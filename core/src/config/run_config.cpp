@@ -1,4 +1,5 @@
 #include "refinery/run_config.h"
+#include "refinery/run_config_yaml.h"
 
 #include "refinery/config.h"
 #include "refinery/default_config.h"
@@ -124,10 +125,13 @@ RunConfig RunConfig::load(const fs::path& file) {
 }
 
 RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
+  return runConfigFromYaml(loadYamlFile(file), file, weights_must_exist);
+}
+
+RunConfig runConfigFromYaml(const YAML::Node& root, const fs::path& file, bool weights_must_exist) {
   RunConfig config;
   config.file = file;
   config.dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  const YAML::Node root = loadYamlFile(file);
   if (!root.IsDefined() || root.IsNull()) {
     throw ConfigError(file.string() + ": the config is empty");
   }
