@@ -111,6 +111,46 @@ std::vector<BenchRunRecord> resumedRuns(const fs::path& out, const BenchManifest
   return kept;
 }
 
+BenchManifest benchManifest(const BenchOptions& options, const BenchConfig& config,
+                            BenchShard shard) {
+  BenchManifest manifest;
+  manifest.config = options.config;
+  manifest.config_file = fs::absolute(options.config).lexically_normal().string();
+  manifest.fingerprint = benchFingerprint(config);
+  manifest.code = benchCodeVersion();
+  manifest.quick = options.quick;
+  manifest.shard = shard.index;
+  manifest.shards = shard.count;
+  return manifest;
+}
+
+/// The lines below table1.md's table: the command, and how complete the tables are.
+std::vector<std::string> benchNotes(const BenchOptions& options, const std::string& out_name,
+                                    int jobs, double wall, const BenchOutcome& outcome,
+                                    std::size_t kept, BenchShard shard) {
+  std::vector<std::string> notes;
+  notes.push_back("Command: `refinery bench " + options.config + " --out " + out_name +
+                  (options.quick ? " --quick" : "") +
+                  (shard.count > 1 ? " --shard " + options.shard : std::string()) + " --jobs " +
+                  std::to_string(jobs) + "`; wall time " + ProgressBar::formatSeconds(wall) + "; " +
+                  std::to_string(outcome.finished()) + " of " +
+                  std::to_string(outcome.runs.size()) + " runs finished" +
+                  (kept == 0
+                       ? std::string()
+                       : " (" + std::to_string(kept) + " of them kept from before, --resume)") +
+                  ".");
+  if (outcome.stopped)
+    notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
+  if (outcome.timed_out)
+    notes.push_back("Cut by --time-limit: the tables cover the finished runs only.");
+  if (shard.count > 1) {
+    notes.push_back("Shard " + options.shard +
+                    " of the bench: the tables cover its runs only (`refinery bench merge` "
+                    "joins the shards).");
+  }
+  return notes;
+}
+
 int runBenchCommand(const BenchOptions& options) {
   if (options.config.empty())
     throw Error("bench: the bench CONFIG is required (or: bench merge, bench compare)");
@@ -129,14 +169,7 @@ int runBenchCommand(const BenchOptions& options) {
                        ? options.jobs
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const fs::path out = out_name;
-  BenchManifest manifest;
-  manifest.config = options.config;
-  manifest.config_file = fs::absolute(options.config).lexically_normal().string();
-  manifest.fingerprint = benchFingerprint(config);
-  manifest.code = benchCodeVersion();
-  manifest.quick = options.quick;
-  manifest.shard = shard.index;
-  manifest.shards = shard.count;
+  const BenchManifest manifest = benchManifest(options, config, shard);
   std::vector<BenchRunRecord> kept;
   if (!options.resume.empty()) kept = resumedRuns(out, manifest, config);
   fs::create_directories(out);
@@ -208,25 +241,7 @@ int runBenchCommand(const BenchOptions& options) {
   BenchOutputText text;
   text.config = options.config;
   text.quick = options.quick;
-  text.notes.push_back(
-      "Command: `refinery bench " + options.config + " --out " + out_name +
-      (options.quick ? " --quick" : "") +
-      (shard.count > 1 ? " --shard " + options.shard : std::string()) + " --jobs " +
-      std::to_string(jobs) + "`; wall time " + ProgressBar::formatSeconds(wall) + "; " +
-      std::to_string(outcome.finished()) + " of " + std::to_string(outcome.runs.size()) +
-      " runs finished" +
-      (kept.empty() ? std::string()
-                    : " (" + std::to_string(kept.size()) + " of them kept from before, --resume)") +
-      ".");
-  if (outcome.stopped)
-    text.notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
-  if (outcome.timed_out)
-    text.notes.push_back("Cut by --time-limit: the tables cover the finished runs only.");
-  if (shard.count > 1) {
-    text.notes.push_back("Shard " + options.shard +
-                         " of the bench: the tables cover its runs only (`refinery bench merge` "
-                         "joins the shards).");
-  }
+  text.notes = benchNotes(options, out_name, jobs, wall, outcome, kept.size(), shard);
   writeBenchOutputs(out, config, outcome.runs, text);
   if (!options.ompl_log.empty()) {
     BenchOmplLogInfo info{options.config, benchHostname(), benchDateNow(), wall};

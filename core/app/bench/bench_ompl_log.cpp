@@ -2,12 +2,19 @@
 
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "refinery/atomic_file.h"
 #include "refinery/version.h"
 
 namespace refinery {
 
 namespace {
+
+/// The shortest text that reads back as `value` (as runs.jsonl writes it).
+std::string number(double value) {
+  return nlohmann::json(value).dump();
+}
 
 /// OMPL's reader splits its header lines at spaces and takes one token as the value.
 std::string oneToken(std::string text) {
@@ -22,7 +29,6 @@ std::string oneToken(std::string text) {
 std::string benchOmplLog(const BenchConfig& config, int scenario,
                          const std::vector<BenchRunRecord>& runs, const BenchOmplLogInfo& info) {
   std::ostringstream log;
-  log.precision(17);  // what the reader gets back is what the bench measured
   log << "Refinery version " << REFINERY_VERSION_STRING << "\n"
       << "Experiment "
       << oneToken(config.file.stem().string() + "_scenario" + std::to_string(scenario)) << "\n"
@@ -38,7 +44,7 @@ std::string benchOmplLog(const BenchConfig& config, int scenario,
       << 0 << " seconds per run\n"  // each run config sets its own limits
       << 0 << " MB per run\n"
       << config.environments << " runs per planner\n"
-      << info.total_time_s << " seconds spent to collect the data\n"
+      << number(info.total_time_s) << " seconds spent to collect the data\n"
       << "0 enum types\n"
       << config.systems.size() << " planners\n";
   for (std::size_t s = 0; s < config.systems.size(); ++s) {
@@ -56,8 +62,9 @@ std::string benchOmplLog(const BenchConfig& config, int scenario,
         << "environment INTEGER\n"
         << mine.size() << " runs\n";
     for (const BenchRunRecord* run : mine) {
-      log << run->wall_time_s << "; " << (run->solved ? 1 : 0) << "; " << run->mp_calls << "; "
-          << run->mp_time_s << "; " << run->task_plans << "; " << run->environment << "; \n";
+      log << number(run->wall_time_s) << "; " << (run->solved ? 1 : 0) << "; " << run->mp_calls
+          << "; " << number(run->mp_time_s) << "; " << run->task_plans << "; " << run->environment
+          << "; \n";
     }
     log << ".\n";
   }
