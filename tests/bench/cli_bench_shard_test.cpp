@@ -155,10 +155,11 @@ TEST(CliBenchShards, AnInterruptedQuickRunResumedEqualsTheUninterruptedRun) {
   const auto first =
       bench(exampleConfig() + " --quick --jobs 2 --stop-after 6 --out " + resumed.string());
   ASSERT_EQ(first.exit_code, 130) << first.output;
-  std::size_t finished = 0;
+  std::vector<std::string> finished_lines;  // with their times: a run done again would differ
   for (const std::string& line : lines(test::readTextFile(resumed / "runs.jsonl"))) {
-    finished += line.find("\"not_run\"") == std::string::npos;
+    if (line.find("\"not_run\"") == std::string::npos) finished_lines.push_back(line);
   }
+  const std::size_t finished = finished_lines.size();
   EXPECT_GE(finished, 6u);
   EXPECT_LT(finished, 40u);
   std::ofstream(resumed / "runs.jsonl", std::ios::app) << "{\"system\":\"B\",\"scen";
@@ -169,6 +170,11 @@ TEST(CliBenchShards, AnInterruptedQuickRunResumedEqualsTheUninterruptedRun) {
             std::string::npos)
       << second.output;
   EXPECT_SAME_BENCH_RESULTS(dir / "whole", resumed);
+  // The finished runs were kept as they were, not run again.
+  const std::string final_runs = test::readTextFile(resumed / "runs.jsonl");
+  for (const std::string& line : finished_lines) {
+    EXPECT_NE(final_runs.find(line + "\n"), std::string::npos) << "run again: " << line;
+  }
 
   // A folder of another bench is not resumed with this one.
   const auto other = bench(writeTinyConfig(dir).string() + " --resume " + resumed.string());
