@@ -4,6 +4,7 @@
 #include <cctype>
 #include <memory>
 
+#include "bench/bench_runner.h"
 #include "pictures/replay/replay_page.h"
 #include "pictures/replay/sample_recorder.h"
 #include "refinery/error.h"
@@ -15,16 +16,6 @@ namespace refinery {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// The file bench_runner.cpp writes a batch's trained weights to.
-fs::path weightsFileOf(const fs::path& dir, const std::string& system, int scenario, int batch) {
-  std::string stem = system;
-  for (char& c : stem) {
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  }
-  return dir / (stem + "_scenario" + std::to_string(scenario) + "_batch" + std::to_string(batch) +
-                ".yaml");
-}
 
 int parseNumber(const std::string& text, const std::string& what, const std::string& whole) {
   std::size_t used = 0;
@@ -94,7 +85,8 @@ std::string benchRunReplay(const BenchConfig& config, const BenchPlan& plan,
                 std::to_string(choice.scenario) + "/" + std::to_string(choice.environment));
   RunConfig run = config.systemConfig(system, choice.scenario);
   if (batch->train) {
-    const fs::path weights = weightsFileOf(weights_dir, system.name, batch->scenario, batch->batch);
+    const fs::path weights =
+        benchWeightsFile(weights_dir, system.name, batch->scenario, batch->batch);
     if (!fs::exists(weights))
       throw ConfigError(weights.string() + ": no trained weights for system " + system.name +
                         " (run the bench with this --out first)");

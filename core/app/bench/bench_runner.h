@@ -31,7 +31,18 @@ struct BenchRunOptions {
   /// Called on each worker's new PluginLoader before it creates anything (the Python
   /// module adds its in-process samplers there). Must be safe to call from any worker.
   std::function<void(PluginLoader&)> prepare_loader;
+  /// Runs an earlier bench of the same plan finished (`--resume`): kept as they are and not
+  /// run again. A run of the plan is matched by system, scenario and environment.
+  std::vector<BenchRunRecord> finished;
+  /// `--resume`: a learning batch whose weights file is already in weights_dir loads it
+  /// instead of training again. Training is fixed by its seed, and the file is written
+  /// atomically, so it is the file a new training would write.
+  bool reuse_weights = false;
 };
+
+/// The weights file of one training batch in `weights_dir`.
+std::filesystem::path benchWeightsFile(const std::filesystem::path& weights_dir,
+                                       const std::string& system, int scenario, int batch);
 
 /// Called on whichever worker finished, one at a time (serialized by the runner).
 struct BenchCallbacks {

@@ -1,4 +1,5 @@
 #include "refinery/run_config.h"
+#include "refinery/run_config_yaml.h"
 
 #include "refinery/config.h"
 #include "refinery/default_config.h"
@@ -156,18 +157,25 @@ RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist) {
 
 RunConfig RunConfig::load(const fs::path& file, bool weights_must_exist,
                           const YAML::Node& overrides) {
-  RunConfig config;
-  config.file = file;
-  config.dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   YAML::Node root = loadYamlFile(file);
-  if (!root.IsDefined() || root.IsNull()) {
-    throw ConfigError(file.string() + ": the config is empty");
-  }
   if (overrides.IsDefined() && !overrides.IsNull()) {
+    if (!root.IsDefined() || root.IsNull()) {
+      throw ConfigError(file.string() + ": the config is empty");
+    }
     if (!overrides.IsMap() || !root.IsMap()) {
       throw ConfigError(file.string() + ": overrides: expected a mapping of keys to values");
     }
     mergeOverrides(root, overrides, file.string(), "");
+  }
+  return runConfigFromYaml(root, file, weights_must_exist);
+}
+
+RunConfig runConfigFromYaml(const YAML::Node& root, const fs::path& file, bool weights_must_exist) {
+  RunConfig config;
+  config.file = file;
+  config.dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  if (!root.IsDefined() || root.IsNull()) {
+    throw ConfigError(file.string() + ": the config is empty");
   }
   ConfigReader top(root, file.string(), "");
 
