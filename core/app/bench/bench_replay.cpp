@@ -1,7 +1,6 @@
 #include "bench/bench_replay.h"
 
 #include <algorithm>
-#include <cctype>
 #include <memory>
 
 #include "bench/bench_runner.h"
