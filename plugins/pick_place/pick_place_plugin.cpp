@@ -3,7 +3,8 @@
 #include "refinery/sdk/register.h"
 
 namespace refinery {
-extern const char* const kPickPlacePddl;  // pick_place.pddl, built in (CMakeLists.txt)
+extern const char* const kPickPlacePddl;           // pick_place.pddl, built in (CMakeLists.txt)
+extern const char* const kPickPlaceFixedBasePddl;  // pick_place_fixed_base.pddl
 }  // namespace refinery
 
 namespace {
@@ -16,8 +17,11 @@ class PickPlaceDomainFactory final : public refinery::DomainFactory {
   }
   std::unique_ptr<refinery::Domain> create(const std::string& /*name*/, const YAML::Node& config,
                                            const refinery::PluginContext& context) const override {
-    return std::make_unique<refinery::PickPlaceDomain>(config, context, refinery::kPickPlacePddl,
-                                                       "pick_place.pddl (built in)");
+    return std::make_unique<refinery::PickPlaceDomain>(
+        config, context,
+        refinery::BuiltinPddl{refinery::kPickPlacePddl, "pick_place.pddl (built in)",
+                              refinery::kPickPlaceFixedBasePddl,
+                              "pick_place_fixed_base.pddl (built in)"});
   }
 };
 

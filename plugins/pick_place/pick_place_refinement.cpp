@@ -33,10 +33,14 @@ const ArmInfo& armNamed(const std::vector<ArmInfo>& arms, const std::string& nam
   throw Error("the plan uses arm '" + name + "', which the robot does not have");
 }
 
-void requireArity(const PlanStep& step, std::size_t n) {
-  if (step.arguments.size() != n) {
-    throw Error("plan step " + step.toString() + ": expected " + std::to_string(n) + " arguments");
+/// Whether the step has its base pose as the last argument: `n` arguments with it, n - 1
+/// without (the fixed-base domains have none).
+bool requireArity(const PlanStep& step, std::size_t n) {
+  if (step.arguments.size() != n && step.arguments.size() + 1 != n) {
+    throw Error("plan step " + step.toString() + ": expected " + std::to_string(n) +
+                " arguments (" + std::to_string(n - 1) + " without a base pose)");
   }
+  return step.arguments.size() == n;
 }
 
 }  // namespace
@@ -118,13 +122,13 @@ void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, i
     info.arguments.push_back({step.arguments[i], type, std::string(role), param});
   };
   if (step.action == "move-base") {
-    requireArity(step, 2);
+    if (!requireArity(step, 2)) throw Error("plan step " + name + ": expected 2 arguments");
     MoveBaseBinding b{baseParameter(step.arguments[0]), baseParameter(step.arguments[1])};
     argument(0, "base_pose", "", b.from);
     argument(1, "base_pose", roles::kBase, b.to);
     ops_.push_back(makeMoveBaseOperator(name, b));
   } else if (step.action == "grasp") {
-    requireArity(step, 4);
+    const bool with_base = requireArity(step, 4);
     GraspBinding b;
     b.arm = armNamed(resources_.arms, step.arguments[0]);
     b.object = step.arguments[1];
@@ -132,17 +136,18 @@ void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, i
     b.grasp = parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
                              std::string(roles::kGrasp), b.object, cube(3, kPoseCubeHalf),
                              translation(body.pose.translation()));
-    b.base = baseParameter(step.arguments[3]);
+    // Without a base pose in the plan (fixed base) the robot stands where it starts: -1.
+    b.base = with_base ? baseParameter(step.arguments[3]) : -1;
     last_grasp[b.arm.name + "/" + b.object] = b.grasp;
     argument(0, "arm", roles::kArm);
     argument(1, "obj", roles::kObject);
     argument(2, "grasp_pose", roles::kGrasp, b.grasp);
-    argument(3, "base_pose", roles::kBase, b.base);
+    if (with_base) argument(3, "base_pose", roles::kBase, b.base);
     ops_.push_back(makeGraspOperator(name, b));
   } else if (step.action == "putdown" || step.action == "stack") {
     // (putdown ARM OBJ POSE REGION BASE): into a region; (stack ARM OBJ POSE BELOW BASE):
     // onto another object, wherever the plan has put that one.
-    requireArity(step, 5);
+    const bool with_base = requireArity(step, 5);
     PutdownBinding b;
     b.arm = armNamed(resources_.arms, step.arguments[0]);
     b.object = step.arguments[1];
@@ -169,12 +174,12 @@ void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, i
         std::string(roles::kPlace), frame_target, cube(3, kPoseCubeHalf), translation(rest));
     const auto grasp = last_grasp.find(b.arm.name + "/" + b.object);
     b.grasp = grasp == last_grasp.end() ? -1 : grasp->second;
-    b.base = baseParameter(step.arguments[4]);
+    b.base = with_base ? baseParameter(step.arguments[4]) : -1;
     argument(0, "arm", roles::kArm);
     argument(1, "obj", roles::kObject);
     argument(2, "putdown_pose", roles::kPlace, b.putdown);
     argument(3, step.action == "putdown" ? "location" : "obj", roles::kSupport);
-    argument(4, "base_pose", roles::kBase, b.base);
+    if (with_base) argument(4, "base_pose", roles::kBase, b.base);
     ops_.push_back(makePutdownOperator(name, b));
   } else {
     throw Error("plan step " + name + ": the pick-place interface layer has no operator for '" +
@@ -304,6 +309,8 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
     stats_.mp_calls += static_cast<std::size_t>(fresh->result.planner_calls);
     stats_.mp_time_s += fresh->result.planner_time_s;
   }
+  stats_.straight_checks += static_cast<std::size_t>(fresh->result.straight_checks);
+  stats_.collision_checks += fresh->result.collision_checks;
   const StepOutcome& outcome = fresh->result.outcome;
   if (outcome.kind == StepOutcome::Kind::MotionFailure) ++stats_.mp_failures;
   if (outcome.kind == StepOutcome::Kind::PreconditionViolation) ++stats_.precondition_violations;

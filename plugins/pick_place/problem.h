@@ -33,6 +33,9 @@ struct PickPlaceProblem {
   /// true it may move its base to reach what is not reached from the start. Decided from
   /// the robot (a base group) and the scene (reach.h), never set by hand in a config.
   bool base_motion = false;
+  /// The robot has no base group, so the PDDL problem has no base poses at all and the
+  /// domain is the fixed-base one (pick_place_fixed_base.pddl). Set by reach.h.
+  bool fixed_base = false;
   /// Which arms reach each object and region from the start (an empty set: none; a target
   /// missing: reach was not decided). The PDDL offers a grasp or putdown only to an arm
   /// that reaches its target, and with base motion the plan needs no base pose for a

@@ -129,6 +129,7 @@ void decideReach(PickPlaceProblem& problem, const GeometricState& initial, Colli
   detail::syncWorld(world, attached, initial, *check.arms);
   Reacher reacher(initial, world, check);
   const bool has_base = initial.robot.model().hasGroup("base");
+  problem.fixed_base = !has_base;
   {
     // A robot that starts in collision with the scenery reaches nothing from there; that is
     // its own failure (the pipeline's start_in_collision), not the targets'.

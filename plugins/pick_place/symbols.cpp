@@ -93,16 +93,19 @@ std::string pickPlaceProblemPddl(const PickPlaceProblem& problem, const std::vec
   out << " - grasp_pose\n   ";
   for (const auto& location : locations)
     for (const auto& arm : arms) out << " " << putdownSymbol(location, arm.name);
-  out << " - putdown_pose\n    " << startBaseSymbol();
-  for (const auto& target : objects) {
-    if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
+  out << " - putdown_pose";
+  if (!problem.fixed_base) {
+    out << "\n    " << startBaseSymbol();
+    for (const auto& target : objects) {
+      if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
+    }
+    for (const auto& target : locations) {
+      if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
+    }
+    out << " - base_pose";
   }
-  for (const auto& target : locations) {
-    if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
-  }
-  out << " - base_pose)\n";
-
-  out << "  (:init\n    (robot-at " << startBaseSymbol() << ")\n";
+  out << ")\n  (:init\n";
+  if (!problem.fixed_base) out << "    (robot-at " << startBaseSymbol() << ")\n";
   for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
   for (const auto& object : objects) {
     for (const auto& arm : arms) {
@@ -110,7 +113,8 @@ std::string pickPlaceProblemPddl(const PickPlaceProblem& problem, const std::vec
       out << "    (grasp-of " << graspSymbol(object, arm.name) << " " << arm.name << " " << object
           << ")\n";
     }
-    out << "    (reaches " << reachingBase(problem, object) << " " << object << ")\n";
+    if (!problem.fixed_base)
+      out << "    (reaches " << reachingBase(problem, object) << " " << object << ")\n";
   }
   for (const auto& location : locations) {
     for (const auto& arm : arms) {
@@ -118,7 +122,8 @@ std::string pickPlaceProblemPddl(const PickPlaceProblem& problem, const std::vec
       out << "    (putdown-of " << putdownSymbol(location, arm.name) << " " << arm.name << " "
           << location << ")\n";
     }
-    out << "    (reaches " << reachingBase(problem, location) << " " << location << ")\n";
+    if (!problem.fixed_base)
+      out << "    (reaches " << reachingBase(problem, location) << " " << location << ")\n";
   }
   // A goal region takes only the object that must go there; the stash regions any other.
   for (const auto& placement : problem.goal)

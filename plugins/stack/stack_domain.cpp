@@ -8,7 +8,8 @@
 
 namespace refinery {
 
-extern const char* const kStackPddl;  // stack.pddl, built in (CMakeLists.txt)
+extern const char* const kStackPddl;           // stack.pddl, built in (CMakeLists.txt)
+extern const char* const kStackFixedBasePddl;  // stack_fixed_base.pddl
 
 namespace {
 
@@ -36,7 +37,9 @@ class StackTask final : public PickPlaceTask {
 class StackDomain final : public PickPlaceDomain {
  public:
   StackDomain(const YAML::Node& settings, const PluginContext& context)
-      : PickPlaceDomain(settings, context, kStackPddl, "stack.pddl (built in)") {}
+      : PickPlaceDomain(settings, context,
+                        BuiltinPddl{kStackPddl, "stack.pddl (built in)", kStackFixedBasePddl,
+                                    "stack_fixed_base.pddl (built in)"}) {}
 
   std::unique_ptr<DomainProblem> makeProblem(const ProblemSource& source,
                                              CollisionWorld& world) const override {

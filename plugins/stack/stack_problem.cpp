@@ -154,13 +154,16 @@ std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInf
   out << " - grasp_pose\n   ";
   for (const auto& target : targets)
     for (const auto& arm : arms) out << " " << putdownSymbol(target, arm.name);
-  out << " - putdown_pose\n    " << startBaseSymbol();
-  for (const auto& target : targets) {
-    if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
+  out << " - putdown_pose";
+  if (!problem.fixed_base) {  // stack_fixed_base.pddl has no base poses
+    out << "\n    " << startBaseSymbol();
+    for (const auto& target : targets) {
+      if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
+    }
+    out << " - base_pose";
   }
-  out << " - base_pose)\n";
-
-  out << "  (:init\n    (robot-at " << startBaseSymbol() << ")\n";
+  out << ")\n  (:init\n";
+  if (!problem.fixed_base) out << "    (robot-at " << startBaseSymbol() << ")\n";
   for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
   std::vector<std::string> covered;  // objects something stands on
   for (const auto& object : objects) {
@@ -185,7 +188,8 @@ std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInf
         out << "    (putdown-of " << putdownSymbol(target, arm.name) << " " << arm.name << " "
             << target << ")\n";
     }
-    out << "    (reaches " << reachingBase(problem, target) << " " << target << ")\n";
+    if (!problem.fixed_base)
+      out << "    (reaches " << reachingBase(problem, target) << " " << target << ")\n";
   }
   for (const auto& fact : extra_facts) out << "    " << fact << "\n";
   out << "  )\n  (:goal (and";

@@ -133,6 +133,37 @@ TEST_F(ProblemPddl, BaseMotionProblemsMoveTheBase) {
   EXPECT_EQ(steps[grasp1].arguments[3], baseSymbol("can1"));
 }
 
+// A fixed-base, one-armed robot (the Panda): the problem has no base pose and no robot-at
+// or reaches facts, its plan no move-base, its grasps and putdowns no base argument, and
+// the one arm gives one grasp and one putdown type. A base pose left in the problem would
+// be an unknown type of the fixed-base domain, so the planner would fail.
+TEST_F(ProblemPddl, AFixedBaseRobotsProblemHasNoBasePoses) {
+  const auto panda = RobotModel::load(test::sourceDir() / "examples/models/panda/panda.urdf");
+  const std::vector<ArmInfo> arm = findArms(*panda);
+  ASSERT_EQ(arm.size(), 1u);
+  auto problem = generateScenario(paperScenario(1, 3));
+  problem.fixed_base = true;  // as reach decides for a robot without a base group
+  const std::string text =
+      pickPlaceProblemPddl(problem, arm, {"(obstructs can2 gp_can1_arm can1)"});
+  for (const char* absent : {"base_pose", "bp_", "robot-at", "reaches"})
+    EXPECT_EQ(text.find(absent), std::string::npos) << absent << " in\n" << text;
+  const std::string domain =
+      readText(test::sourceDir() / "plugins/pick_place/pick_place_fixed_base.pddl");
+  EXPECT_EQ(domain.find("base_pose"), std::string::npos);
+  const pddl::Task task = pddl::Task::fromStrings(domain, text, "fixed_base.pddl", "generated");
+  const TaskPlanResult result = ff_->plan(task, Deadline::in(10.0));
+  ASSERT_TRUE(result.solved()) << result.message << "\n" << text;
+  EXPECT_TRUE(pddl::validatePlan(task, result.plan).valid);
+  ASSERT_EQ(result.plan.size(), 4u);  // can2 out of the way first, then can1
+  for (const PlanStep& step : result.plan) {
+    EXPECT_NE(step.action, "move-base");
+    EXPECT_EQ(step.arguments[0], "arm");
+    EXPECT_EQ(step.arguments.size(), step.action == "grasp" ? 3u : 4u) << step.toString();
+    EXPECT_EQ(parameterTypeOf(step.arguments[2], arm),
+              step.action == "grasp" ? "grasp_pose_arm" : "putdown_pose_arm");
+  }
+}
+
 TEST_F(ProblemPddl, UnknownFactsArePddlErrors) {
   const auto problem = generateScenario(paperScenario(1, 3));
   const std::string text =
