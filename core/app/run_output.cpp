@@ -15,7 +15,9 @@ nlohmann::json statsJson(const RefinementStats& s) {
           {"ik_failures", s.ik_failures},
           {"samples", s.samples},
           {"mp_failures", s.mp_failures},
-          {"precondition_violations", s.precondition_violations}};
+          {"precondition_violations", s.precondition_violations},
+          {"straight_checks", s.straight_checks},
+          {"collision_checks", s.collision_checks}};
 }
 
 nlohmann::json pathLengthJson(const PathLength& p) {

@@ -22,10 +22,11 @@ MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
   ++out.planner_calls;
   out.planner_time_s +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.collision_checks += result.states_checked;
   if (!result.solved() && result.collisions.contacts.empty()) {
     const JointGroup& g = start.model().group(group);
     if (auto report = checkSegment(*res.world, start, g, start.groupPositions(g), goal,
-                                   res.settings.check_step)) {
+                                   res.settings.check_step, &out.collision_checks)) {
       result.collisions = *report;
     }
   }

@@ -29,7 +29,8 @@ StepOutcome violation(std::string predicate, std::vector<int> params, std::strin
   StepOutcome out;
   out.kind = StepOutcome::Kind::PreconditionViolation;
   out.predicate = std::move(predicate);
-  out.violated_parameters = std::move(params);
+  for (int p : params)  // -1: a base pose the plan does not have (fixed base)
+    if (p >= 0) out.violated_parameters.push_back(p);
   out.detail = std::move(detail_text);
   out.collisions = std::move(report);
   return out;
@@ -146,6 +147,16 @@ void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
     state->setGroupPositions(group, state->groupPositions(group) + shift);
 }
 
+/// Checks a straight piece of `state`'s arm `group` from `from` to `to` (approach, lift,
+/// place, retreat) and counts it, with its collision checks, in `out`.
+std::optional<CollisionReport> checkPiece(PickPlaceResources& res, OperatorResult& out,
+                                          const RobotState& state, const JointGroup& group,
+                                          const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+  ++out.straight_checks;
+  return checkSegment(*res.world, state, group, from, to, res.settings.check_step,
+                      &out.collision_checks);
+}
+
 /// A straight joint-space piece of an arm from `from` to `to` (approach, lift, place,
 /// retreat), handling `object`.
 Trajectory straightPiece(const std::string& action, const std::string& phase,
@@ -253,8 +264,8 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
     allowHand(*res.world, b_.arm, b_.object, true);
-    if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
-                                grasp.groupPositions(arm), res.settings.check_step)) {
+    if (auto hit =
+            checkPiece(res, out, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm))) {
       allowHand(*res.world, b_.arm, b_.object, false);
       out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
                               "the approach collides: " + describe(*hit), *hit);
@@ -268,12 +279,13 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     detail::syncWorld(*res.world, attached, out.end, res.arms);
     const std::string below = detail::supportOf(start.scene, b_.object);
     allowSupports(*res.world, start.scene.scene(), b_.object, below, true);  // it leaves them
-    auto hit = checkSegment(*res.world, grasp, arm, grasp.groupPositions(arm),
-                            lift.groupPositions(arm), res.settings.check_step);
+    auto hit =
+        checkPiece(res, out, grasp, arm, grasp.groupPositions(arm), lift.groupPositions(arm));
     allowSupports(*res.world, start.scene.scene(), b_.object, below, false);
     if (!hit) {
       res.world->setRobotState(lift);
       CollisionReport report;
+      ++out.collision_checks;
       if (res.world->inCollision(&report)) hit = report;
     }
     if (hit) {
@@ -359,8 +371,8 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     detail::syncWorld(*res.world, attached, start, res.arms);
     // It comes down onto the surface (or the object below).
     allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, true);
-    if (auto hit = checkSegment(*res.world, pre, arm, pre.groupPositions(arm),
-                                place.groupPositions(arm), res.settings.check_step)) {
+    if (auto hit =
+            checkPiece(res, out, pre, arm, pre.groupPositions(arm), place.groupPositions(arm))) {
       allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, false);
       out.outcome = violation("(collision-free place " + values[pd].name + ")", blame,
                               "the placing motion collides: " + describe(*hit), *hit);
@@ -387,8 +399,7 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     out.end.robot = place;
     detail::syncWorld(*res.world, attached, out.end, res.arms);
     allowHand(*res.world, b_.arm, b_.object, true);  // the fingers open around it
-    auto hit = checkSegment(*res.world, place, arm, place.groupPositions(arm),
-                            pre.groupPositions(arm), res.settings.check_step);
+    auto hit = checkPiece(res, out, place, arm, place.groupPositions(arm), pre.groupPositions(arm));
     allowHand(*res.world, b_.arm, b_.object, false);
     if (hit) {
       out.outcome = violation("(collision-free retreat " + values[pd].name + ")", blame,

@@ -16,12 +16,21 @@ struct OperatorResult {
   std::vector<Trajectory> trajectories;
   int planner_calls = 0;  ///< MotionPlanner::plan calls made
   double planner_time_s = 0.0;
+  /// The work that is no planner call: straight pieces (approach, lift, place, retreat)
+  /// checked before a transit, and the collision checks of those pieces and of the planner
+  /// calls together (MotionPlanResult::states_checked).
+  int straight_checks = 0;
+  std::size_t collision_checks = 0;
 };
 
 class PickPlaceRefinement::Operator {
  public:
-  Operator(std::string name, std::vector<int> params)
-      : name_(std::move(name)), params_(std::move(params)) {}
+  /// `params` may hold -1 for a parameter the plan does not have (a fixed-base robot's
+  /// base pose); it is left out.
+  Operator(std::string name, std::vector<int> params) : name_(std::move(name)) {
+    for (int p : params)
+      if (p >= 0) params_.push_back(p);
+  }
   virtual ~Operator();
   const std::string& name() const { return name_; }
   /// Every parameter it uses, fixed ones included.

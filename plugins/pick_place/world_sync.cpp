@@ -127,13 +127,15 @@ std::string supportOf(const SceneState& state, const std::string& object) {
 
 std::optional<CollisionReport> checkSegment(CollisionWorld& world, RobotState state,
                                             const JointGroup& group, const Eigen::VectorXd& from,
-                                            const Eigen::VectorXd& to, double step) {
+                                            const Eigen::VectorXd& to, double step,
+                                            std::size_t* checks) {
   const double span = (to - from).cwiseAbs().maxCoeff();
   const int steps = std::max(1, static_cast<int>(std::ceil(span / step)));
   for (int i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) / steps;
     state.setGroupPositions(group, from + t * (to - from));
     world.setRobotState(state);
+    if (checks != nullptr) ++*checks;
     CollisionReport report;
     if (world.inCollision(&report)) return report;
   }

@@ -46,9 +46,11 @@ void allowSupports(CollisionWorld& world, const Scene& scene, const std::string&
 std::string supportOf(const SceneState& state, const std::string& object);
 
 /// Checks `state` with `group` moved along the straight segment from `from` to `to`, at
-/// most `step` apart (max-norm). Returns the first colliding report, or nothing.
+/// most `step` apart (max-norm). Returns the first colliding report, or nothing. Adds the
+/// states it checked to `*checks` when given.
 std::optional<CollisionReport> checkSegment(CollisionWorld& world, RobotState state,
                                             const JointGroup& group, const Eigen::VectorXd& from,
-                                            const Eigen::VectorXd& to, double step);
+                                            const Eigen::VectorXd& to, double step,
+                                            std::size_t* checks = nullptr);
 
 }  // namespace refinery::detail

@@ -31,6 +31,8 @@ BenchRunRecord run(const std::string& system, int env, bool solved, std::size_t 
   record.mp_calls = calls;
   record.mp_time_s = 0.1 * static_cast<double>(calls);
   record.wall_time_s = wall;
+  record.straight_checks = 2 * calls;  // distinct from the MP calls, to tell the columns apart
+  record.collision_checks = 100 * calls;
   return record;
 }
 
@@ -55,6 +57,9 @@ TEST(BenchTable, AveragesOverEnvironmentsBothCompareSystemsSolve) {
   // sd of {2, 4} is sqrt(2); t(1) = 12.706.
   EXPECT_NEAR(*b.ci95_mp_calls, 12.706 * std::sqrt(2.0) / std::sqrt(2.0), 1e-9);
   EXPECT_DOUBLE_EQ(*b.median_wall_s, 2.5);  // walls 1, 2, 3, 5
+  // The work beside the MP calls, over the same common set {0, 1}.
+  EXPECT_DOUBLE_EQ(*b.avg_straight_checks, 6.0);
+  EXPECT_DOUBLE_EQ(*b.avg_collision_checks, 300.0);
 
   EXPECT_EQ(l.n_envs, 3);
   EXPECT_EQ(l.not_run, 1);
@@ -65,13 +70,20 @@ TEST(BenchTable, AveragesOverEnvironmentsBothCompareSystemsSolve) {
 }
 
 TEST(BenchTable, CsvHasTheExactHeaderAndEmptyFieldsForNoAverage) {
-  const BenchConfig config = twoSystems();
+  BenchConfig config = twoSystems();
   const std::vector<BenchRunRecord> runs = {run("B", 0, false, 3, 1.0), run("L", 0, true, 5, 2.0)};
   const std::string csv = benchTableCsv(benchTable(config, runs));
   EXPECT_EQ(csv,
-            "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs\n"
-            "B,1,0.00,,,1.0000,1\n"
-            "L,1,100.00,,,2.0000,1\n");
+            "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
+            "avg_straight_checks,avg_collision_checks\n"
+            "B,1,0.00,,,1.0000,1,,\n"
+            "L,1,100.00,,,2.0000,1,,\n");
+  config.compare.clear();  // L's own success is averaged: 5 calls, 10 pieces, 500 checks
+  EXPECT_EQ(benchTableCsv(benchTable(config, runs)),
+            "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
+            "avg_straight_checks,avg_collision_checks\n"
+            "B,1,0.00,,,1.0000,1,,\n"
+            "L,1,100.00,0.5000,5.000,2.0000,1,10.00,500.0\n");
 }
 
 TEST(BenchTable, WithoutCompareSystemsEachRowAveragesItsOwnSuccesses) {

@@ -21,6 +21,8 @@ std::string BenchRunRecord::jsonLine() const {
   json["mp_time_s"] = mp_time_s;
   json["wall_time_s"] = wall_time_s;
   json["task_plans"] = task_plans;
+  json["straight_checks"] = straight_checks;
+  json["collision_checks"] = collision_checks;
   nlohmann::ordered_json path_list = nlohmann::ordered_json::array();
   for (const auto& p : paths) {
     nlohmann::ordered_json path;

@@ -33,11 +33,16 @@ struct BenchRunRecord {
   double mp_time_s = 0.0;
   double wall_time_s = 0.0;
   int task_plans = 0;
+  /// The final refinement's work beside its MP calls (RefinementStats): straight pieces
+  /// checked before a transit, and collision checks of the pieces and MP calls.
+  std::size_t straight_checks = 0;
+  std::size_t collision_checks = 0;
   std::vector<BenchPathRecord> paths;  ///< of the final trajectories, in plan order
 
   bool ran() const { return status != "not_run"; }
   /// One line of JSON (no newline): system, scenario, env, env_seed, batch, status, solved,
-  /// mp_calls, mp_time_s, wall_time_s, task_plans, paths ([{phase, group, length,
+  /// mp_calls, mp_time_s, wall_time_s, task_plans, straight_checks, collision_checks,
+  /// paths ([{phase, group, length,
   /// straight_line}], rounded to 0.1 mm / 0.1 mrad so that the line is stable).
   std::string jsonLine() const;
 };

@@ -216,6 +216,8 @@ class BenchScheduler {
     record.mp_time_s = outcome.final_refinement.mp_time_s;
     record.wall_time_s = outcome.wall_time_s;
     record.task_plans = outcome.task_plans;
+    record.straight_checks = outcome.final_refinement.straight_checks;
+    record.collision_checks = outcome.final_refinement.collision_checks;
     for (const Trajectory& t : outcome.trajectories) {
       if (!t.start) continue;
       const PathLength p = pathLength(t, t.start->robot.model());

@@ -62,7 +62,7 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
       BenchTableRow row;
       row.system = system.name;
       row.scenario = scenario;
-      std::vector<double> walls, calls, times;
+      std::vector<double> walls, calls, times, straights, checks;
       double own_calls = 0.0;
       for (const BenchRunRecord& run : runs) {
         if (run.system != system.name || run.scenario != scenario) continue;
@@ -78,6 +78,8 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
         if (!solvedByCompare(scenario, run.environment)) continue;
         calls.push_back(static_cast<double>(run.mp_calls));
         times.push_back(run.mp_time_s);
+        straights.push_back(static_cast<double>(run.straight_checks));
+        checks.push_back(static_cast<double>(run.collision_checks));
       }
       row.solved_pct = row.n_envs == 0 ? 0.0 : 100.0 * row.solved / row.n_envs;
       row.n_averaged = static_cast<int>(calls.size());
@@ -90,6 +92,13 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
         }
         row.avg_mp_calls = sum_calls / n;
         row.avg_mp_time_s = sum_times / n;
+        double sum_straights = 0.0, sum_checks = 0.0;
+        for (std::size_t i = 0; i < calls.size(); ++i) {
+          sum_straights += straights[i];
+          sum_checks += checks[i];
+        }
+        row.avg_straight_checks = sum_straights / n;
+        row.avg_collision_checks = sum_checks / n;
         if (calls.size() >= 2) {
           double squares = 0.0;
           for (double c : calls) squares += (c - *row.avg_mp_calls) * (c - *row.avg_mp_calls);
@@ -107,11 +116,13 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
 
 std::string benchTableCsv(const std::vector<BenchTableRow>& rows) {
   std::ostringstream csv;
-  csv << "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs\n";
+  csv << "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
+         "avg_straight_checks,avg_collision_checks\n";
   for (const BenchTableRow& row : rows) {
     csv << row.system << ',' << row.scenario << ',' << fixed(row.solved_pct, 2) << ','
         << fixed(row.avg_mp_time_s, 4) << ',' << fixed(row.avg_mp_calls, 3) << ','
-        << fixed(row.median_wall_s, 4) << ',' << row.n_envs << '\n';
+        << fixed(row.median_wall_s, 4) << ',' << row.n_envs << ','
+        << fixed(row.avg_straight_checks, 2) << ',' << fixed(row.avg_collision_checks, 1) << '\n';
   }
   return csv.str();
 }
@@ -120,8 +131,9 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
                                const std::vector<std::string>& notes) {
   std::ostringstream md;
   md << "| System | Scenario | % Solved | Avg MP Time (s) | Avg # MP Calls | 95% CI MP calls | "
-        "averaged over | Median wall (s) | envs run | Avg # MP calls, all own successes |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+        "averaged over | Median wall (s) | envs run | Avg # MP calls, all own successes | "
+        "Avg # straight checks | Avg # collision checks |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto dash = [](const std::string& text) { return text.empty() ? std::string("–") : text; };
   for (int scenario : config.scenarios) {
     for (const BenchTableRow& row : rows) {
@@ -133,7 +145,8 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
          << " | " << ci << " | " << row.n_averaged << " | " << dash(fixed(row.median_wall_s, 3))
          << " | " << row.n_envs
          << (row.not_run > 0 ? " (" + std::to_string(row.not_run) + " not run)" : "") << " | "
-         << dash(fixed(row.own_mp_calls, 2)) << " |\n";
+         << dash(fixed(row.own_mp_calls, 2)) << " | " << dash(fixed(row.avg_straight_checks, 2))
+         << " | " << dash(fixed(row.avg_collision_checks, 0)) << " |\n";
     }
   }
   md << "\n";
@@ -143,8 +156,11 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
   md << "MP time and calls are of the final refinement, averaged over the environments that "
      << (compare.empty() ? std::string("the system") : compare + " and the row's system")
      << " solve (\"averaged over\"); the 95% confidence interval of the mean MP calls uses "
-        "Student's t. % solved is over the environments run. The last column averages the MP "
-        "calls over every environment the row's system solves, whoever else fails it.\n";
+        "Student's t. % solved is over the environments run. \"all own successes\" averages the "
+        "MP calls over every environment the row's system solves, whoever else fails it. The "
+        "last two columns are the work no MP call counts, over the same environments as the MP "
+        "calls: the straight pieces (approach, lift, place, retreat) checked before a transit, "
+        "and the collision checks of those pieces and of the MP calls together.\n";
   for (const std::string& note : notes) md << "\n" << note << "\n";
   return md.str();
 }

@@ -27,6 +27,10 @@ struct BenchTableRow {
   std::optional<double> avg_mp_calls;
   /// Half width of the 95% confidence interval of avg_mp_calls (Student's t; needs 2+).
   std::optional<double> ci95_mp_calls;
+  /// Over the same environments as avg_mp_calls: the straight pieces checked before a
+  /// transit and the collision checks (pieces and MP calls), the work no MP call counts.
+  std::optional<double> avg_straight_checks;
+  std::optional<double> avg_collision_checks;
   std::optional<double> median_wall_s;  ///< over every finished run of the row
   /// Mean MP calls over all of this row's own successes (table1.md only): the only
   /// average left where a compare system solves nothing (our B in scenario 4).
@@ -38,8 +42,9 @@ struct BenchTableRow {
 std::vector<BenchTableRow> benchTable(const BenchConfig& config,
                                       const std::vector<BenchRunRecord>& runs);
 
-/// table1.csv: exactly `system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs`
-/// (an average with no environment to average over is an empty field).
+/// table1.csv: exactly `system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,
+/// n_envs,avg_straight_checks,avg_collision_checks` (an average with no environment to average over
+/// is an empty field).
 std::string benchTableCsv(const std::vector<BenchTableRow>& rows);
 
 /// table1.md: the paper's layout (scenario by scenario, the systems in config order) and

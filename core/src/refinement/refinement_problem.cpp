@@ -15,6 +15,8 @@ void RefinementStats::add(const RefinementStats& other) {
   mp_time_s += other.mp_time_s;
   mp_failures += other.mp_failures;
   precondition_violations += other.precondition_violations;
+  straight_checks += other.straight_checks;
+  collision_checks += other.collision_checks;
 }
 
 }  // namespace refinery

@@ -54,6 +54,12 @@ struct RefinementStats {
   double mp_time_s = 0.0;    ///< time inside those calls
   std::size_t mp_failures = 0;
   std::size_t precondition_violations = 0;
+  /// The work beside the planner calls, so that comparisons with planners that have no
+  /// such pre-check are fair: straight pieces (a grasp's approach and lift, a putdown's
+  /// place and retreat) checked before a transit, and collision checks of those pieces and
+  /// of the planner calls together. Counted by the domain's operators (0 if they do not).
+  std::size_t straight_checks = 0;
+  std::size_t collision_checks = 0;
   void add(const RefinementStats& other);
 };
 
