@@ -142,6 +142,28 @@ TEST(RobotCli, RealPr2JsonWithMeshes) {
   }
 }
 
+// The real PR2 as shipped (examples/models/pr2, no shared data needed): its meshes load,
+// its SRDF gives two arms on the gripper tool frames, a planar base, and `untucked` (where
+// every generated scenario starts) is free of self-collision under the convex hulls every
+// run uses, torso up or down. (Its `tucked` and `carry` are not: PROVENANCE.md.)
+TEST(RobotCli, ShippedPr2LoadsWithItsArmsAndCollisionFreeStates) {
+  const std::string urdf =
+      (test::sourceDir() / "examples" / "models" / "pr2" / "pr2.urdf").string();
+  const auto j = runJson(urdf + " --state arms:untucked --state torso:up");
+  EXPECT_EQ(j["name"], "pr2");
+  EXPECT_GT(j["disabled_pairs"].get<int>(), 100);
+  const std::string text = j.dump();
+  for (const char* expected : {"l_gripper_tool_frame", "r_gripper_tool_frame", "world_joint"})
+    EXPECT_NE(text.find(expected), std::string::npos) << expected;
+  if (!bulletBuilt()) GTEST_SKIP() << "the bullet collision plugin is not built";
+  for (const std::string states :
+       {"--state arms:untucked --state torso:up", "--state arms:untucked"}) {
+    const auto k = runJson(urdf + " " + states);
+    EXPECT_FALSE(k["self_collision"]["in_collision"].get<bool>())
+        << states << ": " << k["self_collision"].dump();
+  }
+}
+
 TEST(RobotCli, Panda) {
   REFINERY_REQUIRE_SHARED_DATA();
   const auto r =
