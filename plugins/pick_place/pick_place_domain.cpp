@@ -66,17 +66,21 @@ PictureHints PickPlaceTask::pictureHints() const {
 }
 
 PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext& context,
-                                 const char* builtin_pddl, const char* builtin_name)
-    : robot_(context.robot), pddl_text_(builtin_pddl), pddl_source_(builtin_name) {
+                                 const BuiltinPddl& builtin)
+    : robot_(context.robot) {
   ConfigReader reader(settings, context.config_file, context.key_path);
   reader.require<std::string>("plugin");
   reader.allow("pddl");
+  if (!robot_) throw ConfigError(context.key_path + ": the domain needs the run's robot");
+  // Without a base group the problems have no base poses (reach.h sets fixed_base).
+  const bool fixed_base = !robot_->hasGroup("base");
+  pddl_text_ = fixed_base ? builtin.fixed_base : builtin.mobile;
+  pddl_source_ = fixed_base ? builtin.fixed_base_name : builtin.mobile_name;
   if (reader.has("pddl")) {
     const auto path = reader.getPath("pddl", context.config_dir.string(), true);
     pddl_text_ = readText(path, reader);
     pddl_source_ = path.string();
   }
-  if (!robot_) throw ConfigError(context.key_path + ": the domain needs the run's robot");
   arms_ = findArms(*robot_);
   readArmOverrides(reader);
   readBaseMotionArms(reader);
@@ -177,7 +181,8 @@ void PickPlaceDomain::readBaseMotionArms(ConfigReader& reader) {
 }
 
 std::vector<ParameterTypeInfo> PickPlaceDomain::parameterTypes() const {
-  std::vector<ParameterTypeInfo> types{{"base_pose", ""}};
+  std::vector<ParameterTypeInfo> types;
+  if (robot_->hasGroup("base")) types.push_back({"base_pose", ""});
   for (const auto& arm : arms_) {
     types.push_back({"grasp_pose_" + arm.name, "grasp_pose"});
     types.push_back({"putdown_pose_" + arm.name, "putdown_pose"});
@@ -201,10 +206,21 @@ void PickPlaceDomain::decideReachOf(PickPlaceProblem& problem, const ProblemSour
               nodeLocation(source.config_file, source.settings) + ": problem");
 }
 
+std::vector<ArmReach> PickPlaceDomain::armReaches() const {
+  // As the generators start the robot (paperRobotInit): only the torso moves a shoulder.
+  RobotState state(robot_);
+  const SceneRobotInit init = paperRobotInit();
+  if (init.torso && robot_->variableIndex(init.torso_joint) >= 0)
+    state.setPosition(init.torso_joint, *init.torso);
+  std::vector<ArmReach> reaches;
+  for (const ArmInfo& arm : arms_) reaches.push_back(armReach(state, arm));
+  return reaches;
+}
+
 std::unique_ptr<DomainProblem> PickPlaceDomain::makeProblem(const ProblemSource& source,
                                                             CollisionWorld& world) const {
-  PickPlaceProblem problem = problemFromConfig(source.settings, source.config_file,
-                                               source.config_dir.string(), source.seed);
+  PickPlaceProblem problem = problemFromConfig(
+      source.settings, source.config_file, source.config_dir.string(), source.seed, armReaches());
   decideReachOf(problem, source, world);
   return std::make_unique<PickPlaceTask>(std::move(problem), robot_, arms_);
 }

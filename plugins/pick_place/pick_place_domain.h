@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "pick_place/arm_reach.h"
 #include "pick_place/pick_place_refinement.h"
 #include "pick_place/problem.h"
 #include "refinery/arms.h"
@@ -51,11 +52,21 @@ class PickPlaceTask : public DomainProblem {
   std::vector<ArmInfo> arms_;
 };
 
+/// A domain's built-in PDDL: one for a robot with a base group, one without base poses for
+/// a fixed-base robot (their problems differ the same way, symbols.h).
+struct BuiltinPddl {
+  const char* mobile;
+  const char* mobile_name;
+  const char* fixed_base;
+  const char* fixed_base_name;
+};
+
 class PickPlaceDomain : public Domain {
  public:
-  /// `settings` is the config's `domain:` mapping. Throws ConfigError/ModelError.
+  /// `settings` is the config's `domain:` mapping; a `pddl:` file there replaces `builtin`
+  /// whatever the robot. Throws ConfigError/ModelError.
   PickPlaceDomain(const YAML::Node& settings, const PluginContext& context,
-                  const char* builtin_pddl, const char* builtin_name);
+                  const BuiltinPddl& builtin);
 
   std::string pddlDomain() const override { return pddl_text_; }
   std::string pddlSource() const override { return pddl_source_; }
@@ -81,6 +92,8 @@ class PickPlaceDomain : public Domain {
   void decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
                      CollisionWorld& world) const;
   const PickPlaceProblem& problemOf(const DomainProblem& problem) const;
+  /// The arms' reach as the scenario generators start the robot (`layout: reach`).
+  std::vector<ArmReach> armReaches() const;
   /// `base_motion_arms: {free: STATE, holding: STATE}`: the SRDF group_states of every arm
   /// for base motion (OperatorSettings::tuck_state, carry_state).
   void readBaseMotionArms(ConfigReader& reader);

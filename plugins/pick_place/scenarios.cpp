@@ -11,7 +11,8 @@ namespace refinery {
 
 namespace {
 
-// Where things go on the paper's table (world frame, metres). The target can sits near the
+// Where things go on the paper's table (world frame, metres), in the fixed layout; the
+// reach layout moves them all along x (ScenarioSpec::target_x). The target can sits near the
 // robot's edge of the table, the putdown square to its right, the stash spots (where
 // obstructions may be put out of the way) to its left, all within reach of the left arm
 // (and the can of the right arm too) from the robot's start 1 m from the table's centre.
@@ -29,6 +30,10 @@ constexpr double kGoalClearance = 0.16;   // obstruction centre to the goal's ce
 constexpr double kStashClearance = 0.12;  // obstruction centre to a stash spot
 constexpr double kEdgeMargin = 0.06;      // can centre to the table's edge
 constexpr double kOutOfReachBaseX = -0.6;
+// `layout: reach`: the can's centre where the arms reach with this much of their stretched
+// length. Closer in (80% was tried), the real PR2's elbow hits the table's near edge on the
+// approach and its upper arm the torso on the place; 88% solved scenario 1's seeds 1-6.
+constexpr double kReachFraction = 0.88;
 
 bool onTable(const PaperTableLayout& table, const Eigen::Vector2d& p) {
   return p.x() >= table.table_x - table.table_depth / 2 + kEdgeMargin &&
@@ -151,16 +156,25 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
   if (!(spec.ring_inner > 0.0) || !(spec.ring_outer > spec.ring_inner)) {
     throw ConfigError("scenario: the obstruction ring needs 0 < inner < outer radius");
   }
-  const PaperTableLayout layout;
+  PaperTableLayout layout;
+  // The reach layout moves the can to target_x and everything beside it along, and centres
+  // the table on the can (the fixed layout: no shift, the table 1 m ahead).
+  const double shift = spec.target_x > 0.0 ? spec.target_x - (kCanXMin + kCanXMax) / 2 : 0.0;
+  if (spec.target_x > 0.0) layout.table_x = spec.target_x;
+  const Eigen::Vector2d goal_centre = kGoalCentre + Eigen::Vector2d(shift, 0.0);
+  std::vector<Eigen::Vector2d> stash_centres;
+  for (const auto& stash : kStashCentres)
+    stash_centres.push_back(stash + Eigen::Vector2d(shift, 0.0));
   Rng rng = Rng(spec.seed).fork("scenario");
   SceneBuilder builder;
   addPaperTable(builder, layout);
 
   const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
-  const Eigen::Vector2d target(rng.uniform(kCanXMin, kCanXMax), rng.uniform(kCanYMin, kCanYMax));
+  const Eigen::Vector2d target(rng.uniform(kCanXMin + shift, kCanXMax + shift),
+                               rng.uniform(kCanYMin, kCanYMax));
   builder.addMovable("can1", can, builder.poseOn("table", can, target.x(), target.y()));
 
-  builder.addRegionOn("target", "table", kGoalCentre.x(), kGoalCentre.y(),
+  builder.addRegionOn("target", "table", goal_centre.x(), goal_centre.y(),
                       Eigen::Vector2d(kGoalSize, kGoalSize));
   std::vector<Eigen::Vector2d> posts;
   if (spec.cardinal_posts) {
@@ -171,7 +185,7 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
     for (int k = 0; k < 4; ++k) {
       const double angle = k * M_PI / 2 + turn;
       const Eigen::Vector2d p =
-          kGoalCentre + spec.post_offset * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+          goal_centre + spec.post_offset * Eigen::Vector2d(std::cos(angle), std::sin(angle));
       posts.push_back(p);
       builder.addFixed("post" + std::to_string(index++), post,
                        builder.poseOn("table", post, p.x(), p.y()));
@@ -180,7 +194,7 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
   PickPlaceProblem problem;
   for (int i = 0; i < spec.obstructions; ++i) {
     const std::string name = "stash" + std::to_string(i + 1);
-    builder.addRegionOn(name, "table", kStashCentres[i].x(), kStashCentres[i].y(),
+    builder.addRegionOn(name, "table", stash_centres[i].x(), stash_centres[i].y(),
                         Eigen::Vector2d(kStashSize, kStashSize));
     problem.stash_regions.push_back(name);
   }
@@ -194,9 +208,9 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
           rng.uniform(spec.ring_inner * spec.ring_inner, spec.ring_outer * spec.ring_outer));
       const double angle = rng.uniform(-M_PI, M_PI);
       const Eigen::Vector2d p = target + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      bool fits = onTable(layout, p) && (p - kGoalCentre).norm() >= kGoalClearance;
+      bool fits = onTable(layout, p) && (p - goal_centre).norm() >= kGoalClearance;
       for (const auto& other : cans) fits = fits && (p - other).norm() >= kCanClearance;
-      for (const auto& stash : kStashCentres) fits = fits && (p - stash).norm() >= kStashClearance;
+      for (const auto& stash : stash_centres) fits = fits && (p - stash).norm() >= kStashClearance;
       for (const auto& post : posts) fits = fits && (p - post).norm() >= kCanClearance;
       if (!fits) continue;
       cans.push_back(p);
@@ -222,7 +236,8 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
 }
 
 PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& config_file,
-                                   const std::string& config_dir, std::uint64_t run_seed) {
+                                   const std::string& config_dir, std::uint64_t run_seed,
+                                   const std::vector<ArmReach>& reaches) {
   ConfigReader reader(node, config_file, "problem");
   if (reader.has("scene") == reader.has("scenario")) {
     reader.fail("give exactly one of 'scenario' (a generator) or 'scene' (a scene file)");
@@ -251,6 +266,17 @@ PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& co
   } else {
     reader.failAt("scenario",
                   "unknown scenario '" + kind + "' (valid: paper, obstructed_pick_place)");
+  }
+  const std::string layout = reader.get<std::string>("layout", "fixed");
+  if (layout == "reach") {
+    const PaperTableLayout table;
+    const double grasp_height = table.table_legs + table.table_thickness + table.can_height / 2;
+    spec.target_x = reachAhead(reaches, grasp_height, kReachFraction);
+    if (!(spec.target_x > 0.0))
+      reader.failAt("layout", "the robot's arms do not reach a side grasp " +
+                                  std::to_string(grasp_height) + " m above the floor");
+  } else if (layout != "fixed") {
+    reader.failAt("layout", "unknown layout '" + layout + "' (valid: fixed, reach)");
   }
   reader.finish();
   return generateScenario(spec);

@@ -17,6 +17,7 @@
 
 #include "refinery/config.h"
 
+#include "pick_place/arm_reach.h"
 #include "pick_place/problem.h"
 
 namespace refinery {
@@ -33,6 +34,12 @@ struct ScenarioSpec {
   /// uniformly per environment (0: exactly cardinal).
   double post_offset = 0.14;
   double post_turn = 0.0;
+  /// 0: the fixed layout (pr2_lite's Table I: the target can near the robot's edge of a
+  /// table 1 m ahead). Otherwise the layout the paper's geometry gives: the target can's
+  /// centre this far ahead of the robot (from its reach, `layout: reach`), the table
+  /// centred on it so that the whole obstruction ring lies on the table, the goal square
+  /// and stash spots where they are beside the can in the fixed layout.
+  double target_x = 0.0;
 };
 
 /// The spec of paper scenario `number` (1–5). Throws ConfigError for another number.
@@ -47,8 +54,13 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec);
 /// [{object: mug, region: shelf}, ...], stash_regions: [...]}` (`object:` and `region:`
 /// alone are shorthand for a goal of one placement; paths relative to `config_dir`).
 /// Unknown keys are errors. Whether the base moves is not read: reach.h decides it.
+/// The generators take `layout: fixed` (default) or `layout: reach`: the target can where
+/// `reaches` (the robot's arms, arm_reach.h) reach it with 88% of their stretched length at
+/// the height of a side grasp (ScenarioSpec::target_x); a ConfigError at the key when they
+/// do not reach that height, or when `reaches` is empty.
 PickPlaceProblem problemFromConfig(const YAML::Node& problem, const std::string& config_file,
-                                   const std::string& config_dir, std::uint64_t run_seed);
+                                   const std::string& config_dir, std::uint64_t run_seed,
+                                   const std::vector<ArmReach>& reaches = {});
 
 /// The geometry every generated scenario shares (world frame: the robot starts at the
 /// origin facing +x; the table's centre is 1 m ahead).

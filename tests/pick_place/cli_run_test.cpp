@@ -164,8 +164,16 @@ TEST(CliRunDomains, APandaPicksPastObstructionsAndStacksATower) {
     expectSolvesAndValidates(config);
     const auto result = test::runCommand(run(quoted(config)));
     EXPECT_EQ(result.output.find("move-base"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("bp_start"), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("grasp_pose_arm"), std::string::npos) << result.output;
   }
+}
+
+// The real PR2 as shipped (examples/models/pr2: meshes, MoveIt-style SRDF), in the paper's
+// scenario 1 with the table placed from its arms' reach: solved, and valid in FCL too.
+TEST(CliRunDomains, TheRealPr2SolvesPaperScenarioOne) {
+  const fs::path config = example("pr2/scenario1.yaml");
+  expectSolvesAndValidates(config);
 }
 
 TEST(CliRunDomains, AThreeBlockTowerOfTheStackDomainSolvesAndValidates) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "pick_place/arm_reach.h"
 #include "pick_place/pick_place_fixture.h"
 #include "pick_place/scenarios.h"
 #include "pick_place/symbols.h"
@@ -195,6 +196,58 @@ TEST(ProblemFromConfig, ReadsScenariosWithTheRunSeedAsDefault) {
       "run.yaml", ".", 9);
   EXPECT_EQ(c.scene->bodyNames(BodyKind::Movable).size(), 3u);
   EXPECT_EQ(c.scene->bodyNames(BodyKind::Fixed).size(), 4u);
+}
+
+// `layout: reach`: the arm's reach comes from the model (pr2_lite has the PR2's arm: 0.1 +
+// 0.4 + 0.321 m of links and a tool frame 0.18 m past the wrist), the table is centred on
+// the target can, so the obstruction ring reaches round it on the table, and a robot whose
+// arms do not reach the grasp height is refused at the key.
+TEST(ProblemFromConfig, TheReachLayoutPutsTheCanWhereTheArmsReachAndTheTableRoundIt) {
+  const auto robot = RobotModel::load(test::pr2LiteUrdf());
+  const std::vector<ArmInfo> arms = findArms(*robot);
+  RobotState state(robot);
+  state.setPosition("torso_lift_joint", PaperTableLayout{}.torso);
+  std::vector<ArmReach> reaches;
+  for (const ArmInfo& arm : arms) reaches.push_back(armReach(state, arm));
+  ASSERT_EQ(reaches.size(), 2u);
+  EXPECT_NEAR(reaches[0].length, 1.001, 0.002);
+  const double ahead = reachAhead(reaches, 0.925, 0.88);  // the generator's 88%
+  ASSERT_GT(ahead, 0.5);
+  EXPECT_LT(ahead, 0.88);  // not beyond 88% of the arm from the shoulder
+
+  bool behind = false;  // an obstruction between the robot and the can, as the paper's ring has
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto problem = problemFromConfig(
+        YAML::Load("{scenario: paper, number: 2, layout: reach}"), "run.yaml", ".", seed, reaches);
+    const Scene& scene = *problem.scene;
+    const Eigen::Vector2d can = xy(scene.body("can1").pose);
+    EXPECT_NEAR(can.x(), ahead, 0.031);
+    EXPECT_NEAR(xy(scene.body("table").pose).x(), ahead, 1e-9);
+    for (const auto& name : scene.bodyNames(BodyKind::Movable)) {
+      if (name == "can1") continue;
+      const Eigen::Vector2d p = xy(scene.body(name).pose);
+      EXPECT_LE((p - can).norm(), 0.25 + 1e-9) << name;
+      behind = behind || p.x() < can.x() - 0.1;
+    }
+  }
+  EXPECT_TRUE(behind);
+  // The fixed layout is unchanged by the reach: it ignores it.
+  EXPECT_EQ(describe(*problemFromConfig(YAML::Load("{scenario: paper, number: 2}"), "run.yaml", ".",
+                                        3, reaches)
+                          .scene),
+            describe(*generateScenario(paperScenario(2, 3)).scene));
+  for (const ArmReach& short_arm : {ArmReach{Eigen::Vector3d(0, 0, 2.0), 0.5}}) {
+    try {
+      problemFromConfig(YAML::Load("{scenario: paper, number: 1, layout: reach}"), "run.yaml", ".",
+                        1, {short_arm});
+      ADD_FAILURE() << "a short arm was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("problem.layout"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("do not reach"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NE(problemError("{scenario: paper, number: 1, layout: round}").find("unknown layout"),
+            std::string::npos);
 }
 
 TEST(ProblemFromConfig, IsStrict) {

@@ -1,0 +1,14 @@
+# The real PR2, paper scenario 2 (two obstructions), with hand-coded samplers, backtracking refinement (the paper's system B).
+robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
+domain: {plugin: pick_place}
+problem: {scenario: paper, number: 2, layout: reach}  # the can where the arms reach it, the table round it
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}  # the check budget ends a search alike on any machine
+  collision_world: {plugin: bullet, padding: 0.004}  # plans keep 4 mm clear; validation uses none
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline}
+refinement: {algorithm: backtracking, max_iterations: 100, max_replans: 5, time_limit: 120}
