@@ -63,7 +63,9 @@ std::string domainError(const std::string& arms_yaml, std::vector<ArmInfo>* arms
   context.key_path = "domain";
   const YAML::Node settings = YAML::Load("{plugin: pick_place, arms: " + arms_yaml + "}");
   try {
-    PickPlaceDomain domain(settings, context, "(define (domain d))", "builtin");
+    PickPlaceDomain domain(
+        settings, context,
+        BuiltinPddl{"(define (domain d))", "builtin", "(define (domain d))", "builtin"});
     if (arms != nullptr) *arms = domain.arms();
   } catch (const ConfigError& e) {
     return e.what();
