@@ -7,7 +7,7 @@
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 
-#include "convex_hull.h"
+#include "convex_hull_cache.h"
 #include "refinery/error.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
@@ -77,13 +77,13 @@ std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding,
       break;
     }
     case Shape::Type::Mesh: {
-      const ConvexHull hull = convexHull(*shape.mesh, padding, kMargin, hull_max_vertices);
+      const auto hull = cachedConvexHull(*shape.mesh, padding, kMargin, hull_max_vertices);
       std::vector<btVector3> points;
-      points.reserve(hull.vertices.size());
-      for (const auto& v : hull.vertices) points.emplace_back(v.x(), v.y(), v.z());
+      points.reserve(hull->vertices.size());
+      for (const auto& v : hull->vertices) points.emplace_back(v.x(), v.y(), v.z());
       auto convex = std::make_unique<btConvexHullShape>(
           &points[0].x(), static_cast<int>(points.size()), static_cast<int>(sizeof(btVector3)));
-      convex->setMargin(hull.shrink);
+      convex->setMargin(hull->shrink);
       out = std::move(convex);
       break;
     }
@@ -158,6 +158,7 @@ void BulletCollisionWorld::createWorld() {
   filter_.table = &table_;
   broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(&filter_);
   filtered_revision_ = table_.checkedRevision();
+  free_pairs_.reset(table_.size());
 }
 
 BulletCollisionWorld::BodyObject BulletCollisionWorld::makeObject(
@@ -203,10 +204,8 @@ void BulletCollisionWorld::reindexFrom(std::size_t id) {
 
 void BulletCollisionWorld::setRobotState(const RobotState& state) {
   table_.setRobotState(state);
-  for (std::size_t i = 0; i < table_.size(); ++i) {
-    const Body& b = table_.body(i);
-    if (b.isLink() || b.attached_link >= 0) syncPose(i);
-  }
+  for (std::size_t i = 0; i < table_.size(); ++i)
+    if (table_.movedInLastState(i)) syncPose(i);
 }
 
 void BulletCollisionWorld::addObject(const std::string& name,
@@ -284,13 +283,17 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
   const auto a = static_cast<std::size_t>(o0->getUserIndex());
   const auto b = static_cast<std::size_t>(o1->getUserIndex());
   if (!table_.checked(a, b) || !dispatcher.needsCollision(o0, o1)) return;
+  if (free_pairs_.knownFree(a, b, table_.changedAt(a), table_.changedAt(b))) return;
   // The broadphase pads every box by Bullet's (global) contact breaking threshold, 2 cm,
   // to collect near-contacts for simulation. Only penetrations count here, so pairs whose
   // tight boxes are apart need no narrowphase.
   btVector3 min0, max0, min1, max1;
   o0->getCollisionShape()->getAabb(o0->getWorldTransform(), min0, max0);
   o1->getCollisionShape()->getAabb(o1->getWorldTransform(), min1, max1);
-  if (!TestAabbAgainstAabb2(min0, max0, min1, max1)) return;
+  if (!TestAabbAgainstAabb2(min0, max0, min1, max1)) {
+    free_pairs_.markFree(a, b, table_.now());
+    return;
+  }
 
   btCollisionObjectWrapper w0(nullptr, o0->getCollisionShape(), o0, o0->getWorldTransform(), -1,
                               -1);
@@ -324,10 +327,13 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
       }
     }
   }
-  if (!touching) return;
-  if (settings_.padding > 0.0 && table_.body(a).isPadded() && table_.body(b).isPadded() &&
-      !selfClearanceViolated(a, b, &deepest))
-    return;  // two robot parts: their padding guards against the world, not each other
+  if (touching && settings_.padding > 0.0 && table_.body(a).isPadded() &&
+      table_.body(b).isPadded() && !selfClearanceViolated(a, b, &deepest))
+    touching = false;  // two robot parts: their padding guards against the world, not each other
+  if (!touching) {
+    free_pairs_.markFree(a, b, table_.now());
+    return;
+  }
   found_ = true;
   if (report_ != nullptr) {
     auto names = BodyTable::orderedPair(table_.body(a).name, table_.body(b).name);
@@ -347,11 +353,20 @@ bool BulletCollisionWorld::inCollision(CollisionReport* report) {
     for (auto& o : objects_)
       if (o.object) world_->refreshBroadphaseProxy(o.object.get());
     filtered_revision_ = table_.checkedRevision();
+    free_pairs_.reset(table_.size());  // the ids may have changed too
   }
   report_ = report;
   found_ = false;
   if (report_ != nullptr) report_->clear();
-  world_->performDiscreteCollisionDetection();
+  // performDiscreteCollisionDetection() without its update of every box: only the bodies
+  // that changed since the last query get a new box (and a broadphase update).
+  for (std::size_t i = 0; i < objects_.size(); ++i)
+    if (objects_[i].object && table_.changedAt(i) > aabbs_at_)
+      world_->updateSingleAabb(objects_[i].object.get());
+  aabbs_at_ = table_.now();
+  broadphase_->calculateOverlappingPairs(dispatcher_.get());
+  dispatcher_->dispatchAllCollisionPairs(broadphase_->getOverlappingPairCache(),
+                                         world_->getDispatchInfo(), dispatcher_.get());
   if (report_ != nullptr) {
     std::sort(report_->contacts.begin(), report_->contacts.end(),
               [](const Contact& x, const Contact& y) {

@@ -14,6 +14,7 @@
 
 #include "body_table.h"
 #include "collision_settings.h"
+#include "free_pair_cache.h"
 #include "refinery/collision_world.h"
 
 namespace refinery::detail {
@@ -89,6 +90,8 @@ class BulletCollisionWorld final : public CollisionWorld {
   std::unique_ptr<btCollisionWorld> world_;
   PairFilter filter_;
   std::uint64_t filtered_revision_ = 0;  // table_.checkedRevision() the pair cache reflects
+  FreePairCache free_pairs_;             // by body id
+  std::uint64_t aabbs_at_ = 0;           // table_.now() when the boxes were last updated
 
   // Per-query state, kept to avoid allocations in the loop.
   CollisionReport* report_ = nullptr;

@@ -5,7 +5,8 @@
 add_library(refinery_collision_common STATIC
   body_table.cpp
   collision_settings.cpp
-  convex_hull.cpp)
+  convex_hull.cpp
+  convex_hull_cache.cpp)
 target_include_directories(refinery_collision_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(refinery_collision_common PUBLIC refinery::core PRIVATE refinery::bullet)
 set_target_properties(refinery_collision_common PROPERTIES

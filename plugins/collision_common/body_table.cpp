@@ -56,6 +56,7 @@ BodyTable::BodyTable(std::shared_ptr<const RobotModel> robot) : robot_(std::move
       b.shapes = links[i].collision;
       b.pose = link_poses_[i];
       bodies_.push_back(std::move(b));
+      changed_at_.push_back(clock_);
     }
   }
   link_body_count_ = bodies_.size();
@@ -91,6 +92,7 @@ std::size_t BodyTable::addObject(const std::string& name, const std::vector<Plac
   b.shapes = shapes;
   b.pose = pose;
   bodies_.push_back(std::move(b));
+  changed_at_.push_back(++clock_);
   rebuildChecked();
   return bodies_.size() - 1;
 }
@@ -99,6 +101,8 @@ std::size_t BodyTable::removeObject(const std::string& name) {
   const std::size_t id = require(name, "removeObject");
   if (bodies_[id].isLink()) throw Error("removeObject: '" + name + "' is a robot link");
   bodies_.erase(bodies_.begin() + static_cast<std::ptrdiff_t>(id));
+  changed_at_.erase(changed_at_.begin() + static_cast<std::ptrdiff_t>(id));
+  ++clock_;
   rebuildChecked();
   return id;
 }
@@ -110,6 +114,7 @@ std::size_t BodyTable::setObjectPose(const std::string& name, const Pose& pose) 
   if (!pose.matrix().allFinite())
     throw Error("setObjectPose: pose of '" + name + "' is not finite");
   b.pose = pose;
+  touch(id);
   // An attached object stays attached, at its new place relative to the link.
   if (b.attached_link >= 0) b.link_T_object = linkPose(b.attached_link).inverse() * pose;
   return id;
@@ -125,12 +130,20 @@ void BodyTable::setRobotState(const RobotState& state) {
   // a tight loop); the poses of links without geometry are recomputed if attach needs one.
   positions_ = state.positions();
   link_poses_valid_ = false;
+  // One tick for the whole state; only bodies whose pose really changed take it (a motion
+  // planner for one arm leaves most links where they were).
+  const std::uint64_t tick = ++clock_;
+  const auto assign = [&](std::size_t i, const Pose& pose) {
+    if (bodies_[i].pose.matrix() == pose.matrix()) return;
+    bodies_[i].pose = pose;
+    changed_at_[i] = tick;
+  };
   for (std::size_t i = 0; i < link_body_count_; ++i)
-    bodies_[i].pose = poses[static_cast<std::size_t>(bodies_[i].link)];
+    assign(i, poses[static_cast<std::size_t>(bodies_[i].link)]);
   for (std::size_t i = link_body_count_; i < bodies_.size(); ++i) {
-    Body& b = bodies_[i];
+    const Body& b = bodies_[i];
     if (b.attached_link >= 0)
-      b.pose = poses[static_cast<std::size_t>(b.attached_link)] * b.link_T_object;
+      assign(i, poses[static_cast<std::size_t>(b.attached_link)] * b.link_T_object);
   }
 }
 
@@ -146,6 +159,7 @@ std::size_t BodyTable::attach(const std::string& object, const std::string& link
   b.attached_link = link_index;
   b.link_T_object = link_T_object;
   b.pose = linkPose(link_index) * link_T_object;
+  touch(id);
   rebuildChecked();
   return id;
 }
@@ -156,6 +170,7 @@ std::size_t BodyTable::detach(const std::string& object) {
   if (b.attached_link < 0) throw Error("detachObject: '" + object + "' is not attached");
   b.attached_link = -1;
   b.link_T_object = Pose::Identity();
+  touch(id);  // it collides unpadded from now on
   rebuildChecked();
   return id;
 }

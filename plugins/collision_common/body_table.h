@@ -78,6 +78,16 @@ class BodyTable {
   /// allowed pairs), so that a backend can refresh what it derives from it.
   std::uint64_t checkedRevision() const { return revision_; }
 
+  /// The clock value at the body's last change of pose (or of what it collides as: attach,
+  /// detach). Together with now() it lets a backend keep the verdicts of pairs that did not
+  /// move (FreePairCache): a pair tested at now() == t is unchanged while both bodies'
+  /// changedAt() <= t.
+  std::uint64_t changedAt(std::size_t id) const { return changed_at_[id]; }
+  /// Advances with every change of a body; starts at 1.
+  std::uint64_t now() const { return clock_; }
+  /// Whether the last setRobotState moved the body (it is then synced by the backend).
+  bool movedInLastState(std::size_t id) const { return changed_at_[id] == clock_; }
+
   /// (a, b) names in the normalised order of reports (a < b).
   static std::pair<std::string, std::string> orderedPair(const std::string& a,
                                                          const std::string& b);
@@ -99,6 +109,9 @@ class BodyTable {
   std::set<std::pair<std::string, std::string>> disallowed_;  // overrides the robot's
   std::vector<std::uint8_t> checked_;
   std::uint64_t revision_ = 0;
+  void touch(std::size_t id) { changed_at_[id] = ++clock_; }
+  std::vector<std::uint64_t> changed_at_;  // parallel to bodies_
+  std::uint64_t clock_ = 1;
 };
 
 /// Throws Error when a shape has a non-finite or non-positive size or an empty mesh.

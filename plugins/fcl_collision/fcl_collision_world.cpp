@@ -12,7 +12,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
-#include "convex_hull.h"
+#include "convex_hull_cache.h"
 #include "refinery/error.h"
 #include "refinery/robot_state.h"
 
@@ -58,7 +58,8 @@ std::shared_ptr<fcl::CollisionGeometryd> makePart(const Shape& shape, double pad
     case Shape::Type::Mesh:
       g = settings.mesh_as == MeshMode::Mesh
               ? makeBvh(*shape.mesh)
-              : makeConvex(convexHull(*shape.mesh, padding, 0.0, settings.hull_max_vertices));
+              : makeConvex(
+                    *cachedConvexHull(*shape.mesh, padding, 0.0, settings.hull_max_vertices));
       break;
   }
   g->computeLocalAABB();
@@ -140,10 +141,8 @@ void FclCollisionWorld::syncPose(std::size_t id) {
 
 void FclCollisionWorld::setRobotState(const RobotState& state) {
   table_.setRobotState(state);
-  for (std::size_t i = 0; i < table_.size(); ++i) {
-    const Body& b = table_.body(i);
-    if (b.isLink() || b.attached_link >= 0) syncPose(i);
-  }
+  for (std::size_t i = 0; i < table_.size(); ++i)
+    if (table_.movedInLastState(i)) syncPose(i);
 }
 
 void FclCollisionWorld::addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
@@ -206,12 +205,19 @@ bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd*
   const std::size_t a = static_cast<const ShapeObject*>(o1->getUserData())->body;
   const std::size_t b = static_cast<const ShapeObject*>(o2->getUserData())->body;
   if (a == b || !table_.checked(a, b)) return false;
+  const std::size_t slot_a = static_cast<const ShapeObject*>(o1->getUserData())->slot;
+  const std::size_t slot_b = static_cast<const ShapeObject*>(o2->getUserData())->slot;
+  if (free_pairs_.knownFree(slot_a, slot_b, table_.changedAt(a), table_.changedAt(b))) return false;
   const std::pair<std::size_t, std::size_t> key(std::min(a, b), std::max(a, b));
   if (report_ != nullptr && std::find(reported_.begin(), reported_.end(), key) != reported_.end())
     return false;  // this pair of bodies is already in the report (another shape pair)
+  const auto free = [&] {
+    free_pairs_.markFree(slot_a, slot_b, table_.now());
+    return false;
+  };
   result_.clear();
   fcl::collide(o1, o2, request_, result_);
-  if (!result_.isCollision()) return false;
+  if (!result_.isCollision()) return free();
   double deepest = -1.0;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < result_.numContacts(); ++i) {
@@ -221,10 +227,10 @@ bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd*
       point = c.pos;
     }
   }
-  if (deepest <= settings_.penetration_tolerance) return false;
+  if (deepest <= settings_.penetration_tolerance) return free();
   if (settings_.padding > 0.0 && table_.body(a).isPadded() && table_.body(b).isPadded() &&
       !selfClearanceViolated(a, b, &deepest))
-    return false;  // two robot parts: their padding guards against the world, not each other
+    return free();  // two robot parts: their padding guards against the world, not each other
   found_ = true;
   if (report_ == nullptr) return true;  // the verdict is known: stop the broadphase
   reported_.push_back(key);
@@ -239,6 +245,16 @@ bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd*
 }
 
 bool FclCollisionWorld::inCollision(CollisionReport* report) {
+  if (slots_revision_ != table_.checkedRevision()) {
+    // Bodies added, removed or attached, or pairs allowed: number the shapes afresh and
+    // forget the free pairs (the cache is per shape: one free shape pair of two bodies
+    // says nothing of their other shapes).
+    std::size_t slot = 0;
+    for (auto& body : objects_)
+      for (auto& shape : body.shapes) shape->slot = slot++;
+    free_pairs_.reset(slot);
+    slots_revision_ = table_.checkedRevision();
+  }
   if (manager_dirty_) {
     manager_.update();
     manager_dirty_ = false;

@@ -17,6 +17,7 @@
 
 #include "body_table.h"
 #include "collision_settings.h"
+#include "free_pair_cache.h"
 #include "refinery/collision_world.h"
 
 namespace refinery::detail {
@@ -54,6 +55,7 @@ class FclCollisionWorld final : public CollisionWorld {
     std::unique_ptr<fcl::CollisionObjectd> object;
     Pose origin;
     std::size_t body = 0;
+    std::size_t slot = 0;  ///< its index in free_pairs_ (shapes numbered over all bodies)
   };
   struct BodyObjects {
     std::shared_ptr<const Geometry> geometry;  ///< in use (padded or not, see Body::isPadded)
@@ -79,6 +81,8 @@ class FclCollisionWorld final : public CollisionWorld {
   std::vector<BodyObjects> objects_;  // parallel to table_.bodies()
   fcl::DynamicAABBTreeCollisionManagerd manager_;
   bool manager_dirty_ = true;
+  FreePairCache free_pairs_;          // by ShapeObject::slot
+  std::uint64_t slots_revision_ = 0;  // table_.checkedRevision() the slots were numbered for
 
   // Per-query state, kept to avoid allocations in the loop.
   CollisionReport* report_ = nullptr;
