@@ -171,8 +171,18 @@ BulletCollisionWorld::BodyObject BulletCollisionWorld::makeObject(
     o.object->setUserIndex(static_cast<int>(id));
     o.object->setWorldTransform(toBt(table_.body(id).pose));
     world_->addCollisionObject(o.object.get());
+    updateBox(*o.object);
   }
   return o;
+}
+
+void BulletCollisionWorld::updateBox(btCollisionObject& object) {
+  // btCollisionWorld::updateSingleAabb pads every box by Bullet's global contact breaking
+  // threshold, 2 cm, to collect near-contacts for simulation. Only penetrations count
+  // here: the tight box keeps more pairs out of the broadphase.
+  btVector3 lo, hi;
+  object.getCollisionShape()->getAabb(object.getWorldTransform(), lo, hi);
+  broadphase_->setAabb(object.getBroadphaseHandle(), lo, hi, dispatcher_.get());
 }
 
 void BulletCollisionWorld::updatePadding(std::size_t id) {
@@ -284,13 +294,11 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
   const auto b = static_cast<std::size_t>(o1->getUserIndex());
   if (!table_.checked(a, b) || !dispatcher.needsCollision(o0, o1)) return;
   if (free_pairs_.knownFree(a, b, table_.changedAt(a), table_.changedAt(b))) return;
-  // The broadphase pads every box by Bullet's (global) contact breaking threshold, 2 cm,
-  // to collect near-contacts for simulation. Only penetrations count here, so pairs whose
-  // tight boxes are apart need no narrowphase.
-  btVector3 min0, max0, min1, max1;
-  o0->getCollisionShape()->getAabb(o0->getWorldTransform(), min0, max0);
-  o1->getCollisionShape()->getAabb(o1->getWorldTransform(), min1, max1);
-  if (!TestAabbAgainstAabb2(min0, max0, min1, max1)) {
+  // The proxies hold the bodies' tight boxes (updateBox); the Dbvt pairs fattened tree
+  // leaves, so pairs whose tight boxes are apart still arrive here and need no narrowphase.
+  const btBroadphaseProxy* p0 = pair.m_pProxy0;
+  const btBroadphaseProxy* p1 = pair.m_pProxy1;
+  if (!TestAabbAgainstAabb2(p0->m_aabbMin, p0->m_aabbMax, p1->m_aabbMin, p1->m_aabbMax)) {
     free_pairs_.markFree(a, b, table_.now());
     return;
   }
@@ -361,8 +369,7 @@ bool BulletCollisionWorld::inCollision(CollisionReport* report) {
   // performDiscreteCollisionDetection() without its update of every box: only the bodies
   // that changed since the last query get a new box (and a broadphase update).
   for (std::size_t i = 0; i < objects_.size(); ++i)
-    if (objects_[i].object && table_.changedAt(i) > aabbs_at_)
-      world_->updateSingleAabb(objects_[i].object.get());
+    if (objects_[i].object && table_.changedAt(i) > aabbs_at_) updateBox(*objects_[i].object);
   aabbs_at_ = table_.now();
   broadphase_->calculateOverlappingPairs(dispatcher_.get());
   dispatcher_->dispatchAllCollisionPairs(broadphase_->getOverlappingPairCache(),

@@ -66,6 +66,8 @@ class BulletCollisionWorld final : public CollisionWorld {
   /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
   void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
+  /// Gives the object's broadphase proxy its tight box (processPair relies on that).
+  void updateBox(btCollisionObject& object);
   /// The body's shapes padded by self_padding / 2 (built once, then shared with clones).
   const Geometry& selfGeometry(std::size_t id);
   /// For two robot parts whose padded shapes touch: whether their self geometries

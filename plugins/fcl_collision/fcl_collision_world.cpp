@@ -77,6 +77,16 @@ std::shared_ptr<const FclCollisionWorld::Geometry> makeGeometry(
 
 }  // namespace
 
+void FclCollisionWorld::TightObject::setPose(const Pose& world_T_shape) {
+  setTransform(world_T_shape);
+  const fcl::AABBd& local = collisionGeometry()->aabb_local;
+  const Eigen::Vector3d centre = world_T_shape * (0.5 * (local.min_ + local.max_));
+  const Eigen::Vector3d half =
+      world_T_shape.linear().cwiseAbs() * (0.5 * (local.max_ - local.min_));
+  aabb.min_ = centre - half;
+  aabb.max_ = centre + half;
+}
+
 FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
                                      const CollisionSettings& settings)
     : table_(std::move(robot)), settings_(settings) {
@@ -102,12 +112,11 @@ FclCollisionWorld::BodyObjects FclCollisionWorld::makeObjects(
   if (!out.geometry) return out;
   for (const Part& part : *out.geometry) {
     auto s = std::make_unique<ShapeObject>();
-    s->object = std::make_unique<fcl::CollisionObjectd>(part.geometry);
+    s->object = std::make_unique<TightObject>(part.geometry);
     s->origin = part.origin;
     s->body = id;
     s->object->setUserData(s.get());
-    s->object->setTransform(table_.body(id).pose * part.origin);
-    s->object->computeAABB();
+    s->object->setPose(table_.body(id).pose * part.origin);
     manager_.registerObject(s->object.get());
     out.shapes.push_back(std::move(s));
   }
@@ -133,8 +142,7 @@ void FclCollisionWorld::updatePadding(std::size_t id) {
 void FclCollisionWorld::syncPose(std::size_t id) {
   const Pose& pose = table_.body(id).pose;
   for (auto& s : objects_[id].shapes) {
-    s->object->setTransform(pose * s->origin);
-    s->object->computeAABB();
+    s->object->setPose(pose * s->origin);
     manager_dirty_ = true;
   }
 }

@@ -51,8 +51,15 @@ class FclCollisionWorld final : public CollisionWorld {
   using Geometry = std::vector<Part>;
 
  private:
+  /// A CollisionObject whose world box is the rotated local box (see setPose), not FCL's
+  /// box around the bounding sphere: that one is loose for long links (the PR2's arm
+  /// segments) and let many pairs through to GJK that tight boxes keep apart.
+  struct TightObject : fcl::CollisionObjectd {
+    using fcl::CollisionObjectd::CollisionObjectd;
+    void setPose(const Pose& world_T_shape);
+  };
   struct ShapeObject {
-    std::unique_ptr<fcl::CollisionObjectd> object;
+    std::unique_ptr<TightObject> object;
     Pose origin;
     std::size_t body = 0;
     std::size_t slot = 0;  ///< its index in free_pairs_ (shapes numbered over all bodies)
