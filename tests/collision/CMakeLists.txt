@@ -2,7 +2,7 @@
 # objects in a scene, and Bullet/FCL agreement on pr2_lite (and the real PR2).
 set(refinery_collision_plugins bullet_collision fcl_collision)
 foreach(t IN ITEMS collision_conformance_test collision_agreement_test attached_object_test
-                   collision_settings_test collision_threads_test)
+                   collision_settings_test collision_threads_test pair_cache_test)
   string(REPLACE "_test" "" stem "${t}")
   refinery_add_test(${t} SOURCES ${stem}_test.cpp LINK_LIBRARIES refinery::sdk Threads::Threads)
   add_dependencies(${t} ${refinery_collision_plugins})
