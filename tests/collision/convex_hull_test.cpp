@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "convex_hull.h"
+#include "convex_hull_cache.h"
 #include "refinery/error.h"
 
 namespace refinery::detail {
@@ -61,6 +62,22 @@ TEST(ConvexHull, PaddingGrowsAndShrinkingShrinks) {
   const ConvexHull shrunk = convexHull(sphere, 0.0, 0.002);
   EXPECT_NEAR(shrunk.shrink, 0.002, 1e-12);
   EXPECT_LT(maxX(shrunk), 0.1 - 0.0015);
+}
+
+TEST(ConvexHullCache, SameContentSharesOneHullAndAnyChangeGetsItsOwn) {
+  const TriangleMesh a = uvSphere(0.1, 8);
+  TriangleMesh copy = a;  // another object with the same vertices (a second model load)
+  copy.source = "elsewhere.stl";
+  const auto first = cachedConvexHull(a, 0.0, 0.0, 0);
+  EXPECT_EQ(cachedConvexHull(copy, 0.0, 0.0, 0), first);
+  EXPECT_EQ(first->vertices.size(), convexHull(a).vertices.size());
+  // Other parameters, or one vertex moved: another hull, computed for that input.
+  EXPECT_NE(cachedConvexHull(a, 0.01, 0.0, 0), first);
+  EXPECT_NE(cachedConvexHull(a, 0.0, 0.0, 12), first);
+  copy.vertices[1].x() += 0.2;  // now the farthest in x
+  const auto moved = cachedConvexHull(copy, 0.0, 0.0, 0);
+  EXPECT_NE(moved, first);
+  EXPECT_GT(maxX(*moved), maxX(*first));
 }
 
 TEST(ConvexHull, FlatMeshesAreRefused) {
