@@ -8,7 +8,8 @@
 // States: "arm" = the scene's initial state with the right arm uniform in its limits (what a
 // motion planner for that arm checks, mostly collision-free); "whole" = every joint uniform
 // and the base anywhere near the table (mostly in collision, so early exits dominate).
-// "hull24": the PR2's hulls simplified to at most 24 vertices.
+// "hull24": the PR2's hulls simplified to at most 24 vertices; "trimesh": FCL with the
+// meshes as triangle surfaces (mesh_as: mesh), the alternative to hulls.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -107,5 +108,7 @@ BENCHMARK_CAPTURE(collisionChecks, bullet_pr2_hull24_arm, "bullet", Robot::Pr2, 
                   "{hull_max_vertices: 24}");
 BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_hull24_arm, "fcl", Robot::Pr2, States::Arm,
                   "{hull_max_vertices: 24}");
+BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_trimesh_arm, "fcl", Robot::Pr2, States::Arm,
+                  "{mesh_as: mesh}");
 
 }  // namespace
