@@ -17,6 +17,7 @@
 
 #include "body_table.h"
 #include "collision_settings.h"
+#include "free_pair_cache.h"
 #include "refinery/collision_world.h"
 
 namespace refinery::detail {
@@ -50,10 +51,18 @@ class FclCollisionWorld final : public CollisionWorld {
   using Geometry = std::vector<Part>;
 
  private:
+  /// A CollisionObject whose world box is the rotated local box (see setPose), not FCL's
+  /// box around the bounding sphere: that one is loose for long links (the PR2's arm
+  /// segments) and let many pairs through to GJK that tight boxes keep apart.
+  struct TightObject : fcl::CollisionObjectd {
+    using fcl::CollisionObjectd::CollisionObjectd;
+    void setPose(const Pose& world_T_shape);
+  };
   struct ShapeObject {
-    std::unique_ptr<fcl::CollisionObjectd> object;
+    std::unique_ptr<TightObject> object;
     Pose origin;
     std::size_t body = 0;
+    std::size_t slot = 0;  ///< its index in free_pairs_ (shapes numbered over all bodies)
   };
   struct BodyObjects {
     std::shared_ptr<const Geometry> geometry;  ///< in use (padded or not, see Body::isPadded)
@@ -79,6 +88,8 @@ class FclCollisionWorld final : public CollisionWorld {
   std::vector<BodyObjects> objects_;  // parallel to table_.bodies()
   fcl::DynamicAABBTreeCollisionManagerd manager_;
   bool manager_dirty_ = true;
+  FreePairCache free_pairs_;          // by ShapeObject::slot
+  std::uint64_t slots_revision_ = 0;  // table_.checkedRevision() the slots were numbered for
 
   // Per-query state, kept to avoid allocations in the loop.
   CollisionReport* report_ = nullptr;
