@@ -1,17 +1,16 @@
 # Table I on the real PR2 (examples/models/pr2: Willow Garage's URDF and meshes, collision
-# meshes as convex hulls; pr2.srdf written here), in the paper's geometry: the target can
+# meshes as convex hulls, checked with FCL; pr2.srdf written here), in the paper's geometry: the target can
 # where the model's arms reach it and the table centred on it (`layout: reach` in every
 # system config), so the 0.13-0.25 m obstruction ring lies all round the can. The
 # protocol is table1.yaml's (Chitnis et al. 2016, Sec. VI-A): L trains every batch from
 # theta = 0 with the configs' N, L and epsilon before its environments run.
 #   refinery bench examples/bench/table1_pr2.yaml --out /tmp/pr2bench --jobs 2
-# Cut down from the protocol for time (docs/RESULTS.md): 5 environments per scenario (one
-# batch) instead of 50, and scenarios 1-4 only: in scenario 5 the real PR2's base motion
-# with its arms untucked timed out in every run tried (its tucked and carry states
-# collide under the convex hulls), and its training (N = 60, L = 100) would take hours.
+# Scenarios 1-4 only (docs/RESULTS.md): in scenario 5 the real PR2's base motion with its
+# arms untucked failed or timed out in every run tried (its tucked and carry states collide
+# under the convex hulls, so base_motion_arms cannot help yet).
 seed: 1
 scenarios: [1, 2, 3, 4]
-environments: 5
+environments: 10
 batch_size: 5
 compare: [B, L]
 systems:

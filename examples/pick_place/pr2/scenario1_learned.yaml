@@ -8,7 +8,7 @@ seed: 1
 plugins:
   task_planner: {plugin: ff}
   motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}  # the check budget ends a search alike on any machine
-  collision_world: {plugin: bullet, padding: 0.004}  # plans keep 4 mm clear; validation uses none
+  collision_world: {plugin: fcl, padding: 0.004}  # FCL: 4x Bullet on these meshes (docs/collision.md); plans keep 4 mm clear
   samplers:
     grasp_pose:
       plugin: learned
