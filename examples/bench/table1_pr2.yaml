@@ -10,7 +10,7 @@
 # under the convex hulls, so base_motion_arms cannot help yet).
 seed: 1
 scenarios: [1, 2, 3, 4]
-environments: 10
+environments: 50
 batch_size: 5
 compare: [B, L]
 systems:
