@@ -14,6 +14,7 @@
 
 #include "body_table.h"
 #include "collision_settings.h"
+#include "free_pair_cache.h"
 #include "refinery/collision_world.h"
 
 namespace refinery::detail {
@@ -65,6 +66,8 @@ class BulletCollisionWorld final : public CollisionWorld {
   /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
   void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
+  /// Gives the object's broadphase proxy its tight box (processPair relies on that).
+  void updateBox(btCollisionObject& object);
   /// The body's shapes padded by self_padding / 2 (built once, then shared with clones).
   const Geometry& selfGeometry(std::size_t id);
   /// For two robot parts whose padded shapes touch: whether their self geometries
@@ -89,6 +92,8 @@ class BulletCollisionWorld final : public CollisionWorld {
   std::unique_ptr<btCollisionWorld> world_;
   PairFilter filter_;
   std::uint64_t filtered_revision_ = 0;  // table_.checkedRevision() the pair cache reflects
+  FreePairCache free_pairs_;             // by body id
+  std::uint64_t aabbs_at_ = 0;           // table_.now() when the boxes were last updated
 
   // Per-query state, kept to avoid allocations in the loop.
   CollisionReport* report_ = nullptr;
