@@ -28,7 +28,7 @@ inline std::string csvWithoutClock(const std::filesystem::path& dir) {
     std::stringstream row(line);
     for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
     if (!line.empty() && line.back() == ',') fields.emplace_back();
-    if (fields.size() == 7) fields[3] = fields[5] = "T";
+    if (fields.size() >= 7) fields[3] = fields[5] = "T";  // further columns count work, not time
     for (std::size_t i = 0; i < fields.size(); ++i) out += (i ? "," : "") + fields[i];
     out += "\n";
   }

@@ -227,12 +227,13 @@ TEST(CliBenchOmplLog, TheLogsLoadIntoOmplsDatabaseWithEveryRun) {
   const auto load = test::runCommand("cd " + dir.string() + " && /usr/bin/python3 " + statistics +
                                      " -d bench.db ompl/scenario1.log");
   ASSERT_EQ(load.exit_code, 0) << load.output;
-  // Back out of the database: planner, environment, solved, MP calls of every run.
+  // Back out of the database: planner, environment, solved, MP calls, collision checks.
   const auto query = test::runCommand(
       "cd " + dir.string() +
       " && /usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('bench.db'); "
       "[print(*r) for r in c.execute('SELECT e.name, p.name, r.environment, r.solved, "
-      "r.mp_calls FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id JOIN experiments e "
+      "r.mp_calls, r.collision_checks FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id JOIN "
+      "experiments e "
       "ON r.experimentid = e.id ORDER BY p.id, r.environment')]\"");
   ASSERT_EQ(query.exit_code, 0) << query.output;
   std::string expected;
@@ -241,7 +242,8 @@ TEST(CliBenchOmplLog, TheLogsLoadIntoOmplsDatabaseWithEveryRun) {
     expected += "tiny_scenario1 " + run["system"].get<std::string>() + " " +
                 std::to_string(run["env"].get<int>()) + " " +
                 (run["solved"].get<bool>() ? "1" : "0") + " " +
-                std::to_string(run["mp_calls"].get<int>()) + "\n";
+                std::to_string(run["mp_calls"].get<int>()) + " " +
+                std::to_string(run["collision_checks"].get<int>()) + "\n";
   }
   EXPECT_EQ(query.output, expected);
   EXPECT_EQ(lines(expected).size(), 6u);

@@ -115,7 +115,7 @@ done
 
 # Timings aside, byte for byte.
 clockless_runs() { sed -E 's/"(mp_time_s|wall_time_s)":[-+0-9.eE]+/"\1":T/g' "$1/runs.jsonl"; }
-clockless_csv() { awk -F, -v OFS=, 'NF == 7 { $4 = "T"; $6 = "T" } { print }' "$1/table1.csv"; }
+clockless_csv() { awk -F, -v OFS=, 'NF >= 7 { $4 = "T"; $6 = "T" } { print }' "$1/table1.csv"; }
 cmp <(clockless_runs "$tmp/whole") <(clockless_runs "$tmp/out/merged") || fail "runs.jsonl differs"
 cmp <(clockless_csv "$tmp/whole") <(clockless_csv "$tmp/out/merged") || fail "table1.csv differs"
 cmp "$tmp/whole/table1.svg" "$tmp/out/merged/table1.svg" || fail "table1.svg differs"

@@ -57,13 +57,14 @@ std::string benchOmplLog(const BenchConfig& config, int scenario,
         << "1 common properties\n"
         << "config = " << config.systemConfigPath(system, scenario).filename().string()
         << (system.train ? " (trained per batch)" : "") << "\n"
-        << "6 properties for each run\n"
+        << "8 properties for each run\n"
         << "time REAL\nsolved BOOLEAN\nmp_calls INTEGER\nmp_time REAL\ntask_plans INTEGER\n"
-        << "environment INTEGER\n"
+        << "straight_checks INTEGER\ncollision_checks INTEGER\nenvironment INTEGER\n"
         << mine.size() << " runs\n";
     for (const BenchRunRecord* run : mine) {
       log << number(run->wall_time_s) << "; " << (run->solved ? 1 : 0) << "; " << run->mp_calls
-          << "; " << number(run->mp_time_s) << "; " << run->task_plans << "; " << run->environment
+          << "; " << number(run->mp_time_s) << "; " << run->task_plans << "; "
+          << run->straight_checks << "; " << run->collision_checks << "; " << run->environment
           << "; \n";
     }
     log << ".\n";

@@ -59,6 +59,8 @@ BenchRunRecord BenchRunRecord::fromJson(const std::string& line) {
     read("mp_time_s", run.mp_time_s);
     read("wall_time_s", run.wall_time_s);
     read("task_plans", run.task_plans);
+    read("straight_checks", run.straight_checks);
+    read("collision_checks", run.collision_checks);
     key = "paths";
     for (const nlohmann::json& path : json.at("paths")) {
       BenchPathRecord record;
