@@ -185,12 +185,14 @@ def load_config(file, overrides=None):
     return _refinery.load_config(_os.fspath(file), overrides)
 
 
-def run(config, seed=None, time_limit=0.0, weights=None):
+def run(config, seed=None, time_limit=0.0, weights=None, html=None):
     """One run of the TAMP loop: ``refinery run CONFIG --json`` as a RunResult. ``seed``
     defaults to the config's; ``time_limit`` (seconds, 0: the config's) bounds the whole
-    call; ``weights`` replaces the config's ``weights:`` file."""
+    call; ``weights`` replaces the config's ``weights:`` file; ``html`` writes the 3-D
+    replay of the run into that file (atomically), the page of ``refinery run --html``."""
     return _run_result(_refinery.run(_config(config), seed, float(time_limit),
-                                     None if weights is None else _os.fspath(weights)))
+                                     None if weights is None else _os.fspath(weights),
+                                     None if html is None else _os.fspath(html)))
 
 
 def train(config, out=None, seed=None, time_limit=0.0, progress=None):

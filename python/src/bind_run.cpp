@@ -16,6 +16,8 @@
 #include "bench/bench_table.h"
 #include "bindings.h"
 #include "interrupt.h"
+#include "pictures/replay/replay_page.h"
+#include "pictures/replay/sample_recorder.h"
 #include "python_sampler.h"
 #include "refinery/atomic_file.h"
 #include "refinery/deadline.h"
@@ -43,9 +45,11 @@ std::unique_ptr<PluginLoader> loaderFor(const RunConfig& config,
   return loader;
 }
 
-/// `refinery run CONFIG [--seed N] [--time-limit S] [--weights W] --json FILE`, as data.
+/// `refinery run CONFIG [--seed N] [--time-limit S] [--weights W] [--html FILE] --json FILE`,
+/// as data. The replay is cmd_run.cpp's: the same page, subtitle and atomic write.
 py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_option,
-               double time_limit, const std::optional<std::string>& weights) {
+               double time_limit, const std::optional<std::string>& weights,
+               const std::optional<std::string>& html) {
   const std::vector<RegisteredSampler> samplers = registeredSamplers();
   std::string json;
   {
@@ -58,10 +62,20 @@ py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_opt
     Pipeline pipeline(config, *loader);
     const std::uint64_t seed = seed_option.value_or(config.seed);
     const std::unique_ptr<DomainProblem> problem = pipeline.problem(seed);
-    // Only cancel points: a RefinementObserver changes no draw and no result.
-    InterruptObserver cancel_points;
+    // Cancel points, and the replay's rejected samples: a RefinementObserver changes no
+    // draw and no result.
+    SampleRecorder recorder;
+    InterruptObserver cancel_points(html ? &recorder : nullptr);
     const RunOutcome outcome = pipeline.run(*problem, seed, deadline, &cancel_points);
     json = cli::runJson(outcome, seed).dump();
+    if (html) {
+      const std::string description = problem->description();
+      const std::string subtitle = (description.empty() ? "" : description + "  \xc2\xb7  ") +
+                                   loaded.file.string() + "  \xc2\xb7  run seed " +
+                                   std::to_string(seed);
+      writeFileAtomically(*html,
+                          renderRunReplay(pipeline, *problem, outcome, seed, &recorder, subtitle));
+    }
   }
   return jsonToPython(json);
 }
@@ -211,7 +225,7 @@ py::object bench(const std::string& file, const std::string& out, bool quick, in
 
 void bindRun(py::module_& m) {
   m.def("run", &run, py::arg("config"), py::arg("seed") = py::none(), py::arg("time_limit") = 0.0,
-        py::arg("weights") = py::none());
+        py::arg("weights") = py::none(), py::arg("html") = py::none());
   m.def("train", &train, py::arg("config"), py::arg("out") = py::none(),
         py::arg("seed") = py::none(), py::arg("time_limit") = 0.0, py::arg("progress") = nullptr);
   m.def("bench", &bench, py::arg("config"), py::arg("out"), py::arg("quick") = false,

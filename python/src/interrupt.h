@@ -39,13 +39,30 @@ class SigintGuard {
   void (*previous_)(int) = nullptr;
 };
 
-/// A RefinementObserver that is only cancel points.
+/// A RefinementObserver that is cancel points, passing each event on to `next` (if any),
+/// e.g. the SampleRecorder of the HTML replay.
 class InterruptObserver final : public RefinementObserver {
  public:
-  void onStart(const RefinementProblem&) override { SigintGuard::check(); }
-  void onSample(int, bool) override { SigintGuard::check(); }
-  void onMotion(int, const StepOutcome&) override { SigintGuard::check(); }
-  void onResample(int) override { SigintGuard::check(); }
+  explicit InterruptObserver(RefinementObserver* next = nullptr) : next_(next) {}
+  void onStart(const RefinementProblem& problem) override {
+    SigintGuard::check();
+    if (next_) next_->onStart(problem);
+  }
+  void onSample(int param, bool ik_feasible) override {
+    SigintGuard::check();
+    if (next_) next_->onSample(param, ik_feasible);
+  }
+  void onMotion(int op, const StepOutcome& outcome) override {
+    SigintGuard::check();
+    if (next_) next_->onMotion(op, outcome);
+  }
+  void onResample(int param) override {
+    SigintGuard::check();
+    if (next_) next_->onResample(param);
+  }
+
+ private:
+  RefinementObserver* next_;
 };
 
 }  // namespace refinery::python

@@ -70,3 +70,16 @@ def test_the_run_config_must_have_its_weights_file(tmp_path, examples):
     cfg = refinery.load_config(config)  # fine for training, which writes it
     with pytest.raises(refinery.ConfigError, match="missing.yaml"):
         refinery.run(cfg)
+
+
+def test_html_writes_the_clis_replay_page_byte_for_byte(scenario1, cli, tmp_path):
+    ours = tmp_path / "ours.html"
+    result = refinery.run(str(scenario1), seed=3, html=ours)
+    assert result.solved
+    theirs = tmp_path / "theirs.html"
+    subprocess.run([cli, "run", str(scenario1), "--seed", "3", "--html", str(theirs)],
+                   check=True, capture_output=True)
+    page = ours.read_bytes()
+    assert b"<html" in page.lower() and page == theirs.read_bytes()
+    # Written atomically: no temporary file is left beside it.
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ours.html", "theirs.html"]
