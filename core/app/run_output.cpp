@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "refinery/scene.h"
+
 namespace refinery::cli {
 
 nlohmann::json statsJson(const RefinementStats& s) {
@@ -91,6 +93,31 @@ void printRun(std::ostream& out, const RunOutcome& outcome) {
       "({} infeasible), {} samples\n",
       s.mp_calls, s.mp_time_s, s.iterations, s.resamples, s.ik_calls, s.ik_failures, s.samples);
   out << fmt::format("wall time: {:.3f} s\n", outcome.wall_time_s);
+}
+
+RunValidation validateRun(Pipeline& pipeline, const DomainProblem& problem,
+                          const RunOutcome& outcome, const std::string& plugin) {
+  RunValidation result;
+  result.detail = "not solved";
+  if (!outcome.solved) return result;
+  YAML::Node settings(YAML::NodeType::Map);
+  settings["plugin"] = plugin;
+  auto world = pipeline.makeWorld(plugin, settings);
+  populateCollisionWorld(outcome.initial_state->scene, *world);
+  const TrajectoryValidation validation =
+      pipeline.domain().validate(problem, outcome.trajectories, *world);
+  result.validated = validation.valid;
+  result.detail = validation.valid
+                      ? std::to_string(validation.states_checked) + " states collision-free"
+                      : validation.first_failure;
+  return result;
+}
+
+void addValidationJson(nlohmann::json& json, const std::string& plugin,
+                       const RunValidation& validation) {
+  json["validated"] = validation.validated;
+  json["validated_with"] = plugin;
+  json["validation"] = validation.detail;
 }
 
 }  // namespace refinery::cli

@@ -2,6 +2,7 @@
 // JSON and text renderings of a run, shared by `run` (and later `bench`).
 
 #include <ostream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,17 @@ nlohmann::json statsJson(const RefinementStats& stats);
 nlohmann::json pathLengthJson(const PathLength& path);
 /// Everything `refinery run --json` writes, except `validated`.
 nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed);
+/// `run --validate-with PLUGIN`: every final trajectory of `outcome` (a run of `problem`
+/// by `pipeline`) re-checked densely in a world of that collision plugin.
+struct RunValidation {
+  bool validated = false;
+  std::string detail;  ///< "N states collision-free", the first failure, or "not solved"
+};
+RunValidation validateRun(Pipeline& pipeline, const DomainProblem& problem,
+                          const RunOutcome& outcome, const std::string& plugin);
+/// Adds `validated`, `validated_with` and `validation` to a runJson() document.
+void addValidationJson(nlohmann::json& json, const std::string& plugin,
+                       const RunValidation& validation);
 /// A few lines for people: status, plan, the final refinement's counters.
 void printRun(std::ostream& out, const RunOutcome& outcome);
 

@@ -50,25 +50,11 @@ int runRun(const RunOptions& options) {
 
   nlohmann::json json = runJson(outcome, seed);
   if (!options.validate_with.empty()) {
-    bool validated = false;
-    std::string detail = "not solved";
-    if (outcome.solved) {
-      YAML::Node settings(YAML::NodeType::Map);
-      settings["plugin"] = options.validate_with;
-      auto world = pipeline.makeWorld(options.validate_with, settings);
-      populateCollisionWorld(outcome.initial_state->scene, *world);
-      const TrajectoryValidation validation =
-          pipeline.domain().validate(*problem, outcome.trajectories, *world);
-      validated = validation.valid;
-      detail = validation.valid
-                   ? std::to_string(validation.states_checked) + " states collision-free"
-                   : validation.first_failure;
-    }
-    std::cout << "validated with " << options.validate_with << ": " << (validated ? "yes" : "no")
-              << " (" << detail << ")\n";
-    json["validated"] = validated;
-    json["validated_with"] = options.validate_with;
-    json["validation"] = detail;
+    const RunValidation validation =
+        validateRun(pipeline, *problem, outcome, options.validate_with);
+    std::cout << "validated with " << options.validate_with << ": "
+              << (validation.validated ? "yes" : "no") << " (" << validation.detail << ")\n";
+    addValidationJson(json, options.validate_with, validation);
   }
   if (!options.json.empty()) writeFileAtomically(options.json, json.dump(2) + "\n");
   const std::string description = problem->description();

@@ -185,14 +185,18 @@ def load_config(file, overrides=None):
     return _refinery.load_config(_os.fspath(file), overrides)
 
 
-def run(config, seed=None, time_limit=0.0, weights=None, html=None):
+def run(config, seed=None, time_limit=0.0, weights=None, html=None, validate_with=None):
     """One run of the TAMP loop: ``refinery run CONFIG --json`` as a RunResult. ``seed``
     defaults to the config's; ``time_limit`` (seconds, 0: the config's) bounds the whole
     call; ``weights`` replaces the config's ``weights:`` file; ``html`` writes the 3-D
-    replay of the run into that file (atomically), the page of ``refinery run --html``."""
+    replay of the run into that file (atomically), the page of ``refinery run --html``;
+    ``validate_with`` (a collision plugin, e.g. "fcl") re-checks every final trajectory
+    densely, as ``--validate-with``: the result then has ``validated`` (bool),
+    ``validated_with`` and ``validation`` (what was checked, or the first failure)."""
     return _run_result(_refinery.run(_config(config), seed, float(time_limit),
                                      None if weights is None else _os.fspath(weights),
-                                     None if html is None else _os.fspath(html)))
+                                     None if html is None else _os.fspath(html),
+                                     validate_with))
 
 
 def train(config, out=None, seed=None, time_limit=0.0, progress=None):

@@ -45,11 +45,13 @@ std::unique_ptr<PluginLoader> loaderFor(const RunConfig& config,
   return loader;
 }
 
-/// `refinery run CONFIG [--seed N] [--time-limit S] [--weights W] [--html FILE] --json FILE`,
-/// as data. The replay is cmd_run.cpp's: the same page, subtitle and atomic write.
+/// `refinery run CONFIG [--seed N] [--time-limit S] [--weights W] [--html FILE]
+/// [--validate-with PLUGIN] --json FILE`, as data. The replay is cmd_run.cpp's: the same page,
+/// subtitle and atomic write.
 py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_option,
                double time_limit, const std::optional<std::string>& weights,
-               const std::optional<std::string>& html) {
+               const std::optional<std::string>& html,
+               const std::optional<std::string>& validate_with) {
   const std::vector<RegisteredSampler> samplers = registeredSamplers();
   std::string json;
   {
@@ -67,7 +69,12 @@ py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_opt
     SampleRecorder recorder;
     InterruptObserver cancel_points(html ? &recorder : nullptr);
     const RunOutcome outcome = pipeline.run(*problem, seed, deadline, &cancel_points);
-    json = cli::runJson(outcome, seed).dump();
+    nlohmann::json document = cli::runJson(outcome, seed);
+    if (validate_with) {  // `run --validate-with PLUGIN`: the same check and fields
+      cli::addValidationJson(document, *validate_with,
+                             cli::validateRun(pipeline, *problem, outcome, *validate_with));
+    }
+    json = document.dump();
     if (html) {
       const std::string description = problem->description();
       const std::string subtitle = (description.empty() ? "" : description + "  \xc2\xb7  ") +
@@ -225,7 +232,8 @@ py::object bench(const std::string& file, const std::string& out, bool quick, in
 
 void bindRun(py::module_& m) {
   m.def("run", &run, py::arg("config"), py::arg("seed") = py::none(), py::arg("time_limit") = 0.0,
-        py::arg("weights") = py::none(), py::arg("html") = py::none());
+        py::arg("weights") = py::none(), py::arg("html") = py::none(),
+        py::arg("validate_with") = py::none());
   m.def("train", &train, py::arg("config"), py::arg("out") = py::none(),
         py::arg("seed") = py::none(), py::arg("time_limit") = 0.0, py::arg("progress") = nullptr);
   m.def("bench", &bench, py::arg("config"), py::arg("out"), py::arg("quick") = false,

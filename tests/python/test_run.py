@@ -83,3 +83,21 @@ def test_html_writes_the_clis_replay_page_byte_for_byte(scenario1, cli, tmp_path
     assert b"<html" in page.lower() and page == theirs.read_bytes()
     # Written atomically: no temporary file is left beside it.
     assert sorted(p.name for p in tmp_path.iterdir()) == ["ours.html", "theirs.html"]
+
+
+def test_validate_with_rechecks_the_trajectories_as_the_cli_does(scenario1, cli, tmp_path):
+    result = refinery.run(str(scenario1), seed=3, validate_with="fcl")
+    out = tmp_path / "run.json"
+    subprocess.run([cli, "run", str(scenario1), "--seed", "3", "--validate-with", "fcl",
+                    "--json", str(out)], check=True, capture_output=True)
+    expected = json.loads(out.read_text())
+    assert result.validated is True and result.validated_with == "fcl"
+    assert result.validation.endswith("states collision-free")
+    assert (result.validated, result.validated_with, result.validation) == \
+        (expected["validated"], expected["validated_with"], expected["validation"])
+    assert "validated" not in refinery.run(str(scenario1), seed=3)
+
+
+def test_validate_with_an_unknown_plugin_is_the_clis_error(scenario1):
+    with pytest.raises(refinery.Error, match="no_such_collision"):
+        refinery.run(str(scenario1), seed=3, validate_with="no_such_collision")
