@@ -210,8 +210,9 @@ def train(config, out=None, seed=None, time_limit=0.0, progress=None):
 
 
 def bench(config, out, quick=False, jobs=1, time_limit=0.0):
-    """``refinery bench``: the paper's Table I. Writes runs.jsonl, table1.md and table1.csv
-    (and the trained weights) into ``out`` and returns the table's rows as Records."""
+    """``refinery bench``: the paper's Table I. Writes runs.jsonl, table1.md, table1.csv and
+    table1.svg (and the trained weights) into ``out`` and returns the table's rows as
+    Records."""
     rows = _refinery.bench(_os.fspath(config), _os.fspath(out), bool(quick), int(jobs),
                            float(time_limit))
     return [Record(row) for row in rows]

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_config.h"
+#include "bench/bench_outputs.h"
 #include "bench/bench_plan.h"
 #include "bench/bench_runner.h"
 #include "bench/bench_table.h"
@@ -165,8 +166,8 @@ py::object train(const LoadedConfig& loaded, const std::optional<std::string>& o
 }
 
 /// `refinery bench CONFIG --out DIR [--quick] [--jobs N] [--time-limit S]`: writes the
-/// same runs.jsonl, table1.md and table1.csv and returns Table I's rows. Ctrl-C schedules
-/// no new run (as in the CLI), then raises KeyboardInterrupt.
+/// same runs.jsonl, table1.md, table1.csv and table1.svg (bench_outputs.h) and returns Table I's
+/// rows. Ctrl-C schedules no new run (as in the CLI), then raises KeyboardInterrupt.
 py::object bench(const std::string& file, const std::string& out, bool quick, int jobs,
                  double time_limit) {
   const std::vector<RegisteredSampler> samplers = registeredSamplers();
@@ -188,21 +189,20 @@ py::object bench(const std::string& file, const std::string& out, bool quick, in
       addRegisteredSamplers(loader, samplers);
     };
     const BenchOutcome outcome = runBench(config, plan, options);
-    std::string jsonl;
-    for (const BenchRunRecord& record : outcome.runs) jsonl += record.jsonLine() + "\n";
-    writeFileAtomically(fs::path(out) / "runs.jsonl", jsonl);
-    rows = benchTable(config, outcome.runs);
-    std::vector<std::string> notes{
-        "refinery.bench('" + file + "', out='" + out + "'" + (quick ? ", quick=True" : "") +
-        ", jobs=" + std::to_string(options.jobs) + "): " + std::to_string(outcome.finished()) +
-        " of " + std::to_string(outcome.runs.size()) + " runs finished."};
+    BenchOutputText text;  // the plot's title names the config as given, as the CLI's
+    text.config = file;
+    text.quick = quick;
+    text.notes = {"refinery.bench('" + file + "', out='" + out + "'" +
+                  (quick ? ", quick=True" : "") + ", jobs=" + std::to_string(options.jobs) +
+                  "): " + std::to_string(outcome.finished()) + " of " +
+                  std::to_string(outcome.runs.size()) + " runs finished."};
     if (outcome.stopped)
-      notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
+      text.notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
     if (outcome.timed_out)
-      notes.push_back("Cut by the time limit: the tables cover the finished runs only.");
-    writeFileAtomically(fs::path(out) / "table1.md",
-                        "# Table I (refinery bench)\n\n" + benchTableMarkdown(config, rows, notes));
-    writeFileAtomically(fs::path(out) / "table1.csv", benchTableCsv(rows));
+      text.notes.push_back("Cut by the time limit: the tables cover the finished runs only.");
+    // runs.jsonl, table1.md, table1.csv and table1.svg: the files of `refinery bench`.
+    writeBenchOutputs(out, config, outcome.runs, text);
+    rows = benchTable(config, outcome.runs);
     stopped = outcome.stopped;
   }
   if (stopped) throw Interrupted{};

@@ -36,6 +36,11 @@ def test_bench_returns_the_table_i_rows(examples, tmp_path):
     assert [(r.system, r.scenario, r.n_envs) for r in rows] == [("R", 1, 1)]
     assert 0.0 <= rows[0].solved_pct <= 100.0
     assert (tmp_path / "out" / "table1.csv").read_text().startswith("system,scenario")
+    # The files of `refinery bench` (bench_outputs.h), the plot too.
+    names = {p.name for p in (tmp_path / "out").iterdir() if p.is_file()}
+    assert {"runs.jsonl", "table1.md", "table1.csv", "table1.svg"} <= names
+    svg = (tmp_path / "out" / "table1.svg").read_text()
+    assert "<svg" in svg and str(bench) in svg
 
 
 def test_ctrl_c_stops_training_at_the_end_of_a_problem(examples):
