@@ -143,16 +143,20 @@ py::object train(const LoadedConfig& loaded, const std::optional<std::string>& o
     // been made by plugin code, which must still be loaded when they go.
     const TrainingResult result =
         trainer.train(seed, Deadline::in(time_limit), [&](const TrainingProgress& p) {
-          SigintGuard::check();  // a cancel point between problems
-          if (!progress) return;
-          py::gil_scoped_acquire gil;
-          py::dict report;
-          report["problems_done"] = p.problems_done;
-          report["problems_total"] = p.problems_total;
-          report["resamples"] = p.resamples;
-          report["recent_mean_reward"] = p.recent_mean_reward;
-          report["recent_episodes"] = p.recent_episodes;
-          progress(report);
+          if (progress) {
+            py::gil_scoped_acquire gil;
+            py::dict report;
+            report["problems_done"] = p.problems_done;
+            report["problems_total"] = p.problems_total;
+            report["resamples"] = p.resamples;
+            report["recent_mean_reward"] = p.recent_mean_reward;
+            report["recent_episodes"] = p.recent_episodes;
+            progress(report);
+          }
+          // The cancel point: the Trainer's only hook between problems. The problem that
+          // was running when Ctrl-C came is finished and reported first (the CLI's train
+          // has no handler: it dies at once, mid-problem).
+          SigintGuard::check();
         });
     if (out) {
       WeightsFile weights = result.weights;

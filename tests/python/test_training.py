@@ -67,8 +67,9 @@ def test_ctrl_c_stops_training_at_the_end_of_a_problem(examples):
     reports = []
     with pytest.raises(KeyboardInterrupt):
         refinery.train(config, seed=2, progress=reports.append)
-    # Stopped where the first problem ended: no later problem was reported.
-    assert [r["problems_done"] for r in reports if r["problems_done"] > 1] == []
+    # Ctrl-C came during the first of 5 problems: that problem was finished and reported,
+    # then training stopped there, before the second.
+    assert [(r["problems_done"], r["problems_total"]) for r in reports] == [(1, 5)]
 
 
 def test_ctrl_c_in_a_bench_starts_no_new_run(examples, tmp_path):
