@@ -185,12 +185,18 @@ def load_config(file, overrides=None):
     return _refinery.load_config(_os.fspath(file), overrides)
 
 
-def run(config, seed=None, time_limit=0.0, weights=None):
+def run(config, seed=None, time_limit=0.0, weights=None, html=None, validate_with=None):
     """One run of the TAMP loop: ``refinery run CONFIG --json`` as a RunResult. ``seed``
     defaults to the config's; ``time_limit`` (seconds, 0: the config's) bounds the whole
-    call; ``weights`` replaces the config's ``weights:`` file."""
+    call; ``weights`` replaces the config's ``weights:`` file; ``html`` writes the 3-D
+    replay of the run into that file (atomically), the page of ``refinery run --html``;
+    ``validate_with`` (a collision plugin, e.g. "fcl") re-checks every final trajectory
+    densely, as ``--validate-with``: the result then has ``validated`` (bool),
+    ``validated_with`` and ``validation`` (what was checked, or the first failure)."""
     return _run_result(_refinery.run(_config(config), seed, float(time_limit),
-                                     None if weights is None else _os.fspath(weights)))
+                                     None if weights is None else _os.fspath(weights),
+                                     None if html is None else _os.fspath(html),
+                                     validate_with))
 
 
 def train(config, out=None, seed=None, time_limit=0.0, progress=None):
@@ -204,8 +210,9 @@ def train(config, out=None, seed=None, time_limit=0.0, progress=None):
 
 
 def bench(config, out, quick=False, jobs=1, time_limit=0.0):
-    """``refinery bench``: the paper's Table I. Writes runs.jsonl, table1.md and table1.csv
-    (and the trained weights) into ``out`` and returns the table's rows as Records."""
+    """``refinery bench``: the paper's Table I. Writes runs.jsonl, table1.md, table1.csv and
+    table1.svg (and the trained weights) into ``out`` and returns the table's rows as
+    Records."""
     rows = _refinery.bench(_os.fspath(config), _os.fspath(out), bool(quick), int(jobs),
                            float(time_limit))
     return [Record(row) for row in rows]

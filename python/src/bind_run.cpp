@@ -11,11 +11,14 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_config.h"
+#include "bench/bench_outputs.h"
 #include "bench/bench_plan.h"
 #include "bench/bench_runner.h"
 #include "bench/bench_table.h"
 #include "bindings.h"
 #include "interrupt.h"
+#include "pictures/replay/replay_page.h"
+#include "pictures/replay/sample_recorder.h"
 #include "python_sampler.h"
 #include "refinery/atomic_file.h"
 #include "refinery/deadline.h"
@@ -43,9 +46,13 @@ std::unique_ptr<PluginLoader> loaderFor(const RunConfig& config,
   return loader;
 }
 
-/// `refinery run CONFIG [--seed N] [--time-limit S] [--weights W] --json FILE`, as data.
+/// `refinery run CONFIG [--seed N] [--time-limit S] [--weights W] [--html FILE]
+/// [--validate-with PLUGIN] --json FILE`, as data. The replay is cmd_run.cpp's: the same page,
+/// subtitle and atomic write.
 py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_option,
-               double time_limit, const std::optional<std::string>& weights) {
+               double time_limit, const std::optional<std::string>& weights,
+               const std::optional<std::string>& html,
+               const std::optional<std::string>& validate_with) {
   const std::vector<RegisteredSampler> samplers = registeredSamplers();
   std::string json;
   {
@@ -58,10 +65,25 @@ py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_opt
     Pipeline pipeline(config, *loader);
     const std::uint64_t seed = seed_option.value_or(config.seed);
     const std::unique_ptr<DomainProblem> problem = pipeline.problem(seed);
-    // Only cancel points: a RefinementObserver changes no draw and no result.
-    InterruptObserver cancel_points;
+    // Cancel points, and the replay's rejected samples: a RefinementObserver changes no
+    // draw and no result.
+    SampleRecorder recorder;
+    InterruptObserver cancel_points(html ? &recorder : nullptr);
     const RunOutcome outcome = pipeline.run(*problem, seed, deadline, &cancel_points);
-    json = cli::runJson(outcome, seed).dump();
+    nlohmann::json document = cli::runJson(outcome, seed);
+    if (validate_with) {  // `run --validate-with PLUGIN`: the same check and fields
+      cli::addValidationJson(document, *validate_with,
+                             cli::validateRun(pipeline, *problem, outcome, *validate_with));
+    }
+    json = document.dump();
+    if (html) {
+      const std::string description = problem->description();
+      const std::string subtitle = (description.empty() ? "" : description + "  \xc2\xb7  ") +
+                                   loaded.file.string() + "  \xc2\xb7  run seed " +
+                                   std::to_string(seed);
+      writeFileAtomically(*html,
+                          renderRunReplay(pipeline, *problem, outcome, seed, &recorder, subtitle));
+    }
   }
   return jsonToPython(json);
 }
@@ -121,16 +143,20 @@ py::object train(const LoadedConfig& loaded, const std::optional<std::string>& o
     // been made by plugin code, which must still be loaded when they go.
     const TrainingResult result =
         trainer.train(seed, Deadline::in(time_limit), [&](const TrainingProgress& p) {
-          SigintGuard::check();  // a cancel point between problems
-          if (!progress) return;
-          py::gil_scoped_acquire gil;
-          py::dict report;
-          report["problems_done"] = p.problems_done;
-          report["problems_total"] = p.problems_total;
-          report["resamples"] = p.resamples;
-          report["recent_mean_reward"] = p.recent_mean_reward;
-          report["recent_episodes"] = p.recent_episodes;
-          progress(report);
+          if (progress) {
+            py::gil_scoped_acquire gil;
+            py::dict report;
+            report["problems_done"] = p.problems_done;
+            report["problems_total"] = p.problems_total;
+            report["resamples"] = p.resamples;
+            report["recent_mean_reward"] = p.recent_mean_reward;
+            report["recent_episodes"] = p.recent_episodes;
+            progress(report);
+          }
+          // The cancel point: the Trainer's only hook between problems. The problem that
+          // was running when Ctrl-C came is finished and reported first (the CLI's train
+          // has no handler: it dies at once, mid-problem).
+          SigintGuard::check();
         });
     if (out) {
       WeightsFile weights = result.weights;
@@ -144,8 +170,8 @@ py::object train(const LoadedConfig& loaded, const std::optional<std::string>& o
 }
 
 /// `refinery bench CONFIG --out DIR [--quick] [--jobs N] [--time-limit S]`: writes the
-/// same runs.jsonl, table1.md and table1.csv and returns Table I's rows. Ctrl-C schedules
-/// no new run (as in the CLI), then raises KeyboardInterrupt.
+/// same runs.jsonl, table1.md, table1.csv and table1.svg (bench_outputs.h) and returns Table I's
+/// rows. Ctrl-C schedules no new run (as in the CLI), then raises KeyboardInterrupt.
 py::object bench(const std::string& file, const std::string& out, bool quick, int jobs,
                  double time_limit) {
   const std::vector<RegisteredSampler> samplers = registeredSamplers();
@@ -167,21 +193,20 @@ py::object bench(const std::string& file, const std::string& out, bool quick, in
       addRegisteredSamplers(loader, samplers);
     };
     const BenchOutcome outcome = runBench(config, plan, options);
-    std::string jsonl;
-    for (const BenchRunRecord& record : outcome.runs) jsonl += record.jsonLine() + "\n";
-    writeFileAtomically(fs::path(out) / "runs.jsonl", jsonl);
-    rows = benchTable(config, outcome.runs);
-    std::vector<std::string> notes{
-        "refinery.bench('" + file + "', out='" + out + "'" + (quick ? ", quick=True" : "") +
-        ", jobs=" + std::to_string(options.jobs) + "): " + std::to_string(outcome.finished()) +
-        " of " + std::to_string(outcome.runs.size()) + " runs finished."};
+    BenchOutputText text;  // the plot's title names the config as given, as the CLI's
+    text.config = file;
+    text.quick = quick;
+    text.notes = {"refinery.bench('" + file + "', out='" + out + "'" +
+                  (quick ? ", quick=True" : "") + ", jobs=" + std::to_string(options.jobs) +
+                  "): " + std::to_string(outcome.finished()) + " of " +
+                  std::to_string(outcome.runs.size()) + " runs finished."};
     if (outcome.stopped)
-      notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
+      text.notes.push_back("Interrupted (Ctrl-C): the tables cover the finished runs only.");
     if (outcome.timed_out)
-      notes.push_back("Cut by the time limit: the tables cover the finished runs only.");
-    writeFileAtomically(fs::path(out) / "table1.md",
-                        "# Table I (refinery bench)\n\n" + benchTableMarkdown(config, rows, notes));
-    writeFileAtomically(fs::path(out) / "table1.csv", benchTableCsv(rows));
+      text.notes.push_back("Cut by the time limit: the tables cover the finished runs only.");
+    // runs.jsonl, table1.md, table1.csv and table1.svg: the files of `refinery bench`.
+    writeBenchOutputs(out, config, outcome.runs, text);
+    rows = benchTable(config, outcome.runs);
     stopped = outcome.stopped;
   }
   if (stopped) throw Interrupted{};
@@ -211,7 +236,8 @@ py::object bench(const std::string& file, const std::string& out, bool quick, in
 
 void bindRun(py::module_& m) {
   m.def("run", &run, py::arg("config"), py::arg("seed") = py::none(), py::arg("time_limit") = 0.0,
-        py::arg("weights") = py::none());
+        py::arg("weights") = py::none(), py::arg("html") = py::none(),
+        py::arg("validate_with") = py::none());
   m.def("train", &train, py::arg("config"), py::arg("out") = py::none(),
         py::arg("seed") = py::none(), py::arg("time_limit") = 0.0, py::arg("progress") = nullptr);
   m.def("bench", &bench, py::arg("config"), py::arg("out"), py::arg("quick") = false,
