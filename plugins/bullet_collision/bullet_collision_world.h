@@ -3,7 +3,9 @@
 // btCollisionObject per body (a btCompoundShape when a body has several shapes or an
 // offset one), a btDbvtBroadphase, and a near callback that skips the pairs the BodyTable
 // does not check before any narrowphase runs. Boxes, spheres and cylinders are native
-// Bullet shapes; meshes are convex hulls (btConvexHullShape).
+// Bullet shapes; meshes are convex hulls (btConvexHullShape). A query re-boxes only the
+// bodies that moved since the last one, and skips pairs that were free and have not moved
+// since (FreePairCache).
 
 #include <cstdint>
 #include <memory>

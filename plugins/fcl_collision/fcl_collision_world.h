@@ -4,7 +4,9 @@
 // skips pairs of the same body and pairs the BodyTable does not check before running the
 // narrowphase. Boxes, spheres and cylinders are FCL primitives; meshes are fcl::Convex
 // hulls (mesh_as: convex_hull, the same hull the Bullet plugin uses) or triangle surfaces
-// in a BVHModel<OBBRSS> (mesh_as: mesh).
+// in a BVHModel<OBBRSS> (mesh_as: mesh). Only moved bodies are re-boxed (tight boxes, see
+// TightObject), and shape pairs that were free and have not moved since are skipped
+// (FreePairCache).
 
 #include <memory>
 #include <string>
