@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "plan_output.h"
 #include "refinery/atomic_file.h"
 #include "refinery/default_config.h"
 #include "refinery/error.h"
@@ -60,16 +61,7 @@ int runPlan(const PlanOptions& options) {
   if (result.solved() && !options.out.empty()) writeFileAtomically(options.out, plan_text);
 
   if (options.json) {
-    nlohmann::json j;
-    j["status"] = toString(result.status);
-    j["plan"] = nlohmann::json::array();
-    for (const auto& step : result.plan) j["plan"].push_back(step.toString());
-    j["cost"] = result.cost;
-    j["stats"] = {{"expanded", result.stats.expanded},
-                  {"evaluated", result.stats.evaluated},
-                  {"generated", result.stats.generated},
-                  {"time_s", result.stats.time_s}};
-    if (!result.message.empty()) j["message"] = result.message;
+    const nlohmann::json j = cli::taskPlanJson(result);
     std::cout << j.dump(2) << "\n";
   } else if (result.solved()) {
     std::cout << plan_text;

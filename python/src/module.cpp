@@ -13,6 +13,7 @@
 #include "bindings.h"
 #include "error_text.h"
 #include "interrupt.h"
+#include "plan_output.h"
 #include "plugins_output.h"
 #include "python_sampler.h"
 #include "refinery/deadline.h"
@@ -95,15 +96,7 @@ py::object planPddl(const std::string& domain, const std::string& problem,
     const TaskPlanResult result = task_planner->plan(task, Deadline::in(time_limit));
     if (result.status == TaskPlanStatus::Error)
       throw PluginError("planner '" + planner + "': " + result.message);
-    j["status"] = toString(result.status);
-    j["plan"] = nlohmann::json::array();
-    for (const auto& step : result.plan) j["plan"].push_back(step.toString());
-    j["cost"] = result.cost;
-    j["stats"] = {{"expanded", result.stats.expanded},
-                  {"evaluated", result.stats.evaluated},
-                  {"generated", result.stats.generated},
-                  {"time_s", result.stats.time_s}};
-    if (!result.message.empty()) j["message"] = result.message;
+    j = cli::taskPlanJson(result);
   }
   return jsonToPython(j.dump());
 }
