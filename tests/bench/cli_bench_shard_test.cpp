@@ -29,13 +29,6 @@ std::string exampleConfig() {
   return (test::sourceDir() / "examples/bench/table1.yaml").string();
 }
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
 test::CommandResult bench(const std::string& arguments) {
   return test::runCommand(cli() + " bench " + arguments + " --quiet");
 }
@@ -69,7 +62,7 @@ TEST(CliBenchShards, FourQuickShardsMergeIntoTheUnshardedRun) {
     const auto result = bench(exampleConfig() + " --quick --jobs 2 --shard " + std::to_string(k) +
                               "/4 --out " + shard.string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
-    const auto shard_runs = lines(test::readTextFile(shard / "runs.jsonl"));
+    const auto shard_runs = test::splitLines(test::readTextFile(shard / "runs.jsonl"));
     EXPECT_FALSE(shard_runs.empty()) << "shard " << k << " has no runs";
     runs += shard_runs.size();
     // A training batch stays with its runs: the shard with L's scenario s runs has its weights.
@@ -91,7 +84,7 @@ TEST(CliBenchShards, FourQuickShardsMergeIntoTheUnshardedRun) {
                        (dir / "shard2").string() + " --out " + (dir / "merged").string());
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   EXPECT_SAME_BENCH_RESULTS(dir / "whole", dir / "merged");
-  EXPECT_EQ(lines(test::readTextFile(dir / "merged/runs.jsonl")).size(), 40u);
+  EXPECT_EQ(test::splitLines(test::readTextFile(dir / "merged/runs.jsonl")).size(), 40u);
 
   // What a merge refuses, each with exit 2 and a message that names it.
   const auto missing = test::runCommand(
@@ -156,7 +149,7 @@ TEST(CliBenchShards, AnInterruptedQuickRunResumedEqualsTheUninterruptedRun) {
       bench(exampleConfig() + " --quick --jobs 2 --stop-after 6 --out " + resumed.string());
   ASSERT_EQ(first.exit_code, 130) << first.output;
   std::vector<std::string> finished_lines;  // with their times: a run done again would differ
-  for (const std::string& line : lines(test::readTextFile(resumed / "runs.jsonl"))) {
+  for (const std::string& line : test::splitLines(test::readTextFile(resumed / "runs.jsonl"))) {
     if (line.find("\"not_run\"") == std::string::npos) finished_lines.push_back(line);
   }
   const std::size_t finished = finished_lines.size();
@@ -210,7 +203,7 @@ std::string omplBenchmarkStatistics() {
   }
   const auto found =
       test::runCommand("dpkg -L ompl-demos 2>/dev/null | grep -m1 'ompl_benchmark_statistics'");
-  const auto line = lines(found.output);
+  const auto line = test::splitLines(found.output);
   return line.empty() ? "" : line.front();
 }
 
@@ -237,7 +230,7 @@ TEST(CliBenchOmplLog, TheLogsLoadIntoOmplsDatabaseWithEveryRun) {
       "ON r.experimentid = e.id ORDER BY p.id, r.environment')]\"");
   ASSERT_EQ(query.exit_code, 0) << query.output;
   std::string expected;
-  for (const std::string& line : lines(test::readTextFile(dir / "out/runs.jsonl"))) {
+  for (const std::string& line : test::splitLines(test::readTextFile(dir / "out/runs.jsonl"))) {
     const nlohmann::json run = nlohmann::json::parse(line);
     expected += "tiny_scenario1 " + run["system"].get<std::string>() + " " +
                 std::to_string(run["env"].get<int>()) + " " +
@@ -246,7 +239,7 @@ TEST(CliBenchOmplLog, TheLogsLoadIntoOmplsDatabaseWithEveryRun) {
                 std::to_string(run["collision_checks"].get<int>()) + "\n";
   }
   EXPECT_EQ(query.output, expected);
-  EXPECT_EQ(lines(expected).size(), 6u);
+  EXPECT_EQ(test::splitLines(expected).size(), 6u);
 }
 
 TEST(CliBenchCompare, AFolderAgainstItselfChangesNothing) {
@@ -276,12 +269,12 @@ TEST(CliBenchSweep, OneCommandRunsEveryCombinationAsANamedSystem) {
   const auto result =
       bench((dir / "sweep.yaml").string() + " --jobs 2 --out " + (dir / "out").string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  const auto csv = lines(test::readTextFile(dir / "out/table1.csv"));
+  const auto csv = test::splitLines(test::readTextFile(dir / "out/table1.csv"));
   ASSERT_EQ(csv.size(), 1u + 5u);
   EXPECT_EQ(csv[1].rfind("B,1,", 0), 0u);
   EXPECT_EQ(csv[2].rfind("U[max_iterations=10,max_replans=1],1,", 0), 0u) << csv[2];
   EXPECT_EQ(csv[5].rfind("U[max_iterations=100,max_replans=5],1,", 0), 0u) << csv[5];
-  EXPECT_EQ(lines(test::readTextFile(dir / "out/runs.jsonl")).size(), 5u * 2u);
+  EXPECT_EQ(test::splitLines(test::readTextFile(dir / "out/runs.jsonl")).size(), 5u * 2u);
 }
 
 }  // namespace

@@ -24,17 +24,10 @@ std::string exampleConfig() {
   return (test::sourceDir() / "examples/bench/table1.yaml").string();
 }
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
 /// runs.jsonl without the clock's fields (MP time and wall time vary from run to run).
 std::vector<nlohmann::json> runsWithoutTimes(const fs::path& dir) {
   std::vector<nlohmann::json> runs;
-  for (const std::string& line : lines(test::readTextFile(dir / "runs.jsonl"))) {
+  for (const std::string& line : test::splitLines(test::readTextFile(dir / "runs.jsonl"))) {
     nlohmann::json json = nlohmann::json::parse(line);
     json.erase("mp_time_s");
     json.erase("wall_time_s");
@@ -46,7 +39,7 @@ std::vector<nlohmann::json> runsWithoutTimes(const fs::path& dir) {
 /// table1.csv's system, scenario, solved_pct, avg_mp_calls and n_envs columns.
 std::vector<std::string> csvWithoutTimes(const fs::path& dir) {
   std::vector<std::string> rows;
-  for (const std::string& line : lines(test::readTextFile(dir / "table1.csv"))) {
+  for (const std::string& line : test::splitLines(test::readTextFile(dir / "table1.csv"))) {
     std::vector<std::string> fields;
     std::stringstream in(line);
     for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
@@ -73,7 +66,7 @@ TEST(CliBench, QuickWritesEveryFileAndTheSameRunsWithOneOrTwoJobs) {
     for (const char* file : {"table1.md", "table1.csv", "table1.svg", "runs.jsonl"}) {
       EXPECT_TRUE(fs::is_regular_file(dir / file)) << (dir / file);
     }
-    const auto csv = lines(test::readTextFile(dir / "table1.csv"));
+    const auto csv = test::splitLines(test::readTextFile(dir / "table1.csv"));
     ASSERT_EQ(csv.size(), 1u + 4u * 5u);
     EXPECT_EQ(csv[0],
               "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
@@ -174,14 +167,14 @@ TEST(CliBench, TimeLimitReportsTheUnfinishedRunsAsNotRun) {
                        " --jobs 2 --quiet --time-limit 3 --out " + (dir / "out").string());
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_NE(result.output.find("runs not run"), std::string::npos) << result.output;
-  const auto runs = lines(test::readTextFile(dir / "out/runs.jsonl"));
+  const auto runs = test::splitLines(test::readTextFile(dir / "out/runs.jsonl"));
   EXPECT_EQ(runs.size(), 200u);  // every run of the plan, finished or not
   EXPECT_GT(finishedRuns(runs), 0u);
   EXPECT_LT(finishedRuns(runs), 200u);
   const std::string md = test::readTextFile(dir / "out/table1.md");
   EXPECT_NE(md.find("Cut by --time-limit"), std::string::npos);
   EXPECT_NE(md.find("not run)"), std::string::npos) << md;
-  EXPECT_EQ(lines(test::readTextFile(dir / "out/table1.csv")).size(), 5u);
+  EXPECT_EQ(test::splitLines(test::readTextFile(dir / "out/table1.csv")).size(), 5u);
 }
 
 TEST(CliBench, CtrlCKeepsTheFinishedRunsAndWritesTheTables) {
@@ -195,7 +188,7 @@ TEST(CliBench, CtrlCKeepsTheFinishedRunsAndWritesTheTables) {
   EXPECT_NE(result.output.find("interrupted:"), std::string::npos) << result.output;
   EXPECT_NE(test::readTextFile(dir / "out/table1.md").find("Interrupted (Ctrl-C)"),
             std::string::npos);
-  const auto runs = lines(test::readTextFile(dir / "out/runs.jsonl"));
+  const auto runs = test::splitLines(test::readTextFile(dir / "out/runs.jsonl"));
   EXPECT_EQ(runs.size(), 200u);
   EXPECT_GT(finishedRuns(runs), 0u);
   EXPECT_LT(finishedRuns(runs), 200u);
