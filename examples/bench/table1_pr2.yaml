@@ -5,11 +5,11 @@
 # protocol is table1.yaml's (Chitnis et al. 2016, Sec. VI-A): L trains every batch from
 # theta = 0 with the configs' N, L and epsilon before its environments run.
 #   refinery bench examples/bench/table1_pr2.yaml --out /tmp/pr2bench --jobs 2
-# Scenarios 1-4 only (docs/RESULTS.md): in scenario 5 the real PR2's base motion with its
-# arms untucked failed or timed out in every run tried (its tucked and carry states collide
-# under the convex hulls, so base_motion_arms cannot help yet).
+# Scenario 5's configs widen the square of base poses (`base_square: 1.8`) and put the
+# hand-coded base spots 0.8 m from a target: the real PR2 must stand that far back to reach
+# over the table (pr2_lite's 1 m square and 0.5 m spots put its torso into the table edge).
 seed: 1
-scenarios: [1, 2, 3, 4]
+scenarios: [1, 2, 3, 4, 5]
 environments: 50
 batch_size: 5
 compare: [B, L]

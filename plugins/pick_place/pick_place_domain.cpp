@@ -85,6 +85,8 @@ PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext
   readArmOverrides(reader);
   readBaseMotionArms(reader);
   readGrasps(reader);
+  operator_settings_.base_square =
+      reader.getPositive("base_square", operator_settings_.base_square);
   reader.finish();
   for (const auto& arm : arms_) {
     IkOptions arm_options = feasibilityIkOptions(arm);

@@ -10,8 +10,7 @@ namespace refinery {
 
 namespace {
 
-constexpr double kPoseCubeHalf = 0.15;   // 30 cm cube (Chitnis et al. 2016, Sec. VI-A)
-constexpr double kBaseSquareHalf = 0.5;  // 1 m square
+constexpr double kPoseCubeHalf = 0.15;  // 30 cm cube (Chitnis et al. 2016, Sec. VI-A)
 
 Bounds cube(int dimension, double half) {
   Bounds bounds;
@@ -109,7 +108,7 @@ int PickPlaceRefinement::baseParameter(const std::string& symbol) {
   }
   centre.z() = 0.0;
   return parameterIndex(symbol, "base_pose", std::string(roles::kBase), target,
-                        cube(2, kBaseSquareHalf), translation(centre));
+                        cube(2, resources_.settings.base_square / 2), translation(centre));
 }
 
 void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, int>& last_grasp,

@@ -60,6 +60,10 @@ struct OperatorSettings {
   /// Top grasps (the domain's `grasps: [side, top]`): a grasp value above the object, not
   /// beside it, grasps it from above, the approach axis pointing down.
   bool top_grasps = false;
+  /// The side of the square of base poses around a target (the domain's `base_square`):
+  /// the paper's 1 m suits pr2_lite's table edge; a robot whose base must stay farther
+  /// from the table to reach over it (the real PR2: about 0.8 m) needs a wider one.
+  double base_square = 1.0;
 };
 
 /// Everything the operators share during one refinement. Not owned.

@@ -1,6 +1,6 @@
 # The real PR2, paper scenario 5 (one obstruction; the robot starts out of reach of the table and must move its base), with hand-coded samplers, backtracking refinement (the paper's system B).
 robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
-domain: {plugin: pick_place}
+domain: {plugin: pick_place, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over the table from about 0.8 m
 problem: {scenario: paper, number: 5, layout: reach}  # the can where the arms reach it, the table round it
 seed: 1
 plugins:
@@ -10,5 +10,5 @@ plugins:
   samplers:
     grasp_pose: {plugin: baseline}
     putdown_pose: {plugin: baseline}
-    base_pose: {plugin: baseline}
+    base_pose: {plugin: baseline, base_distance: 0.8}  # hand-tuned to the real PR2's reach (pr2_lite: 0.5 m)
 refinement: {algorithm: backtracking, max_iterations: 200, max_replans: 5, time_limit: 120}

@@ -2,7 +2,7 @@
 # Train: refinery train examples/pick_place/pr2/scenario5_learned.yaml --out /tmp/pr2_scenario5.yaml
 # (refinery bench examples/bench/table1_pr2.yaml trains every batch itself).
 robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
-domain: {plugin: pick_place}
+domain: {plugin: pick_place, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over the table from about 0.8 m
 problem: {scenario: paper, number: 5, layout: reach}  # the can where the arms reach it, the table round it
 seed: 1
 plugins:
