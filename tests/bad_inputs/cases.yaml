@@ -33,6 +33,9 @@ cases:
   - name: config_domain_unknown_setting
     args: 'check config/domain_unknown_setting.yaml'
     error: 'config/domain_unknown_setting\.yaml:2:\d+.*pdl'
+  - name: config_domain_negative_base_square
+    args: 'check config/domain_negative_base_square.yaml'
+    error: 'config/domain_negative_base_square\.yaml:2:\d+: domain\.base_square: must be a finite number > 0'
   - name: config_robot_is_a_folder
     args: 'check config/robot_is_a_folder.yaml'
     error: 'config/robot_is_a_folder\.yaml:1:\d+: robot: not a file'

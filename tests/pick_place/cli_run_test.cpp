@@ -176,6 +176,15 @@ TEST(CliRunDomains, TheRealPr2SolvesPaperScenarioOne) {
   expectSolvesAndValidates(config);
 }
 
+// Scenario 5 on the real PR2: it starts out of reach and drives to the table with its arms
+// untucked, to a base pose of the configs' wider square (`base_square: 1.8`).
+TEST(CliRunDomains, TheRealPr2DrivesToTheTableInPaperScenarioFive) {
+  const fs::path config = example("pr2/scenario5.yaml");
+  expectSolvesAndValidates(config);
+  const auto result = test::runCommand(run(quoted(config)));
+  EXPECT_NE(result.output.find("(move-base bp_start bp_can1)"), std::string::npos) << result.output;
+}
+
 TEST(CliRunDomains, AThreeBlockTowerOfTheStackDomainSolvesAndValidates) {
   expectSolvesAndValidates(test::sourceDir() / "examples/stack/three_blocks.yaml");
   expectSolvesAndValidates(test::sourceDir() / "examples/stack/tower.yaml");

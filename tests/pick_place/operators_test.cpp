@@ -205,6 +205,23 @@ TEST(PickPlaceOperators, BasePoseInsideTheTableIsInfeasibleBesideItFeasible) {
   EXPECT_EQ(refinement.stats().samples, 43u);
 }
 
+// `base_square` (the domain's setting) is the side of the square of base poses around a
+// target: the paper's 1 m by default, wider for a robot that must stand farther back.
+TEST(PickPlaceOperators, BaseSquareSetsTheBoundsOfBasePoses) {
+  const PickPlaceProblem problem =
+      tableProblem(0.78, 0.05, nullptr, Eigen::Vector3d(-0.6, 0.0, 0.0), true);
+  const std::vector<PlanStep> plan{step("move-base", {"bp_start", "bp_can1"})};
+  test::OperatorRig rig(problem);
+  for (const double side : {1.0, 1.8}) {
+    PickPlaceResources resources = rig.resources();
+    if (side != 1.0) resources.settings.base_square = side;
+    PickPlaceRefinement refinement(problem, plan, rig.initial(), resources);
+    const Bounds& bounds = refinement.parameters()[parameterNamed(refinement, "bp_can1")].bounds;
+    EXPECT_EQ(bounds.lower, Eigen::Vector2d(-side / 2, -side / 2)) << side;
+    EXPECT_EQ(bounds.upper, Eigen::Vector2d(side / 2, side / 2)) << side;
+  }
+}
+
 TEST(PickPlaceOperators, UnknownActionsAndMissingSamplersAreErrors) {
   const PickPlaceProblem problem = tableProblem(0.78, 0.05);
   test::OperatorRig rig(problem);
