@@ -170,6 +170,15 @@ cases:
   - name: scene_unknown_joint
     args: 'check scene/run_unknown_joint.yaml'
     error: 'scene/unknown_joint\.yaml: robot\.joints\.l_wrist_teleport_joint: .*l_wrist_teleport_joint'
+  - name: scene_joint_out_of_limits
+    args: 'check scene/run_joint_out_of_limits.yaml'
+    error: 'scene/joint_out_of_limits\.yaml: robot\.joints\.l_elbow_flex_joint: 5 is outside the joint.s limits \[-2\.3213, 0\]'
+  - name: scene_goal_in_scene
+    args: 'check scene/run_goal_in_scene.yaml'
+    error: 'scene/goal_in_scene\.yaml:10:\d+: tower: is a problem key, not a scene key: write it in the run config.s problem:'
+  - name: scene_object_unknown_key_lists_rpy
+    args: 'check scene/run_object_unknown_key.yaml'
+    error: 'scene/object_unknown_key\.yaml:8:\d+: objects\[0\]: unknown key .colour. \(valid keys: name, on, position, rpy, shape, yaw\)'
   - name: scene_nan_base
     args: 'check scene/run_nan_base.yaml'
     error: 'scene/nan_base\.yaml:11:\d+.*base'

@@ -2,6 +2,8 @@
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "refinery/error.h"
 #include "refinery/robot_model.h"
 #include "refinery/robot_state.h"
@@ -35,8 +37,19 @@ void Scene::applyRobotInit(RobotState& state) const {
     });
   }
   for (const auto& entry : robot_.joints) {
-    asSceneKey(source_, "robot.joints." + entry.first,
-               [&] { state.setPosition(entry.first, entry.second); });
+    asSceneKey(source_, "robot.joints." + entry.first, [&] {
+      // A value outside the URDF's limits would start the robot where no planner may
+      // return it (OMPL refuses such a start): the scene's fault, said here.
+      const int variable = model.variableIndex(entry.first);
+      if (variable >= 0) {
+        const VariableLimits& limits = model.variableLimits()[variable];
+        if (limits.bounded && (entry.second < limits.lower || entry.second > limits.upper)) {
+          throw ModelError(fmt::format("{:g} is outside the joint's limits [{:g}, {:g}]",
+                                       entry.second, limits.lower, limits.upper));
+        }
+      }
+      state.setPosition(entry.first, entry.second);
+    });
   }
   if (robot_.torso) {
     asSceneKey(source_, "robot.torso",

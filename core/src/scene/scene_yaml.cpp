@@ -90,6 +90,8 @@ Shape readShape(ConfigReader& parent, const std::filesystem::path& dir) {
 }
 
 Eigen::Matrix3d readRotation(ConfigReader& reader) {
+  reader.allow("rpy");  // listed among the valid keys when neither is given
+  reader.allow("yaw");
   if (reader.has("rpy") && reader.has("yaw")) reader.fail("give either 'rpy' or 'yaw', not both");
   if (reader.has("rpy")) {
     const auto rpy = readNumbers(reader, "rpy", {3}, true);
@@ -265,6 +267,13 @@ std::shared_ptr<const Scene> Scene::fromYaml(const YAML::Node& root,
   readObjects(reader.child("obstacles"), "obstacles", BodyKind::Fixed, name, dir, builder);
   readRegions(reader.child("regions"), name, builder);
   builder.setRobotInit(readRobot(reader.childReader("robot")));
+  // A goal written into the scene: say where it belongs, not only that the key is unknown.
+  for (const char* key : {"tower", "goal", "object", "region", "stash_regions"}) {
+    if (reader.has(key))
+      reader.failAt(key, std::string("is a problem key, not a scene key: write it in the run "
+                                     "config's problem: (e.g. problem: {scene: FILE, ") +
+                             key + ": ...}), see docs/scenes.md");
+  }
   reader.finish();
   return builder.build();
 }
