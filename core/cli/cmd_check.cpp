@@ -1,11 +1,14 @@
 // `refinery check CONFIG`: reads a run config, creates every plugin it names with its
 // settings (so each factory validates its own keys), loads the robot and the problem as
-// `run` would (so that what `run` refuses, `check` refuses), and prints ok or the error.
+// `run` would (so that what `run` refuses, `check` refuses), binds the first plan to the
+// configured samplers, and prints ok or the error.
 #include <iostream>
 #include <memory>
 
 #include "command.h"
 #include "refinery/collision_world.h"
+#include "refinery/deadline.h"
+#include "refinery/error.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/pddl/task.h"
@@ -16,6 +19,9 @@
 
 namespace refinery::cli {
 namespace {
+
+/// How long `check` lets the task planner look for the first plan.
+constexpr double kFirstPlanSeconds = 10.0;
 
 struct CheckOptions {
   std::string config;
@@ -54,6 +60,22 @@ std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader) {
     const Domain& domain = pipeline.domain();
     pddl::Task::fromStrings(domain.pddlDomain(), problem->pddlProblem({}), domain.pddlSource(),
                             "generated problem (" + problem->description() + ")");
+    // Binding the first plan is where a parameter type without a sampler shows (a
+    // ConfigError, as in `run`). Not finding a plan is no fault of the input: `run`
+    // reports it as a result, so it is only a note here.
+    try {
+      pipeline.bindFirstPlan(*problem, config.seed, Deadline::in(kFirstPlanSeconds));
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const PluginError&) {
+      throw;
+    } catch (const ModelError&) {
+      throw;
+    } catch (const PddlError&) {
+      throw;
+    } catch (const Error& e) {
+      std::cerr << "note: " << e.what() << "\n";
+    }
   }
   return config.pluginSpecs().size();
 }

@@ -42,6 +42,15 @@ bool requireArity(const PlanStep& step, std::size_t n) {
   return step.arguments.size() == n;
 }
 
+/// The sampler entry that serves a type along with its own: grasp_pose for
+/// grasp_pose_left, putdown_pose for putdown_pose_right (Pipeline::loadSamplers).
+std::string familyOf(const std::string& type) {
+  for (const std::string family : {"grasp_pose", "putdown_pose"}) {
+    if (type.rfind(family + "_", 0) == 0) return family;
+  }
+  return type;
+}
+
 }  // namespace
 
 struct PickPlaceRefinement::Cached {
@@ -74,9 +83,11 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
       std::string known;
       for (const auto& [type, sampler] : resources_.samplers)
         known += (known.empty() ? "" : ", ") + type;
-      throw ConfigError(
-          "no sampler for parameter type '" + p.type + "' (of " + p.name +
-          "); configured under plugins.samplers: " + (known.empty() ? "none" : known));
+      throw ConfigError("plugins.samplers: no sampler for parameter type '" + p.type + "' (of " +
+                        p.name + "); configured: " + (known.empty() ? "none" : known) + "; add " +
+                        p.type +
+                        (p.type != familyOf(p.type) ? " or " + familyOf(p.type) : std::string()) +
+                        ": {plugin: baseline} or another sampler");
     }
   }
   cache_.resize(ops_.size());

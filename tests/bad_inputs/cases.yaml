@@ -36,6 +36,12 @@ cases:
   - name: config_domain_negative_base_square
     args: 'check config/domain_negative_base_square.yaml'
     error: 'config/domain_negative_base_square\.yaml:2:\d+: domain\.base_square: must be a finite number > 0'
+  - name: config_no_samplers
+    args: 'check config/no_samplers.yaml'
+    error: 'config/no_samplers\.yaml: plugins\.samplers: no sampler for parameter type .grasp_pose_left. .*add grasp_pose_left or grasp_pose'
+  - name: run_no_samplers
+    args: 'run config/no_samplers.yaml'
+    error: 'config/no_samplers\.yaml: plugins\.samplers: no sampler for parameter type .grasp_pose_left.'
   - name: config_robot_is_a_folder
     args: 'check config/robot_is_a_folder.yaml'
     error: 'config/robot_is_a_folder\.yaml:1:\d+: robot: not a file'

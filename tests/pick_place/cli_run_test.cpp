@@ -248,7 +248,10 @@ TEST(CliRunDomains, TheConfigNamesTheSrdf) {
   test::TempDir dir;
   fs::copy_file(test::sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf",
                 dir.path() / "robot.urdf");
-  const std::string body = "domain: {plugin: pick_place}\nproblem: {scenario: paper, number: 1}\n";
+  const std::string body =
+      "domain: {plugin: pick_place}\nproblem: {scenario: paper, number: 1}\n"
+      "plugins:\n  samplers:\n    grasp_pose: {plugin: baseline}\n"
+      "    putdown_pose: {plugin: baseline}\n    base_pose: {plugin: baseline}\n";
   const auto without = dir.write("without.yaml", "robot: robot.urdf\n" + body);
   const auto with = dir.write(
       "with.yaml", "robot: robot.urdf\nsrdf: " +

@@ -98,6 +98,9 @@ class Pipeline {
  private:
   PluginContext contextFor(const std::string& key_path, std::uint64_t seed) const;
   void loadSamplers();
+  /// domain_->bind, its ConfigErrors (keys of this config) prefixed with the config file.
+  std::unique_ptr<BoundPlan> bind(const DomainProblem& problem, const std::vector<PlanStep>& plan,
+                                  const BindContext& context) const;
 
   RunConfig config_;
   PluginLoader& loader_;

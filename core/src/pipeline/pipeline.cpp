@@ -125,6 +125,19 @@ std::unique_ptr<DomainProblem> Pipeline::problem(std::uint64_t seed) const {
   return domain_->makeProblem(source, *world);
 }
 
+std::unique_ptr<BoundPlan> Pipeline::bind(const DomainProblem& problem,
+                                          const std::vector<PlanStep>& plan,
+                                          const BindContext& context) const {
+  try {
+    return domain_->bind(problem, plan, context);
+  } catch (const ConfigError& e) {
+    // The domain knows the key (plugins.samplers: a type without a sampler), not the file.
+    const std::string file = config_.file.string();
+    if (std::string_view(e.what()).substr(0, file.size()) == file) throw;
+    throw ConfigError(file + ": " + e.what());
+  }
+}
+
 FirstPlan Pipeline::bindFirstPlan(const DomainProblem& problem, std::uint64_t seed,
                                   Deadline deadline) {
   FirstPlan first;
@@ -146,7 +159,7 @@ FirstPlan Pipeline::bindFirstPlan(const DomainProblem& problem, std::uint64_t se
   context.samplers = samplers_by_type_;
   context.deadline = deadline;
   context.rng = Rng(seed).fork("ik");
-  first.bound = domain_->bind(problem, first.plan, context);
+  first.bound = bind(problem, first.plan, context);
   return first;
 }
 
@@ -214,7 +227,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     outcome.plan = plan.plan;
 
     context.rng = rng.fork("ik").fork(static_cast<std::uint64_t>(attempt));
-    const std::unique_ptr<BoundPlan> bound = domain_->bind(problem, plan.plan, context);
+    const std::unique_ptr<BoundPlan> bound = bind(problem, plan.plan, context);
     bound->setObserver(observer);
     Rng refine_rng = rng.fork("refine").fork(static_cast<std::uint64_t>(attempt));
     RefinementResult result;
