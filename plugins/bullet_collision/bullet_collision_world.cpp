@@ -42,16 +42,6 @@ struct BulletCollisionWorld::Geometry {
   std::vector<std::pair<const btConvexShape*, btTransform>> convex;
 };
 
-class BulletCollisionWorld::Dispatcher : public btCollisionDispatcher {
- public:
-  Dispatcher(btCollisionConfiguration* configuration, BulletCollisionWorld* owner)
-      : btCollisionDispatcher(configuration), owner_(owner) {}
-  BulletCollisionWorld* owner() const { return owner_; }
-
- private:
-  BulletCollisionWorld* owner_;
-};
-
 namespace {
 
 std::unique_ptr<btConvexShape> makeConvex(const Shape& shape, double padding,
@@ -136,29 +126,14 @@ BulletCollisionWorld::BulletCollisionWorld(const BulletCollisionWorld& other, in
   }
 }
 
-BulletCollisionWorld::~BulletCollisionWorld() {
-  if (world_) {
-    for (auto& o : objects_)
-      if (o.object) world_->removeCollisionObject(o.object.get());
-  }
-  world_.reset();
-}
+BulletCollisionWorld::~BulletCollisionWorld() = default;
 
 void BulletCollisionWorld::createWorld() {
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
-  dispatcher_ = std::make_unique<Dispatcher>(configuration_.get(), this);
-  dispatcher_->setNearCallback(&BulletCollisionWorld::nearCallback);
-  auto broadphase = std::make_unique<btDbvtBroadphase>();
-  // Robot links teleport between queries: finding the new pairs once per query (tree
-  // against tree) is cheaper than colliding every moved proxy as its box is updated.
-  broadphase->m_deferedcollide = true;
-  broadphase_ = std::move(broadphase);
-  world_ = std::make_unique<btCollisionWorld>(dispatcher_.get(), broadphase_.get(),
-                                              configuration_.get());
-  filter_.table = &table_;
-  broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(&filter_);
-  filtered_revision_ = table_.checkedRevision();
-  free_pairs_.reset(table_.size());
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
+  algorithms_ = std::make_unique<PairAlgorithms>(dispatcher_.get());
+  // checked_revision_ stays 0 (the table's revision is >= 1): the first query boxes every
+  // body and sizes the pair tables.
 }
 
 BulletCollisionWorld::BodyObject BulletCollisionWorld::makeObject(
@@ -168,21 +143,20 @@ BulletCollisionWorld::BodyObject BulletCollisionWorld::makeObject(
   if (o.geometry) {
     o.object = std::make_unique<btCollisionObject>();
     o.object->setCollisionShape(o.geometry->root);
-    o.object->setUserIndex(static_cast<int>(id));
     o.object->setWorldTransform(toBt(table_.body(id).pose));
-    world_->addCollisionObject(o.object.get());
-    updateBox(*o.object);
   }
   return o;
 }
 
-void BulletCollisionWorld::updateBox(btCollisionObject& object) {
+void BulletCollisionWorld::updateBox(std::size_t id) {
   // btCollisionWorld::updateSingleAabb pads every box by Bullet's global contact breaking
   // threshold, 2 cm, to collect near-contacts for simulation. Only penetrations count
-  // here: the tight box keeps more pairs out of the broadphase.
+  // here: the tight box keeps more pairs out of the narrowphase.
+  const btCollisionObject* object = objects_[id].object.get();
+  if (object == nullptr) return;  // no shapes: no box, no pairs
   btVector3 lo, hi;
-  object.getCollisionShape()->getAabb(object.getWorldTransform(), lo, hi);
-  broadphase_->setAabb(object.getBroadphaseHandle(), lo, hi, dispatcher_.get());
+  object->getCollisionShape()->getAabb(object->getWorldTransform(), lo, hi);
+  broadphase_.setBox(id, lo, hi);
 }
 
 void BulletCollisionWorld::updatePadding(std::size_t id) {
@@ -194,9 +168,9 @@ void BulletCollisionWorld::updatePadding(std::size_t id) {
     wanted =
         makeGeometry(b.shapes, b.isPadded() ? settings_.padding : 0.0, settings_.hull_max_vertices);
   if (wanted == o.geometry) return;
-  // A new object rather than setCollisionShape: the pair cache holds algorithms made for
-  // the old shape, and removing the object drops them with its proxy.
-  if (o.object) world_->removeCollisionObject(o.object.get());
+  // A new object rather than setCollisionShape, and the algorithms made for the old shape
+  // (their manifolds name the old object) go with it.
+  algorithms_->clearBody(id);
   BodyObject fresh = makeObject(id, wanted);
   fresh.unpadded = std::move(o.unpadded);
   fresh.padded = std::move(o.padded);
@@ -205,11 +179,6 @@ void BulletCollisionWorld::updatePadding(std::size_t id) {
 
 void BulletCollisionWorld::syncPose(std::size_t id) {
   if (objects_[id].object) objects_[id].object->setWorldTransform(toBt(table_.body(id).pose));
-}
-
-void BulletCollisionWorld::reindexFrom(std::size_t id) {
-  for (std::size_t i = id; i < objects_.size(); ++i)
-    if (objects_[i].object) objects_[i].object->setUserIndex(static_cast<int>(i));
 }
 
 void BulletCollisionWorld::setRobotState(const RobotState& state) {
@@ -230,9 +199,8 @@ void BulletCollisionWorld::addObject(const std::string& name,
 
 void BulletCollisionWorld::removeObject(const std::string& name) {
   const std::size_t id = table_.removeObject(name);
-  if (objects_[id].object) world_->removeCollisionObject(objects_[id].object.get());
+  algorithms_->clear(0);  // the ids of later bodies change; the next query makes them anew
   objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(id));
-  reindexFrom(id);
 }
 
 bool BulletCollisionWorld::hasObject(const std::string& name) const {
@@ -268,73 +236,35 @@ void BulletCollisionWorld::setCollisionAllowed(const std::string& body_a, const 
   table_.setAllowed(body_a, body_b, allowed);
 }
 
-bool BulletCollisionWorld::PairFilter::needBroadphaseCollision(btBroadphaseProxy* p0,
-                                                               btBroadphaseProxy* p1) const {
-  if ((p0->m_collisionFilterGroup & p1->m_collisionFilterMask) == 0 ||
-      (p1->m_collisionFilterGroup & p0->m_collisionFilterMask) == 0)
-    return false;
-  const auto* o0 = static_cast<const btCollisionObject*>(p0->m_clientObject);
-  const auto* o1 = static_cast<const btCollisionObject*>(p1->m_clientObject);
-  const auto a = static_cast<std::size_t>(o0->getUserIndex());
-  const auto b = static_cast<std::size_t>(o1->getUserIndex());
-  return a < table->size() && b < table->size() && table->checked(a, b);
-}
-
-void BulletCollisionWorld::nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
-                                        const btDispatcherInfo& info) {
-  static_cast<Dispatcher&>(dispatcher).owner()->processPair(pair, dispatcher, info);
-}
-
-void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
-                                       const btDispatcherInfo& info) {
-  if (found_ && report_ == nullptr) return;  // the verdict is known; skip the rest
-  auto* o0 = static_cast<btCollisionObject*>(pair.m_pProxy0->m_clientObject);
-  auto* o1 = static_cast<btCollisionObject*>(pair.m_pProxy1->m_clientObject);
-  const auto a = static_cast<std::size_t>(o0->getUserIndex());
-  const auto b = static_cast<std::size_t>(o1->getUserIndex());
-  if (!table_.checked(a, b) || !dispatcher.needsCollision(o0, o1)) return;
+void BulletCollisionWorld::processPair(std::size_t a, std::size_t b) {
+  btCollisionObject* o0 = objects_[a].object.get();
+  btCollisionObject* o1 = objects_[b].object.get();
+  if (!dispatcher_->needsCollision(o0, o1)) return;
   if (free_pairs_.knownFree(a, b, table_.changedAt(a), table_.changedAt(b))) return;
-  // The proxies hold the bodies' tight boxes (updateBox); the Dbvt pairs fattened tree
-  // leaves, so pairs whose tight boxes are apart still arrive here and need no narrowphase.
-  const btBroadphaseProxy* p0 = pair.m_pProxy0;
-  const btBroadphaseProxy* p1 = pair.m_pProxy1;
-  if (!TestAabbAgainstAabb2(p0->m_aabbMin, p0->m_aabbMax, p1->m_aabbMin, p1->m_aabbMax)) {
-    free_pairs_.markFree(a, b, table_.now());
-    return;
-  }
 
+  // Body a first, as btHashedOverlappingPairCache ordered a pair by proxy creation, which
+  // was the body order: a pair's contacts are computed the same way round as before.
   btCollisionObjectWrapper w0(nullptr, o0->getCollisionShape(), o0, o0->getWorldTransform(), -1,
                               -1);
   btCollisionObjectWrapper w1(nullptr, o1->getCollisionShape(), o1, o1->getWorldTransform(), -1,
                               -1);
-  if (!pair.m_algorithm)
-    pair.m_algorithm = dispatcher.findAlgorithm(&w0, &w1, nullptr, BT_CONTACT_POINT_ALGORITHMS);
-  if (!pair.m_algorithm) return;
+  btCollisionAlgorithm*& algorithm = algorithms_->at(a, b);
+  if (!algorithm)
+    algorithm = dispatcher_->findAlgorithm(&w0, &w1, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+  if (!algorithm) return;
   // Manifolds are persistent in Bullet (made for simulation): points of an earlier query
   // would survive into this one. Each query here is independent, so start empty.
   manifolds_.resize(0);
-  pair.m_algorithm->getAllContactManifolds(manifolds_);
+  algorithm->getAllContactManifolds(manifolds_);
   for (int i = 0; i < manifolds_.size(); ++i) manifolds_[i]->clearManifold();
   btManifoldResult result(&w0, &w1);
-  pair.m_algorithm->processCollision(&w0, &w1, info, &result);
+  algorithm->processCollision(&w0, &w1, dispatch_info_, &result);
 
   manifolds_.resize(0);
-  pair.m_algorithm->getAllContactManifolds(manifolds_);
+  algorithm->getAllContactManifolds(manifolds_);
   double deepest = 0.0;
   btVector3 point(0, 0, 0);
-  bool touching = false;
-  for (int i = 0; i < manifolds_.size(); ++i) {
-    const btPersistentManifold* m = manifolds_[i];
-    for (int k = 0; k < m->getNumContacts(); ++k) {
-      const btManifoldPoint& p = m->getContactPoint(k);
-      const double depth = -p.getDistance();
-      if (depth > settings_.penetration_tolerance && (!touching || depth > deepest)) {
-        touching = true;
-        deepest = depth;
-        point = p.getPositionWorldOnB();
-      }
-    }
-  }
+  bool touching = deepestOfManifolds(&deepest, &point);
   if (touching && settings_.padding > 0.0 && table_.body(a).isPadded() &&
       table_.body(b).isPadded() && !selfClearanceViolated(a, b, &deepest))
     touching = false;  // two robot parts: their padding guards against the world, not each other
@@ -354,26 +284,47 @@ void BulletCollisionWorld::processPair(btBroadphasePair& pair, btCollisionDispat
   }
 }
 
-bool BulletCollisionWorld::inCollision(CollisionReport* report) {
-  if (filtered_revision_ != table_.checkedRevision()) {
-    // Which pairs are checked changed (attach, allow, add, remove): the pair cache was
-    // filtered with the old answers, so every proxy is made anew and its pairs found again.
-    for (auto& o : objects_)
-      if (o.object) world_->refreshBroadphaseProxy(o.object.get());
-    filtered_revision_ = table_.checkedRevision();
-    free_pairs_.reset(table_.size());  // the ids may have changed too
+bool BulletCollisionWorld::deepestOfManifolds(double* depth, btVector3* point) {
+  bool touching = false;
+  for (int i = 0; i < manifolds_.size(); ++i) {
+    const btPersistentManifold* m = manifolds_[i];
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& p = m->getContactPoint(k);
+      const double d = -p.getDistance();
+      if (d > settings_.penetration_tolerance && (!touching || d > *depth)) {
+        touching = true;
+        *depth = d;
+        *point = p.getPositionWorldOnB();
+      }
+    }
   }
+  return touching;
+}
+
+bool BulletCollisionWorld::inCollision(CollisionReport* report) {
+  if (checked_revision_ != table_.checkedRevision()) {
+    // Which pairs are checked changed (attach, allow, add, remove), and the ids may have
+    // too: every body is boxed and its pairs found again, and the kept algorithms and
+    // verdicts are dropped.
+    broadphase_.reset(table_);
+    algorithms_->clear(table_.size());
+    free_pairs_.reset(table_.size());
+    for (std::size_t i = 0; i < objects_.size(); ++i) updateBox(i);
+    checked_revision_ = table_.checkedRevision();
+  } else {
+    // Only the bodies that changed since the last query get a new box.
+    for (std::size_t i = 0; i < objects_.size(); ++i)
+      if (table_.changedAt(i) > aabbs_at_) updateBox(i);
+  }
+  aabbs_at_ = table_.now();
+  broadphase_.update([this](std::size_t a, std::size_t b) { algorithms_->clearPair(a, b); });
   report_ = report;
   found_ = false;
   if (report_ != nullptr) report_->clear();
-  // performDiscreteCollisionDetection() without its update of every box: only the bodies
-  // that changed since the last query get a new box (and a broadphase update).
-  for (std::size_t i = 0; i < objects_.size(); ++i)
-    if (objects_[i].object && table_.changedAt(i) > aabbs_at_) updateBox(*objects_[i].object);
-  aabbs_at_ = table_.now();
-  broadphase_->calculateOverlappingPairs(dispatcher_.get());
-  dispatcher_->dispatchAllCollisionPairs(broadphase_->getOverlappingPairCache(),
-                                         world_->getDispatchInfo(), dispatcher_.get());
+  broadphase_.forEachPair([this](std::size_t a, std::size_t b) {
+    processPair(a, b);
+    return report_ != nullptr || !found_;  // without a report, the first contact decides
+  });
   if (report_ != nullptr) {
     std::sort(report_->contacts.begin(), report_->contacts.end(),
               [](const Contact& x, const Contact& y) {

@@ -1,11 +1,13 @@
 #pragma once
-// BulletCollisionWorld: a CollisionWorld on Bullet's btCollisionWorld. One
+// BulletCollisionWorld: a CollisionWorld on Bullet's collision algorithms. One
 // btCollisionObject per body (a btCompoundShape when a body has several shapes or an
-// offset one), a btDbvtBroadphase, and a near callback that skips the pairs the BodyTable
-// does not check before any narrowphase runs. Boxes, spheres and cylinders are native
-// Bullet shapes; meshes are convex hulls (btConvexHullShape). A query re-boxes only the
-// bodies that moved since the last one, and skips pairs that were free and have not moved
-// since (FreePairCache).
+// offset one); boxes, spheres and cylinders are native Bullet shapes, meshes are convex
+// hulls (btConvexHullShape). The pairs to test come from a broadphase of its own
+// (MovedBodyBroadphase: only the bodies that moved since the last query are re-boxed and
+// re-tested, and only checked pairs are kept), and each pair runs the algorithm Bullet's
+// dispatcher picks for its shapes (kept in PairAlgorithms), as btCollisionWorld would but
+// without its broadphase and pair cache. Pairs that were free and have not moved since are
+// skipped (FreePairCache).
 
 #include <cstdint>
 #include <memory>
@@ -17,6 +19,8 @@
 #include "body_table.h"
 #include "collision_settings.h"
 #include "free_pair_cache.h"
+#include "moved_body_broadphase.h"
+#include "pair_algorithms.h"
 #include "refinery/collision_world.h"
 
 namespace refinery::detail {
@@ -46,13 +50,6 @@ class BulletCollisionWorld final : public CollisionWorld {
   struct Geometry;
 
  private:
-  class Dispatcher;
-  /// Keeps pairs that are never checked (adjacent links, SRDF pairs, allowed pairs) out of
-  /// the broadphase's pair cache altogether.
-  struct PairFilter : btOverlapFilterCallback {
-    const BodyTable* table = nullptr;
-    bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override;
-  };
   struct BodyObject {
     std::shared_ptr<const Geometry> geometry;  ///< in use (padded or not, see Body::isPadded)
     /// Objects with padding > 0: each variant once built, so that attaching and detaching
@@ -68,8 +65,8 @@ class BulletCollisionWorld final : public CollisionWorld {
   /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
   void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
-  /// Gives the object's broadphase proxy its tight box (processPair relies on that).
-  void updateBox(btCollisionObject& object);
+  /// Gives the body's tight box to the broadphase.
+  void updateBox(std::size_t id);
   /// The body's shapes padded by self_padding / 2 (built once, then shared with clones).
   const Geometry& selfGeometry(std::size_t id);
   /// For two robot parts whose padded shapes touch: whether their self geometries
@@ -77,25 +74,25 @@ class BulletCollisionWorld final : public CollisionWorld {
   bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
   /// The deepest contact between two geometries, by the narrowphase inCollision uses.
   double deepestContact(const Geometry& ga, const Pose& pa, const Geometry& gb, const Pose& pb);
-  void reindexFrom(std::size_t id);
-  static void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
-                           const btDispatcherInfo& info);
-  void processPair(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
-                   const btDispatcherInfo& info);
+  /// Narrowphase of one checked pair (a < b) whose boxes overlap: records a contact.
+  void processPair(std::size_t a, std::size_t b);
+  /// Whether the contacts of the pair's last processCollision are a collision, and the
+  /// deepest one's depth and point.
+  bool deepestOfManifolds(double* depth, btVector3* point);
 
   BodyTable table_;
   CollisionSettings settings_;
-  // Declaration order matters: the world is destroyed first, while the objects, the
-  // broadphase and the dispatcher it refers to still exist.
+  // Declaration order matters: the algorithms are freed first (into the dispatcher's
+  // pool, their manifolds naming the objects), then the objects, then the dispatcher.
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
-  std::unique_ptr<Dispatcher> dispatcher_;
-  std::unique_ptr<btBroadphaseInterface> broadphase_;
-  std::vector<BodyObject> objects_;  // parallel to table_.bodies()
-  std::unique_ptr<btCollisionWorld> world_;
-  PairFilter filter_;
-  std::uint64_t filtered_revision_ = 0;  // table_.checkedRevision() the pair cache reflects
-  FreePairCache free_pairs_;             // by body id
-  std::uint64_t aabbs_at_ = 0;           // table_.now() when the boxes were last updated
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  btDispatcherInfo dispatch_info_;
+  std::vector<BodyObject> objects_;             // parallel to table_.bodies()
+  std::unique_ptr<PairAlgorithms> algorithms_;  // by body id
+  MovedBodyBroadphase broadphase_;              // by body id
+  std::uint64_t checked_revision_ = 0;          // table_.checkedRevision() the broadphase reflects
+  FreePairCache free_pairs_;                    // by body id
+  std::uint64_t aabbs_at_ = 0;                  // table_.now() when the boxes were last updated
 
   // Per-query state, kept to avoid allocations in the loop.
   CollisionReport* report_ = nullptr;
