@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "body_table.h"
 
 namespace refinery::detail {
@@ -37,6 +41,41 @@ void MovedBodyBroadphase::setBox(std::size_t id, const btVector3& lo, const btVe
   }
 }
 
+std::uint64_t MovedBodyBroadphase::overlapBits(std::size_t id, std::size_t first,
+                                               std::size_t count) const {
+  // Bullet's TestAabbAgainstAabb2 (touching boxes overlap) of body id against bodies
+  // first .. first + count - 1, one bit each. This scan is the inner loop of a query: the
+  // bounds are read through plain pointers and compared without branches, two boxes at a
+  // time where SSE2 is there (every x86-64).
+  const double *olx = lo_x_.data(), *oly = lo_y_.data(), *olz = lo_z_.data();
+  const double *ohx = hi_x_.data(), *ohy = hi_y_.data(), *ohz = hi_z_.data();
+  std::uint64_t bits = 0;
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  const __m128d lx = _mm_set1_pd(olx[id]), ly = _mm_set1_pd(oly[id]), lz = _mm_set1_pd(olz[id]);
+  const __m128d hx = _mm_set1_pd(ohx[id]), hy = _mm_set1_pd(ohy[id]), hz = _mm_set1_pd(ohz[id]);
+  for (; k + 2 <= count; k += 2) {
+    const std::size_t j = first + k;
+    __m128d m = _mm_and_pd(_mm_cmple_pd(lx, _mm_loadu_pd(ohx + j)),
+                           _mm_cmpge_pd(hx, _mm_loadu_pd(olx + j)));
+    m = _mm_and_pd(m, _mm_cmple_pd(ly, _mm_loadu_pd(ohy + j)));
+    m = _mm_and_pd(m, _mm_cmpge_pd(hy, _mm_loadu_pd(oly + j)));
+    m = _mm_and_pd(m, _mm_cmple_pd(lz, _mm_loadu_pd(ohz + j)));
+    m = _mm_and_pd(m, _mm_cmpge_pd(hz, _mm_loadu_pd(olz + j)));
+    bits |= static_cast<std::uint64_t>(_mm_movemask_pd(m)) << k;
+  }
+#endif
+  const double lx1 = olx[id], ly1 = oly[id], lz1 = olz[id];
+  const double hx1 = ohx[id], hy1 = ohy[id], hz1 = ohz[id];
+  for (; k < count; ++k) {
+    const std::size_t j = first + k;
+    const bool overlap = (lx1 <= ohx[j]) & (hx1 >= olx[j]) & (ly1 <= ohy[j]) & (hy1 >= oly[j]) &
+                         (lz1 <= ohz[j]) & (hz1 >= olz[j]);
+    bits |= static_cast<std::uint64_t>(overlap) << k;
+  }
+  return bits;
+}
+
 void MovedBodyBroadphase::retest(std::size_t id) {
   std::uint64_t* row = &rows_[id * words_];
   const std::uint64_t* checked = &checked_[id * words_];
@@ -44,10 +83,7 @@ void MovedBodyBroadphase::retest(std::size_t id) {
   separated_.clear();
   for (std::size_t w = 0; w < words_; ++w) {
     const std::size_t first = w * 64;
-    const std::size_t count = std::min<std::size_t>(64, size_ - first);
-    std::uint64_t bits = 0;
-    for (std::size_t k = 0; k < count; ++k)
-      bits |= static_cast<std::uint64_t>(overlap(id, first + k)) << k;
+    std::uint64_t bits = overlapBits(id, first, std::min<std::size_t>(64, size_ - first));
     bits &= checked[w];
     // The pairs whose bit flipped: the other body's row gets the same answer (a pair of two
     // moved bodies is re-tested from both sides and agrees).

@@ -71,10 +71,8 @@ class MovedBodyBroadphase {
   /// Rewrites body id's bits (and its column in the other rows); the bodies whose pair
   /// with it stopped overlapping go to separated_.
   void retest(std::size_t id);
-  bool overlap(std::size_t a, std::size_t b) const {
-    return lo_x_[a] <= hi_x_[b] && hi_x_[a] >= lo_x_[b] && lo_y_[a] <= hi_y_[b] &&
-           hi_y_[a] >= lo_y_[b] && lo_z_[a] <= hi_z_[b] && hi_z_[a] >= lo_z_[b];
-  }
+  /// Bit k: body id's box overlaps body first + k's, for k < count <= 64.
+  std::uint64_t overlapBits(std::size_t id, std::size_t first, std::size_t count) const;
 
   std::size_t size_ = 0;
   std::size_t words_ = 0;               // 64-bit words per row
