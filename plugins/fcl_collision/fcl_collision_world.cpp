@@ -15,6 +15,7 @@
 #include "convex_hull_cache.h"
 #include "refinery/error.h"
 #include "refinery/robot_state.h"
+#include "tree_self_collide.h"
 
 namespace refinery::detail {
 
@@ -204,11 +205,6 @@ void FclCollisionWorld::setCollisionAllowed(const std::string& body_a, const std
   table_.setAllowed(body_a, body_b, allowed);
 }
 
-bool FclCollisionWorld::collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2,
-                                        void* data) {
-  return static_cast<FclCollisionWorld*>(data)->onPair(o1, o2);
-}
-
 bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2) {
   const std::size_t a = static_cast<const ShapeObject*>(o1->getUserData())->body;
   const std::size_t b = static_cast<const ShapeObject*>(o2->getUserData())->body;
@@ -271,7 +267,11 @@ bool FclCollisionWorld::inCollision(CollisionReport* report) {
   found_ = false;
   reported_.clear();
   if (report_ != nullptr) report_->clear();
-  manager_.collide(this, &FclCollisionWorld::collideCallback);
+  // manager_.collide(this, callback), with FCL's recursion compiled here (tree_self_collide.h).
+  auto visit = [this](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2) {
+    return onPair(o1, o2);
+  };
+  if (manager_.size() > 0) treeSelfCollide(manager_.getTree().getRoot(), visit);
   if (report_ != nullptr) {
     std::sort(report_->contacts.begin(), report_->contacts.end(),
               [](const Contact& x, const Contact& y) {

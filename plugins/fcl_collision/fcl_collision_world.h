@@ -82,7 +82,7 @@ class FclCollisionWorld final : public CollisionWorld {
   /// For two robot parts whose padded shapes touch: whether their shapes padded by
   /// self_padding / 2 collide (the bare shapes are closer than self_padding), how deep.
   bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
-  static bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data);
+  /// One pair of shapes whose boxes overlap; true when the query can stop.
   bool onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2);
 
   BodyTable table_;
