@@ -117,6 +117,7 @@ FclCollisionWorld::BodyObjects FclCollisionWorld::makeObjects(
     s->origin = part.origin;
     s->body = id;
     s->object->setUserData(s.get());
+    s->object->shape = s.get();
     s->object->setPose(table_.body(id).pose * part.origin);
     manager_.registerObject(s->object.get());
     out.shapes.push_back(std::move(s));
@@ -206,11 +207,14 @@ void FclCollisionWorld::setCollisionAllowed(const std::string& body_a, const std
 }
 
 bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2) {
-  const std::size_t a = static_cast<const ShapeObject*>(o1->getUserData())->body;
-  const std::size_t b = static_cast<const ShapeObject*>(o2->getUserData())->body;
+  // Every object in the manager is a TightObject.
+  const ShapeObject* shape_a = static_cast<const TightObject*>(o1)->shape;
+  const ShapeObject* shape_b = static_cast<const TightObject*>(o2)->shape;
+  const std::size_t a = shape_a->body;
+  const std::size_t b = shape_b->body;
   if (a == b || !table_.checked(a, b)) return false;
-  const std::size_t slot_a = static_cast<const ShapeObject*>(o1->getUserData())->slot;
-  const std::size_t slot_b = static_cast<const ShapeObject*>(o2->getUserData())->slot;
+  const std::size_t slot_a = shape_a->slot;
+  const std::size_t slot_b = shape_b->slot;
   if (free_pairs_.knownFree(slot_a, slot_b, table_.changedAt(a), table_.changedAt(b))) return false;
   const std::pair<std::size_t, std::size_t> key(std::min(a, b), std::max(a, b));
   if (report_ != nullptr && std::find(reported_.begin(), reported_.end(), key) != reported_.end())

@@ -56,9 +56,13 @@ class FclCollisionWorld final : public CollisionWorld {
   /// A CollisionObject whose world box is the rotated local box (see setPose), not FCL's
   /// box around the bounding sphere: that one is loose for long links (the PR2's arm
   /// segments) and let many pairs through to GJK that tight boxes keep apart.
+  struct ShapeObject;
   struct TightObject : fcl::CollisionObjectd {
     using fcl::CollisionObjectd::CollisionObjectd;
     void setPose(const Pose& world_T_shape);
+    /// The shape it is (also its user data): read in the broadphase's inner loop, where
+    /// getUserData() is a call into libfcl per pair.
+    const ShapeObject* shape = nullptr;
   };
   struct ShapeObject {
     std::unique_ptr<TightObject> object;

@@ -9,8 +9,9 @@
 // the callback is called directly. Only how the recursion is compiled changes: the order of
 // the leaf pairs, which FCL object is first (fcl::collide's result depends on it) and which
 // pair ends the query are FCL's, so the verdicts, depths and contact points are too.
-// AABB::size(), which picks the side to descend, is still FCL's own (called as FCL calls it),
-// so that a tie between two sizes is broken by the very same arithmetic.
+// AABB::size(), which picks the side to descend, is inlined as well, as FCL's own
+// expression, (max_ - min_).squaredNorm(): the same Eigen code and no fast-math, so the same
+// rounding and the same side in a near-tie.
 //
 // Mirrors fcl/broadphase/broadphase_dynamic_AABB_tree-inl.h (FCL 0.6 and 0.7):
 // selfCollisionRecurse and the two-node collisionRecurse.
@@ -27,6 +28,11 @@ inline bool fclBoxesOverlap(const fcl::AABBd& a, const fcl::AABBd& b) {
            a.max_[0] < b.min_[0] || a.max_[1] < b.min_[1] || a.max_[2] < b.min_[2]);
 }
 
+/// fcl::AABB::size, inlined.
+inline double fclBoxSize(const fcl::AABBd& box) {
+  return (box.max_ - box.min_).squaredNorm();
+}
+
 /// collisionRecurse(root1, root2): visit(o1, o2) for the leaf pairs of two subtrees whose
 /// boxes overlap; true when visit asked to stop.
 template <class Visit>
@@ -37,7 +43,7 @@ bool treeCollide(const FclTreeNode* n1, const FclTreeNode* n2, Visit& visit) {
   if (leaf1 && leaf2)
     return visit(static_cast<fcl::CollisionObjectd*>(n1->data),
                  static_cast<fcl::CollisionObjectd*>(n2->data));
-  if (leaf2 || (!leaf1 && n1->bv.size() > n2->bv.size()))
+  if (leaf2 || (!leaf1 && fclBoxSize(n1->bv) > fclBoxSize(n2->bv)))
     return treeCollide(n1->children[0], n2, visit) || treeCollide(n1->children[1], n2, visit);
   return treeCollide(n1, n2->children[0], visit) || treeCollide(n1, n2->children[1], visit);
 }
