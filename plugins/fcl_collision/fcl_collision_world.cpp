@@ -88,6 +88,19 @@ void FclCollisionWorld::TightObject::setPose(const Pose& world_T_shape) {
   aabb.max_ = centre + half;
 }
 
+void FclCollisionWorld::TightObject::refitLeaf() {
+  // What HierarchyTree::refit() computes for this leaf's path, node->bv = children[0]->bv +
+  // children[1]->bv (component-wise min and max, so exact), without visiting the nodes
+  // whose leaves did not move.
+  leaf->bv = aabb;
+  for (auto* node = leaf->parent; node != nullptr; node = node->parent) {
+    const fcl::AABBd& a = node->children[0]->bv;
+    const fcl::AABBd& b = node->children[1]->bv;
+    node->bv.min_ = a.min_.cwiseMin(b.min_);
+    node->bv.max_ = a.max_.cwiseMax(b.max_);
+  }
+}
+
 FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
                                      const CollisionSettings& settings)
     : table_(std::move(robot)), settings_(settings) {
@@ -120,6 +133,7 @@ FclCollisionWorld::BodyObjects FclCollisionWorld::makeObjects(
     s->object->shape = s.get();
     s->object->setPose(table_.body(id).pose * part.origin);
     manager_.registerObject(s->object.get());
+    registrations_changed_ = true;
     out.shapes.push_back(std::move(s));
   }
   manager_dirty_ = true;
@@ -135,6 +149,7 @@ void FclCollisionWorld::updatePadding(std::size_t id) {
   if (wanted == o.geometry) return;
   // FCL objects cannot change their geometry: the body's objects are made anew.
   for (auto& s : o.shapes) manager_.unregisterObject(s->object.get());
+  registrations_changed_ = true;
   BodyObjects fresh = makeObjects(id, wanted);
   fresh.unpadded = std::move(o.unpadded);
   fresh.padded = std::move(o.padded);
@@ -167,6 +182,7 @@ void FclCollisionWorld::addObject(const std::string& name, const std::vector<Pla
 void FclCollisionWorld::removeObject(const std::string& name) {
   const std::size_t id = table_.removeObject(name);
   for (auto& s : objects_[id].shapes) manager_.unregisterObject(s->object.get());
+  registrations_changed_ = true;
   objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(id));
   for (std::size_t i = id; i < objects_.size(); ++i)
     for (auto& s : objects_[i].shapes) s->body = i;
@@ -252,6 +268,37 @@ bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd*
   return false;
 }
 
+void FclCollisionWorld::updateTree() {
+  if (registrations_changed_) {
+    // FCL's own update: it refits every leaf and, if the tree grown by insertions is too
+    // deep, rebuilds it top-down. Only then does the tree change shape (refits keep it, and
+    // incremental balancing is off), so the leaves are found once here.
+    manager_.update();
+    std::vector<const FclTreeNode*> stack;
+    if (manager_.size() > 0) stack.push_back(manager_.getTree().getRoot());
+    while (!stack.empty()) {
+      auto* node = const_cast<FclTreeNode*>(stack.back());
+      stack.pop_back();
+      if (node->isLeaf()) {
+        static_cast<TightObject*>(static_cast<fcl::CollisionObjectd*>(node->data))->leaf = node;
+      } else {
+        stack.push_back(node->children[0]);
+        stack.push_back(node->children[1]);
+      }
+    }
+    registrations_changed_ = false;
+  } else {
+    // update() would also set every unmoved leaf's box to the box it has and refit the
+    // whole tree (an unordered_map walk and a recursion through libfcl per query); the
+    // boxes come out the same when only the moved leaves' paths are refitted.
+    for (std::size_t i = 0; i < objects_.size(); ++i)
+      if (table_.changedAt(i) > boxes_at_)
+        for (auto& shape : objects_[i].shapes) shape->object->refitLeaf();
+  }
+  boxes_at_ = table_.now();
+  manager_dirty_ = false;
+}
+
 bool FclCollisionWorld::inCollision(CollisionReport* report) {
   if (slots_revision_ != table_.checkedRevision()) {
     // Bodies added, removed or attached, or pairs allowed: number the shapes afresh and
@@ -263,10 +310,7 @@ bool FclCollisionWorld::inCollision(CollisionReport* report) {
     free_pairs_.reset(slot);
     slots_revision_ = table_.checkedRevision();
   }
-  if (manager_dirty_) {
-    manager_.update();
-    manager_dirty_ = false;
-  }
+  if (manager_dirty_) updateTree();
   report_ = report;
   found_ = false;
   reported_.clear();

@@ -63,6 +63,10 @@ class FclCollisionWorld final : public CollisionWorld {
     /// The shape it is (also its user data): read in the broadphase's inner loop, where
     /// getUserData() is a call into libfcl per pair.
     const ShapeObject* shape = nullptr;
+    /// Its leaf in the manager's tree (found after the tree last changed shape).
+    fcl::DynamicAABBTreeCollisionManagerd::DynamicAABBNode* leaf = nullptr;
+    /// Gives the leaf this object's box and refits the leaf's ancestors.
+    void refitLeaf();
   };
   struct ShapeObject {
     std::unique_ptr<TightObject> object;
@@ -83,6 +87,9 @@ class FclCollisionWorld final : public CollisionWorld {
   /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
   void updatePadding(std::size_t id);
   void syncPose(std::size_t id);
+  /// The tree's boxes after bodies moved: FCL's update() after objects were registered,
+  /// else only the moved shapes' leaves and their ancestors.
+  void updateTree();
   /// For two robot parts whose padded shapes touch: whether their shapes padded by
   /// self_padding / 2 collide (the bare shapes are closer than self_padding), how deep.
   bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
@@ -94,8 +101,10 @@ class FclCollisionWorld final : public CollisionWorld {
   std::vector<BodyObjects> objects_;  // parallel to table_.bodies()
   fcl::DynamicAABBTreeCollisionManagerd manager_;
   bool manager_dirty_ = true;
-  FreePairCache free_pairs_;          // by ShapeObject::slot
-  std::uint64_t slots_revision_ = 0;  // table_.checkedRevision() the slots were numbered for
+  bool registrations_changed_ = true;  // objects (un)registered since the leaves were found
+  std::uint64_t boxes_at_ = 0;         // table_.now() when the tree's boxes were last set
+  FreePairCache free_pairs_;           // by ShapeObject::slot
+  std::uint64_t slots_revision_ = 0;   // table_.checkedRevision() the slots were numbered for
 
   // Per-query state, kept to avoid allocations in the loop.
   CollisionReport* report_ = nullptr;
