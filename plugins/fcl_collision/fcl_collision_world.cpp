@@ -15,6 +15,7 @@
 #include "convex_hull_cache.h"
 #include "refinery/error.h"
 #include "refinery/robot_state.h"
+#include "tree_self_collide.h"
 
 namespace refinery::detail {
 
@@ -87,6 +88,19 @@ void FclCollisionWorld::TightObject::setPose(const Pose& world_T_shape) {
   aabb.max_ = centre + half;
 }
 
+void FclCollisionWorld::TightObject::refitLeaf() {
+  // What HierarchyTree::refit() computes for this leaf's path, node->bv = children[0]->bv +
+  // children[1]->bv (component-wise min and max, so exact), without visiting the nodes
+  // whose leaves did not move.
+  leaf->bv = aabb;
+  for (auto* node = leaf->parent; node != nullptr; node = node->parent) {
+    const fcl::AABBd& a = node->children[0]->bv;
+    const fcl::AABBd& b = node->children[1]->bv;
+    node->bv.min_ = a.min_.cwiseMin(b.min_);
+    node->bv.max_ = a.max_.cwiseMax(b.max_);
+  }
+}
+
 FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
                                      const CollisionSettings& settings)
     : table_(std::move(robot)), settings_(settings) {
@@ -116,8 +130,10 @@ FclCollisionWorld::BodyObjects FclCollisionWorld::makeObjects(
     s->origin = part.origin;
     s->body = id;
     s->object->setUserData(s.get());
+    s->object->shape = s.get();
     s->object->setPose(table_.body(id).pose * part.origin);
     manager_.registerObject(s->object.get());
+    registrations_changed_ = true;
     out.shapes.push_back(std::move(s));
   }
   manager_dirty_ = true;
@@ -133,6 +149,7 @@ void FclCollisionWorld::updatePadding(std::size_t id) {
   if (wanted == o.geometry) return;
   // FCL objects cannot change their geometry: the body's objects are made anew.
   for (auto& s : o.shapes) manager_.unregisterObject(s->object.get());
+  registrations_changed_ = true;
   BodyObjects fresh = makeObjects(id, wanted);
   fresh.unpadded = std::move(o.unpadded);
   fresh.padded = std::move(o.padded);
@@ -165,6 +182,7 @@ void FclCollisionWorld::addObject(const std::string& name, const std::vector<Pla
 void FclCollisionWorld::removeObject(const std::string& name) {
   const std::size_t id = table_.removeObject(name);
   for (auto& s : objects_[id].shapes) manager_.unregisterObject(s->object.get());
+  registrations_changed_ = true;
   objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(id));
   for (std::size_t i = id; i < objects_.size(); ++i)
     for (auto& s : objects_[i].shapes) s->body = i;
@@ -204,17 +222,15 @@ void FclCollisionWorld::setCollisionAllowed(const std::string& body_a, const std
   table_.setAllowed(body_a, body_b, allowed);
 }
 
-bool FclCollisionWorld::collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2,
-                                        void* data) {
-  return static_cast<FclCollisionWorld*>(data)->onPair(o1, o2);
-}
-
 bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2) {
-  const std::size_t a = static_cast<const ShapeObject*>(o1->getUserData())->body;
-  const std::size_t b = static_cast<const ShapeObject*>(o2->getUserData())->body;
+  // Every object in the manager is a TightObject.
+  const ShapeObject* shape_a = static_cast<const TightObject*>(o1)->shape;
+  const ShapeObject* shape_b = static_cast<const TightObject*>(o2)->shape;
+  const std::size_t a = shape_a->body;
+  const std::size_t b = shape_b->body;
   if (a == b || !table_.checked(a, b)) return false;
-  const std::size_t slot_a = static_cast<const ShapeObject*>(o1->getUserData())->slot;
-  const std::size_t slot_b = static_cast<const ShapeObject*>(o2->getUserData())->slot;
+  const std::size_t slot_a = shape_a->slot;
+  const std::size_t slot_b = shape_b->slot;
   if (free_pairs_.knownFree(slot_a, slot_b, table_.changedAt(a), table_.changedAt(b))) return false;
   const std::pair<std::size_t, std::size_t> key(std::min(a, b), std::max(a, b));
   if (report_ != nullptr && std::find(reported_.begin(), reported_.end(), key) != reported_.end())
@@ -252,6 +268,37 @@ bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd*
   return false;
 }
 
+void FclCollisionWorld::updateTree() {
+  if (registrations_changed_) {
+    // FCL's own update: it refits every leaf and, if the tree grown by insertions is too
+    // deep, rebuilds it top-down. Only then does the tree change shape (refits keep it, and
+    // incremental balancing is off), so the leaves are found once here.
+    manager_.update();
+    std::vector<const FclTreeNode*> stack;
+    if (manager_.size() > 0) stack.push_back(manager_.getTree().getRoot());
+    while (!stack.empty()) {
+      auto* node = const_cast<FclTreeNode*>(stack.back());
+      stack.pop_back();
+      if (node->isLeaf()) {
+        static_cast<TightObject*>(static_cast<fcl::CollisionObjectd*>(node->data))->leaf = node;
+      } else {
+        stack.push_back(node->children[0]);
+        stack.push_back(node->children[1]);
+      }
+    }
+    registrations_changed_ = false;
+  } else {
+    // update() would also set every unmoved leaf's box to the box it has and refit the
+    // whole tree (an unordered_map walk and a recursion through libfcl per query); the
+    // boxes come out the same when only the moved leaves' paths are refitted.
+    for (std::size_t i = 0; i < objects_.size(); ++i)
+      if (table_.changedAt(i) > boxes_at_)
+        for (auto& shape : objects_[i].shapes) shape->object->refitLeaf();
+  }
+  boxes_at_ = table_.now();
+  manager_dirty_ = false;
+}
+
 bool FclCollisionWorld::inCollision(CollisionReport* report) {
   if (slots_revision_ != table_.checkedRevision()) {
     // Bodies added, removed or attached, or pairs allowed: number the shapes afresh and
@@ -263,15 +310,16 @@ bool FclCollisionWorld::inCollision(CollisionReport* report) {
     free_pairs_.reset(slot);
     slots_revision_ = table_.checkedRevision();
   }
-  if (manager_dirty_) {
-    manager_.update();
-    manager_dirty_ = false;
-  }
+  if (manager_dirty_) updateTree();
   report_ = report;
   found_ = false;
   reported_.clear();
   if (report_ != nullptr) report_->clear();
-  manager_.collide(this, &FclCollisionWorld::collideCallback);
+  // manager_.collide(this, callback), with FCL's recursion compiled here (tree_self_collide.h).
+  auto visit = [this](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2) {
+    return onPair(o1, o2);
+  };
+  if (manager_.size() > 0) treeSelfCollide(manager_.getTree().getRoot(), visit);
   if (report_ != nullptr) {
     std::sort(report_->contacts.begin(), report_->contacts.end(),
               [](const Contact& x, const Contact& y) {
