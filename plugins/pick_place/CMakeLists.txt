@@ -16,6 +16,7 @@ refinery_add_plugin_objects(pick_place_objects INCLUDE_DIR "${PROJECT_SOURCE_DIR
     pick_place_domain.cpp
     pick_place_refinement.cpp
     reach.cpp
+    robot_start.cpp
     scenarios.cpp
     symbols.cpp
     validation.cpp

@@ -2,7 +2,10 @@
 /// @file
 /// How far an arm reaches, from the robot model alone: where its shoulder (the chain's first
 /// moving joint) is with the robot as the generated scenarios start it, and the length of
-/// the arm stretched out (the joint offsets from the shoulder to the tool frame, added up).
+/// the arm stretched out: the joint offsets from the shoulder to the tool frame added up
+/// when some state lines them up (the PR2's arm, straight at zero), else the farthest the
+/// tool frame gets from the shoulder in a deterministic search of the chain's joint values
+/// (the Panda's elbow offsets do not line up: 0.95 m, not their sum's 1.09).
 /// The scenario generators' `layout: reach` places the table from it (scenarios.h).
 
 #include <vector>

@@ -206,21 +206,11 @@ void PickPlaceDomain::decideReachOf(PickPlaceProblem& problem, const ProblemSour
               nodeLocation(source.config_file, source.settings) + ": problem");
 }
 
-std::vector<ArmReach> PickPlaceDomain::armReaches() const {
-  // As the generators start the robot (paperRobotInit): only the torso moves a shoulder.
-  RobotState state(robot_);
-  const SceneRobotInit init = paperRobotInit();
-  if (init.torso && robot_->variableIndex(init.torso_joint) >= 0)
-    state.setPosition(init.torso_joint, *init.torso);
-  std::vector<ArmReach> reaches;
-  for (const ArmInfo& arm : arms_) reaches.push_back(armReach(state, arm));
-  return reaches;
-}
-
 std::unique_ptr<DomainProblem> PickPlaceDomain::makeProblem(const ProblemSource& source,
                                                             CollisionWorld& world) const {
-  PickPlaceProblem problem = problemFromConfig(
-      source.settings, source.config_file, source.config_dir.string(), source.seed, armReaches());
+  PickPlaceProblem problem =
+      problemFromConfig(source.settings, source.config_file, source.config_dir.string(),
+                        source.seed, generatorRobot());
   decideReachOf(problem, source, world);
   return std::make_unique<PickPlaceTask>(std::move(problem), robot_, arms_);
 }

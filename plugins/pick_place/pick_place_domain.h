@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/arm_reach.h"
 #include "pick_place/pick_place_refinement.h"
 #include "pick_place/problem.h"
+#include "pick_place/robot_start.h"
 #include "refinery/arms.h"
 #include "refinery/config.h"
 #include "refinery/domain.h"
@@ -92,8 +92,8 @@ class PickPlaceDomain : public Domain {
   void decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
                      CollisionWorld& world) const;
   const PickPlaceProblem& problemOf(const DomainProblem& problem) const;
-  /// The arms' reach as the scenario generators start the robot (`layout: reach`).
-  std::vector<ArmReach> armReaches() const;
+  /// The robot the scenario generators start (robot_start.h): the model and the arms found.
+  GeneratorRobot generatorRobot() const { return {robot_, arms_}; }
   /// `base_motion_arms: {free: STATE, holding: STATE}`: the SRDF group_states of every arm
   /// for base motion (OperatorSettings::tuck_state, carry_state).
   void readBaseMotionArms(ConfigReader& reader);

@@ -34,6 +34,8 @@ constexpr double kOutOfReachBaseX = -0.6;
 // length. Closer in (80% was tried), the real PR2's elbow hits the table's near edge on the
 // approach and its upper arm the torso on the place; 88% solved scenario 1's seeds 1-6.
 constexpr double kReachFraction = 0.88;
+// The shortest legs the reach layout gives the table (a robot with its shoulders this low).
+constexpr double kMinLegs = 0.05;
 
 bool onTable(const PaperTableLayout& table, const Eigen::Vector2d& p) {
   return p.x() >= table.table_x - table.table_depth / 2 + kEdgeMargin &&
@@ -106,14 +108,6 @@ void addPaperTable(SceneBuilder& builder, const PaperTableLayout& layout) {
   builder.addTable("table", table, Pose(Eigen::Translation3d(layout.table_x, 0.0, 0.0)));
 }
 
-SceneRobotInit paperRobotInit(const Eigen::Vector3d& base, const PaperTableLayout& layout) {
-  SceneRobotInit robot;
-  robot.base = base;
-  robot.torso = layout.torso;
-  robot.group_states = {{"left_arm", "untucked"}, {"right_arm", "untucked"}};
-  return robot;
-}
-
 std::shared_ptr<const Scene> loadSceneAt(ConfigReader& reader, const std::string& config_dir) {
   const std::filesystem::path file = reader.getPath("scene", config_dir, true);
   std::error_code ec;
@@ -148,7 +142,9 @@ ScenarioSpec paperScenario(int number, std::uint64_t seed) {
   return spec;
 }
 
-PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
+PickPlaceProblem generateScenario(const ScenarioSpec& spec, const RobotStart& start) {
+  if (spec.robot_out_of_reach && !start.mobile_base)
+    throw ConfigError("scenario: the robot starts out of reach, but it has no base to move");
   if (spec.obstructions < 0 || spec.obstructions > 3) {
     throw ConfigError("scenario: obstructions must be 0 to 3, got " +
                       std::to_string(spec.obstructions));
@@ -161,6 +157,7 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
   // the table on the can (the fixed layout: no shift, the table 1 m ahead).
   const double shift = spec.target_x > 0.0 ? spec.target_x - (kCanXMin + kCanXMax) / 2 : 0.0;
   if (spec.target_x > 0.0) layout.table_x = spec.target_x;
+  layout.table_legs = spec.table_legs;
   const Eigen::Vector2d goal_centre = kGoalCentre + Eigen::Vector2d(shift, 0.0);
   std::vector<Eigen::Vector2d> stash_centres;
   for (const auto& stash : kStashCentres)
@@ -222,8 +219,8 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
       throw Error("scenario generator: could not place obstruction " + std::to_string(i + 1));
   }
 
-  builder.setRobotInit(paperRobotInit(
-      Eigen::Vector3d(spec.robot_out_of_reach ? kOutOfReachBaseX : 0.0, 0.0, 0.0), layout));
+  builder.setRobotInit(sceneRobotInit(
+      start, Eigen::Vector3d(spec.robot_out_of_reach ? kOutOfReachBaseX : 0.0, 0.0, 0.0)));
 
   problem.scene = builder.build();
   problem.goal = {{"can1", "target"}};
@@ -235,9 +232,51 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec) {
   return problem;
 }
 
+namespace {
+
+/// `layout: reach`: the table's legs and the target's distance ahead (GeneratorKeys).
+void placeForReach(ConfigReader& reader, const GeneratorRobot& robot, double object_height,
+                   GeneratorKeys& keys) {
+  if (!robot.model) reader.failAt("layout", "the reach layout needs the run's robot model");
+  const RobotState state = startState(robot.model, keys.start);
+  std::vector<ArmReach> reaches;
+  for (const ArmInfo& arm : robot.arms) reaches.push_back(armReach(state, arm));
+  const PaperTableLayout table;
+  double shoulder = table.table_legs + table.table_thickness;  // the lowest, up to the top
+  for (const ArmReach& reach : reaches) shoulder = std::min(shoulder, reach.shoulder.z());
+  keys.table_legs = std::max(kMinLegs, shoulder - table.table_thickness);
+  const double grasp_height = keys.table_legs + table.table_thickness + object_height / 2;
+  keys.target_x = reachAhead(reaches, grasp_height, kReachFraction);
+  if (!(keys.target_x > 0.0))
+    reader.failAt("layout", "the robot's arms do not reach a side grasp " +
+                                std::to_string(grasp_height) + " m above the floor");
+}
+
+}  // namespace
+
+GeneratorKeys readGeneratorKeys(ConfigReader& reader, const GeneratorRobot& robot,
+                                double object_height) {
+  GeneratorKeys keys;
+  const std::string arm_state = reader.get<std::string>("arm_state", "");
+  if (reader.has("arm_state") && arm_state.empty())
+    reader.failAt("arm_state", "name a group_state every arm has, e.g. untucked");
+  try {
+    keys.start = robotStart(robot, arm_state);
+  } catch (const ModelError& e) {
+    reader.failAt("arm_state", e.what());
+  }
+  const std::string layout = reader.get<std::string>("layout", "fixed");
+  if (layout == "reach") {
+    placeForReach(reader, robot, object_height, keys);
+  } else if (layout != "fixed") {
+    reader.failAt("layout", "unknown layout '" + layout + "' (valid: fixed, reach)");
+  }
+  return keys;
+}
+
 PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& config_file,
                                    const std::string& config_dir, std::uint64_t run_seed,
-                                   const std::vector<ArmReach>& reaches) {
+                                   const GeneratorRobot& robot) {
   ConfigReader reader(node, config_file, "problem");
   if (reader.has("scene") == reader.has("scenario")) {
     reader.fail("give exactly one of 'scenario' (a generator) or 'scene' (a scene file)");
@@ -251,8 +290,10 @@ PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& co
   const std::string kind = reader.require<std::string>("scenario");
   const auto seed = reader.get<std::uint64_t>("seed", run_seed);
   ScenarioSpec spec;
+  std::string out_of_reach_key;  // the key that asked for scenario 5's start
   if (kind == "paper") {
     spec = paperScenario(static_cast<int>(reader.getInt("number", 1, 1, 5)), seed);
+    out_of_reach_key = "number";
   } else if (kind == "obstructed_pick_place") {
     spec.seed = seed;
     spec.obstructions = static_cast<int>(reader.getInt("obstructions", 1, 0, 3));
@@ -263,23 +304,21 @@ PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& co
     spec.post_offset = reader.getPositive("post_offset", spec.post_offset);
     spec.post_turn = reader.getPositive("post_turn", spec.post_turn, /*allow_zero=*/true);
     if (spec.post_turn > 45.0) reader.failAt("post_turn", "must be 0 to 45 degrees");
+    out_of_reach_key = "robot_out_of_reach";
   } else {
     reader.failAt("scenario",
                   "unknown scenario '" + kind + "' (valid: paper, obstructed_pick_place)");
   }
-  const std::string layout = reader.get<std::string>("layout", "fixed");
-  if (layout == "reach") {
-    const PaperTableLayout table;
-    const double grasp_height = table.table_legs + table.table_thickness + table.can_height / 2;
-    spec.target_x = reachAhead(reaches, grasp_height, kReachFraction);
-    if (!(spec.target_x > 0.0))
-      reader.failAt("layout", "the robot's arms do not reach a side grasp " +
-                                  std::to_string(grasp_height) + " m above the floor");
-  } else if (layout != "fixed") {
-    reader.failAt("layout", "unknown layout '" + layout + "' (valid: fixed, reach)");
+  const GeneratorKeys keys = readGeneratorKeys(reader, robot, PaperTableLayout{}.can_height);
+  spec.target_x = keys.target_x;
+  spec.table_legs = keys.table_legs;
+  if (spec.robot_out_of_reach && !keys.start.mobile_base) {
+    reader.failAt(out_of_reach_key, "the robot starts out of reach of the table, but robot '" +
+                                        robot.model->name() +
+                                        "' has no base group to move it (a fixed-base robot)");
   }
   reader.finish();
-  return generateScenario(spec);
+  return generateScenario(spec, keys.start);
 }
 
 }  // namespace refinery

@@ -19,6 +19,7 @@
 
 #include "pick_place/arm_reach.h"
 #include "pick_place/problem.h"
+#include "pick_place/robot_start.h"
 
 namespace refinery {
 
@@ -40,13 +41,18 @@ struct ScenarioSpec {
   /// centred on it so that the whole obstruction ring lies on the table, the goal square
   /// and stash spots where they are beside the can in the fixed layout.
   double target_x = 0.0;
+  /// The table's legs (m): the fixed layout's 0.6 (a top 0.8 m above the floor), lower in
+  /// the reach layout for a robot whose shoulders are lower (readGeneratorKeys).
+  double table_legs = 0.6;
 };
 
 /// The spec of paper scenario `number` (1–5). Throws ConfigError for another number.
 ScenarioSpec paperScenario(int number, std::uint64_t seed);
 
-/// Builds the environment. Deterministic in the spec.
-PickPlaceProblem generateScenario(const ScenarioSpec& spec);
+/// Builds the environment, the robot started as `start` says (robot_start.h; its default,
+/// for tests without a robot, sets only the base). Deterministic in the spec. Throws
+/// ConfigError for scenario 5 (robot_out_of_reach) on a fixed-base robot: it needs base motion.
+PickPlaceProblem generateScenario(const ScenarioSpec& spec, const RobotStart& start = {});
 
 /// Reads a config's `problem:` mapping: `{scenario: paper, number: 1..5, seed: N}`,
 /// `{scenario: obstructed_pick_place, obstructions: 2, cardinal_posts: false, post_offset:
@@ -54,13 +60,29 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec);
 /// [{object: mug, region: shelf}, ...], stash_regions: [...]}` (`object:` and `region:`
 /// alone are shorthand for a goal of one placement; paths relative to `config_dir`).
 /// Unknown keys are errors. Whether the base moves is not read: reach.h decides it.
-/// The generators take `layout: fixed` (default) or `layout: reach`: the target can where
-/// `reaches` (the robot's arms, arm_reach.h) reach it with 88% of their stretched length at
-/// the height of a side grasp (ScenarioSpec::target_x); a ConfigError at the key when they
-/// do not reach that height, or when `reaches` is empty.
+/// The generators start `robot` as robot_start.h says (`arm_state: NAME` picks the arms'
+/// state) and take `layout: fixed` (default) or `layout: reach` (readGeneratorKeys).
 PickPlaceProblem problemFromConfig(const YAML::Node& problem, const std::string& config_file,
                                    const std::string& config_dir, std::uint64_t run_seed,
-                                   const std::vector<ArmReach>& reaches = {});
+                                   const GeneratorRobot& robot = {});
+
+/// What the keys every generator shares give: the robot's start and where the table goes.
+struct GeneratorKeys {
+  RobotStart start;
+  /// 0 for `layout: fixed`; for `layout: reach`, how far ahead of the robot its arms (their
+  /// reach in `start`, arm_reach.h) reach the middle of the object (of height
+  /// `object_height`) standing on the table with 88% of their stretched length.
+  double target_x = 0.0;
+  /// The table's legs: 0.6 m (a top at 0.8 m), but in the reach layout no higher than puts
+  /// the top at the lowest shoulder (a Panda on the floor reaches little above its shoulder).
+  double table_legs = 0.6;
+};
+
+/// Reads `arm_state:` and `layout:` of a generator's `problem:` mapping. A ConfigError at
+/// the key for a state an arm lacks, an unknown layout, `layout: reach` without a robot
+/// model or with arms that do not reach the object on the table.
+GeneratorKeys readGeneratorKeys(ConfigReader& reader, const GeneratorRobot& robot,
+                                double object_height);
 
 /// The geometry every generated scenario shares (world frame: the robot starts at the
 /// origin facing +x; the table's centre is 1 m ahead).
@@ -72,15 +94,10 @@ struct PaperTableLayout {
   double table_legs = 0.6;
   double can_radius = 0.05;
   double can_height = 0.25;
-  double torso = 0.3;
 };
 
 /// Adds the paper's table ("table", centred `table_x` ahead of the origin) to `builder`.
 void addPaperTable(SceneBuilder& builder, const PaperTableLayout& layout = {});
-/// The robot as every generated scenario starts it: base at `base`, torso lifted, both arms
-/// untucked.
-SceneRobotInit paperRobotInit(const Eigen::Vector3d& base = Eigen::Vector3d::Zero(),
-                              const PaperTableLayout& layout = {});
 /// The scene file of a config's `scene:` key (relative to `config_dir`); a missing file is
 /// a ConfigError located at the key.
 std::shared_ptr<const Scene> loadSceneAt(ConfigReader& reader, const std::string& config_dir);

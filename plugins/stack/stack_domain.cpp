@@ -43,8 +43,9 @@ class StackDomain final : public PickPlaceDomain {
 
   std::unique_ptr<DomainProblem> makeProblem(const ProblemSource& source,
                                              CollisionWorld& world) const override {
-    StackProblem problem = stackProblemFromConfig(source.settings, source.config_file,
-                                                  source.config_dir.string(), source.seed);
+    StackProblem problem =
+        stackProblemFromConfig(source.settings, source.config_file, source.config_dir.string(),
+                               source.seed, generatorRobot());
     decideReachOf(problem.base, source, world);
     return std::make_unique<StackTask>(std::move(problem), robot_, arms_);
   }

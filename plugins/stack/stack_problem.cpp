@@ -24,6 +24,34 @@ constexpr double kBlockHeight = 0.15;
 constexpr double kBlockClearance = 0.18;  // between block centres
 const Eigen::Vector2d kSpareCentres[] = {{0.76, 0.44}, {0.89, 0.40}};
 constexpr double kSpareSize = 0.12;
+// `layout: reach`: the blocks' area, as large as the fixed one but straight ahead of the
+// robot, its far corners where the arms reach; a spare spot on either side of it, one for
+// each arm of a two-armed robot, both within a one-armed robot's reach.
+constexpr double kReachHalfDepth = 0.08, kReachHalfWidth = 0.22;
+constexpr double kReachSpareY = 0.36;
+
+/// Where the blocks and the spare spots go (world frame).
+struct TowerArea {
+  Eigen::Vector2d min, max;  ///< the blocks' centres
+  std::vector<Eigen::Vector2d> spares;
+  double table_x = 1.0;
+};
+
+TowerArea fixedArea() {
+  return {{kBlockXMin, kBlockYMin}, {kBlockXMax, kBlockYMax}, {kSpareCentres[0], kSpareCentres[1]}};
+}
+
+/// The area whose far corners lie `reach` ahead of the robot's origin, the table centred on it.
+TowerArea reachArea(double reach) {
+  const double far = std::sqrt(std::max(0.0, reach * reach - kReachHalfWidth * kReachHalfWidth));
+  const double centre = std::max(far - kReachHalfDepth, kReachHalfDepth);
+  TowerArea area;
+  area.min = {centre - kReachHalfDepth, -kReachHalfWidth};
+  area.max = {centre + kReachHalfDepth, kReachHalfWidth};
+  area.spares = {{centre, kReachSpareY}, {centre, -kReachSpareY}};
+  area.table_x = centre;
+  return area;
+}
 
 std::vector<std::pair<std::string, std::string>> towerOf(const std::vector<std::string>& blocks) {
   std::vector<std::pair<std::string, std::string>> on;
@@ -61,8 +89,11 @@ StackProblem sceneProblem(ConfigReader& reader, const std::string& config_dir) {
 
 }  // namespace
 
-StackProblem generateTower(int blocks, std::uint64_t seed) {
-  const PaperTableLayout layout;
+StackProblem generateTower(int blocks, std::uint64_t seed, const GeneratorKeys& keys) {
+  const TowerArea area = keys.target_x > 0.0 ? reachArea(keys.target_x) : fixedArea();
+  PaperTableLayout layout;
+  layout.table_x = area.table_x;
+  layout.table_legs = keys.table_legs;
   Rng rng = Rng(seed).fork("tower");
   SceneBuilder builder;
   addPaperTable(builder, layout);
@@ -77,8 +108,8 @@ StackProblem generateTower(int blocks, std::uint64_t seed) {
       bool fits = false;
       Eigen::Vector2d p;
       for (int attempt = 0; attempt < 100 && !fits; ++attempt) {
-        p = Eigen::Vector2d(rng.uniform(kBlockXMin, kBlockXMax),
-                            rng.uniform(kBlockYMin, kBlockYMax));
+        p = Eigen::Vector2d(rng.uniform(area.min.x(), area.max.x()),
+                            rng.uniform(area.min.y(), area.max.y()));
         fits = std::all_of(placed.begin(), placed.end(), [&](const Eigen::Vector2d& q) {
           return (p - q).norm() >= kBlockClearance;
         });
@@ -96,13 +127,13 @@ StackProblem generateTower(int blocks, std::uint64_t seed) {
                        builder.poseOn("table", block, placed[i].x(), placed[i].y()));
   }
   StackProblem problem;
-  for (int i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < area.spares.size(); ++i) {
     const std::string name = "spare" + std::to_string(i + 1);
-    builder.addRegionOn(name, "table", kSpareCentres[i].x(), kSpareCentres[i].y(),
+    builder.addRegionOn(name, "table", area.spares[i].x(), area.spares[i].y(),
                         Eigen::Vector2d(kSpareSize, kSpareSize));
     problem.base.stash_regions.push_back(name);
   }
-  builder.setRobotInit(paperRobotInit(Eigen::Vector3d::Zero(), layout));
+  builder.setRobotInit(sceneRobotInit(keys.start));
   problem.base.scene = builder.build();
   problem.base.goal.clear();
   problem.on = towerOf(names);
@@ -113,7 +144,8 @@ StackProblem generateTower(int blocks, std::uint64_t seed) {
 }
 
 StackProblem stackProblemFromConfig(const YAML::Node& node, const std::string& config_file,
-                                    const std::string& config_dir, std::uint64_t run_seed) {
+                                    const std::string& config_dir, std::uint64_t run_seed,
+                                    const GeneratorRobot& robot) {
   ConfigReader reader(node, config_file, "problem");
   if (reader.has("scene") == reader.has("scenario"))
     reader.fail("give exactly one of 'scenario' (a generator) or 'scene' (a scene file)");
@@ -127,8 +159,9 @@ StackProblem stackProblemFromConfig(const YAML::Node& node, const std::string& c
   if (kind != "tower") reader.failAt("scenario", "unknown scenario '" + kind + "' (valid: tower)");
   const auto seed = reader.get<std::uint64_t>("seed", run_seed);
   const int blocks = static_cast<int>(reader.getInt("blocks", 3, 2, 4));
+  const GeneratorKeys keys = readGeneratorKeys(reader, robot, kBlockHeight);
   reader.finish();
-  return generateTower(blocks, seed);
+  return generateTower(blocks, seed, keys);
 }
 
 std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInfo>& arms,

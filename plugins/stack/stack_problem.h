@@ -4,6 +4,8 @@
 /// of (on top below) facts, e.g. a tower. Read from a config's `problem:` mapping:
 ///   {scenario: tower, blocks: 3, seed: N}  — blocks on the paper's table, build them into one
 ///                                           tower (block1 on block2 on ... on blockN);
+///                                           `layout: reach` and `arm_state:` as the
+///                                           pick-place generators (scenarios.h);
 ///   {scene: FILE, tower: [top, ..., bottom]} — a scene file and the tower to build.
 /// (scenario, seed) always gives the same environment.
 
@@ -15,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "pick_place/problem.h"
+#include "pick_place/scenarios.h"
 #include "refinery/arms.h"
 
 namespace refinery {
@@ -24,13 +27,18 @@ struct StackProblem {
   std::vector<std::pair<std::string, std::string>> on;  ///< (top, below) pairs of the goal
 };
 
-/// Reads the `problem:` mapping (see the file comment). Throws ConfigError naming the key.
+/// Reads the `problem:` mapping (see the file comment) for `robot`. Throws ConfigError naming
+/// the key.
 StackProblem stackProblemFromConfig(const YAML::Node& problem, const std::string& config_file,
-                                    const std::string& config_dir, std::uint64_t run_seed);
+                                    const std::string& config_dir, std::uint64_t run_seed,
+                                    const GeneratorRobot& robot = {});
 
 /// `blocks` blocks (cylinders) on the paper's table, apart from each other, and two spare
-/// spots; the goal is the tower block1 on block2 on ... on blockN.
-StackProblem generateTower(int blocks, std::uint64_t seed);
+/// spots; the goal is the tower block1 on block2 on ... on blockN. The robot starts as
+/// `keys.start` says. `keys.target_x` 0: the fixed layout (the table 1 m ahead); otherwise
+/// the blocks' centre this far ahead of the robot, the table centred on them, at the height
+/// `keys.table_legs` gives, and the spare spots moved along (`layout: reach`).
+StackProblem generateTower(int blocks, std::uint64_t seed, const GeneratorKeys& keys = {});
 
 /// The PDDL problem (of stack.pddl) with `extra_facts` in the initial state.
 std::string stackProblemPddl(const StackProblem& problem, const std::vector<ArmInfo>& arms,

@@ -4,6 +4,8 @@
 # come from the build tree (REFINERY_PLUGIN_DIR).
 refinery_add_test(pick_place_test LABELS sanitize SOURCES scenarios_test.cpp problem_pddl_test.cpp
   reach_test.cpp LINK_LIBRARIES pick_place_objects)
+refinery_add_test(pick_place_robot_start_test LABELS sanitize SOURCES robot_start_test.cpp
+  LINK_LIBRARIES stack_objects pick_place_objects)
 refinery_add_test(pick_place_operators_test LABELS sanitize SOURCES operators_test.cpp
   tool_pose_test.cpp LINK_LIBRARIES pick_place_objects)
 refinery_add_test(pick_place_replanning_test LABELS sanitize SOURCES replanning_test.cpp

@@ -15,6 +15,7 @@
 
 #include "pick_place/pick_place_domain.h"
 #include "pick_place/pick_place_refinement.h"
+#include "pick_place/robot_start.h"
 #include "pick_place/scenarios.h"
 #include "plugin_support.h"
 #include "refinery/collision_world.h"
@@ -35,6 +36,15 @@ inline std::filesystem::path pr2LiteUrdf() {
   return sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf";
 }
 
+/// How the generators start pr2_lite (robot_start.h): both arms untucked, torso 0.3.
+inline const RobotStart& pr2LiteStart() {
+  static const RobotStart start = [] {
+    const auto robot = RobotModel::load(pr2LiteUrdf());
+    return robotStart(GeneratorRobot{robot, findArms(*robot)});
+  }();
+  return start;
+}
+
 inline std::filesystem::path pickPlaceDomain() {
   return sourceDir() / "plugins/pick_place/pick_place.pddl";
 }
@@ -52,7 +62,7 @@ inline PickPlaceProblem paperTableProblem(double can_x, double can_y, double goa
   builder.addMovable("can1", can, builder.poseOn("table", can, can_x, can_y));
   builder.addRegionOn("target", "table", goal_x, goal_y, Eigen::Vector2d(0.12, 0.12));
   if (extra) extra(builder);
-  builder.setRobotInit(paperRobotInit(base, layout));
+  builder.setRobotInit(sceneRobotInit(pr2LiteStart(), base));
   PickPlaceProblem problem;
   problem.scene = builder.build();
   return problem;

@@ -51,11 +51,11 @@ TEST_F(Reach, AGoalOutOfReachMovesTheBaseThereAndOnlyThere) {
 
 TEST_F(Reach, PaperScenarioFiveMovesTheBaseAndScenarioOneDoesNot) {
   for (std::uint64_t seed : {1, 2, 3}) {
-    PickPlaceProblem five = generateScenario(paperScenario(5, seed));
+    PickPlaceProblem five = generateScenario(paperScenario(5, seed), test::pr2LiteStart());
     decide(five);
     EXPECT_TRUE(five.base_motion) << seed;
     for (const auto& [target, arms] : five.arms_reaching) EXPECT_TRUE(arms.empty()) << target;
-    PickPlaceProblem one = generateScenario(paperScenario(1, seed));
+    PickPlaceProblem one = generateScenario(paperScenario(1, seed), test::pr2LiteStart());
     decide(one);
     EXPECT_FALSE(one.base_motion) << seed;
   }

@@ -200,15 +200,14 @@ TEST(ProblemFromConfig, ReadsScenariosWithTheRunSeedAsDefault) {
 
 // `layout: reach`: the arm's reach comes from the model (pr2_lite has the PR2's arm: 0.1 +
 // 0.4 + 0.321 m of links and a tool frame 0.18 m past the wrist), the table is centred on
-// the target can, so the obstruction ring reaches round it on the table, and a robot whose
-// arms do not reach the grasp height is refused at the key.
+// the target can, so the obstruction ring reaches round it on the table, and arms that do
+// not reach the grasp height (or no robot at all) are refused at the key.
 TEST(ProblemFromConfig, TheReachLayoutPutsTheCanWhereTheArmsReachAndTheTableRoundIt) {
   const auto robot = RobotModel::load(test::pr2LiteUrdf());
-  const std::vector<ArmInfo> arms = findArms(*robot);
-  RobotState state(robot);
-  state.setPosition("torso_lift_joint", PaperTableLayout{}.torso);
+  const GeneratorRobot pr2{robot, findArms(*robot)};
+  const RobotState state = startState(robot, robotStart(pr2));
   std::vector<ArmReach> reaches;
-  for (const ArmInfo& arm : arms) reaches.push_back(armReach(state, arm));
+  for (const ArmInfo& arm : pr2.arms) reaches.push_back(armReach(state, arm));
   ASSERT_EQ(reaches.size(), 2u);
   EXPECT_NEAR(reaches[0].length, 1.001, 0.002);
   const double ahead = reachAhead(reaches, 0.925, 0.88);  // the generator's 88%
@@ -218,7 +217,7 @@ TEST(ProblemFromConfig, TheReachLayoutPutsTheCanWhereTheArmsReachAndTheTableRoun
   bool behind = false;  // an obstruction between the robot and the can, as the paper's ring has
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const auto problem = problemFromConfig(
-        YAML::Load("{scenario: paper, number: 2, layout: reach}"), "run.yaml", ".", seed, reaches);
+        YAML::Load("{scenario: paper, number: 2, layout: reach}"), "run.yaml", ".", seed, pr2);
     const Scene& scene = *problem.scene;
     const Eigen::Vector2d can = xy(scene.body("can1").pose);
     EXPECT_NEAR(can.x(), ahead, 0.031);
@@ -233,19 +232,15 @@ TEST(ProblemFromConfig, TheReachLayoutPutsTheCanWhereTheArmsReachAndTheTableRoun
   EXPECT_TRUE(behind);
   // The fixed layout is unchanged by the reach: it ignores it.
   EXPECT_EQ(describe(*problemFromConfig(YAML::Load("{scenario: paper, number: 2}"), "run.yaml", ".",
-                                        3, reaches)
+                                        3, pr2)
                           .scene),
             describe(*generateScenario(paperScenario(2, 3)).scene));
-  for (const ArmReach& short_arm : {ArmReach{Eigen::Vector3d(0, 0, 2.0), 0.5}}) {
-    try {
-      problemFromConfig(YAML::Load("{scenario: paper, number: 1, layout: reach}"), "run.yaml", ".",
-                        1, {short_arm});
-      ADD_FAILURE() << "a short arm was accepted";
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("problem.layout"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("do not reach"), std::string::npos) << e.what();
-    }
-  }
+  // An arm too short for the grasp height reaches nowhere ahead; the generator says so at
+  // `layout`, as it does without a robot model.
+  EXPECT_EQ(reachAhead({ArmReach{Eigen::Vector3d(0, 0, 2.0), 0.5}}, 0.925, 0.88), 0.0);
+  const std::string no_robot = problemError("{scenario: paper, number: 1, layout: reach}");
+  EXPECT_NE(no_robot.find("problem.layout"), std::string::npos) << no_robot;
+  EXPECT_NE(no_robot.find("needs the run's robot model"), std::string::npos) << no_robot;
   EXPECT_NE(problemError("{scenario: paper, number: 1, layout: round}").find("unknown layout"),
             std::string::npos);
 }
