@@ -169,6 +169,16 @@ TEST(CliRunDomains, APandaPicksPastObstructionsAndStacksATower) {
   }
 }
 
+// The generators on a fixed-base, one-armed robot: the Panda starts `ready`, with no base pose,
+// and `layout: reach` lowers the table to its shoulder and puts the can (the blocks) where its
+// arm reaches; paper scenario 1 and a tower, solved and valid in FCL too.
+TEST(CliRunDomains, APandaSolvesTheGeneratorsWithTheReachLayout) {
+  for (const fs::path& config : {example("panda_scenario1_reach.yaml"),
+                                 test::sourceDir() / "examples/stack/panda_tower_reach.yaml"}) {
+    expectSolvesAndValidates(config);
+  }
+}
+
 // The real PR2 as shipped (examples/models/pr2: meshes, MoveIt-style SRDF), in the paper's
 // scenario 1 with the table placed from its arms' reach: solved, and valid in FCL too.
 TEST(CliRunDomains, TheRealPr2SolvesPaperScenarioOne) {
@@ -214,22 +224,32 @@ TEST(CliRunDomains, FixedWallsThatMeetAreNoStartCollision) {
 }
 
 // The real PR2 with MoveIt's SRDF as it is: its arms are found (end effectors without
-// parent_group), and the paper scenario's start pose, which that SRDF lacks, is exit 2
-// naming the element to add.
+// parent_group); the generators start each arm in its first state (`tuck_left_arm`, ...),
+// and `arm_state: untucked`, which that SRDF lacks, is exit 2 naming the key and the element
+// to add.
 TEST(CliRunDomains, RealPr2WithItsOwnSrdfNamesTheMissingState) {
   REFINERY_REQUIRE_SHARED_DATA();
   test::TempDir dir;
-  const auto config = dir.write(
-      "pr2.yaml", "robot: " + (test::sharedDataDir() / "robots/pr2/pr2.urdf").string() +
-                      "\ndomain: {plugin: pick_place}\nproblem: {scenario: paper, number: 1}\n"
-                      "plugins:\n  samplers:\n    grasp_pose: {plugin: baseline}\n"
-                      "    putdown_pose: {plugin: baseline}\n    base_pose: {plugin: baseline}\n");
+  const std::string robot = "robot: " + (test::sharedDataDir() / "robots/pr2/pr2.urdf").string() +
+                            "\ndomain: {plugin: pick_place}\n";
+  const std::string samplers =
+      "plugins:\n  samplers:\n    grasp_pose: {plugin: baseline}\n"
+      "    putdown_pose: {plugin: baseline}\n    base_pose: {plugin: baseline}\n";
+  const auto first =
+      dir.write("first.yaml", robot + "problem: {scenario: paper, number: 1}\n" + samplers);
+  const auto checked = test::runCommand(quoted(test::cliPath()) + " check " + quoted(first));
+  EXPECT_EQ(checked.exit_code, 0) << checked.output;
+  const auto config =
+      dir.write("pr2.yaml",
+                robot + "problem: {scenario: paper, number: 1, arm_state: untucked}\n" + samplers);
   const auto result = test::runCommand(run(quoted(config)));
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("pr2.srdf: group 'left_arm' has no group_state 'untucked'"),
+  EXPECT_NE(result.output.find("pr2.yaml:3:"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("problem.arm_state"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("pr2.srdf: group 'right_arm' has no group_state 'untucked'"),
             std::string::npos)
       << result.output;
-  EXPECT_NE(result.output.find("add <group_state name=\"untucked\" group=\"left_arm\">"),
+  EXPECT_NE(result.output.find("add <group_state name=\"untucked\" group=\"right_arm\">"),
             std::string::npos)
       << result.output;
 }
