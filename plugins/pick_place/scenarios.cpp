@@ -242,9 +242,13 @@ void placeForReach(ConfigReader& reader, const GeneratorRobot& robot, double obj
   std::vector<ArmReach> reaches;
   for (const ArmInfo& arm : robot.arms) reaches.push_back(armReach(state, arm));
   const PaperTableLayout table;
-  double shoulder = table.table_legs + table.table_thickness;  // the lowest, up to the top
+  // The top comes down to the lowest shoulder below it; otherwise the legs are the fixed
+  // layout's to the bit (0.8 - 0.2 is not 0.6 in floating point).
+  const double top = table.table_legs + table.table_thickness;
+  double shoulder = top;
   for (const ArmReach& reach : reaches) shoulder = std::min(shoulder, reach.shoulder.z());
-  keys.table_legs = std::max(kMinLegs, shoulder - table.table_thickness);
+  keys.table_legs =
+      shoulder < top ? std::max(kMinLegs, shoulder - table.table_thickness) : table.table_legs;
   const double grasp_height = keys.table_legs + table.table_thickness + object_height / 2;
   keys.target_x = reachAhead(reaches, grasp_height, kReachFraction);
   if (!(keys.target_x > 0.0))
