@@ -197,10 +197,51 @@ std::vector<std::string> PickPlaceDomain::planRoles() const {
           std::string(roles::kBase),   std::string(roles::kArm),   std::string(roles::kSupport)};
 }
 
+namespace {
+
+/// A generator chose the arms' start states from the SRDF (robot_start.h). When the choice
+/// puts the robot in self-collision (MoveIt's PR2 SRDF: its tuck states, the only ones it
+/// has, collide under convex hulls), no run can start: a ConfigError at the problem that
+/// says which states were used and what to add, instead of a run that ends at once.
+void requireFreeGeneratedStart(const GeometricState& initial, CollisionWorld& world,
+                               const ProblemSource& source) {
+  const Scene& scene = initial.scene.scene();
+  if (!scene.sourceFile().empty()) return;  // a scene file: its robot section is the user's
+  world.setRobotState(initial.robot);
+  CollisionReport report;
+  if (!world.inCollision(&report)) return;
+  std::vector<std::string> pairs;
+  for (const Contact& c : report.contacts) {
+    if (scene.bodyIndex(c.body_a) < 0 && scene.bodyIndex(c.body_b) < 0)
+      pairs.push_back(c.body_a + " ~ " + c.body_b);
+  }
+  if (pairs.empty()) return;
+  std::string states;
+  for (const auto& [group, state] : scene.robotInit().group_states)
+    states += (states.empty() ? "" : ", ") + group + " '" + state + "'";
+  const std::string first_group = scene.robotInit().group_states.empty()
+                                      ? std::string("ARM")
+                                      : scene.robotInit().group_states.front().first;
+  ConfigReader reader(source.settings, source.config_file, "problem");
+  const std::string message =
+      "the generated start is in self-collision (" + pairs.front() +
+      (pairs.size() > 1 ? " and " + std::to_string(pairs.size() - 1) + " more pair(s)" : "") +
+      ") with " + (states.empty() ? std::string("the arms at their neutral position") : states) +
+      "; add a collision-free manipulation posture to the SRDF as <group_state "
+      "name=\"untucked\" group=\"" +
+      first_group + "\"> for every arm (check it with refinery robot URDF --state " + first_group +
+      ":untucked), or name one with problem.arm_state";
+  if (reader.has("arm_state")) reader.failAt("arm_state", message);
+  reader.fail(message);
+}
+
+}  // namespace
+
 void PickPlaceDomain::decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
                                     CollisionWorld& world) const {
   const GeometricState initial = initialState(problem, robot_);
   populateCollisionWorld(initial.scene, world);
+  requireFreeGeneratedStart(initial, world, source);
   ReachCheck check;
   check.arms = &arms_;
   check.ik = &reach_ik_;

@@ -234,8 +234,8 @@ TEST(CliRunDomains, FixedWallsThatMeetAreNoStartCollision) {
 
 // The real PR2 with MoveIt's SRDF as it is: its arms are found (end effectors without
 // parent_group); the generators start each arm in its first state (`tuck_left_arm`, ...),
-// and `arm_state: untucked`, which that SRDF lacks, is exit 2 naming the key and the element
-// to add.
+// which self-collide, and `arm_state: untucked`, which that SRDF lacks: both exit 2, naming
+// the key and the element to add.
 TEST(CliRunDomains, RealPr2WithItsOwnSrdfNamesTheMissingState) {
   REFINERY_REQUIRE_SHARED_DATA();
   test::TempDir dir;
@@ -246,8 +246,19 @@ TEST(CliRunDomains, RealPr2WithItsOwnSrdfNamesTheMissingState) {
       "    putdown_pose: {plugin: baseline}\n    base_pose: {plugin: baseline}\n";
   const auto first =
       dir.write("first.yaml", robot + "problem: {scenario: paper, number: 1}\n" + samplers);
-  const auto checked = test::runCommand(quoted(test::cliPath()) + " check " + quoted(first));
-  EXPECT_EQ(checked.exit_code, 0) << checked.output;
+  // Its only states are its tuck states, which collide under convex hulls: exit 2 from
+  // check and run alike, naming them and the state to add.
+  for (const std::string command : {"check", "run"}) {
+    const auto started =
+        test::runCommand(quoted(test::cliPath()) + " " + command + " " + quoted(first));
+    EXPECT_EQ(started.exit_code, 2) << started.output;
+    EXPECT_NE(started.output.find("first.yaml:3:"), std::string::npos) << started.output;
+    EXPECT_NE(started.output.find("the generated start is in self-collision"), std::string::npos)
+        << started.output;
+    EXPECT_NE(started.output.find("'tuck_left_arm'"), std::string::npos) << started.output;
+    EXPECT_NE(started.output.find("<group_state name=\"untucked\""), std::string::npos)
+        << started.output;
+  }
   const auto config =
       dir.write("pr2.yaml",
                 robot + "problem: {scenario: paper, number: 1, arm_state: untucked}\n" + samplers);
