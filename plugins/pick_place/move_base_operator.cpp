@@ -30,7 +30,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
     GeometricState state = initial;
     detail::setBasePose(state.robot, baseFromParameter(values[b_.to]));
     if (!fitsAmongFixedBodies(state, res, attached)) return false;
-    if (res.settings.tuck_state.empty()) return true;
+    if (res.settings.tuck_states.empty()) return true;
     for (const ArmInfo& arm : res.arms) {
       // Which arm holds what later in the plan is not known here: as at the start.
       setArmState(state.robot, arm, baseMotionState(res, state.scene, arm));
@@ -67,7 +67,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   // free arms tuck first, so that the arm that holds an object has room to fold it in.
   // False, with the failure in `out`, when an arm cannot get there.
   bool armsForBaseMotion(PickPlaceResources& res, OperatorResult& out) const {
-    if (res.settings.tuck_state.empty()) return true;
+    if (res.settings.tuck_states.empty()) return true;
     for (const bool holding : {false, true}) {
       for (const ArmInfo& arm : res.arms) {
         if (holds(out.end.scene, arm) != holding) continue;
@@ -83,7 +83,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   // tucking: the next grasp's transit and IK start from a manipulation posture, as they
   // would without tucking. The arm that carries stays in its carry pose.
   void untuckArms(PickPlaceResources& res, const RobotState& before, OperatorResult& out) const {
-    if (res.settings.tuck_state.empty()) return;
+    if (res.settings.tuck_states.empty()) return;
     // In the reverse order of tucking: tucked arms may fold one over the other.
     for (auto it = res.arms.rbegin(); it != res.arms.rend(); ++it) {
       const ArmInfo& arm = *it;
@@ -115,7 +115,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   // The SRDF group_state `arm` takes for base motion: carry when it holds something.
   static const std::string& baseMotionState(const PickPlaceResources& res, const SceneState& scene,
                                             const ArmInfo& arm) {
-    return holds(scene, arm) ? res.settings.carry_state : res.settings.tuck_state;
+    return (holds(scene, arm) ? res.settings.carry_states : res.settings.tuck_states).at(arm.group);
   }
 
   static void setArmState(RobotState& robot, const ArmInfo& arm, const std::string& state) {

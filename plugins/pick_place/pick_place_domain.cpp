@@ -165,21 +165,39 @@ void PickPlaceDomain::readBaseMotionArms(ConfigReader& reader) {
     return;
   }
   ConfigReader arms = reader.childReader("base_motion_arms");
-  operator_settings_.tuck_state = arms.require<std::string>("free");
-  operator_settings_.carry_state = arms.require<std::string>("holding");
+  operator_settings_.tuck_states = readArmStates(arms, "free");
+  operator_settings_.carry_states = readArmStates(arms, "holding");
   arms.finish();
-  for (const ArmInfo& arm : arms_) {
-    for (const auto& [key, state] : {std::pair{"free", operator_settings_.tuck_state},
-                                     std::pair{"holding", operator_settings_.carry_state}}) {
-      try {
-        robot_->groupState(arm.group, state);
-      } catch (const ModelError&) {
-        arms.failAt(key, "the robot's SRDF has no group_state '" + state + "' for the group '" +
-                             arm.group + "' (add <group_state name=\"" + state + "\" group=\"" +
-                             arm.group + "\"> with a value for each of its joints)");
-      }
+}
+
+std::map<std::string, std::string> PickPlaceDomain::readArmStates(ConfigReader& arms,
+                                                                  const std::string& key) const {
+  // One name for every arm (pr2_lite's `tucked`), or one per arm group, as MoveIt's SRDFs
+  // name them (`{left_arm: tuck_left_arm, right_arm: tuck_right_arm}`).
+  std::map<std::string, std::string> states;
+  const YAML::Node node = arms.node();
+  if (arms.has(key) && node[key].IsMap()) {
+    ConfigReader per_arm = arms.childReader(key);
+    for (const ArmInfo& arm : arms_) {
+      if (!per_arm.has(arm.group))
+        per_arm.fail("name a group_state for every arm; '" + arm.group + "' has none");
+      states[arm.group] = per_arm.require<std::string>(arm.group);
+    }
+    per_arm.finish();  // a group that is not an arm is an unknown key, listing the arms
+  } else {
+    const std::string state = arms.require<std::string>(key);
+    for (const ArmInfo& arm : arms_) states[arm.group] = state;
+  }
+  for (const auto& [group, state] : states) {
+    try {
+      robot_->groupState(group, state);
+    } catch (const ModelError&) {
+      arms.failAt(key, "the robot's SRDF has no group_state '" + state + "' for the group '" +
+                           group + "' (add <group_state name=\"" + state + "\" group=\"" + group +
+                           "\"> with a value for each of its joints)");
     }
   }
+  return states;
 }
 
 std::vector<ParameterTypeInfo> PickPlaceDomain::parameterTypes() const {

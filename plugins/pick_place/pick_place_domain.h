@@ -95,8 +95,11 @@ class PickPlaceDomain : public Domain {
   /// The robot the scenario generators start (robot_start.h): the model and the arms found.
   GeneratorRobot generatorRobot() const { return {robot_, arms_}; }
   /// `base_motion_arms: {free: STATE, holding: STATE}`: the SRDF group_states of every arm
-  /// for base motion (OperatorSettings::tuck_state, carry_state).
+  /// for base motion (OperatorSettings::tuck_states, carry_states); each STATE is one name
+  /// for all arms or a mapping {ARM_GROUP: NAME} that covers every arm.
   void readBaseMotionArms(ConfigReader& reader);
+  std::map<std::string, std::string> readArmStates(ConfigReader& arms,
+                                                   const std::string& key) const;
   /// `arms: {ARM: {tool_frame: LINK, approach_axis: +z}}`: what findArms inferred, overridden.
   void readArmOverrides(ConfigReader& reader);
   /// `grasps: [side, top]` (default [side]): OperatorSettings::top_grasps.

@@ -52,11 +52,11 @@ struct OperatorSettings {
   double min_standoff = 0.02;         ///< pre-grasp at least this far outside the object
   double check_step = 0.02;           ///< rad: collision checks along straight joint segments
   double grasp_height_margin = 0.03;  ///< grasp at least this far inside the object's height
-  /// The SRDF group_states each arm moves to before the base moves (as a PR2 tucks its arms
-  /// to drive): `tuck_state` for an arm that holds nothing, `carry_state` for one that holds
-  /// an object. Empty: the arms stay as they are.
-  std::string tuck_state;
-  std::string carry_state;
+  /// The SRDF group_state each arm (by its group) moves to before the base moves (as a PR2
+  /// tucks its arms to drive): `tuck_states` for an arm that holds nothing, `carry_states`
+  /// for one that holds an object. Empty: the arms stay as they are.
+  std::map<std::string, std::string> tuck_states;
+  std::map<std::string, std::string> carry_states;
   /// Top grasps (the domain's `grasps: [side, top]`): a grasp value above the object, not
   /// beside it, grasps it from above, the approach axis pointing down.
   bool top_grasps = false;

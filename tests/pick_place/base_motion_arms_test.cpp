@@ -5,12 +5,18 @@
 // SRDF lacks is a located ConfigError.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "pick_place_fixture.h"
+#include "refinery/config.h"
 #include "refinery/run_config.h"
+#include "refinery/run_config_yaml.h"
 #include "robot/temp_files.h"
 
 namespace refinery {
 namespace {
+
+namespace fs = std::filesystem;
 
 Eigen::VectorXd stateOf(const RobotModel& robot, const std::string& group,
                         const std::string& state) {
@@ -81,6 +87,67 @@ TEST(BaseMotionArms, AStateTheSrdfLacksIsALocatedConfigError) {
     EXPECT_NE(m.find("base_motion_arms.holding"), std::string::npos) << m;
     EXPECT_NE(m.find("no group_state 'hug' for the group 'left_arm'"), std::string::npos) << m;
   }
+}
+
+// MoveIt's SRDFs name their states per arm (tuck_left_arm, tuck_right_arm): each of `free`
+// and `holding` may map every arm group to its own state. Naming pr2_lite's `tucked` and
+// `carry` per arm gives the very run the one-name form gives.
+TEST(BaseMotionArms, StatesMayBeNamedPerArm) {
+  const fs::path example = test::sourceDir() / "examples/pick_place/two_tables.yaml";
+  // The example as it is, and with its setting rewritten per arm (read as if from the
+  // example's own file, so that its relative paths resolve as they do there).
+  YAML::Node per_arm = loadYamlFile(example);
+  ASSERT_EQ(per_arm["domain"]["base_motion_arms"]["free"].as<std::string>(), "tucked");
+  ASSERT_EQ(per_arm["domain"]["base_motion_arms"]["holding"].as<std::string>(), "carry");
+  per_arm["domain"]["base_motion_arms"] = YAML::Load(
+      "{free: {left_arm: tucked, right_arm: tucked}, "
+      "holding: {left_arm: carry, right_arm: carry}}");
+  PluginLoader loader(test::buildTreePlugins());
+  const auto runOf = [&](const RunConfig& config) {
+    Pipeline session(config, loader);
+    const std::unique_ptr<DomainProblem> problem = session.problem(1);
+    return session.run(*problem, 1, Deadline::never());
+  };
+  const RunOutcome one = runOf(RunConfig::load(example));
+  const RunOutcome each = runOf(runConfigFromYaml(per_arm, example, true));
+  ASSERT_TRUE(each.solved) << each.status << ": " << each.message;
+  ASSERT_EQ(each.trajectories.size(), one.trajectories.size());
+  for (std::size_t i = 0; i < one.trajectories.size(); ++i) {
+    EXPECT_EQ(each.trajectories[i].phase, one.trajectories[i].phase) << i;
+    EXPECT_EQ(each.trajectories[i].waypoints, one.trajectories[i].waypoints) << i;
+  }
+}
+
+TEST(BaseMotionArms, APerArmMappingMustNameEveryArmAndOnlyArms) {
+  test::TempDir dir;
+  const std::string robot =
+      "robot: " + (test::sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf").string() + "\n";
+  const std::string problem = "problem: {scenario: paper, number: 1}\n";
+  const auto errorOf = [&](const std::string& name, const std::string& setting) {
+    const auto file =
+        dir.write(name, robot + "domain: {plugin: pick_place, base_motion_arms: " + setting +
+                            "}\n" + problem);
+    PluginLoader loader(test::buildTreePlugins());
+    try {
+      Pipeline session(RunConfig::load(file), loader);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string missing = errorOf("missing.yaml", "{free: {left_arm: tucked}, holding: carry}");
+  EXPECT_NE(missing.find("missing.yaml:2:"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("base_motion_arms.free"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("'right_arm' has none"), std::string::npos) << missing;
+  const std::string stranger =
+      errorOf("stranger.yaml",
+              "{free: {left_arm: tucked, right_arm: tucked, torso: down}, holding: carry}");
+  EXPECT_NE(stranger.find("stranger.yaml:2:"), std::string::npos) << stranger;
+  EXPECT_NE(stranger.find("unknown key 'torso'"), std::string::npos) << stranger;
+  const std::string lacking =
+      errorOf("lacking.yaml", "{free: {left_arm: tucked, right_arm: hug}, holding: carry}");
+  EXPECT_NE(lacking.find("no group_state 'hug' for the group 'right_arm'"), std::string::npos)
+      << lacking;
 }
 
 }  // namespace
