@@ -109,6 +109,7 @@ RunValidation validateRun(Pipeline& pipeline, const DomainProblem& problem,
   const TrajectoryValidation validation =
       pipeline.domain().validate(problem, outcome.trajectories, *world);
   result.validated = validation.valid;
+  result.states_checked = validation.states_checked;
   result.detail = validation.valid
                       ? std::to_string(validation.states_checked) + " states collision-free"
                       : validation.first_failure;

@@ -21,6 +21,7 @@ nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed);
 struct RunValidation {
   bool validated = false;
   std::string detail;  ///< "N states collision-free", the first failure, or "not solved"
+  std::size_t states_checked = 0;
 };
 RunValidation validateRun(Pipeline& pipeline, const DomainProblem& problem,
                           const RunOutcome& outcome, const std::string& plugin);

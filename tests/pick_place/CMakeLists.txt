@@ -9,5 +9,5 @@ refinery_add_test(pick_place_robot_start_test LABELS sanitize SOURCES robot_star
 refinery_add_test(pick_place_operators_test LABELS sanitize SOURCES operators_test.cpp
   tool_pose_test.cpp LINK_LIBRARIES pick_place_objects)
 refinery_add_test(pick_place_replanning_test LABELS sanitize SOURCES replanning_test.cpp
-  base_motion_arms_test.cpp top_grasp_test.cpp LINK_LIBRARIES pick_place_objects)
+  base_motion_arms_test.cpp top_grasp_test.cpp LINK_LIBRARIES pick_place_objects refinery_app)
 refinery_add_test(pick_place_cli_test LABELS sanitize SOURCES cli_run_test.cpp)

@@ -12,6 +12,7 @@
 #include "refinery/run_config.h"
 #include "refinery/run_config_yaml.h"
 #include "robot/temp_files.h"
+#include "valid_in_both_plugins.h"
 
 namespace refinery {
 namespace {

@@ -163,25 +163,6 @@ class OperatorRig {
   PickPlaceResources resources_;
 };
 
-/// Checks a run's final trajectories again, densely, in a fresh world of each collision
-/// plugin (no padding), as `refinery run --validate-with` does. The fewest states either
-/// plugin checked.
-inline std::size_t expectValidInBothPlugins(Pipeline& session, const DomainProblem& problem,
-                                            const RunOutcome& outcome) {
-  std::size_t fewest = static_cast<std::size_t>(-1);
-  for (const std::string plugin : {"fcl", "bullet"}) {
-    YAML::Node settings(YAML::NodeType::Map);
-    settings["plugin"] = plugin;
-    auto world = session.makeWorld(plugin, settings);
-    populateCollisionWorld(outcome.initial_state->scene, *world);
-    const TrajectoryValidation validation =
-        session.domain().validate(problem, outcome.trajectories, *world);
-    EXPECT_TRUE(validation.valid) << plugin << ": " << validation.first_failure;
-    fewest = std::min(fewest, validation.states_checked);
-  }
-  return fewest;
-}
-
 /// A plan step from its PDDL text's parts.
 inline PlanStep step(const std::string& action, std::vector<std::string> arguments) {
   return PlanStep{action, std::move(arguments)};

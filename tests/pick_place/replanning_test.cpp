@@ -9,6 +9,7 @@
 #include "pick_place/validation.h"
 #include "pick_place_fixture.h"
 #include "refinery/run_config.h"
+#include "valid_in_both_plugins.h"
 
 namespace refinery {
 namespace {

@@ -18,6 +18,13 @@ double median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+/// Summed in order, so every column's average is the same to the bit as before.
+double mean(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
 std::string fixed(const std::optional<double>& value, int precision) {
   if (!value) return "";
   std::ostringstream text;
@@ -84,20 +91,10 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
       row.n_averaged = static_cast<int>(calls.size());
       if (!calls.empty()) {
         const double n = static_cast<double>(calls.size());
-        double sum_calls = 0.0, sum_times = 0.0;
-        for (std::size_t i = 0; i < calls.size(); ++i) {
-          sum_calls += calls[i];
-          sum_times += times[i];
-        }
-        row.avg_mp_calls = sum_calls / n;
-        row.avg_mp_time_s = sum_times / n;
-        double sum_straights = 0.0, sum_checks = 0.0;
-        for (std::size_t i = 0; i < calls.size(); ++i) {
-          sum_straights += straights[i];
-          sum_checks += checks[i];
-        }
-        row.avg_straight_checks = sum_straights / n;
-        row.avg_collision_checks = sum_checks / n;
+        row.avg_mp_calls = mean(calls);
+        row.avg_mp_time_s = mean(times);
+        row.avg_straight_checks = mean(straights);
+        row.avg_collision_checks = mean(checks);
         if (calls.size() >= 2) {
           double squares = 0.0;
           for (double c : calls) squares += (c - *row.avg_mp_calls) * (c - *row.avg_mp_calls);
