@@ -3,6 +3,7 @@
 #include <set>
 
 #include "pick_place/operators.h"
+#include "pick_place/symbols.h"
 #include "pick_place/world_sync.h"
 #include "refinery/error.h"
 
@@ -42,15 +43,6 @@ bool requireArity(const PlanStep& step, std::size_t n) {
   return step.arguments.size() == n;
 }
 
-/// The sampler entry that serves a type along with its own: grasp_pose for
-/// grasp_pose_left, putdown_pose for putdown_pose_right (Pipeline::loadSamplers).
-std::string familyOf(const std::string& type) {
-  for (const std::string family : {"grasp_pose", "putdown_pose"}) {
-    if (type.rfind(family + "_", 0) == 0) return family;
-  }
-  return type;
-}
-
 }  // namespace
 
 struct PickPlaceRefinement::Cached {
@@ -83,10 +75,10 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
       std::string known;
       for (const auto& [type, sampler] : resources_.samplers)
         known += (known.empty() ? "" : ", ") + type;
+      const std::string family = parameterFamilyOf(p.type);
       throw ConfigError("plugins.samplers: no sampler for parameter type '" + p.type + "' (of " +
                         p.name + "); configured: " + (known.empty() ? "none" : known) + "; add " +
-                        p.type +
-                        (p.type != familyOf(p.type) ? " or " + familyOf(p.type) : std::string()) +
+                        p.type + (family != p.type ? " or " + family : std::string()) +
                         ": {plugin: baseline} or another sampler");
     }
   }

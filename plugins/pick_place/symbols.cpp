@@ -64,6 +64,13 @@ std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo
               "' is not a pose reference of the pick-place domain (gp_, pd_ or bp_)");
 }
 
+std::string parameterFamilyOf(const std::string& type) {
+  for (const std::string family : {"grasp_pose", "putdown_pose"}) {
+    if (type.rfind(family + "_", 0) == 0) return family;
+  }
+  return type;
+}
+
 std::string pickPlaceProblemPddl(const PickPlaceProblem& problem, const std::vector<ArmInfo>& arms,
                                  const std::vector<std::string>& extra_facts) {
   const Scene& scene = *problem.scene;

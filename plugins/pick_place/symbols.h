@@ -23,6 +23,9 @@ inline const char* startBaseSymbol() {
 
 /// The parameter type of a pose reference symbol ("gp_can1_left" -> "grasp_pose_left").
 std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo>& arms);
+/// The family whose sampler entry also serves `type` (Pipeline::loadSamplers): grasp_pose
+/// for grasp_pose_left, putdown_pose for putdown_pose_right; base_pose is its own.
+std::string parameterFamilyOf(const std::string& type);
 
 /// The base pose symbol from which `target` is reached in `problem`.
 std::string reachingBase(const PickPlaceProblem& problem, const std::string& target);
