@@ -74,8 +74,8 @@ def test_ctrl_c_stops_training_at_the_end_of_a_problem(examples):
 
 def test_ctrl_c_in_a_bench_starts_no_new_run(examples, tmp_path):
     import json
-    import os
     import signal
+    import threading
 
     import pytest
 
@@ -85,7 +85,10 @@ def test_ctrl_c_in_a_bench_starts_no_new_run(examples, tmp_path):
         def sample(self, context, rng):
             if not PressOnce.pressed:
                 PressOnce.pressed = True
-                os.kill(os.getpid(), signal.SIGINT)
+                # To this thread (a bench worker), so that the handler has run when the
+                # call returns: os.kill goes to the main thread, waiting in the bench's
+                # join, which may take it only after the next run has started.
+                signal.pthread_kill(threading.get_ident(), signal.SIGINT)
             return rng.uniform(context.bounds.lower, context.bounds.upper)
 
     refinery.register_sampler("press_once", PressOnce)
