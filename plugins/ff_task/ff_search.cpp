@@ -18,7 +18,10 @@ using ff_detail::SearchContext;
 
 /// EHC first (unless off), then the best-first fallback (unless off) when EHC fails.
 void run(SearchContext& context) {
-  if (context.task.goal_impossible) return context.unsolvable("the goal can never hold");
+  if (context.task.goal_impossible) {
+    context.result.unreachable_goals = context.task.unreachable_goals;
+    return context.unsolvable("the goal can never hold");
+  }
   const auto [start, fresh] = context.registry.insert(initialState(context.task), kNoParent, kNoOp);
   (void)fresh;
   std::vector<std::size_t> helpful;

@@ -50,6 +50,8 @@ struct GroundTask {
   GroundCondition goal;
   /// The goal simplified to false (e.g. it needs an unreachable atom).
   bool goal_impossible = false;
+  /// Then: the goal's atoms that are never reached (of a conjunctive goal), "(pred a b)".
+  std::vector<std::string> unreachable_goals;
   bool action_costs = false;
   std::size_t words() const { return (atoms.size() + 63) / 64; }
 };

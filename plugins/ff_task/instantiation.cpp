@@ -92,6 +92,16 @@ class Instantiator {
     const auto goal_dnf = dnf(build(goal, none, true), lifted_.task.problem().goal.location);
     if (goal_dnf.empty()) {
       out.goal_impossible = true;
+      // Which of a conjunctive goal's atoms are never reached, for the explanation.
+      const std::vector<CCond> single{goal};
+      const auto& parts = goal.kind == Condition::Kind::And ? goal.children : single;
+      for (const CCond& part : parts) {
+        if (part.kind != Condition::Kind::Atom || !dnf(build(part, none, true), {}).empty())
+          continue;
+        std::string atom = "(" + lifted_.preds[part.pred]->name;
+        for (int t : part.terms) atom += " " + lifted_.object_names[resolve(t, none)];
+        out.unreachable_goals.push_back(atom + ")");
+      }
     } else if (goal_dnf.size() == 1) {
       out.goal.positive = goal_dnf.front().pos;
       out.goal.negative = goal_dnf.front().neg;

@@ -55,6 +55,20 @@ class DomainProblem {
   /// "(obstructs can2 gp_can1_left can1)") added to its initial state.
   virtual std::string pddlProblem(const std::vector<std::string>& facts) const = 0;
   virtual PictureHints pictureHints() const { return {}; }
+  /// Spells a plan's names as the problem writes them: PDDL folds case, so a task planner
+  /// returns `a` for the scene's `A`. The pipeline calls it on every plan before anything
+  /// else sees it. The default leaves the plan as it is.
+  virtual void restoreNames(std::vector<PlanStep>& /*plan*/) const {}
+  /// Why no symbolic plan exists, for people: one line per goal fact that cannot be
+  /// achieved, e.g. "(at mug shelf_spot): no arm reaches shelf_spot from any base pose
+  /// within 0.50 m of it". `unreachable_goals` are the goal atoms the task planner found
+  /// unreachable (may be empty); `facts` the failure facts learned so far. Empty: the
+  /// domain cannot say.
+  virtual std::vector<std::string> explainNoPlan(
+      const std::vector<std::string>& /*unreachable_goals*/,
+      const std::vector<std::string>& /*facts*/) const {
+    return {};
+  }
 };
 
 /// Where a problem's settings come from (the config's `problem:` mapping).

@@ -41,6 +41,9 @@ struct TaskPlanResult {
   double cost = 0.0;  ///< sum of action costs (plan length without action costs)
   SearchStatistics stats;
   std::string message;  ///< why it is not solved, for people
+  /// Unsolvable: the goal atoms no sequence of actions can make true even ignoring deletes,
+  /// e.g. "(at can1 target)", when the planner can tell (may be empty).
+  std::vector<std::string> unreachable_goals;
   bool solved() const { return status == TaskPlanStatus::Solved; }
 };
 

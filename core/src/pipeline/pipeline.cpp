@@ -27,6 +27,21 @@ std::string robotContacts(const CollisionReport& report, const Scene& scene) {
   return pairs;
 }
 
+/// "unsolvable the goal can never hold; (at can1 target): no arm reaches ...": the
+/// planner's status and message, then what the domain says of each goal fact that cannot
+/// be achieved (or the planner's unreachable goal atoms when the domain cannot say).
+std::string noPlanMessage(const DomainProblem& problem, const TaskPlanResult& plan,
+                          const std::vector<std::string>& facts) {
+  std::string message = std::string(toString(plan.status)) + " " + plan.message;
+  std::vector<std::string> reasons = problem.explainNoPlan(plan.unreachable_goals, facts);
+  if (reasons.empty()) {
+    for (const auto& goal : plan.unreachable_goals)
+      reasons.push_back(goal + ": no action achieves it, even ignoring deletes");
+  }
+  for (const auto& reason : reasons) message += "; " + reason;
+  return message;
+}
+
 }  // namespace
 
 Pipeline::Pipeline(const RunConfig& config, PluginLoader& loader)
@@ -144,11 +159,12 @@ FirstPlan Pipeline::bindFirstPlan(const DomainProblem& problem, std::uint64_t se
   const pddl::Task task =
       pddl::Task::fromStrings(domain_->pddlDomain(), problem.pddlProblem({}), domain_->pddlSource(),
                               "generated problem (" + problem.description() + ")");
-  const TaskPlanResult plan = task_planner_->plan(task, deadline);
+  TaskPlanResult plan = task_planner_->plan(task, deadline);
   if (!plan.solved()) {
-    throw Error("no symbolic plan for " + problem.description() + ": " + toString(plan.status) +
-                " " + plan.message);
+    throw Error("no symbolic plan for " + problem.description() + ": " +
+                noPlanMessage(problem, plan, {}));
   }
+  problem.restoreNames(plan.plan);
   first.plan = plan.plan;
   first.world = makeWorld();
   populateCollisionWorld(problem.initialState().scene, *first.world);
@@ -216,14 +232,15 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     const pddl::Task task = pddl::Task::fromStrings(
         domain_->pddlDomain(), problem.pddlProblem(outcome.facts), domain_->pddlSource(),
         "generated problem (" + problem.description() + ")");
-    const TaskPlanResult plan = task_planner_->plan(task, deadline);
+    TaskPlanResult plan = task_planner_->plan(task, deadline);
     ++outcome.task_plans;
     if (!plan.solved()) {
       if (plan.status == TaskPlanStatus::Timeout)
         return finish("timeout", "task planning ran out of time");
       return finish("task_planning_failed",
-                    std::string("no symbolic plan: ") + toString(plan.status) + " " + plan.message);
+                    "no symbolic plan: " + noPlanMessage(problem, plan, outcome.facts));
     }
+    problem.restoreNames(plan.plan);
     outcome.plan = plan.plan;
 
     context.rng = rng.fork("ik").fork(static_cast<std::uint64_t>(attempt));
