@@ -10,6 +10,7 @@ refinery_embed_text(pick_place_fixed_base_pddl
 refinery_add_plugin_objects(pick_place_objects INCLUDE_DIR "${PROJECT_SOURCE_DIR}/plugins"
   SOURCES
     arm_reach.cpp
+    idle_arms.cpp
     move_base_operator.cpp
     operator_support.cpp
     operators.cpp

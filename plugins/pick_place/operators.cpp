@@ -222,6 +222,8 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     return solveInto(res, state, b_.arm, poses->pre) && solveInto(res, state, b_.arm, poses->grasp);
   }
 
+  const ArmInfo* arm() const override { return &b_.arm; }
+  int baseParameter() const override { return b_.base; }
   std::pair<std::string, std::string> obstructionTarget(
       const std::vector<PlanParameter>& values) const override {
     return {values[b_.grasp].name, b_.object};
@@ -335,6 +337,8 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     return solveInto(res, state, b_.arm, poses.pre) && solveInto(res, state, b_.arm, poses.place);
   }
 
+  const ArmInfo* arm() const override { return &b_.arm; }
+  int baseParameter() const override { return b_.base; }
   std::pair<std::string, std::string> obstructionTarget(
       const std::vector<PlanParameter>& values) const override {
     return {values[b_.putdown].name, b_.object};

@@ -44,6 +44,10 @@ class PickPlaceRefinement::Operator {
                                const std::vector<PlanParameter>& values,
                                PickPlaceResources& resources,
                                std::map<std::string, std::string>& attached) = 0;
+  /// The arm it moves (a grasp or putdown), or null (base motion).
+  virtual const ArmInfo* arm() const { return nullptr; }
+  /// The base pose parameter it acts from (-1: none, a fixed base or a base motion).
+  virtual int baseParameter() const { return -1; }
   /// The pose reference and object a failure of this operator is blamed on, for
   /// (obstructs blocker pose object) facts; empty when it has none (base motion).
   virtual std::pair<std::string, std::string> obstructionTarget(

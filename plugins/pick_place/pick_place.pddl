@@ -15,14 +15,15 @@
     grasp_pose putdown_pose - pose_ref)
   (:predicates
     (robot-at ?b - base_pose)
-    (reaches ?b - base_pose ?target - object)   ; from ?b the arms reach ?target (obj or location)
+    (reaches ?b - base_pose ?a - arm ?target - object) ; from ?b, arm ?a may reach ?target
     (empty ?a - arm)
     (holding ?a - arm ?o - obj)
     (grasp-of ?g - grasp_pose ?a - arm ?o - obj)
     (putdown-of ?p - putdown_pose ?a - arm ?l - location)
     (at ?o - obj ?l - location)
     (may-place ?o - obj ?l - location)          ; ?o may be put down in ?l
-    (obstructs ?blocker - obj ?p - pose_ref ?o - obj))
+    (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
+    (out-of-reach ?p - pose_ref ?b - base_pose))       ; refinement found no IK solution for ?p from ?b
 
   (:action move-base
     :parameters (?from ?to - base_pose)
@@ -31,14 +32,16 @@
 
   (:action grasp
     :parameters (?a - arm ?o - obj ?g - grasp_pose ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?o) (empty ?a) (grasp-of ?g ?a ?o)
+    :precondition (and (robot-at ?b) (reaches ?b ?a ?o) (empty ?a) (grasp-of ?g ?a ?o)
+                       (not (out-of-reach ?g ?b))
                        (forall (?x - obj) (not (obstructs ?x ?g ?o))))
     :effect (and (holding ?a ?o) (not (empty ?a))
                  (forall (?l - location) (not (at ?o ?l)))))
 
   (:action putdown
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?l - location ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?l) (holding ?a ?o) (putdown-of ?p ?a ?l) (may-place ?o ?l)
+    :precondition (and (robot-at ?b) (reaches ?b ?a ?l) (holding ?a ?o) (putdown-of ?p ?a ?l) (may-place ?o ?l)
+                       (not (out-of-reach ?p ?b))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)

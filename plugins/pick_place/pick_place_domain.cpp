@@ -29,7 +29,50 @@ std::string readText(const std::filesystem::path& path, const ConfigReader& read
 
 PickPlaceTask::PickPlaceTask(PickPlaceProblem problem, std::shared_ptr<const RobotModel> robot,
                              std::vector<ArmInfo> arms)
-    : problem_(std::move(problem)), robot_(std::move(robot)), arms_(std::move(arms)) {}
+    : problem_(std::move(problem)),
+      robot_(std::move(robot)),
+      arms_(std::move(arms)),
+      spellings_(pddlSpellings(problem_, arms_)) {}
+
+void PickPlaceTask::restoreNames(std::vector<PlanStep>& plan) const {
+  respell(plan, spellings_);
+}
+
+std::vector<std::pair<std::string, std::vector<std::string>>> PickPlaceTask::goalAtoms() const {
+  std::vector<std::pair<std::string, std::vector<std::string>>> atoms;
+  for (const auto& p : problem_.goal)
+    atoms.push_back({"(at " + p.object + " " + p.region + ")", {p.object, p.region}});
+  return atoms;
+}
+
+std::vector<std::string> PickPlaceTask::explainNoPlan(
+    const std::vector<std::string>& /*unreachable_goals*/,
+    const std::vector<std::string>& facts) const {
+  std::vector<std::string> lines;
+  auto whyUnreachable = [&](const std::string& target) -> std::string {
+    const auto it = problem_.unreachable.find(target);
+    if (it == problem_.unreachable.end()) return "";
+    const bool region = problem_.scene->findRegion(target) != nullptr;
+    return std::string(region ? "region '" : "object '") + target + "': " + it->second;
+  };
+  for (const auto& [atom, targets] : goalAtoms()) {
+    for (const auto& target : targets) {
+      const std::string why = whyUnreachable(target);
+      if (!why.empty()) lines.push_back(atom + ": " + why);
+    }
+  }
+  // A failure fact whose blocker no arm can take away can never be undone.
+  for (const auto& fact : facts) {
+    std::istringstream words(fact.substr(fact.find('(') + 1));
+    std::string predicate, blocker, pose, object;
+    words >> predicate >> blocker >> pose >> object;
+    if (predicate != "obstructs") continue;
+    const std::string why = whyUnreachable(blocker);
+    if (!why.empty())
+      lines.push_back(fact + ": " + blocker + " is in the way of " + pose + ", and " + why);
+  }
+  return lines;
+}
 
 IkOptions feasibilityIkOptions(const ArmInfo& arm) {
   IkOptions options;
@@ -258,11 +301,13 @@ void requireFreeGeneratedStart(const GeometricState& initial, CollisionWorld& wo
 void PickPlaceDomain::decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
                                     CollisionWorld& world) const {
   const GeometricState initial = initialState(problem, robot_);
+  requirePddlNames(problem, arms_, nodeLocation(source.config_file, source.settings) + ": problem");
   populateCollisionWorld(initial.scene, world);
   requireFreeGeneratedStart(initial, world, source);
   ReachCheck check;
   check.arms = &arms_;
   check.ik = &reach_ik_;
+  check.base_half_square = operator_settings_.base_square / 2;
   decideReach(problem, initial, world, check,
               nodeLocation(source.config_file, source.settings) + ": problem");
 }

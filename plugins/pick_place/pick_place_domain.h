@@ -43,13 +43,21 @@ class PickPlaceTask : public DomainProblem {
   GeometricState initialState() const override;
   std::string pddlProblem(const std::vector<std::string>& facts) const override;
   PictureHints pictureHints() const override;
+  void restoreNames(std::vector<PlanStep>& plan) const override;
+  std::vector<std::string> explainNoPlan(const std::vector<std::string>& unreachable_goals,
+                                         const std::vector<std::string>& facts) const override;
 
   const PickPlaceProblem& problem() const { return problem_; }
 
  protected:
+  /// The goal's atoms, each with the objects and regions it involves: ("(at cup mat)",
+  /// {cup, mat}).
+  virtual std::vector<std::pair<std::string, std::vector<std::string>>> goalAtoms() const;
+
   PickPlaceProblem problem_;
   std::shared_ptr<const RobotModel> robot_;
   std::vector<ArmInfo> arms_;
+  std::map<std::string, std::string> spellings_;  ///< lower case -> as written (symbols.h)
 };
 
 /// A domain's built-in PDDL: one for a robot with a base group, one without base poses for

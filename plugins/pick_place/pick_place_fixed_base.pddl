@@ -16,11 +16,13 @@
     (putdown-of ?p - putdown_pose ?a - arm ?l - location)
     (at ?o - obj ?l - location)
     (may-place ?o - obj ?l - location)          ; ?o may be put down in ?l
-    (obstructs ?blocker - obj ?p - pose_ref ?o - obj))
+    (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
+    (out-of-reach ?p - pose_ref))       ; refinement found no IK solution for ?p
 
   (:action grasp
     :parameters (?a - arm ?o - obj ?g - grasp_pose)
     :precondition (and (empty ?a) (grasp-of ?g ?a ?o)
+                       (not (out-of-reach ?g))
                        (forall (?x - obj) (not (obstructs ?x ?g ?o))))
     :effect (and (holding ?a ?o) (not (empty ?a))
                  (forall (?l - location) (not (at ?o ?l)))))
@@ -28,6 +30,7 @@
   (:action putdown
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?l - location)
     :precondition (and (holding ?a ?o) (putdown-of ?p ?a ?l) (may-place ?o ?l)
+                       (not (out-of-reach ?p))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)

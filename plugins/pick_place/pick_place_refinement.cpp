@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "pick_place/idle_arms.h"
 #include "pick_place/operators.h"
 #include "pick_place/symbols.h"
 #include "pick_place/world_sync.h"
@@ -304,9 +305,16 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
     return cached->result.outcome;  // same inputs: the same motion, no new planner call
   }
   static thread_local std::uint64_t next_serial = 0;
-  auto fresh = std::make_unique<Cached>(Cached{
-      std::move(inputs), start_serial, ++next_serial,
-      ops_[op]->apply(startStateOf(op), params_, resources_, *resources_.world_attachments)});
+  Operator& step = *ops_[op];
+  auto& attached = *resources_.world_attachments;
+  // An idle arm in the way of the working one, or of the base, moves back (idle_arms.h).
+  OperatorResult result =
+      step.arm() == nullptr || resources_.arms.size() > 1
+          ? detail::applyClearingIdleArms(step, step.arm(), startStateOf(op), initial_, params_,
+                                          resources_, attached)
+          : step.apply(startStateOf(op), params_, resources_, attached);
+  auto fresh = std::make_unique<Cached>(
+      Cached{std::move(inputs), start_serial, ++next_serial, std::move(result)});
   if (fresh->result.planner_calls > 0) {
     stats_.mp_calls += static_cast<std::size_t>(fresh->result.planner_calls);
     stats_.mp_time_s += fresh->result.planner_time_s;
@@ -339,6 +347,13 @@ std::vector<std::string> PickPlaceRefinement::failureFacts(std::size_t op,
                                                            const StepOutcome& outcome) const {
   const auto [pose, object] = ops_[op]->obstructionTarget(params_);
   if (pose.empty()) return {};
+  if (outcome.kind == StepOutcome::Kind::PreconditionViolation &&
+      outcome.predicate.rfind("(ik-feasible ", 0) == 0) {
+    // No IK solution for the pose from where the robot stands, after the refinement's
+    // resamples: the plan must try it with another arm or from another base pose.
+    const int base = ops_[op]->baseParameter();
+    return {"(out-of-reach " + pose + (base >= 0 ? " " + params_[base].name : "") + ")"};
+  }
   const Scene& scene = *problem_.scene;
   std::set<std::string> blockers;
   for (const auto& contact : outcome.collisions.contacts) {

@@ -111,7 +111,8 @@ class PickPlaceRefinement final : public BoundPlan {
   const GeometricState& finalState() const override;
   /// The symbolic facts a failure of operator `op` means, e.g.
   /// "(obstructs can2 gp_can1_left can1)" for every movable object in its collision report
-  /// other than the one the operator handles.
+  /// other than the one the operator handles, or "(out-of-reach pd_target_left bp_start)"
+  /// when its pose had no IK solution from its base pose.
   std::vector<std::string> failureFacts(std::size_t op, const StepOutcome& outcome) const override;
 
   class Operator;

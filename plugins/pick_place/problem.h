@@ -29,18 +29,21 @@ struct PickPlaceProblem {
   std::vector<std::string> goal_bodies;
   /// Regions other objects may be put in when they are in the way (no goal region is one).
   std::vector<std::string> stash_regions;
-  /// When false the robot stays where it starts and must reach everything from there; when
-  /// true it may move its base to reach what is not reached from the start. Decided from
-  /// the robot (a base group) and the scene (reach.h), never set by hand in a config.
-  bool base_motion = false;
   /// The robot has no base group, so the PDDL problem has no base poses at all and the
   /// domain is the fixed-base one (pick_place_fixed_base.pddl). Set by reach.h.
   bool fixed_base = false;
   /// Which arms reach each object and region from the start (an empty set: none; a target
-  /// missing: reach was not decided). The PDDL offers a grasp or putdown only to an arm
-  /// that reaches its target, and with base motion the plan needs no base pose for a
-  /// target some arm reaches (reachedFromStart).
+  /// missing: reach was not decided). The PDDL states `(reaches bp_start ARM TARGET)` for
+  /// these only.
   std::map<std::string, std::set<std::string>> arms_reaching;
+  /// The objects and regions that some collision-free base pose near them lets an arm
+  /// reach (robots with a base group only): each gets a base pose bp_<target>, from which
+  /// every arm may try it. Whether the base moves there is the task planner's choice.
+  std::set<std::string> base_targets;
+  /// Why a target is offered to no arm from anywhere (reach.h), for explanations of a
+  /// plan that does not exist: target -> "no arm reaches it from the start or from any
+  /// base pose within 0.50 m of it".
+  std::map<std::string, std::string> unreachable;
   std::string description;  ///< for people, e.g. "2 obstruction(s), seed 7"
 
   /// Where the goal places `object` ("" when it places it nowhere).
@@ -48,6 +51,8 @@ struct PickPlaceProblem {
   bool isGoalRegion(const std::string& region) const;
   /// Whether some arm reaches `target` from the start (arms_reaching).
   bool reachedFromStart(const std::string& target) const;
+  /// Whether a base pose bp_<target> is offered (base_targets).
+  bool hasBaseTarget(const std::string& target) const { return base_targets.count(target) != 0; }
 };
 
 }  // namespace refinery

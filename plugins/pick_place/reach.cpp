@@ -130,55 +130,47 @@ void decideReach(PickPlaceProblem& problem, const GeometricState& initial, Colli
   Reacher reacher(initial, world, check);
   const bool has_base = initial.robot.model().hasGroup("base");
   problem.fixed_base = !has_base;
+  problem.arms_reaching.clear();
+  problem.base_targets.clear();
+  problem.unreachable.clear();
   {
     // A robot that starts in collision with the scenery reaches nothing from there; that is
     // its own failure (the pipeline's start_in_collision), not the targets'.
     CollisionReport report;
     world.setRobotState(initial.robot);
-    if (world.inCollision(&report) && blockedByScenery(report, initial.scene.scene())) {
-      problem.arms_reaching.clear();
-      problem.base_motion = false;
-      return;
-    }
+    if (world.inCollision(&report) && blockedByScenery(report, initial.scene.scene())) return;
   }
-  problem.arms_reaching.clear();
-  std::vector<Target> out_of_reach;
+  const std::string half_square = std::to_string(check.base_half_square).substr(0, 4);
   for (const Target& target : targetsOf(problem, initial.scene)) {
     std::set<std::string> arms;
     // Kinematic reach decides what the start offers: a collision-free IK solution with the
     // tool frame at a target's centre is a poor stand-in for a real grasp or putdown, which
     // comes in through the gaps (scenario 4's posts block every such solution of some
     // environments whose putdowns are fine).
-    if (reacher.reaches(initial, target, /*collision_free=*/false, &arms)) {
-      problem.arms_reaching[target.name] = std::move(arms);
-    } else {
-      out_of_reach.push_back(target);
-    }
-  }
-  // The base moves when the goal needs it; another object or region out of reach is
-  // offered to no arm then (it can only matter by being in the way, and a plan that must
-  // move it cannot).
-  problem.base_motion = false;
-  for (const Target& target : out_of_reach) problem.base_motion |= has_base && target.goal;
-  for (const Target& target : out_of_reach) {
-    if (!target.goal) {
-      if (!problem.base_motion) problem.arms_reaching[target.name] = {};
+    reacher.reaches(initial, target, /*collision_free=*/false, &arms);
+    const bool from_start = !arms.empty();
+    problem.arms_reaching[target.name] = std::move(arms);
+    // With a base, every target that some base pose near it reaches gets one: whether the
+    // base moves there is the task planner's choice. A target the start reaches needs no
+    // search for one (the start is such a pose).
+    if (has_base && (from_start || reacher.reachableFromSomewhere(target))) {
+      problem.base_targets.insert(target.name);
       continue;
     }
+    if (from_start) continue;
+    const std::string why =
+        has_base ? "no arm reaches it from the start or from any collision-free base pose "
+                   "within " +
+                       half_square + " m of it without touching a table or fixed body"
+                 : "no arm reaches it from the robot's start, and robot '" +
+                       initial.robot.model().name() + "' has no base group to move";
+    problem.unreachable[target.name] = why;
+    // Another object or region out of reach is offered to no arm: it can only matter by
+    // being in the way (and the explanation of a plan that needs it names it).
+    if (!target.goal) continue;
     const std::string what = (target.region ? "region '" : "object '") + target.name + "'";
-    if (!has_base) {
-      throw ConfigError(where + ": " + what +
-                        " is out of reach of every arm from the robot's "
-                        "start, and robot '" +
-                        initial.robot.model().name() + "' has no base group to move");
-    }
-    if (!reacher.reachableFromSomewhere(target)) {
-      throw ConfigError(where + ": " + what +
-                        " cannot be reached from anywhere: no collision-free "
-                        "base pose within " +
-                        std::to_string(check.base_half_square).substr(0, 4) +
-                        " m of it lets an arm get there without touching a table or fixed body");
-    }
+    if (!has_base) throw ConfigError(where + ": " + what + " is out of reach: " + why);
+    throw ConfigError(where + ": " + what + " cannot be reached from anywhere: " + why);
   }
   world.setRobotState(initial.robot);
 }

@@ -2,12 +2,12 @@
 /// @file
 /// What the robot reaches, decided from the model and the scene instead of a flag: for
 /// every object and region of a pick-place problem, which arms reach it from the robot's
-/// start (an IK solution for the tool frame at its centre, at one of several headings). If
-/// a goal object or goal region is out of reach, the base moves (when the robot has a base
-/// group) to base poses near what it does not reach, and a goal target that no
-/// collision-free base pose near it lets an arm reach without touching a table or fixed
-/// body (walled in) is reported at once, by name. Other objects and regions out of reach
-/// are offered to no arm.
+/// start (an IK solution for the tool frame at its centre, at one of several headings),
+/// and, for a robot with a base group, whether some collision-free base pose near it lets
+/// an arm reach it (then it gets a base pose bp_<target>). These are facts for the task
+/// planner, which chooses whether the base moves; reach prunes only what no base pose
+/// reaches. A goal target so pruned (walled in, or out of a fixed-base robot's reach) is
+/// reported at once, by name; another target so pruned is offered to no arm.
 
 #include <map>
 #include <string>
@@ -29,7 +29,8 @@ struct ReachCheck {
   int yaws = 8;                   ///< hand headings tried at a target
 };
 
-/// Sets problem.arms_reaching and problem.base_motion. `world` holds the scene.
+/// Sets problem.arms_reaching, base_targets, unreachable and fixed_base. `world` holds the
+/// scene.
 /// Throws ConfigError (naming `where`, the target and why) for a goal target out of reach
 /// from the start when the robot cannot move its base, or out of reach from anywhere.
 void decideReach(PickPlaceProblem& problem, const GeometricState& initial, CollisionWorld& world,

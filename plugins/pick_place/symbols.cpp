@@ -1,6 +1,8 @@
 #include "pick_place/symbols.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <sstream>
 
 #include "refinery/error.h"
@@ -36,18 +38,6 @@ std::string baseSymbol(const std::string& target) {
   return "bp_" + target;
 }
 
-bool armReaches(const PickPlaceProblem& problem, const std::string& arm,
-                const std::string& target) {
-  if (reachingBase(problem, target) != startBaseSymbol()) return true;  // the base moves there
-  const auto it = problem.arms_reaching.find(target);
-  return it == problem.arms_reaching.end() || it->second.count(arm) != 0;
-}
-
-std::string reachingBase(const PickPlaceProblem& problem, const std::string& target) {
-  if (!problem.base_motion || problem.reachedFromStart(target)) return startBaseSymbol();
-  return baseSymbol(target);
-}
-
 std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo>& arms) {
   auto armSuffix = [&](const std::string& s) -> std::string {
     for (const auto& arm : arms) {
@@ -71,72 +61,190 @@ std::string parameterFamilyOf(const std::string& type) {
   return type;
 }
 
+bool armReaches(const PickPlaceProblem& problem, const std::string& arm,
+                const std::string& target) {
+  if (problem.hasBaseTarget(target)) return true;  // from its own base pose, every arm
+  const auto it = problem.arms_reaching.find(target);
+  if (it == problem.arms_reaching.end()) return problem.unreachable.count(target) == 0;
+  return it->second.count(arm) != 0;
+}
+
+std::vector<std::string> basesReaching(const PickPlaceProblem& problem, const std::string& arm,
+                                       const std::string& target) {
+  if (problem.fixed_base) return {};
+  std::vector<std::string> bases;
+  const auto it = problem.arms_reaching.find(target);
+  const bool undecided =
+      it == problem.arms_reaching.end() && problem.unreachable.count(target) == 0;
+  if (undecided || (it != problem.arms_reaching.end() && it->second.count(arm) != 0))
+    bases.push_back(startBaseSymbol());
+  if (problem.hasBaseTarget(target)) bases.push_back(baseSymbol(target));
+  return bases;
+}
+
+namespace {
+
+std::string lowerCase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+/// Every name of the problem's PDDL that comes from the scene or the robot.
+std::vector<std::string> sceneNames(const PickPlaceProblem& problem,
+                                    const std::vector<ArmInfo>& arms) {
+  std::vector<std::string> names;
+  for (const auto& arm : arms) names.push_back(arm.name);
+  for (const auto& name : problem.scene->bodyNames(BodyKind::Movable)) names.push_back(name);
+  for (const auto& region : problem.scene->regions()) names.push_back(region.name);
+  return names;
+}
+
+bool validPddlName(const std::string& name) {
+  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name.front()))) return false;
+  return std::all_of(name.begin(), name.end(),
+                     [](unsigned char c) { return std::isalnum(c) != 0 || c == '-' || c == '_'; });
+}
+
+}  // namespace
+
+std::map<std::string, std::string> pddlSpellings(const PickPlaceProblem& problem,
+                                                 const std::vector<ArmInfo>& arms) {
+  std::map<std::string, std::string> spellings;
+  auto add = [&](const std::string& name) { spellings.emplace(lowerCase(name), name); };
+  const std::vector<std::string> names = sceneNames(problem, arms);
+  for (const auto& name : names) {
+    add(name);
+    add(baseSymbol(name));
+    for (const auto& arm : arms) {
+      add(graspSymbol(name, arm.name));
+      add(putdownSymbol(name, arm.name));
+    }
+  }
+  return spellings;
+}
+
+void respell(std::vector<PlanStep>& plan, const std::map<std::string, std::string>& spellings) {
+  for (PlanStep& step : plan) {
+    for (std::string& argument : step.arguments) {
+      const auto it = spellings.find(lowerCase(argument));
+      if (it != spellings.end()) argument = it->second;
+    }
+  }
+}
+
+void requirePddlNames(const PickPlaceProblem& problem, const std::vector<ArmInfo>& arms,
+                      const std::string& where) {
+  std::map<std::string, std::string> seen;  // lower-case -> as written
+  for (const auto& name : sceneNames(problem, arms)) {
+    if (!validPddlName(name)) {
+      throw ConfigError(where + ": the name '" + name +
+                        "' cannot be a PDDL name: it must start with a letter and have only "
+                        "letters, digits, '-' and '_'");
+    }
+    const auto [it, fresh] = seen.emplace(lowerCase(name), name);
+    if (!fresh && it->second != name) {
+      throw ConfigError(where + ": the names '" + it->second + "' and '" + name +
+                        "' differ only in case, and PDDL does not tell them apart; rename one");
+    }
+  }
+}
+
+void writeProblemObjects(std::ostream& out, const PickPlaceProblem& problem,
+                         const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
+  out << "  (:objects";
+  for (const auto& arm : arms) out << " " << arm.name;
+  out << " - arm\n   ";
+  for (const auto& object : parts.objects) out << " " << object;
+  out << " - obj\n   ";
+  for (const auto& location : parts.locations) out << " " << location;
+  out << " - location\n   ";
+  for (const auto& object : parts.objects)
+    for (const auto& arm : arms) out << " " << graspSymbol(object, arm.name);
+  out << " - grasp_pose\n   ";
+  for (const auto& target : parts.putdown_targets)
+    for (const auto& arm : arms) out << " " << putdownSymbol(target, arm.name);
+  out << " - putdown_pose";
+  if (!problem.fixed_base) {
+    out << "\n    " << startBaseSymbol();
+    std::vector<std::string> written;
+    for (const auto* list : {&parts.objects, &parts.putdown_targets}) {
+      for (const auto& target : *list) {
+        if (!problem.hasBaseTarget(target) ||
+            std::find(written.begin(), written.end(), target) != written.end())
+          continue;
+        written.push_back(target);
+        out << " " << baseSymbol(target);
+      }
+    }
+    out << " - base_pose";
+  }
+  out << ")\n";
+}
+
+void writeReachFacts(std::ostream& out, const PickPlaceProblem& problem,
+                     const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
+  if (!problem.fixed_base) out << "    (robot-at " << startBaseSymbol() << ")\n";
+  for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
+  auto reach = [&](const std::string& target, const char* predicate,
+                   std::string (*symbol)(const std::string&, const std::string&)) {
+    for (const auto& arm : arms) {
+      if (!armReaches(problem, arm.name, target)) continue;
+      out << "    (" << predicate << " " << symbol(target, arm.name) << " " << arm.name << " "
+          << target << ")\n";
+      for (const auto& base : basesReaching(problem, arm.name, target))
+        out << "    (reaches " << base << " " << arm.name << " " << target << ")\n";
+    }
+  };
+  for (const auto& object : parts.objects) reach(object, "grasp-of", graspSymbol);
+  for (const auto& target : parts.putdown_targets) reach(target, "putdown-of", putdownSymbol);
+}
+
+void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
+                            const ProblemPddlParts& parts) {
+  const Scene& scene = *problem.scene;
+  const SceneState initial(problem.scene);
+  for (const auto& object : parts.objects) {
+    const Pose pose = initial.pose(object);
+    const double bottom = pose.translation().z() - scene.body(object).bottom_offset;
+    for (const auto& location : parts.locations) {
+      const SceneRegion& region = scene.region(location);
+      const Eigen::Vector3d on_surface(pose.translation().x(), pose.translation().y(),
+                                       region.pose.translation().z());
+      // Standing on the region's surface (2 cm forgive a resting pose's rounding).
+      if (std::abs(bottom - on_surface.z()) < 0.02 && region.contains(on_surface, 0.01)) {
+        out << "    (at " << object << " " << location << ")\n";
+        break;
+      }
+    }
+  }
+}
+
 std::string pickPlaceProblemPddl(const PickPlaceProblem& problem, const std::vector<ArmInfo>& arms,
                                  const std::vector<std::string>& extra_facts) {
-  const Scene& scene = *problem.scene;
-  const std::vector<std::string> objects = scene.bodyNames(BodyKind::Movable);
-  std::vector<std::string> locations;
+  ProblemPddlParts parts;
+  parts.objects = problem.scene->bodyNames(BodyKind::Movable);
   for (const auto& placement : problem.goal) {
-    if (std::find(locations.begin(), locations.end(), placement.region) == locations.end())
-      locations.push_back(placement.region);
+    if (std::find(parts.locations.begin(), parts.locations.end(), placement.region) ==
+        parts.locations.end())
+      parts.locations.push_back(placement.region);
   }
-  locations.insert(locations.end(), problem.stash_regions.begin(), problem.stash_regions.end());
-  std::vector<std::string> bases;
-  for (const auto& target : objects) bases.push_back(reachingBase(problem, target));
-  for (const auto& target : locations) bases.push_back(reachingBase(problem, target));
+  parts.locations.insert(parts.locations.end(), problem.stash_regions.begin(),
+                         problem.stash_regions.end());
+  parts.putdown_targets = parts.locations;
 
   std::ostringstream out;
   out << "(define (problem pick-place-" << problem.goal.front().object
       << ")\n  (:domain pick-place)\n";
-  out << "  (:objects";
-  for (const auto& arm : arms) out << " " << arm.name;
-  out << " - arm\n   ";
-  for (const auto& object : objects) out << " " << object;
-  out << " - obj\n   ";
-  for (const auto& location : locations) out << " " << location;
-  out << " - location\n   ";
-  for (const auto& object : objects)
-    for (const auto& arm : arms) out << " " << graspSymbol(object, arm.name);
-  out << " - grasp_pose\n   ";
-  for (const auto& location : locations)
-    for (const auto& arm : arms) out << " " << putdownSymbol(location, arm.name);
-  out << " - putdown_pose";
-  if (!problem.fixed_base) {
-    out << "\n    " << startBaseSymbol();
-    for (const auto& target : objects) {
-      if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
-    }
-    for (const auto& target : locations) {
-      if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
-    }
-    out << " - base_pose";
-  }
-  out << ")\n  (:init\n";
-  if (!problem.fixed_base) out << "    (robot-at " << startBaseSymbol() << ")\n";
-  for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
-  for (const auto& object : objects) {
-    for (const auto& arm : arms) {
-      if (!armReaches(problem, arm.name, object)) continue;
-      out << "    (grasp-of " << graspSymbol(object, arm.name) << " " << arm.name << " " << object
-          << ")\n";
-    }
-    if (!problem.fixed_base)
-      out << "    (reaches " << reachingBase(problem, object) << " " << object << ")\n";
-  }
-  for (const auto& location : locations) {
-    for (const auto& arm : arms) {
-      if (!armReaches(problem, arm.name, location)) continue;
-      out << "    (putdown-of " << putdownSymbol(location, arm.name) << " " << arm.name << " "
-          << location << ")\n";
-    }
-    if (!problem.fixed_base)
-      out << "    (reaches " << reachingBase(problem, location) << " " << location << ")\n";
-  }
-  // A goal region takes only the object that must go there; the stash regions any other.
+  writeProblemObjects(out, problem, arms, parts);
+  out << "  (:init\n";
+  writeReachFacts(out, problem, arms, parts);
+  writeInitialPlacements(out, problem, parts);
+  // A goal region takes only the object that must go there; the stash regions any object,
+  // one that a goal places too (it may have to make way and come back: non-monotonic).
   for (const auto& placement : problem.goal)
     out << "    (may-place " << placement.object << " " << placement.region << ")\n";
-  for (const auto& object : objects) {
-    if (!problem.goalRegionOf(object).empty()) continue;
+  for (const auto& object : parts.objects) {
     for (const auto& stash : problem.stash_regions)
       out << "    (may-place " << object << " " << stash << ")\n";
   }

@@ -3,14 +3,17 @@
 /// The symbols of a pick-and-place problem and its PDDL problem text. Pose references are
 /// named after what they refer to: gp_<object>_<arm> (a grasp of the object with the
 /// arm), pd_<region>_<arm> (a putdown in the region with the arm), bp_start (where the
-/// robot starts) and, with base motion, bp_<object> / bp_<region> (a base pose from which
-/// the arms reach it).
+/// robot starts) and bp_<object> / bp_<region> (a base pose from which the arms reach it;
+/// robots with a base group only).
 
+#include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "pick_place/problem.h"
 #include "refinery/arms.h"
+#include "refinery/task_planner.h"
 
 namespace refinery {
 
@@ -27,11 +30,48 @@ std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo
 /// for grasp_pose_left, putdown_pose for putdown_pose_right; base_pose is its own.
 std::string parameterFamilyOf(const std::string& type);
 
-/// The base pose symbol from which `target` is reached in `problem`.
-std::string reachingBase(const PickPlaceProblem& problem, const std::string& target);
-/// Whether the problem offers `arm` a grasp or putdown at `target` (problem.arms_reaching;
-/// every arm for a target the base moves to, and when reach was not decided).
+/// Whether the problem offers `arm` a grasp or putdown at `target`: it reaches it from the
+/// start (arms_reaching), or the target has a base pose of its own (base_targets), or
+/// reach was not decided for it (every arm then).
 bool armReaches(const PickPlaceProblem& problem, const std::string& arm, const std::string& target);
+/// The base pose symbols from which `arm` may try `target` (empty for a fixed-base robot):
+/// bp_start when it reaches it from the start (or reach was not decided), bp_<target>
+/// when the target has one.
+std::vector<std::string> basesReaching(const PickPlaceProblem& problem, const std::string& arm,
+                                       const std::string& target);
+
+/// Every PDDL name the problem's text uses (arms, objects, regions, pose references), by
+/// its lower-case spelling: PDDL folds case, so a plan comes back lower-cased and is
+/// spelled again as the scene writes it (DomainProblem::restoreNames).
+std::map<std::string, std::string> pddlSpellings(const PickPlaceProblem& problem,
+                                                 const std::vector<ArmInfo>& arms);
+/// A plan step's arguments spelled through `spellings` (unknown ones are left as they are).
+void respell(std::vector<PlanStep>& plan, const std::map<std::string, std::string>& spellings);
+/// Throws ConfigError (at `where`) for a scene name PDDL cannot hold (it must start with a
+/// letter and have only letters, digits, '-' and '_') and for two names that differ only
+/// in case (PDDL would take them for one).
+void requirePddlNames(const PickPlaceProblem& problem, const std::vector<ArmInfo>& arms,
+                      const std::string& where);
+
+/// What a pick-place or stack PDDL problem shares: the typed objects (arms, movable
+/// objects, locations, pose references, base poses) and the facts of what is reached from
+/// where: (robot-at bp_start), (empty ARM), (grasp-of ...), (putdown-of ...) and
+/// (reaches BASE ARM TARGET). `locations` are the regions offered; `putdown_targets` what
+/// putdown poses are made for (the locations, and in the stack domain the objects too).
+struct ProblemPddlParts {
+  std::vector<std::string> objects;
+  std::vector<std::string> locations;
+  std::vector<std::string> putdown_targets;
+};
+void writeProblemObjects(std::ostream& out, const PickPlaceProblem& problem,
+                         const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
+void writeReachFacts(std::ostream& out, const PickPlaceProblem& problem,
+                     const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
+
+/// (at OBJECT LOCATION) for every object that starts standing in one of the locations (on
+/// its surface, not on another object): such a location is taken until it leaves.
+void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
+                            const ProblemPddlParts& parts);
 
 /// The PDDL problem for `problem` with the given arms, plus `extra_facts` (learned
 /// failure facts such as "(obstructs can2 gp_can1_left can1)") in the initial state.

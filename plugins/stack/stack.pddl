@@ -4,7 +4,8 @@
 ; (pd_<object>_<arm>) are refined like those into a region; an object is clear when
 ; nothing stands on it. The robot carries one object at a time (a grasp needs every hand
 ; empty): a second object held while the first is stacked would hang in the way. Failure
-; facts are the pick-place domain's (obstructs ...).
+; facts are the pick-place domain's (obstructs ...). A wider object never goes onto a
+; narrower one (fits-on, from the shapes), as in the Tower of Hanoi.
 (define (domain stack)
   (:requirements :strips :typing :negative-preconditions :equality
                  :universal-preconditions :conditional-effects)
@@ -13,7 +14,7 @@
     grasp_pose putdown_pose - pose_ref)
   (:predicates
     (robot-at ?b - base_pose)
-    (reaches ?b - base_pose ?target - object)   ; from ?b the arms reach ?target
+    (reaches ?b - base_pose ?a - arm ?target - object) ; from ?b, arm ?a may reach ?target
     (empty ?a - arm)
     (holding ?a - arm ?o - obj)
     (grasp-of ?g - grasp_pose ?a - arm ?o - obj)
@@ -21,7 +22,9 @@
     (at ?o - obj ?l - location)
     (on ?o - obj ?below - obj)
     (clear ?o - obj)
-    (obstructs ?blocker - obj ?p - pose_ref ?o - obj))
+    (fits-on ?o - obj ?below - obj)             ; ?o is no wider than ?below (Hanoi's rule)
+    (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
+    (out-of-reach ?p - pose_ref ?b - base_pose))       ; refinement found no IK solution for ?p from ?b
 
   (:action move-base
     :parameters (?from ?to - base_pose)
@@ -30,8 +33,9 @@
 
   (:action grasp
     :parameters (?a - arm ?o - obj ?g - grasp_pose ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?o) (forall (?h - arm) (empty ?h))
+    :precondition (and (robot-at ?b) (reaches ?b ?a ?o) (forall (?h - arm) (empty ?h))
                        (grasp-of ?g ?a ?o) (clear ?o)
+                       (not (out-of-reach ?g ?b))
                        (forall (?x - obj) (not (obstructs ?x ?g ?o))))
     :effect (and (holding ?a ?o) (not (empty ?a))
                  (forall (?l - location) (not (at ?o ?l)))
@@ -39,7 +43,8 @@
 
   (:action putdown
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?l - location ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?l) (holding ?a ?o) (putdown-of ?p ?a ?l)
+    :precondition (and (robot-at ?b) (reaches ?b ?a ?l) (holding ?a ?o) (putdown-of ?p ?a ?l)
+                       (not (out-of-reach ?p ?b))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
@@ -47,8 +52,9 @@
 
   (:action stack
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?below - obj ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?below) (holding ?a ?o) (putdown-of ?p ?a ?below)
-                       (clear ?below) (not (= ?o ?below))
+    :precondition (and (robot-at ?b) (reaches ?b ?a ?below) (holding ?a ?o) (putdown-of ?p ?a ?below)
+                       (clear ?below) (fits-on ?o ?below) (not (= ?o ?below))
+                       (not (out-of-reach ?p ?b))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (on ?o ?below) (not (clear ?below))
                  (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y))))))

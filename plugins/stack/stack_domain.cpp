@@ -2,6 +2,8 @@
 // It is the pick-place domain with another PDDL, problem reader and goal; the operators
 // (grasp, putdown, stack as a putdown onto an object, base motion), reach, validation and
 // the failure facts are pick-place's own.
+#include <cstdio>
+
 #include "pick_place/pick_place_domain.h"
 #include "refinery/sdk/register.h"
 #include "stack/stack_problem.h"
@@ -23,6 +25,21 @@ class StackTask final : public PickPlaceTask {
   std::string pddlProblem(const std::vector<std::string>& facts) const override {
     return stackProblemPddl(StackProblem{problem_, on_}, arms_, facts);
   }
+  std::vector<std::string> explainNoPlan(const std::vector<std::string>& unreachable_goals,
+                                         const std::vector<std::string>& facts) const override {
+    std::vector<std::string> lines = PickPlaceTask::explainNoPlan(unreachable_goals, facts);
+    const Scene& scene = *problem_.scene;
+    for (const auto& [top, below] : on_) {
+      const double wide = horizontalRadius(scene.body(top));
+      const double narrow = horizontalRadius(scene.body(below));
+      if (wide > narrow + 1e-3) {
+        lines.push_back("(on " + top + " " + below + "): " + top + " (radius " + metres(wide) +
+                        ") is wider than " + below + " (radius " + metres(narrow) +
+                        "), and nothing goes onto a narrower object");
+      }
+    }
+    return lines;
+  }
   PictureHints pictureHints() const override {
     PictureHints hints;
     hints.goal_objects = problem_.goal_bodies;
@@ -31,6 +48,18 @@ class StackTask final : public PickPlaceTask {
   }
 
  private:
+  std::vector<std::pair<std::string, std::vector<std::string>>> goalAtoms() const override {
+    auto atoms = PickPlaceTask::goalAtoms();
+    for (const auto& [top, below] : on_)
+      atoms.push_back({"(on " + top + " " + below + ")", {top, below}});
+    return atoms;
+  }
+  static std::string metres(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f m", value);
+    return text;
+  }
+
   std::vector<std::pair<std::string, std::string>> on_;
 };
 

@@ -15,12 +15,15 @@
     (at ?o - obj ?l - location)
     (on ?o - obj ?below - obj)
     (clear ?o - obj)
-    (obstructs ?blocker - obj ?p - pose_ref ?o - obj))
+    (fits-on ?o - obj ?below - obj)             ; ?o is no wider than ?below (Hanoi's rule)
+    (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
+    (out-of-reach ?p - pose_ref))       ; refinement found no IK solution for ?p
 
   (:action grasp
     :parameters (?a - arm ?o - obj ?g - grasp_pose)
     :precondition (and (forall (?h - arm) (empty ?h))
                        (grasp-of ?g ?a ?o) (clear ?o)
+                       (not (out-of-reach ?g))
                        (forall (?x - obj) (not (obstructs ?x ?g ?o))))
     :effect (and (holding ?a ?o) (not (empty ?a))
                  (forall (?l - location) (not (at ?o ?l)))
@@ -29,6 +32,7 @@
   (:action putdown
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?l - location)
     :precondition (and (holding ?a ?o) (putdown-of ?p ?a ?l)
+                       (not (out-of-reach ?p))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
@@ -37,7 +41,8 @@
   (:action stack
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?below - obj)
     :precondition (and (holding ?a ?o) (putdown-of ?p ?a ?below)
-                       (clear ?below) (not (= ?o ?below))
+                       (clear ?below) (fits-on ?o ?below) (not (= ?o ?below))
+                       (not (out-of-reach ?p))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (on ?o ?below) (not (clear ?below))
                  (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y))))))

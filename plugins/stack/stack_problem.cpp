@@ -82,7 +82,18 @@ StackProblem sceneProblem(ConfigReader& reader, const std::string& config_dir) {
       reader.failAt("tower", "'" + name + "' is in the tower twice");
   }
   problem.on = towerOf(tower);
-  for (const auto& region : scene.regions()) problem.base.stash_regions.push_back(region.name);
+  if (reader.has("region")) {
+    // The tower's bottom must end in this region (a Tower of Hanoi's last peg).
+    const auto region = reader.require<std::string>("region");
+    if (scene.findRegion(region) == nullptr)
+      reader.failAt("region", "the scene has no region '" + region + "'");
+    problem.base.goal.push_back({tower.back(), region});
+  } else {
+    reader.allow("region");
+  }
+  for (const auto& region : scene.regions()) {
+    if (!problem.base.isGoalRegion(region.name)) problem.base.stash_regions.push_back(region.name);
+  }
   problem.base.description = "scene " + scene.sourceFile().filename().string();
   return problem;
 }
@@ -169,64 +180,46 @@ std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInf
   const PickPlaceProblem& problem = stack.base;
   const Scene& scene = *problem.scene;
   const SceneState initial(problem.scene);
-  const std::vector<std::string> objects = scene.bodyNames(BodyKind::Movable);
-  const std::vector<std::string>& spots = problem.stash_regions;
-  std::vector<std::string> targets = objects;
-  targets.insert(targets.end(), spots.begin(), spots.end());
+  ProblemPddlParts parts;
+  parts.objects = scene.bodyNames(BodyKind::Movable);
+  for (const auto& placement : problem.goal) parts.locations.push_back(placement.region);
+  parts.locations.insert(parts.locations.end(), problem.stash_regions.begin(),
+                         problem.stash_regions.end());
+  parts.putdown_targets = parts.objects;
+  parts.putdown_targets.insert(parts.putdown_targets.end(), parts.locations.begin(),
+                               parts.locations.end());
 
   std::ostringstream out;
-  out << "(define (problem stack)\n  (:domain stack)\n  (:objects";
-  for (const auto& arm : arms) out << " " << arm.name;
-  out << " - arm\n   ";
-  for (const auto& object : objects) out << " " << object;
-  out << " - obj\n   ";
-  for (const auto& spot : spots) out << " " << spot;
-  out << " - location\n   ";
-  for (const auto& object : objects)
-    for (const auto& arm : arms) out << " " << graspSymbol(object, arm.name);
-  out << " - grasp_pose\n   ";
-  for (const auto& target : targets)
-    for (const auto& arm : arms) out << " " << putdownSymbol(target, arm.name);
-  out << " - putdown_pose";
-  if (!problem.fixed_base) {  // stack_fixed_base.pddl has no base poses
-    out << "\n    " << startBaseSymbol();
-    for (const auto& target : targets) {
-      if (reachingBase(problem, target) != startBaseSymbol()) out << " " << baseSymbol(target);
-    }
-    out << " - base_pose";
-  }
-  out << ")\n  (:init\n";
-  if (!problem.fixed_base) out << "    (robot-at " << startBaseSymbol() << ")\n";
-  for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
+  out << "(define (problem stack)\n  (:domain stack)\n";
+  writeProblemObjects(out, problem, arms, parts);
+  out << "  (:init\n";
+  writeReachFacts(out, problem, arms, parts);
+  writeInitialPlacements(out, problem, parts);
   std::vector<std::string> covered;  // objects something stands on
-  for (const auto& object : objects) {
+  for (const auto& object : parts.objects) {
     const std::string below = detail::supportOf(initial, object);
     if (!below.empty()) {
       out << "    (on " << object << " " << below << ")\n";
       covered.push_back(below);
     }
   }
-  for (const auto& object : objects) {
+  for (const auto& object : parts.objects) {
     if (std::find(covered.begin(), covered.end(), object) == covered.end())
       out << "    (clear " << object << ")\n";
-    for (const auto& arm : arms) {
-      if (armReaches(problem, arm.name, object))
-        out << "    (grasp-of " << graspSymbol(object, arm.name) << " " << arm.name << " " << object
-            << ")\n";
-    }
   }
-  for (const auto& target : targets) {
-    for (const auto& arm : arms) {
-      if (armReaches(problem, arm.name, target))
-        out << "    (putdown-of " << putdownSymbol(target, arm.name) << " " << arm.name << " "
-            << target << ")\n";
+  // Hanoi's rule, from the shapes: nothing goes onto an object narrower than itself.
+  for (const auto& top : parts.objects) {
+    for (const auto& below : parts.objects) {
+      if (top != below &&
+          horizontalRadius(scene.body(top)) <= horizontalRadius(scene.body(below)) + 1e-3)
+        out << "    (fits-on " << top << " " << below << ")\n";
     }
-    if (!problem.fixed_base)
-      out << "    (reaches " << reachingBase(problem, target) << " " << target << ")\n";
   }
   for (const auto& fact : extra_facts) out << "    " << fact << "\n";
   out << "  )\n  (:goal (and";
   for (const auto& [top, below] : stack.on) out << " (on " << top << " " << below << ")";
+  for (const auto& placement : problem.goal)
+    out << " (at " << placement.object << " " << placement.region << ")";
   out << ")))\n";
   return out.str();
 }

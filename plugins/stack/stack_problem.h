@@ -6,7 +6,9 @@
 ///                                           tower (block1 on block2 on ... on blockN);
 ///                                           `layout: reach` and `arm_state:` as the
 ///                                           pick-place generators (scenarios.h);
-///   {scene: FILE, tower: [top, ..., bottom]} — a scene file and the tower to build.
+///   {scene: FILE, tower: [top, ..., bottom]} — a scene file and the tower to build;
+///   {scene: FILE, tower: [...], region: R}    — the same, its bottom ending in region R
+///                                           (a Tower of Hanoi's last peg).
 /// (scenario, seed) always gives the same environment.
 
 #include <cstdint>

@@ -5,6 +5,7 @@
 
 #include <functional>
 
+#include "pick_place/idle_arms.h"
 #include "pick_place/scenarios.h"
 #include "pick_place/validation.h"
 #include "pick_place_fixture.h"
@@ -24,11 +25,8 @@ constexpr double kTableX = 1.0;
 /// whatever `extra` adds; the robot at `base` with its arms untucked.
 PickPlaceProblem tableProblem(double can_x, double can_y,
                               const std::function<void(SceneBuilder&)>& extra = nullptr,
-                              const Eigen::Vector3d& base = Eigen::Vector3d::Zero(),
-                              bool base_motion = false) {
-  PickPlaceProblem problem = test::paperTableProblem(can_x, can_y, 0.80, -0.24, extra, base);
-  problem.base_motion = base_motion;
-  return problem;
+                              const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
+  return test::paperTableProblem(can_x, can_y, 0.80, -0.24, extra, base);
 }
 
 const std::vector<PlanStep> kPickPlace{
@@ -173,12 +171,17 @@ TEST(PickPlaceOperators, FailureFactsNameMovableBlockersOnly) {
   EXPECT_TRUE(refinement.failureFacts(0, outcome).empty());
   outcome.collisions.contacts.clear();
   EXPECT_TRUE(refinement.failureFacts(0, outcome).empty());
+  // No IK solution for a pose from its base pose: the plan must try another arm or base.
+  outcome.kind = StepOutcome::Kind::PreconditionViolation;
+  outcome.predicate = "(ik-feasible pd_target_left)";
+  EXPECT_EQ(refinement.failureFacts(1, outcome),
+            (std::vector<std::string>{"(out-of-reach pd_target_left bp_start)"}));
 }
 
 TEST(PickPlaceOperators, BasePoseInsideTheTableIsInfeasibleBesideItFeasible) {
   // The robot starts away from the table and drives to can1.
   const PickPlaceProblem problem =
-      tableProblem(0.78, 0.05, nullptr, Eigen::Vector3d(-0.6, 0.0, 0.0), true);
+      tableProblem(0.78, 0.05, nullptr, Eigen::Vector3d(-0.6, 0.0, 0.0));
   const std::vector<PlanStep> plan{step("move-base", {"bp_start", "bp_can1"}),
                                    step("grasp", {"left", "can1", "gp_can1_left", "bp_can1"})};
   test::OperatorRig rig(problem);
@@ -209,7 +212,7 @@ TEST(PickPlaceOperators, BasePoseInsideTheTableIsInfeasibleBesideItFeasible) {
 // target: the paper's 1 m by default, wider for a robot that must stand farther back.
 TEST(PickPlaceOperators, BaseSquareSetsTheBoundsOfBasePoses) {
   const PickPlaceProblem problem =
-      tableProblem(0.78, 0.05, nullptr, Eigen::Vector3d(-0.6, 0.0, 0.0), true);
+      tableProblem(0.78, 0.05, nullptr, Eigen::Vector3d(-0.6, 0.0, 0.0));
   const std::vector<PlanStep> plan{step("move-base", {"bp_start", "bp_can1"})};
   test::OperatorRig rig(problem);
   for (const double side : {1.0, 1.8}) {
@@ -220,6 +223,39 @@ TEST(PickPlaceOperators, BaseSquareSetsTheBoundsOfBasePoses) {
     EXPECT_EQ(bounds.lower, Eigen::Vector2d(-side / 2, -side / 2)) << side;
     EXPECT_EQ(bounds.upper, Eigen::Vector2d(side / 2, side / 2)) << side;
   }
+}
+
+// Which idle arm a failure names (idle_arms.h): another arm's links, or what its hand
+// holds, against the working arm; never the working arm against itself or the scenery.
+TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
+  const PickPlaceProblem problem = tableProblem(0.78, 0.05);
+  test::OperatorRig rig(problem);
+  GeometricState state = rig.initial();
+  const ArmInfo* left = armOfGroup(rig.arms(), "left_arm");
+  const ArmInfo* right = armOfGroup(rig.arms(), "right_arm");
+  ASSERT_NE(left, nullptr);
+  ASSERT_NE(right, nullptr);
+  state.scene.attach("can1", left->tip_link, Pose::Identity());
+  auto idleFor = [&](const ArmInfo& working, const std::string& a, const std::string& b) {
+    CollisionReport report;
+    report.contacts.push_back({a, b});
+    std::string names;
+    for (const ArmInfo* arm : detail::idleArmsInTheWay(report, &working, state, rig.arms()))
+      names += arm->name + " ";
+    return names;
+  };
+  EXPECT_EQ(idleFor(*right, "r_forearm_link", "l_elbow_flex_link"), "left ");
+  EXPECT_EQ(idleFor(*right, "can1", "r_gripper_palm_link"), "left ");  // what left holds
+  EXPECT_EQ(idleFor(*left, "r_wrist_flex_link", "l_forearm_link"), "right ");
+  EXPECT_EQ(idleFor(*right, "r_forearm_link", "table"), "");
+  EXPECT_EQ(idleFor(*right, "r_forearm_link", "r_upper_arm_link"), "");
+  EXPECT_EQ(idleFor(*right, "l_forearm_link", "base_link"), "");
+  // A base motion has no working arm: every arm a contact names is in the way.
+  CollisionReport driving;
+  driving.contacts.push_back({"table", "can1"});  // what the left hand holds
+  const auto in_the_way = detail::idleArmsInTheWay(driving, nullptr, state, rig.arms());
+  ASSERT_EQ(in_the_way.size(), 1u);
+  EXPECT_EQ(in_the_way[0]->name, "left");
 }
 
 TEST(PickPlaceOperators, UnknownActionsAndMissingSamplersAreErrors) {

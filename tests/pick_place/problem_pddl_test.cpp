@@ -122,8 +122,16 @@ TEST_F(ProblemPddl, OneObstructedArmIsAvoidedWithoutMovingTheBlocker) {
 
 TEST_F(ProblemPddl, BaseMotionProblemsMoveTheBase) {
   auto problem = generateScenario(paperScenario(5, 2));
-  problem.base_motion = true;  // as reach decides for scenario 5 (reach_test.cpp): nothing
-                               // is reached from the start
+  // As reach decides for scenario 5 (reach_test.cpp): nothing is reached from the start,
+  // everything from a base pose near it.
+  for (const auto& name : problem.scene->bodyNames(BodyKind::Movable)) {
+    problem.arms_reaching[name] = {};
+    problem.base_targets.insert(name);
+  }
+  for (const auto& region : problem.scene->regions()) {
+    problem.arms_reaching[region.name] = {};
+    problem.base_targets.insert(region.name);
+  }
   const auto steps = plan(problem, {});
   ASSERT_FALSE(steps.empty());
   EXPECT_EQ(steps[0].action, "move-base");
@@ -131,6 +139,71 @@ TEST_F(ProblemPddl, BaseMotionProblemsMoveTheBase) {
   const int grasp1 = find(steps, "grasp", "can1");
   ASSERT_GT(grasp1, 0);
   EXPECT_EQ(steps[grasp1].arguments[3], baseSymbol("can1"));
+}
+
+// An object only the left arm reaches from the start, a goal only the right arm reaches:
+// no arm does both from there, so the plan drives (to the object's or the goal's base
+// pose), where every arm may try. Before base poses were facts for every target, reach
+// pruned this problem as unsolvable.
+TEST_F(ProblemPddl, AnObjectAndAGoalReachedByDifferentArmsAreSolvedByDriving) {
+  auto problem = generateScenario(paperScenario(1, 3));
+  for (const auto& name : problem.scene->bodyNames(BodyKind::Movable)) {
+    problem.arms_reaching[name] = {"left"};
+    problem.base_targets.insert(name);
+  }
+  for (const auto& region : problem.scene->regions()) {
+    problem.arms_reaching[region.name] = {"right"};
+    problem.base_targets.insert(region.name);
+  }
+  const auto steps = plan(problem, {});
+  ASSERT_FALSE(steps.empty());
+  EXPECT_NE(std::find_if(steps.begin(), steps.end(),
+                         [](const PlanStep& s) { return s.action == "move-base"; }),
+            steps.end());
+  const int put1 = find(steps, "putdown", "can1");
+  ASSERT_GE(put1, 0);
+  EXPECT_EQ(steps[put1].arguments[3], "target");
+}
+
+// PDDL folds case: the plan comes back lower-cased and is spelled again as the scene
+// writes its names, pose references included; a name PDDL cannot hold is a located error.
+TEST_F(ProblemPddl, PlansComeBackSpelledAsTheSceneWritesNames) {
+  auto sceneWith = [](const std::vector<std::string>& cans) {
+    const PaperTableLayout layout;
+    SceneBuilder builder;
+    addPaperTable(builder, layout);
+    const Shape can = Shape::cylinder(layout.can_radius, layout.can_height);
+    double y = 0.05;
+    for (const auto& name : cans) {
+      builder.addMovable(name, can, builder.poseOn("table", can, 0.78, y));
+      y += 0.15;
+    }
+    builder.addRegionOn("Target", "table", 0.80, -0.24, Eigen::Vector2d(0.12, 0.12));
+    return builder.build();
+  };
+  PickPlaceProblem problem;
+  problem.scene = sceneWith({"Can1"});
+  problem.goal = {{"Can1", "Target"}};
+  EXPECT_NO_THROW(requirePddlNames(problem, arms_, "test.yaml: problem"));
+  std::vector<PlanStep> steps = plan(problem, {});
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].arguments[1], "can1");  // as the planner returns it
+  respell(steps, pddlSpellings(problem, arms_));
+  EXPECT_EQ(steps[0].arguments[1], "Can1");
+  EXPECT_EQ(steps[0].arguments[2], graspSymbol("Can1", steps[0].arguments[0]));
+  EXPECT_EQ(steps[1].arguments[2], putdownSymbol("Target", steps[0].arguments[0]));
+  EXPECT_EQ(steps[1].arguments[3], "Target");
+
+  problem.scene = sceneWith({"Can1", "CAN1"});
+  const std::string twins =
+      test::configErrorOf([&] { requirePddlNames(problem, arms_, "test.yaml: problem"); });
+  EXPECT_NE(twins.find("'Can1' and 'CAN1' differ only in case"), std::string::npos) << twins;
+  problem.scene = sceneWith({"my can"});
+  const std::string spaced =
+      test::configErrorOf([&] { requirePddlNames(problem, arms_, "test.yaml: problem"); });
+  EXPECT_NE(spaced.find("test.yaml: problem: the name 'my can' cannot be a PDDL name"),
+            std::string::npos)
+      << spaced;
 }
 
 // A fixed-base, one-armed robot (the Panda): the problem has no base pose and no robot-at

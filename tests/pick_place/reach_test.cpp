@@ -1,10 +1,12 @@
-// Reach (reach.h): what the arms reach from the start decides base motion, per arm, and a
+// Reach (reach.h): which arms reach each target from the start, which targets get a base
+// pose of their own (whether the base moves is the task planner's choice), and a goal
 // target that cannot be reached from anywhere is reported at once, naming it.
 #include <gtest/gtest.h>
 
 #include "pick_place/pick_place_domain.h"
 #include "pick_place/reach.h"
 #include "pick_place/scenarios.h"
+#include "pick_place/symbols.h"
 #include "pick_place_fixture.h"
 #include "refinery/error.h"
 
@@ -29,47 +31,73 @@ class Reach : public ::testing::Test {
   }
 };
 
-TEST_F(Reach, EverythingWithinReachOfTheStartNeedsNoBaseMotion) {
+TEST_F(Reach, WhatTheStartReachesIsReachedFromThereAndFromItsOwnBasePose) {
   PickPlaceProblem problem = problemWith(0.78, 0.05, 0.80, -0.24);
   decide(problem);
-  EXPECT_FALSE(problem.base_motion);
   EXPECT_TRUE(problem.reachedFromStart("can1"));
   EXPECT_TRUE(problem.reachedFromStart("target"));
   EXPECT_EQ(problem.arms_reaching.at("can1").count("left"), 1u);
+  EXPECT_EQ(basesReaching(problem, "left", "can1"),
+            (std::vector<std::string>{"bp_start", "bp_can1"}));
+  EXPECT_TRUE(problem.unreachable.empty());
 }
 
-TEST_F(Reach, AGoalOutOfReachMovesTheBaseThereAndOnlyThere) {
+TEST_F(Reach, AGoalOutOfReachOfTheStartIsOfferedFromItsOwnBasePoseOnly) {
   // The goal region on the table's far side, 1.4 m along y: out of reach from the start.
   PickPlaceProblem problem =
       problemWith(0.74, 0.62, 0.80, -0.62, nullptr, Eigen::Vector3d(0.0, 0.62, 0.0));
   decide(problem);
-  EXPECT_TRUE(problem.base_motion);
   EXPECT_FALSE(problem.reachedFromStart("target"));
-  EXPECT_EQ(reachingBase(problem, "target"), "bp_target");
-  EXPECT_EQ(reachingBase(problem, "can1"), "bp_start");
+  EXPECT_TRUE(problem.hasBaseTarget("target"));
+  EXPECT_EQ(basesReaching(problem, "left", "target"), (std::vector<std::string>{"bp_target"}));
+  const auto can = basesReaching(problem, "left", "can1");
+  EXPECT_NE(std::find(can.begin(), can.end(), "bp_start"), can.end());
 }
 
-TEST_F(Reach, PaperScenarioFiveMovesTheBaseAndScenarioOneDoesNot) {
+TEST_F(Reach, PaperScenarioFiveReachesNothingFromTheStartAndScenarioOneDoes) {
   for (std::uint64_t seed : {1, 2, 3}) {
     PickPlaceProblem five = generateScenario(paperScenario(5, seed), test::pr2LiteStart());
     decide(five);
-    EXPECT_TRUE(five.base_motion) << seed;
     for (const auto& [target, arms] : five.arms_reaching) EXPECT_TRUE(arms.empty()) << target;
+    EXPECT_TRUE(five.hasBaseTarget("can1")) << seed;
+    EXPECT_TRUE(five.hasBaseTarget("target")) << seed;
     PickPlaceProblem one = generateScenario(paperScenario(1, seed), test::pr2LiteStart());
     decide(one);
-    EXPECT_FALSE(one.base_motion) << seed;
+    EXPECT_TRUE(one.reachedFromStart("can1")) << seed;
   }
 }
 
-TEST_F(Reach, AnArmThatDoesNotReachATargetIsNotOfferedIt) {
+TEST_F(Reach, AnArmThatDoesNotReachATargetFromTheStartIsOfferedItFromItsBasePose) {
   // Far to the robot's left: the left arm reaches it, the right arm does not.
   PickPlaceProblem problem = problemWith(0.74, 0.50, 0.80, 0.30);
   decide(problem);
   ASSERT_TRUE(problem.reachedFromStart("can1"));
   EXPECT_EQ(problem.arms_reaching.at("can1").count("left"), 1u);
   EXPECT_EQ(problem.arms_reaching.at("can1").count("right"), 0u);
-  EXPECT_TRUE(armReaches(problem, "left", "can1"));
-  EXPECT_FALSE(armReaches(problem, "right", "can1"));
+  EXPECT_EQ(basesReaching(problem, "right", "can1"), (std::vector<std::string>{"bp_can1"}));
+  EXPECT_TRUE(armReaches(problem, "right", "can1"));  // from bp_can1
+}
+
+TEST_F(Reach, AnObjectNoBasePoseReachesIsOfferedToNoArmAndSaysWhy) {
+  // A second can walled in; the goal's can is free: the problem stands, the walled-in can
+  // is offered to nobody, and the reason is kept for explanations.
+  PickPlaceProblem problem = problemWith(0.78, 0.05, 0.80, -0.24, [](SceneBuilder& b) {
+    const Shape can = Shape::cylinder(0.05, 0.25);
+    // Out of the arms' reach from the start (1.27 m away), walled in on the table.
+    b.addMovable("can2", can, b.poseOn("table", can, 1.15, 0.55));
+    const Shape wall_x = Shape::box(0.02, 0.30, 1.2);
+    const Shape wall_y = Shape::box(0.30, 0.02, 1.2);
+    b.addFixed("wall_n", wall_x, b.poseOn("table", wall_x, 1.29, 0.55));
+    b.addFixed("wall_s", wall_x, b.poseOn("table", wall_x, 1.01, 0.55));
+    b.addFixed("wall_e", wall_y, b.poseOn("table", wall_y, 1.15, 0.41));
+    b.addFixed("wall_w", wall_y, b.poseOn("table", wall_y, 1.15, 0.69));
+  });
+  decide(problem);
+  EXPECT_FALSE(problem.hasBaseTarget("can2"));
+  EXPECT_FALSE(armReaches(problem, "left", "can2"));
+  EXPECT_FALSE(armReaches(problem, "right", "can2"));
+  ASSERT_EQ(problem.unreachable.count("can2"), 1u);
+  EXPECT_NE(problem.unreachable.at("can2").find("no arm reaches it"), std::string::npos);
 }
 
 TEST_F(Reach, AWalledInObjectIsReportedAtOnceByName) {

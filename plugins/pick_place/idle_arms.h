@@ -1,0 +1,33 @@
+#pragma once
+// The idle arm in the way: when a grasp or putdown of a two-armed robot fails because the
+// working arm (or what it holds) meets another arm (or what that one holds), or a base
+// motion fails because an arm (or what it holds) meets something, that arm moves back to
+// its posture at the start and the operator is tried again from there. Private to the
+// pick-place operators.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pick_place/operators.h"
+
+namespace refinery::detail {
+
+/// The arms other than `working` that a failure's contacts name against `working` or its
+/// held object: their links, or the objects they hold. Without a working arm (a base
+/// motion), every arm a contact names.
+std::vector<const ArmInfo*> idleArmsInTheWay(const CollisionReport& report, const ArmInfo* working,
+                                             const GeometricState& state,
+                                             const std::vector<ArmInfo>& arms);
+
+/// Runs `op` from `start`; when it fails with an idle arm in the way, moves each such arm
+/// to where it is in `home` (its posture at the problem's start) and runs `op` again from
+/// there. The result counts the work of every attempt and starts with the arms' motions
+/// (phase "clear"). An arm already at home is not moved: then the first failure stands.
+OperatorResult applyClearingIdleArms(PickPlaceRefinement::Operator& op, const ArmInfo* working,
+                                     const GeometricState& start, const GeometricState& home,
+                                     const std::vector<PlanParameter>& values,
+                                     PickPlaceResources& res,
+                                     std::map<std::string, std::string>& attached);
+
+}  // namespace refinery::detail
