@@ -68,14 +68,20 @@ std::vector<const ArmInfo*> idleArmsInTheWay(const CollisionReport& report, cons
 }
 
 OperatorResult applyClearingIdleArms(PickPlaceRefinement::Operator& op, const ArmInfo* working,
-                                     const GeometricState& start, const GeometricState& home,
+                                     const ArmInfo* next, const GeometricState& start,
+                                     const GeometricState& home,
                                      const std::vector<PlanParameter>& values,
                                      PickPlaceResources& res,
                                      std::map<std::string, std::string>& attached) {
   OperatorResult first = op.apply(start, values, res, attached);
   if (first.outcome.ok()) return first;
-  const std::vector<const ArmInfo*> idle =
+  std::vector<const ArmInfo*> idle =
       idleArmsInTheWay(first.outcome.collisions, working, start, res.arms);
+  // The arm the step after a base motion uses is not idle: it stays as it is (it carries
+  // its object on to where the plan puts it down).
+  idle.erase(std::remove_if(idle.begin(), idle.end(),
+                            [&](const ArmInfo* arm) { return next && arm->name == next->name; }),
+             idle.end());
   if (idle.empty()) return first;
   // The arms go home one after the other, each carrying what it holds.
   OperatorResult cleared{{}, start, {}, 0, 0.0};

@@ -86,7 +86,8 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
   cache_.resize(ops_.size());
 }
 
-int PickPlaceRefinement::baseParameter(const std::string& symbol) {
+int PickPlaceRefinement::baseParameter(const std::string& symbol,
+                                       const std::map<std::string, Eigen::Vector3d>& planned_rest) {
   const Scene& scene = *problem_.scene;
   if (symbol == startBaseSymbol()) {
     PlanParameter p;
@@ -105,7 +106,9 @@ int PickPlaceRefinement::baseParameter(const std::string& symbol) {
   }
   const std::string target = symbol.substr(3);
   Eigen::Vector3d centre;
-  if (scene.bodyIndex(target) >= 0) {
+  if (const auto planned = planned_rest.find(target); planned != planned_rest.end()) {
+    centre = planned->second;  // an object the plan has moved: where it then stands
+  } else if (scene.bodyIndex(target) >= 0) {
     centre = scene.body(target).pose.translation();
   } else {
     centre = scene.region(target).pose.translation();
@@ -126,7 +129,8 @@ void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, i
   };
   if (step.action == "move-base") {
     if (!requireArity(step, 2)) throw Error("plan step " + name + ": expected 2 arguments");
-    MoveBaseBinding b{baseParameter(step.arguments[0]), baseParameter(step.arguments[1])};
+    MoveBaseBinding b{baseParameter(step.arguments[0], planned_rest),
+                      baseParameter(step.arguments[1], planned_rest)};
     argument(0, "base_pose", "", b.from);
     argument(1, "base_pose", roles::kBase, b.to);
     ops_.push_back(makeMoveBaseOperator(name, b));
@@ -140,7 +144,7 @@ void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, i
                              std::string(roles::kGrasp), b.object, cube(3, kPoseCubeHalf),
                              translation(body.pose.translation()));
     // Without a base pose in the plan (fixed base) the robot stands where it starts: -1.
-    b.base = with_base ? baseParameter(step.arguments[3]) : -1;
+    b.base = with_base ? baseParameter(step.arguments[3], planned_rest) : -1;
     last_grasp[b.arm.name + "/" + b.object] = b.grasp;
     argument(0, "arm", roles::kArm);
     argument(1, "obj", roles::kObject);
@@ -177,7 +181,7 @@ void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, i
         std::string(roles::kPlace), frame_target, cube(3, kPoseCubeHalf), translation(rest));
     const auto grasp = last_grasp.find(b.arm.name + "/" + b.object);
     b.grasp = grasp == last_grasp.end() ? -1 : grasp->second;
-    b.base = with_base ? baseParameter(step.arguments[4]) : -1;
+    b.base = with_base ? baseParameter(step.arguments[4], planned_rest) : -1;
     argument(0, "arm", roles::kArm);
     argument(1, "obj", roles::kObject);
     argument(2, "putdown_pose", roles::kPlace, b.putdown);
@@ -310,8 +314,9 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
   // An idle arm in the way of the working one, or of the base, moves back (idle_arms.h).
   OperatorResult result =
       step.arm() == nullptr || resources_.arms.size() > 1
-          ? detail::applyClearingIdleArms(step, step.arm(), startStateOf(op), initial_, params_,
-                                          resources_, attached)
+          ? detail::applyClearingIdleArms(step, step.arm(),
+                                          op + 1 < ops_.size() ? ops_[op + 1]->arm() : nullptr,
+                                          startStateOf(op), initial_, params_, resources_, attached)
           : step.apply(startStateOf(op), params_, resources_, attached);
   auto fresh = std::make_unique<Cached>(
       Cached{std::move(inputs), start_serial, ++next_serial, std::move(result)});

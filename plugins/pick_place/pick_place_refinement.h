@@ -120,7 +120,10 @@ class PickPlaceRefinement final : public BoundPlan {
  private:
   int parameterIndex(const std::string& symbol, const std::string& type, const std::string& role,
                      const std::string& target, const Bounds& bounds, const Pose& frame);
-  int baseParameter(const std::string& symbol);
+  /// The base pose parameter `symbol` (bp_start, or bp_<target> centred on the target: on
+  /// an object where the plan has put it by then, `planned_rest`).
+  int baseParameter(const std::string& symbol,
+                    const std::map<std::string, Eigen::Vector3d>& planned_rest);
   void bindStep(const PlanStep& step, std::map<std::string, int>& last_grasp,
                 std::map<std::string, Eigen::Vector3d>& planned_rest);
   const GeometricState& startStateOf(std::size_t op) const;
