@@ -6,10 +6,13 @@
 ; such as (obstructs can2 gp_can1_left can1) and asks for a new plan: the planner then
 ; has to move can2 away (grasp it and put it down at its stash location) before it can
 ; use that grasp of can1 again. Putting an object down elsewhere clears every obstruction
-; it caused (merely holding it does not: it is still in the way).
+; it caused (merely holding it does not: it is still in the way). What an arm reaches from
+; a base pose is stated for where each object starts and for each location: an object the
+; plan has put down is reached where it then is.
 (define (domain pick-place)
   (:requirements :strips :typing :negative-preconditions :equality
-                 :universal-preconditions :conditional-effects)
+                 :universal-preconditions :disjunctive-preconditions
+                 :existential-preconditions :conditional-effects)
   (:types
     arm obj location base_pose pose_ref - object
     grasp_pose putdown_pose - pose_ref)
@@ -21,6 +24,7 @@
     (grasp-of ?g - grasp_pose ?a - arm ?o - obj)
     (putdown-of ?p - putdown_pose ?a - arm ?l - location)
     (at ?o - obj ?l - location)
+    (unmoved ?o - obj)                          ; ?o stands where it started
     (may-place ?o - obj ?l - location)          ; ?o may be put down in ?l
     (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
     (out-of-reach ?p - pose_ref ?b - base_pose))       ; refinement found no IK solution for ?p from ?b
@@ -32,10 +36,13 @@
 
   (:action grasp
     :parameters (?a - arm ?o - obj ?g - grasp_pose ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?a ?o) (empty ?a) (grasp-of ?g ?a ?o)
+    :precondition (and (robot-at ?b) (empty ?a) (grasp-of ?g ?a ?o)
+                       ; reached where it started, or where the plan put it
+                       (or (and (unmoved ?o) (reaches ?b ?a ?o))
+                           (exists (?l - location) (and (at ?o ?l) (reaches ?b ?a ?l))))
                        (not (out-of-reach ?g ?b))
                        (forall (?x - obj) (not (obstructs ?x ?g ?o))))
-    :effect (and (holding ?a ?o) (not (empty ?a))
+    :effect (and (holding ?a ?o) (not (empty ?a)) (not (unmoved ?o))
                  (forall (?l - location) (not (at ?o ?l)))))
 
   (:action putdown

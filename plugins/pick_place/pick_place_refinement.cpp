@@ -314,9 +314,10 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
   // An idle arm in the way of the working one, or of the base, moves back (idle_arms.h).
   OperatorResult result =
       step.arm() == nullptr || resources_.arms.size() > 1
-          ? detail::applyClearingIdleArms(step, step.arm(),
-                                          op + 1 < ops_.size() ? ops_[op + 1]->arm() : nullptr,
-                                          startStateOf(op), initial_, params_, resources_, attached)
+          ? detail::applyClearingIdleArms(
+                step, step.arm(),
+                step.arm() == nullptr && op + 1 < ops_.size() ? ops_[op + 1]->arm() : nullptr,
+                startStateOf(op), initial_, params_, resources_, attached)
           : step.apply(startStateOf(op), params_, resources_, attached);
   auto fresh = std::make_unique<Cached>(
       Cached{std::move(inputs), start_serial, ++next_serial, std::move(result)});

@@ -197,13 +197,17 @@ void writeReachFacts(std::ostream& out, const PickPlaceProblem& problem,
     }
   };
   for (const auto& object : parts.objects) reach(object, "grasp-of", graspSymbol);
+  if (!problem.fixed_base) {
+    for (const auto& object : parts.objects) out << "    (unmoved " << object << ")\n";
+  }
   for (const auto& target : parts.putdown_targets) reach(target, "putdown-of", putdownSymbol);
 }
 
-void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
-                            const ProblemPddlParts& parts) {
+std::map<std::string, std::string> initialPlacements(const PickPlaceProblem& problem,
+                                                     const ProblemPddlParts& parts) {
   const Scene& scene = *problem.scene;
   const SceneState initial(problem.scene);
+  std::map<std::string, std::string> placements;
   for (const auto& object : parts.objects) {
     const Pose pose = initial.pose(object);
     const double bottom = pose.translation().z() - scene.body(object).bottom_offset;
@@ -213,10 +217,20 @@ void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
                                        region.pose.translation().z());
       // Standing on the region's surface (2 cm forgive a resting pose's rounding).
       if (std::abs(bottom - on_surface.z()) < 0.02 && region.contains(on_surface, 0.01)) {
-        out << "    (at " << object << " " << location << ")\n";
+        placements[object] = location;
         break;
       }
     }
+  }
+  return placements;
+}
+
+void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
+                            const ProblemPddlParts& parts) {
+  const auto placements = initialPlacements(problem, parts);
+  for (const auto& object : parts.objects) {  // in the scene's order
+    const auto it = placements.find(object);
+    if (it != placements.end()) out << "    (at " << object << " " << it->second << ")\n";
   }
 }
 

@@ -68,8 +68,11 @@ void writeProblemObjects(std::ostream& out, const PickPlaceProblem& problem,
 void writeReachFacts(std::ostream& out, const PickPlaceProblem& problem,
                      const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
 
-/// (at OBJECT LOCATION) for every object that starts standing in one of the locations (on
-/// its surface, not on another object): such a location is taken until it leaves.
+/// The objects that start standing in one of the locations (on its surface, not on
+/// another object), with that location: object -> location.
+std::map<std::string, std::string> initialPlacements(const PickPlaceProblem& problem,
+                                                     const ProblemPddlParts& parts);
+/// (at OBJECT LOCATION) for each of them: such a location is taken until it leaves.
 void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
                             const ProblemPddlParts& parts);
 

@@ -8,7 +8,8 @@
 ; narrower one (fits-on, from the shapes), as in the Tower of Hanoi.
 (define (domain stack)
   (:requirements :strips :typing :negative-preconditions :equality
-                 :universal-preconditions :conditional-effects)
+                 :universal-preconditions :disjunctive-preconditions
+                 :existential-preconditions :conditional-effects)
   (:types
     arm obj location base_pose pose_ref - object
     grasp_pose putdown_pose - pose_ref)
@@ -21,6 +22,8 @@
     (putdown-of ?p - putdown_pose ?a - arm ?target - object)  ; into a location or onto an obj
     (at ?o - obj ?l - location)
     (on ?o - obj ?below - obj)
+    (unmoved ?o - obj)                          ; ?o stands where it started
+    (above ?o - obj ?l - location)              ; ?o is in the tower that stands in ?l
     (clear ?o - obj)
     (fits-on ?o - obj ?below - obj)             ; ?o is no wider than ?below (Hanoi's rule)
     (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
@@ -33,12 +36,15 @@
 
   (:action grasp
     :parameters (?a - arm ?o - obj ?g - grasp_pose ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?a ?o) (forall (?h - arm) (empty ?h))
+    :precondition (and (robot-at ?b) (forall (?h - arm) (empty ?h))
                        (grasp-of ?g ?a ?o) (clear ?o)
+                       ; reached where it started, or in the tower the plan put it in
+                       (or (and (unmoved ?o) (reaches ?b ?a ?o))
+                           (exists (?l - location) (and (above ?o ?l) (reaches ?b ?a ?l))))
                        (not (out-of-reach ?g ?b))
                        (forall (?x - obj) (not (obstructs ?x ?g ?o))))
-    :effect (and (holding ?a ?o) (not (empty ?a))
-                 (forall (?l - location) (not (at ?o ?l)))
+    :effect (and (holding ?a ?o) (not (empty ?a)) (not (unmoved ?o))
+                 (forall (?l - location) (and (not (at ?o ?l)) (not (above ?o ?l))))
                  (forall (?y - obj) (when (on ?o ?y) (and (not (on ?o ?y)) (clear ?y))))))
 
   (:action putdown
@@ -47,14 +53,17 @@
                        (not (out-of-reach ?p ?b))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
-    :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
+    :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l) (above ?o ?l)
                  (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y)))))
 
   (:action stack
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?below - obj ?b - base_pose)
-    :precondition (and (robot-at ?b) (reaches ?b ?a ?below) (holding ?a ?o) (putdown-of ?p ?a ?below)
+    :precondition (and (robot-at ?b) (holding ?a ?o) (putdown-of ?p ?a ?below)
                        (clear ?below) (fits-on ?o ?below) (not (= ?o ?below))
+                       (or (and (unmoved ?below) (reaches ?b ?a ?below))
+                           (exists (?l - location) (and (above ?below ?l) (reaches ?b ?a ?l))))
                        (not (out-of-reach ?p ?b))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (on ?o ?below) (not (clear ?below))
+                 (forall (?l - location) (when (above ?below ?l) (above ?o ?l)))
                  (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y))))))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "pick_place/scenarios.h"
@@ -206,6 +207,17 @@ std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInf
   for (const auto& object : parts.objects) {
     if (std::find(covered.begin(), covered.end(), object) == covered.end())
       out << "    (clear " << object << ")\n";
+  }
+  if (!problem.fixed_base) {
+    // Which location each tower stands in (its bottom's), for reach (stack.pddl's above).
+    const std::map<std::string, std::string> location_of = initialPlacements(problem, parts);
+    for (const auto& object : parts.objects) {
+      std::string bottom = object;
+      for (std::string below; !(below = detail::supportOf(initial, bottom)).empty();)
+        bottom = below;
+      const auto it = location_of.find(bottom);
+      if (it != location_of.end()) out << "    (above " << object << " " << it->second << ")\n";
+    }
   }
   // Hanoi's rule, from the shapes: nothing goes onto an object narrower than itself.
   for (const auto& top : parts.objects) {
