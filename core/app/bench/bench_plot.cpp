@@ -1,36 +1,18 @@
 #include "bench/bench_plot.h"
 
 #include <algorithm>
-#include <cmath>
-#include <iomanip>
 #include <sstream>
+
+#include "bench/bench_svg.h"
 
 namespace refinery {
 
 namespace {
 
-const char* const kColors[] = {"#4e79a7", "#f28e2b", "#59a14f", "#e15759",
-                               "#76b7b2", "#edc948", "#b07aa1", "#9c755f"};
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-std::string num(double value, int precision = 1) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(precision) << value;
-  return text.str();
-}
+using bench_svg::escape;
+using bench_svg::niceCeiling;
+using bench_svg::num;
+using bench_svg::systemColor;
 
 const BenchTableRow* findRow(const std::vector<BenchTableRow>& rows, const std::string& system,
                              int scenario) {
@@ -38,16 +20,6 @@ const BenchTableRow* findRow(const std::vector<BenchTableRow>& rows, const std::
     if (row.system == system && row.scenario == scenario) return &row;
   }
   return nullptr;
-}
-
-/// A "nice" upper bound for an axis: 1, 2 or 5 times a power of ten, at least `value`.
-double niceCeiling(double value) {
-  if (value <= 0.0) return 1.0;
-  const double power = std::pow(10.0, std::floor(std::log10(value)));
-  for (double step : {1.0, 2.0, 5.0, 10.0}) {
-    if (step * power >= value) return step * power;
-  }
-  return 10.0 * power;
 }
 
 struct Panel {
@@ -89,7 +61,7 @@ void drawPanel(std::ostringstream& svg, const BenchConfig& config,
       const double x = gx + bar * static_cast<double>(s);
       svg << "<rect class=\"bar\" x=\"" << num(x, 2) << "\" y=\""
           << num(panel.y + panel.height - h, 2) << "\" width=\"" << num(bar * 0.9, 2)
-          << "\" height=\"" << num(h, 2) << "\" fill=\"" << kColors[s % 8] << "\"><title>"
+          << "\" height=\"" << num(h, 2) << "\" fill=\"" << systemColor(s) << "\"><title>"
           << escape(row->system) << ", scenario " << scenario << ": " << num(*v, 2)
           << "</title></rect>\n";
       const std::optional<double> e = error(*row);
@@ -140,7 +112,7 @@ std::string benchPlotSvg(const BenchConfig& config, const std::vector<BenchTable
   double lx = 60;
   for (std::size_t s = 0; s < config.systems.size(); ++s) {
     svg << "<rect x=\"" << num(lx) << "\" y=\"" << height - 30
-        << "\" width=\"14\" height=\"14\" fill=\"" << kColors[s % 8] << "\"/>\n"
+        << "\" width=\"14\" height=\"14\" fill=\"" << systemColor(s) << "\"/>\n"
         << "<text x=\"" << num(lx + 20) << "\" y=\"" << height - 18 << "\" font-size=\"13\">"
         << escape(config.systems[s].name) << "</text>\n";
     lx += 40 + 9.0 * static_cast<double>(config.systems[s].name.size());
