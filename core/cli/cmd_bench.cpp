@@ -1,10 +1,11 @@
 // `refinery bench CONFIG --out DIR [--quick] [--jobs N] [--time-limit S] [--quiet]
 // [--shard K/N] [--resume DIR] [--ompl-log DIR]`: the experiments of Chitnis et al. 2016,
 // Sec. VI-A (Table I). Writes DIR/bench.json (which bench and shard), DIR/runs.jsonl (line by
-// line as runs finish, sorted at the end), DIR/table1.md, DIR/table1.csv, DIR/table1.svg and
-// the trained weights under DIR/weights/. `bench merge` and `bench compare` are in their own
-// files (bench_subcommands.h). With `--html FILE --run SYSTEM/SCENARIO/ENV` it benches
-// nothing and writes the browser replay of that one run (bench/bench_replay.h).
+// line as runs finish, sorted at the end), DIR/table1.md, DIR/table1.csv, DIR/table1.svg (with
+// a `ladder:`, DIR/ladder.csv and DIR/ladder.svg) and the trained weights under DIR/weights/.
+// `bench merge` and `bench compare` are in their own files (bench_subcommands.h). With `--html FILE
+// --run SYSTEM/SCENARIO/ENV` it benches nothing and writes the browser replay of that one run
+// (bench/bench_replay.h).
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -271,8 +272,8 @@ int runBenchCommand(const BenchOptions& options) {
               << "  avg MP calls " << (row.avg_mp_calls ? fixed(*row.avg_mp_calls, 2) : "-")
               << "  (" << row.n_envs << " envs)\n";
   }
-  std::cout << "  wrote " << (out / "table1.md").string()
-            << ", table1.csv, table1.svg, runs.jsonl\n";
+  std::cout << "  wrote " << (out / "table1.md").string() << ", table1.csv, table1.svg, runs.jsonl"
+            << (config.ladder.scenarios.empty() ? "" : ", ladder.csv, ladder.svg") << "\n";
   if (outcome.stopped) {
     std::cout << "interrupted: " << not_run
               << " runs not run; the tables are from the finished runs\n";
@@ -307,7 +308,8 @@ const RegisterCommand registration(50, [](CLI::App& root) {
   app->add_option("--html", options->html,
                   "Bench nothing: write the browser replay of the run --run names into this file "
                   "(a learning system's weights come from --out's weights/)");
-  app->add_option("--run", options->run, "The run --html replays: SYSTEM/SCENARIO/ENV, e.g. L/5/0");
+  app->add_option("--run", options->run,
+                  "The run --html replays: SYSTEM/SCENARIO/ENV, e.g. L/5/0 or L/hanoi_3/0");
   app->add_option("--shard", options->shard,
                   "Run only the K-th of N disjoint parts (whole batches), e.g. 2/4; "
                   "`bench merge` joins them");

@@ -98,7 +98,7 @@ int runMerge(const MergeOptions& options) {
     const BenchManifest& manifest = manifests[i];
     const BenchPlan part =
         benchShardPlan(config, plan, BenchShard{manifest.shard, manifest.shards});
-    std::set<std::tuple<std::size_t, int, int>> expected;
+    std::set<std::tuple<std::size_t, BenchScenario, int>> expected;
     for (const BenchBatch& batch : part.batches) {
       for (int env : batch.environments) expected.insert({batch.system, batch.scenario, env});
     }
@@ -106,9 +106,9 @@ int runMerge(const MergeOptions& options) {
     for (BenchRunRecord& run : readBenchRuns(dir / "runs.jsonl", config)) {
       if (expected.count({run.system_index, run.scenario, run.environment}) == 0) {
         throw Error((dir / "runs.jsonl").string() + ": run " + run.system + ", scenario " +
-                    std::to_string(run.scenario) + ", environment " +
-                    std::to_string(run.environment) + " is not of shard " +
-                    std::to_string(manifest.shard) + "/" + std::to_string(manifest.shards));
+                    run.scenario.text() + ", environment " + std::to_string(run.environment) +
+                    " is not of shard " + std::to_string(manifest.shard) + "/" +
+                    std::to_string(manifest.shards));
       }
       if (!run.ran()) continue;
       ++finished;
@@ -161,7 +161,8 @@ int runMerge(const MergeOptions& options) {
   std::cout << "bench merge: " << manifests.size() << " shards, " << runs.size() << " runs of "
             << first.config << (first.quick ? " (--quick)" : "") << "\n"
             << "  wrote " << (out / "table1.md").string()
-            << ", table1.csv, table1.svg, runs.jsonl, bench.json\n";
+            << ", table1.csv, table1.svg, runs.jsonl, bench.json"
+            << (config.ladder.scenarios.empty() ? "" : ", ladder.csv, ladder.svg") << "\n";
   return kExitOk;
 }
 

@@ -217,7 +217,9 @@ py::object bench(const std::string& file, const std::string& out, bool quick, in
   for (const BenchTableRow& row : rows) {
     py::dict r;
     r["system"] = row.system;
-    r["scenario"] = row.scenario;
+    // A number stays an int, as before names existed; a named scenario is its name.
+    r["scenario"] = row.scenario.named() ? py::object(py::str(row.scenario.text()))
+                                         : py::object(py::int_(row.scenario.number()));
     r["n_envs"] = row.n_envs;
     r["not_run"] = row.not_run;
     r["solved"] = row.solved;
@@ -227,6 +229,7 @@ py::object bench(const std::string& file, const std::string& out, bool quick, in
     r["avg_mp_calls"] = optional(row.avg_mp_calls);
     r["ci95_mp_calls"] = optional(row.ci95_mp_calls);
     r["median_wall_s"] = optional(row.median_wall_s);
+    r["avg_plan_length"] = optional(row.avg_plan_length);
     answer.append(r);
   }
   return std::move(answer);

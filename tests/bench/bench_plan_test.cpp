@@ -19,7 +19,7 @@ TEST(BenchPlan, TheExampleIsThePapersProtocol) {
   const BenchConfig config = exampleConfig();
   EXPECT_EQ(config.environments, 50);
   EXPECT_EQ(config.batch_size, 5);
-  EXPECT_EQ(config.scenarios, (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(config.scenarios, (std::vector<BenchScenario>{1, 2, 3, 4, 5}));
   ASSERT_EQ(config.systems.size(), 4u);
   const BenchPlan plan = makeBenchPlan(config);
   EXPECT_EQ(plan.batches.size(), 4u * 5u * 10u);

@@ -34,7 +34,7 @@ TEST(BenchShard, KOfNIsParsedAndBadTextRefused) {
 TEST(BenchShard, FourShardsOfTheExampleAreDisjointWholeBatchesCoveringThePlan) {
   const BenchConfig config = exampleConfig();
   const BenchPlan plan = makeBenchPlan(config);
-  std::map<std::tuple<std::size_t, int, int>, int> batch_owner;
+  std::map<std::tuple<std::size_t, BenchScenario, int>, int> batch_owner;
   std::size_t runs = 0;
   for (int k = 1; k <= 4; ++k) {
     const BenchPlan part = benchShardPlan(config, plan, BenchShard{k, 4});

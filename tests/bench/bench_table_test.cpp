@@ -33,6 +33,7 @@ BenchRunRecord run(const std::string& system, int env, bool solved, std::size_t 
   record.wall_time_s = wall;
   record.straight_checks = 2 * calls;  // distinct from the MP calls, to tell the columns apart
   record.collision_checks = 100 * calls;
+  record.plan_length = calls + 1;
   return record;
 }
 
@@ -60,6 +61,8 @@ TEST(BenchTable, AveragesOverEnvironmentsBothCompareSystemsSolve) {
   // The work beside the MP calls, over the same common set {0, 1}.
   EXPECT_DOUBLE_EQ(*b.avg_straight_checks, 6.0);
   EXPECT_DOUBLE_EQ(*b.avg_collision_checks, 300.0);
+  // The plan length is over B's own successes {0, 1, 3}: plans of 3, 5 and 7 steps.
+  EXPECT_DOUBLE_EQ(*b.avg_plan_length, 5.0);
 
   EXPECT_EQ(l.n_envs, 3);
   EXPECT_EQ(l.not_run, 1);
@@ -75,15 +78,15 @@ TEST(BenchTable, CsvHasTheExactHeaderAndEmptyFieldsForNoAverage) {
   const std::string csv = benchTableCsv(benchTable(config, runs));
   EXPECT_EQ(csv,
             "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-            "avg_straight_checks,avg_collision_checks\n"
-            "B,1,0.00,,,1.0000,1,,\n"
-            "L,1,100.00,,,2.0000,1,,\n");
+            "avg_straight_checks,avg_collision_checks,avg_plan_length\n"
+            "B,1,0.00,,,1.0000,1,,,\n"
+            "L,1,100.00,,,2.0000,1,,,6.00\n");
   config.compare.clear();  // L's own success is averaged: 5 calls, 10 pieces, 500 checks
   EXPECT_EQ(benchTableCsv(benchTable(config, runs)),
             "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-            "avg_straight_checks,avg_collision_checks\n"
-            "B,1,0.00,,,1.0000,1,,\n"
-            "L,1,100.00,0.5000,5.000,2.0000,1,10.00,500.0\n");
+            "avg_straight_checks,avg_collision_checks,avg_plan_length\n"
+            "B,1,0.00,,,1.0000,1,,,\n"
+            "L,1,100.00,0.5000,5.000,2.0000,1,10.00,500.0,6.00\n");
 }
 
 TEST(BenchTable, WithoutCompareSystemsEachRowAveragesItsOwnSuccesses) {

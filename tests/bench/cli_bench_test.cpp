@@ -44,7 +44,7 @@ std::vector<std::string> csvWithoutTimes(const fs::path& dir) {
     std::stringstream in(line);
     for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
     if (line.back() == ',') fields.emplace_back();
-    if (fields.size() != 9) return {"bad line: " + line};
+    if (fields.size() != 10) return {"bad line: " + line};
     rows.push_back(fields[0] + "," + fields[1] + "," + fields[2] + "," + fields[4] + "," +
                    fields[6]);
   }
@@ -70,7 +70,7 @@ TEST(CliBench, QuickWritesEveryFileAndTheSameRunsWithOneOrTwoJobs) {
     ASSERT_EQ(csv.size(), 1u + 4u * 5u);
     EXPECT_EQ(csv[0],
               "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-              "avg_straight_checks,avg_collision_checks");
+              "avg_straight_checks,avg_collision_checks,avg_plan_length");
     EXPECT_EQ(csv[1].rfind("B,1,", 0), 0u);
     const std::string md = test::readTextFile(dir / "table1.md");
     EXPECT_NE(md.find("| System | Scenario | % Solved | Avg MP Time (s) | Avg # MP Calls |"),
@@ -89,13 +89,15 @@ TEST(CliBench, QuickWritesEveryFileAndTheSameRunsWithOneOrTwoJobs) {
   ASSERT_EQ(runs2.size(), 40u);
   for (std::size_t i = 0; i < runs1.size(); ++i) EXPECT_EQ(runs1[i], runs2[i]) << "run " << i;
   for (const auto& run : runs1) {
-    for (const char* key : {"system", "scenario", "env", "env_seed", "solved", "mp_calls",
-                            "task_plans", "status", "straight_checks", "collision_checks"}) {
+    for (const char* key :
+         {"system", "scenario", "env", "env_seed", "solved", "mp_calls", "task_plans", "status",
+          "straight_checks", "collision_checks", "plan_length"}) {
       EXPECT_TRUE(run.contains(key)) << key;
     }
     // A solved pick and place checked at least its four straight pieces, each of several
     // states, and its two transits' states on top.
     if (run["solved"].get<bool>()) {
+      EXPECT_GE(run["plan_length"].get<int>(), 2) << run.dump();  // a grasp and a putdown
       EXPECT_GE(run["straight_checks"].get<int>(), 4) << run.dump();
       EXPECT_GT(run["collision_checks"].get<int>(), 4 * run["straight_checks"].get<int>())
           << run.dump();

@@ -15,7 +15,7 @@ namespace refinery {
 
 struct BenchComparisonRow {
   std::string system;
-  int scenario = 0;
+  BenchScenario scenario;
   BenchTableRow a;
   BenchTableRow b;
   std::optional<double> mp_calls_change;  ///< b - a; empty when a row has no average

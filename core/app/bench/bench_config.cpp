@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "bench/bench_ladder.h"
 #include "refinery/config.h"
 #include "refinery/error.h"
 #include "refinery/run_config_yaml.h"
@@ -13,10 +14,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string replaceScenario(std::string pattern, int scenario) {
+std::string replaceScenario(std::string pattern, const BenchScenario& scenario) {
   const std::string token = "{N}";
   for (std::size_t at = pattern.find(token); at != std::string::npos; at = pattern.find(token)) {
-    pattern.replace(at, token.size(), std::to_string(scenario));
+    pattern.replace(at, token.size(), scenario.text());
   }
   return pattern;
 }
@@ -44,6 +45,7 @@ std::vector<BenchSystem> expandGrid(const BenchSystem& base, const YAML::Node& g
                       "{training.step_size: [0.01, 0.05]}");
   }
   std::vector<BenchSystem> systems{base};
+  bool first = true;  // the first key opens the name's brackets
   for (const auto& entry : grid) {
     const std::string key = entry.first.as<std::string>();
     const YAML::Node& values = entry.second;
@@ -57,7 +59,6 @@ std::vector<BenchSystem> expandGrid(const BenchSystem& base, const YAML::Node& g
       for (const YAML::Node& value : values) {
         BenchSystem variant = system;
         variant.overrides.emplace_back(key, value);
-        const bool first = system.overrides.empty();
         variant.name =
             (first ? system.name + "[" : system.name.substr(0, system.name.size() - 1) + ",") +
             leaf + "=" + valueName(value) + "]";
@@ -65,6 +66,7 @@ std::vector<BenchSystem> expandGrid(const BenchSystem& base, const YAML::Node& g
       }
     }
     systems = std::move(next);
+    first = false;
   }
   return systems;
 }
@@ -100,6 +102,16 @@ std::vector<BenchSystem> readSystem(const YAML::Node& node, const std::string& f
   if (system.name.empty()) reader.failAt("name", "must not be empty");
   system.config = reader.require<std::string>("config");
   system.train = reader.get<bool>("train", false);
+  const YAML::Node overrides = reader.child("overrides");
+  if (overrides.IsDefined() && !overrides.IsNull()) {
+    if (!overrides.IsMap()) {
+      reader.failAt("overrides",
+                    "expected a mapping of run config keys to values, e.g. "
+                    "{plugins.samplers.grasp_pose.plugin: uniform}");
+    }
+    for (const auto& entry : overrides)
+      system.overrides.emplace_back(reader.keyText(entry.first), entry.second);
+  }
   if (!reader.has("grid")) {
     reader.allow("grid");
     reader.finish();
@@ -108,6 +120,22 @@ std::vector<BenchSystem> readSystem(const YAML::Node& node, const std::string& f
   reader.allow("grid");
   reader.finish();
   return expandGrid(system, node["grid"], file, path);
+}
+
+/// Which key of a system's entry, `overrides` or `grid`, made its run config fail to load:
+/// `overrides` when they alone fail it.
+std::string overriddenKeyAtFault(const BenchConfig& config, std::size_t s, const YAML::Node& node,
+                                 const BenchScenario& scenario) {
+  if (!node["grid"].IsDefined()) return "overrides";
+  if (!node["overrides"].IsDefined() || node["overrides"].IsNull()) return "grid";
+  BenchSystem own = config.systems[s];
+  own.overrides.resize(node["overrides"].size());  // the grid's come after them
+  try {
+    config.systemConfig(own, scenario);
+  } catch (const ConfigError&) {
+    return "overrides";
+  }
+  return "grid";
 }
 
 }  // namespace
@@ -128,25 +156,18 @@ BenchConfig BenchConfig::load(const fs::path& file) {
   const YAML::Node scenarios = top.child("scenarios");
   if (!scenarios.IsDefined() || scenarios.IsNull()) top.fail("missing required key 'scenarios'");
   if (!scenarios.IsSequence() || scenarios.size() == 0) {
-    top.failAt("scenarios", "expected a non-empty list of scenario numbers, e.g. [1, 2, 3, 4, 5]");
+    top.failAt("scenarios",
+               "expected a non-empty list of scenario numbers or names, e.g. [1, 2, 3] or "
+               "[hanoi_3, swap]");
   }
   for (const YAML::Node& item : scenarios) {
-    int number = 0;
-    try {
-      number = item.as<int>();
-    } catch (const YAML::Exception&) {
-      throw ConfigError(nodeLocation(name, item) + ": scenarios: expected an integer, got '" +
-                        item.as<std::string>("?") + "'");
-    }
-    if (number < 1) {
-      throw ConfigError(nodeLocation(name, item) + ": scenarios: a scenario number is >= 1");
-    }
-    if (std::find(config.scenarios.begin(), config.scenarios.end(), number) !=
+    const BenchScenario scenario = readBenchScenario(item, name, "scenarios");
+    if (std::find(config.scenarios.begin(), config.scenarios.end(), scenario) !=
         config.scenarios.end()) {
-      throw ConfigError(nodeLocation(name, item) + ": scenarios: scenario " +
-                        std::to_string(number) + " is listed twice");
+      throw ConfigError(nodeLocation(name, item) + ": scenarios: scenario " + scenario.text() +
+                        " is listed twice");
     }
-    config.scenarios.push_back(number);
+    config.scenarios.push_back(scenario);
   }
 
   const YAML::Node systems = top.child("systems");
@@ -194,27 +215,31 @@ BenchConfig BenchConfig::load(const fs::path& file) {
         quick.getInt("samples_per_problem", config.quick.samples_per_problem, 1, 100000));
     quick.finish();
   }
+  if (top.has("ladder")) {
+    ConfigReader ladder = top.childReader("ladder");
+    config.ladder = readBenchLadder(ladder, config.scenarios);
+  }
   top.finish();
 
   // Every run config must load now, not half an hour into the bench.
   for (std::size_t s = 0; s < config.systems.size(); ++s) {
     const std::size_t i = system_node[s];
-    for (int scenario : config.scenarios) {
+    for (const BenchScenario& scenario : config.scenarios) {
       const fs::path path = config.systemConfigPath(config.systems[s], scenario);
       const YAML::Node at = systems[i]["config"];
       if (!fs::exists(path)) {
         throw ConfigError(nodeLocation(name, at) + ": systems[" + std::to_string(i) +
-                          "].config: file not found for scenario " + std::to_string(scenario) +
-                          ": " + path.string());
+                          "].config: file not found for scenario " + scenario.text() + ": " +
+                          path.string());
       }
       RunConfig run;
       try {
         run = config.systemConfig(config.systems[s], scenario);
       } catch (const ConfigError& e) {
         if (config.systems[s].overrides.empty()) throw;
-        throw ConfigError(nodeLocation(name, systems[i]["grid"]) + ": systems[" +
-                          std::to_string(i) + "].grid: system " + config.systems[s].name + ": " +
-                          e.what());
+        const std::string key = overriddenKeyAtFault(config, s, systems[i], scenario);
+        throw ConfigError(nodeLocation(name, systems[i][key]) + ": systems[" + std::to_string(i) +
+                          "]." + key + ": system " + config.systems[s].name + ": " + e.what());
       }
       // A problem seed fixed in the run config would make every environment the same.
       if (run.problem.settings.IsMap() && run.problem.settings["seed"].IsDefined()) {
@@ -234,12 +259,14 @@ BenchConfig BenchConfig::quickVersion() const {
   return quick_config;
 }
 
-fs::path BenchConfig::systemConfigPath(const BenchSystem& system, int scenario) const {
+fs::path BenchConfig::systemConfigPath(const BenchSystem& system,
+                                       const BenchScenario& scenario) const {
   const fs::path path = replaceScenario(system.config, scenario);
   return path.is_absolute() ? path : dir / path;
 }
 
-RunConfig BenchConfig::systemConfig(const BenchSystem& system, int scenario) const {
+RunConfig BenchConfig::systemConfig(const BenchSystem& system,
+                                    const BenchScenario& scenario) const {
   const fs::path path = systemConfigPath(system, scenario);
   RunConfig run;
   if (system.overrides.empty()) {

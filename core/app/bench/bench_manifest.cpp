@@ -44,7 +44,8 @@ std::string benchFingerprint(const BenchConfig& config) {
   };
   add(fileText(config.file));
   for (const BenchSystem& system : config.systems) {
-    for (int scenario : config.scenarios) add(fileText(config.systemConfigPath(system, scenario)));
+    for (const BenchScenario& scenario : config.scenarios)
+      add(fileText(config.systemConfigPath(system, scenario)));
   }
   add(config.quick_mode ? "quick" : "full");
   std::ostringstream hex;

@@ -26,17 +26,16 @@ std::string oneToken(std::string text) {
 
 }  // namespace
 
-std::string benchOmplLog(const BenchConfig& config, int scenario,
+std::string benchOmplLog(const BenchConfig& config, const BenchScenario& scenario,
                          const std::vector<BenchRunRecord>& runs, const BenchOmplLogInfo& info) {
   std::ostringstream log;
   log << "Refinery version " << REFINERY_VERSION_STRING << "\n"
-      << "Experiment "
-      << oneToken(config.file.stem().string() + "_scenario" + std::to_string(scenario)) << "\n"
+      << "Experiment " << oneToken(config.file.stem().string() + "_" + scenario.fileStem()) << "\n"
       << "Running on " << oneToken(info.hostname) << "\n"
       << "Starting at " << info.date << "\n"
       << "<<<|\n"
-      << "refinery bench " << info.config << (config.quick_mode ? " --quick" : "") << ": scenario "
-      << scenario << ", " << config.environments << " environments\n"
+      << "refinery bench " << info.config << (config.quick_mode ? " --quick" : "") << ": "
+      << scenario.label() << ", " << config.environments << " environments\n"
       << "|>>>\n"
       << "<<<|\n"
       << "|>>>\n"
@@ -75,8 +74,8 @@ std::string benchOmplLog(const BenchConfig& config, int scenario,
 void writeBenchOmplLogs(const std::filesystem::path& dir, const BenchConfig& config,
                         const std::vector<BenchRunRecord>& runs, const BenchOmplLogInfo& info) {
   std::filesystem::create_directories(dir);
-  for (int scenario : config.scenarios) {
-    writeFileAtomically(dir / ("scenario" + std::to_string(scenario) + ".log"),
+  for (const BenchScenario& scenario : config.scenarios) {
+    writeFileAtomically(dir / (scenario.fileStem() + ".log"),
                         benchOmplLog(config, scenario, runs, info));
   }
 }

@@ -26,10 +26,11 @@ struct BenchOmplLogInfo {
 /// The log of `scenario`: per system the finished runs in environment order, with the
 /// properties time (the run's wall time), solved, mp_calls, mp_time (final refinement),
 /// task_plans and environment.
-std::string benchOmplLog(const BenchConfig& config, int scenario,
+std::string benchOmplLog(const BenchConfig& config, const BenchScenario& scenario,
                          const std::vector<BenchRunRecord>& runs, const BenchOmplLogInfo& info);
 
-/// Writes DIR/scenario<N>.log for every scenario of `config` (atomically).
+/// Writes DIR/scenario<N>.log (DIR/<name>.log for a named one) for every scenario of
+/// `config` (atomically).
 void writeBenchOmplLogs(const std::filesystem::path& dir, const BenchConfig& config,
                         const std::vector<BenchRunRecord>& runs, const BenchOmplLogInfo& info);
 

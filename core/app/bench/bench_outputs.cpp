@@ -1,5 +1,7 @@
 #include "bench/bench_outputs.h"
 
+#include "bench/bench_ladder.h"
+#include "bench/bench_ladder_plot.h"
 #include "bench/bench_plot.h"
 #include "bench/bench_table.h"
 #include "refinery/atomic_file.h"
@@ -21,6 +23,14 @@ void writeBenchOutputs(const std::filesystem::path& out, const BenchConfig& conf
       benchPlotSvg(config, rows,
                    "Table I: " + text.config + (text.quick ? " (--quick)" : "") + ", " +
                        std::to_string(config.environments) + " environments per scenario"));
+  if (config.ladder.scenarios.empty()) return;
+  const std::vector<BenchLadderRow> ladder = benchLadder(config, rows);
+  writeFileAtomically(out / "ladder.csv", benchLadderCsv(ladder));
+  writeFileAtomically(
+      out / "ladder.svg",
+      benchLadderSvg(config, ladder,
+                     "Ladder: " + text.config + (text.quick ? " (--quick)" : "") + ", " +
+                         std::to_string(config.environments) + " environments per scenario"));
 }
 
 }  // namespace refinery

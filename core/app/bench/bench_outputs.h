@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The result files of a bench folder, from its runs: runs.jsonl (sorted, "not_run" lines
-/// included), table1.md, table1.csv and table1.svg, each written atomically. One function
+/// included), table1.md, table1.csv and table1.svg, and with a `ladder:` ladder.csv and
+/// ladder.svg, each written atomically. One function
 /// for `refinery bench` and `refinery bench merge`, so that a merged folder is the
 /// unsharded one.
 
@@ -20,7 +21,7 @@ struct BenchOutputText {
   std::vector<std::string> notes;  ///< lines below the table in table1.md
 };
 
-/// Writes the four files into `out` from `runs` (sorted by the caller).
+/// Writes the files into `out` from `runs` (sorted by the caller).
 void writeBenchOutputs(const std::filesystem::path& out, const BenchConfig& config,
                        const std::vector<BenchRunRecord>& runs, const BenchOutputText& text);
 

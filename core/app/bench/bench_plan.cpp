@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <string_view>
 
 #include "refinery/error.h"
 #include "refinery/learning/trainer.h"
@@ -15,20 +16,26 @@ std::size_t BenchPlan::runs() const {
   return count;
 }
 
-std::uint64_t benchEnvironmentSeed(std::uint64_t bench_seed, int scenario, int index) {
-  return Rng(bench_seed)
-      .fork("bench environment")
-      .fork(static_cast<std::uint64_t>(scenario))
+namespace {
+
+/// The scenario's stream: by its number, as before names existed, or by its name.
+Rng forkScenario(const Rng& rng, const BenchScenario& scenario) {
+  return scenario.named() ? rng.fork(std::string_view(scenario.text()))
+                          : rng.fork(static_cast<std::uint64_t>(scenario.number()));
+}
+
+}  // namespace
+
+std::uint64_t benchEnvironmentSeed(std::uint64_t bench_seed, const BenchScenario& scenario,
+                                   int index) {
+  return forkScenario(Rng(bench_seed).fork("bench environment"), scenario)
       .fork(static_cast<std::uint64_t>(index))
       .next();
 }
 
-std::uint64_t benchTrainingSeed(std::uint64_t bench_seed, const std::string& system, int scenario,
-                                int batch) {
-  return Rng(bench_seed)
-      .fork("bench training")
-      .fork(system)
-      .fork(static_cast<std::uint64_t>(scenario))
+std::uint64_t benchTrainingSeed(std::uint64_t bench_seed, const std::string& system,
+                                const BenchScenario& scenario, int batch) {
+  return forkScenario(Rng(bench_seed).fork("bench training").fork(system), scenario)
       .fork(static_cast<std::uint64_t>(batch))
       .next();
 }
@@ -37,7 +44,7 @@ BenchPlan makeBenchPlan(const BenchConfig& config) {
   BenchPlan plan;
   for (std::size_t s = 0; s < config.systems.size(); ++s) {
     const BenchSystem& system = config.systems[s];
-    for (int scenario : config.scenarios) {
+    for (const BenchScenario& scenario : config.scenarios) {
       std::set<std::uint64_t> test_seeds;
       for (int i = 0; i < config.environments; ++i) {
         test_seeds.insert(benchEnvironmentSeed(config.seed, scenario, i));
@@ -55,7 +62,7 @@ BenchPlan makeBenchPlan(const BenchConfig& config) {
           for (int j = 0; j < problems; ++j) {
             if (test_seeds.count(Trainer::problemSeed(batch.training_seed, j)) != 0) {
               throw Error("bench: a training problem of system " + system.name + ", scenario " +
-                          std::to_string(scenario) + ", batch " + std::to_string(b) +
+                          scenario.text() + ", batch " + std::to_string(b) +
                           " has the seed of a test environment; change the bench seed");
             }
           }

@@ -17,7 +17,7 @@ namespace refinery {
 /// One training batch, or (train false) a group of environments that need none.
 struct BenchBatch {
   std::size_t system = 0;  ///< index into BenchConfig::systems
-  int scenario = 0;
+  BenchScenario scenario;
   int batch = 0;                    ///< 0-based within the scenario
   bool train = false;               ///< the system learns: train before the environments
   std::uint64_t training_seed = 0;  ///< Trainer::train's seed (when train)
@@ -29,11 +29,13 @@ struct BenchPlan {
   std::size_t runs() const;         ///< environments over all batches
 };
 
-/// The seed of environment `index` of `scenario` (its problem and its run).
-std::uint64_t benchEnvironmentSeed(std::uint64_t bench_seed, int scenario, int index);
+/// The seed of environment `index` of `scenario` (its problem and its run). A numbered
+/// scenario's stream is forked by its number, a named one's by its name.
+std::uint64_t benchEnvironmentSeed(std::uint64_t bench_seed, const BenchScenario& scenario,
+                                   int index);
 /// The training seed of batch `batch` of `scenario` for the system named `system`.
-std::uint64_t benchTrainingSeed(std::uint64_t bench_seed, const std::string& system, int scenario,
-                                int batch);
+std::uint64_t benchTrainingSeed(std::uint64_t bench_seed, const std::string& system,
+                                const BenchScenario& scenario, int batch);
 
 /// The plan of `config`. Throws Error if an environment's seed equals the seed of one of
 /// the training problems of its scenario (the test environments must be held out).

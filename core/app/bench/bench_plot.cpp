@@ -15,7 +15,7 @@ using bench_svg::num;
 using bench_svg::systemColor;
 
 const BenchTableRow* findRow(const std::vector<BenchTableRow>& rows, const std::string& system,
-                             int scenario) {
+                             const BenchScenario& scenario) {
   for (const BenchTableRow& row : rows) {
     if (row.system == system && row.scenario == scenario) return &row;
   }
@@ -48,10 +48,18 @@ void drawPanel(std::ostringstream& svg, const BenchConfig& config,
   const double group = panel.width / static_cast<double>(config.scenarios.size());
   const double bar = group * 0.8 / static_cast<double>(config.systems.size());
   for (std::size_t g = 0; g < config.scenarios.size(); ++g) {
-    const int scenario = config.scenarios[g];
+    const BenchScenario& scenario = config.scenarios[g];
     const double gx = panel.x + group * static_cast<double>(g) + group * 0.1;
-    svg << "<text x=\"" << num(gx + group * 0.4) << "\" y=\"" << num(panel.y + panel.height + 16)
-        << "\" text-anchor=\"middle\" font-size=\"12\">scenario " << scenario << "</text>\n";
+    const double lx = gx + group * 0.4, ly = panel.y + panel.height + 16;
+    if (scenario.named()) {  // names are long and may be many: slanted, ending at the group
+      svg << "<text x=\"" << num(lx) << "\" y=\"" << num(ly) << "\" transform=\"rotate(-40 "
+          << num(lx) << " " << num(ly) << ")\" text-anchor=\"end\" font-size=\"10\">"
+          << escape(scenario.label()) << "</text>\n";
+    } else {
+      svg << "<text x=\"" << num(lx) << "\" y=\"" << num(ly)
+          << "\" text-anchor=\"middle\" font-size=\"12\">" << escape(scenario.label())
+          << "</text>\n";
+    }
     for (std::size_t s = 0; s < config.systems.size(); ++s) {
       const BenchTableRow* row = findRow(rows, config.systems[s].name, scenario);
       if (row == nullptr) continue;
@@ -62,7 +70,7 @@ void drawPanel(std::ostringstream& svg, const BenchConfig& config,
       svg << "<rect class=\"bar\" x=\"" << num(x, 2) << "\" y=\""
           << num(panel.y + panel.height - h, 2) << "\" width=\"" << num(bar * 0.9, 2)
           << "\" height=\"" << num(h, 2) << "\" fill=\"" << systemColor(s) << "\"><title>"
-          << escape(row->system) << ", scenario " << scenario << ": " << num(*v, 2)
+          << escape(row->system) << ", " << escape(scenario.label()) << ": " << num(*v, 2)
           << "</title></rect>\n";
       const std::optional<double> e = error(*row);
       if (e && *e > 0.0) {
@@ -86,7 +94,10 @@ void drawPanel(std::ostringstream& svg, const BenchConfig& config,
 
 std::string benchPlotSvg(const BenchConfig& config, const std::vector<BenchTableRow>& rows,
                          const std::string& title) {
-  const double width = 1000, height = 400;
+  // Slanted scenario names need room below the panels.
+  const bool named = std::any_of(config.scenarios.begin(), config.scenarios.end(),
+                                 [](const BenchScenario& s) { return s.named(); });
+  const double width = 1000, height = named ? 500 : 400;
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
       << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\">\n"

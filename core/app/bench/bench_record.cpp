@@ -13,7 +13,11 @@ namespace refinery {
 std::string BenchRunRecord::jsonLine() const {
   nlohmann::ordered_json json;
   json["system"] = system;
-  json["scenario"] = scenario;
+  if (scenario.named()) {
+    json["scenario"] = scenario.text();
+  } else {
+    json["scenario"] = scenario.number();
+  }
   json["env"] = environment;
   json["env_seed"] = env_seed;
   json["batch"] = batch;
@@ -35,6 +39,7 @@ std::string BenchRunRecord::jsonLine() const {
     path_list.push_back(std::move(path));
   }
   json["paths"] = std::move(path_list);
+  json["plan_length"] = plan_length.value_or(0);  // last: the keys before it are as they were
   return json.dump();
 }
 
@@ -49,7 +54,13 @@ BenchRunRecord BenchRunRecord::fromJson(const std::string& line) {
       json.at(name).get_to(field);
     };
     read("system", run.system);
-    read("scenario", run.scenario);
+    key = "scenario";
+    const nlohmann::json& scenario = json.at("scenario");
+    if (scenario.is_string()) {
+      run.scenario = BenchScenario(scenario.get<std::string>());
+    } else {
+      run.scenario = BenchScenario(scenario.get<int>());
+    }
     read("env", run.environment);
     read("env_seed", run.env_seed);
     read("batch", run.batch);
@@ -70,6 +81,8 @@ BenchRunRecord BenchRunRecord::fromJson(const std::string& line) {
       path.at("straight_line").get_to(record.straight);
       run.paths.push_back(std::move(record));
     }
+    key = "plan_length";
+    if (json.contains("plan_length")) run.plan_length = json.at("plan_length").get<std::size_t>();
     return run;
   } catch (const nlohmann::json::exception&) {
     throw Error("key '" + key + "' is missing or has the wrong type");

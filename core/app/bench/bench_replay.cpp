@@ -38,11 +38,15 @@ BenchRunChoice parseBenchRunChoice(const std::string& text, const BenchConfig& c
   if (middle == std::string::npos)
     throw ConfigError("--run '" + text + "': expected SYSTEM/SCENARIO/ENV, e.g. " +
                       (config.systems.empty() ? std::string("B") : config.systems[0].name) + "/" +
-                      (config.scenarios.empty() ? "1" : std::to_string(config.scenarios[0])) +
-                      "/0");
+                      (config.scenarios.empty() ? "1" : config.scenarios[0].text()) + "/0");
   BenchRunChoice choice;
   choice.system = text.substr(0, middle);
-  choice.scenario = parseNumber(text.substr(middle + 1, last - middle - 1), "scenario", text);
+  const std::string scenario = text.substr(middle + 1, last - middle - 1);
+  if (validBenchScenarioName(scenario)) {
+    choice.scenario = BenchScenario(scenario);
+  } else {
+    choice.scenario = parseNumber(scenario, "scenario", text);
+  }
   choice.environment = parseNumber(text.substr(last + 1), "environment", text);
   std::string systems;
   bool known = false;
@@ -56,10 +60,10 @@ BenchRunChoice parseBenchRunChoice(const std::string& text, const BenchConfig& c
   if (std::find(config.scenarios.begin(), config.scenarios.end(), choice.scenario) ==
       config.scenarios.end()) {
     std::string scenarios;
-    for (const int s : config.scenarios)
-      scenarios += (scenarios.empty() ? "" : ", ") + std::to_string(s);
-    throw ConfigError("--run '" + text + "': no scenario " + std::to_string(choice.scenario) +
-                      " in " + config.file.string() + " (scenarios: " + scenarios + ")");
+    for (const BenchScenario& s : config.scenarios)
+      scenarios += (scenarios.empty() ? "" : ", ") + s.text();
+    throw ConfigError("--run '" + text + "': no scenario " + choice.scenario.text() + " in " +
+                      config.file.string() + " (scenarios: " + scenarios + ")");
   }
   if (choice.environment < 0 || choice.environment >= config.environments)
     throw ConfigError("--run '" + text + "': environment " + std::to_string(choice.environment) +
@@ -80,8 +84,8 @@ std::string benchRunReplay(const BenchConfig& config, const BenchPlan& plan,
       batch = &b;
   }
   if (batch == nullptr)
-    throw Error("bench plan has no batch for run " + choice.system + "/" +
-                std::to_string(choice.scenario) + "/" + std::to_string(choice.environment));
+    throw Error("bench plan has no batch for run " + choice.system + "/" + choice.scenario.text() +
+                "/" + std::to_string(choice.environment));
   RunConfig run = config.systemConfig(system, choice.scenario);
   if (batch->train) {
     const fs::path weights =
@@ -100,9 +104,9 @@ std::string benchRunReplay(const BenchConfig& config, const BenchPlan& plan,
   SampleRecorder recorder;
   const RunOutcome outcome = pipeline.run(*problem, seed, Deadline::never(), &recorder);
   const std::string subtitle = "bench " + config.file.string() + "  \xc2\xb7  system " +
-                               system.name + ", scenario " + std::to_string(choice.scenario) +
-                               ", environment " + std::to_string(choice.environment) +
-                               "  \xc2\xb7  seed " + std::to_string(seed);
+                               system.name + ", " + choice.scenario.label() + ", environment " +
+                               std::to_string(choice.environment) + "  \xc2\xb7  seed " +
+                               std::to_string(seed);
   return renderRunReplay(pipeline, *problem, outcome, seed, &recorder, subtitle);
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// The browser replay of one run of a bench (`refinery bench CONFIG --out DIR --html FILE
-/// --run SYSTEM/SCENARIO/ENV`): the run is made again — a bench run depends on its config
-/// and its environment's seed only (bench_runner.h) — with the weights the bench trained for
-/// its batch, read from DIR/weights/, when the system learns.
+/// --run SYSTEM/SCENARIO/ENV`, SCENARIO a number or a name): the run is made again — a bench run
+/// depends on its config and its environment's seed only (bench_runner.h) — with the weights the
+/// bench trained for its batch, read from DIR/weights/, when the system learns.
 
 #include <filesystem>
 #include <string>
@@ -14,12 +14,12 @@
 namespace refinery {
 
 struct BenchRunChoice {
-  std::string system;   ///< a system's name in the bench config, e.g. "B+R"
-  int scenario = 0;     ///< a scenario number of the bench config
-  int environment = 0;  ///< 0-based, as runs.jsonl's "env"
+  std::string system;      ///< a system's name in the bench config, e.g. "B+R"
+  BenchScenario scenario;  ///< a scenario (number or name) of the bench config
+  int environment = 0;     ///< 0-based, as runs.jsonl's "env"
 };
 
-/// Reads "SYSTEM/SCENARIO/ENV" (e.g. "L/5/0") and checks it against `config`. Throws
+/// Reads "SYSTEM/SCENARIO/ENV" (e.g. "L/5/0", "L/hanoi_3/0") and checks it against `config`. Throws
 /// ConfigError naming `--run` and listing the valid systems, scenarios or environments.
 BenchRunChoice parseBenchRunChoice(const std::string& text, const BenchConfig& config);
 

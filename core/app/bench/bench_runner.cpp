@@ -45,7 +45,7 @@ class BenchScheduler {
     pending_.resize(plan.batches.size());
     trainings_.resize(plan.batches.size());
     weights_.resize(plan.batches.size());
-    std::map<std::tuple<std::size_t, int, int>, const BenchRunRecord*> finished;
+    std::map<std::tuple<std::size_t, BenchScenario, int>, const BenchRunRecord*> finished;
     for (const BenchRunRecord& run : options.finished) {
       if (run.ran()) finished[{run.system_index, run.scenario, run.environment}] = &run;
     }
@@ -237,6 +237,7 @@ class BenchScheduler {
     record.mp_time_s = outcome.final_refinement.mp_time_s;
     record.wall_time_s = outcome.wall_time_s;
     record.task_plans = outcome.task_plans;
+    record.plan_length = outcome.plan.size();
     record.straight_checks = outcome.final_refinement.straight_checks;
     record.collision_checks = outcome.final_refinement.collision_checks;
     for (const Trajectory& t : outcome.trajectories) {
@@ -268,14 +269,14 @@ class BenchScheduler {
 
 }  // namespace
 
-fs::path benchWeightsFile(const fs::path& weights_dir, const std::string& system, int scenario,
-                          int batch) {
+fs::path benchWeightsFile(const fs::path& weights_dir, const std::string& system,
+                          const BenchScenario& scenario, int batch) {
   std::string stem = system;
   for (char& c : stem) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   }
-  return weights_dir / (stem + "_scenario" + std::to_string(scenario) + "_batch" +
-                        std::to_string(batch) + ".yaml");
+  return weights_dir /
+         (stem + "_" + scenario.fileStem() + "_batch" + std::to_string(batch) + ".yaml");
 }
 
 BenchOutcome runBench(const BenchConfig& config, const BenchPlan& plan,

@@ -40,9 +40,11 @@ struct BenchRunOptions {
   bool reuse_weights = false;
 };
 
-/// The weights file of one training batch in `weights_dir`.
+/// The weights file of one training batch in `weights_dir`: <system>_scenario3_batch0.yaml,
+/// <system>_hanoi_3_batch0.yaml for a named scenario.
 std::filesystem::path benchWeightsFile(const std::filesystem::path& weights_dir,
-                                       const std::string& system, int scenario, int batch);
+                                       const std::string& system, const BenchScenario& scenario,
+                                       int batch);
 
 /// Called on whichever worker finished, one at a time (serialized by the runner).
 struct BenchCallbacks {

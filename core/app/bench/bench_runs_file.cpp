@@ -20,7 +20,7 @@ std::vector<BenchRunRecord> readBenchRuns(const std::filesystem::path& file,
   std::map<std::string, std::size_t> system_index;
   for (std::size_t i = 0; i < config.systems.size(); ++i) system_index[config.systems[i].name] = i;
 
-  std::map<std::tuple<std::size_t, int, int>, BenchRunRecord> runs;
+  std::map<std::tuple<std::size_t, BenchScenario, int>, BenchRunRecord> runs;
   std::size_t start = 0;
   for (int number = 1; start < text.size(); ++number) {
     const std::size_t end = text.find('\n', start);

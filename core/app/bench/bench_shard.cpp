@@ -37,7 +37,7 @@ BenchShard parseBenchShard(const std::string& text) {
 }
 
 std::vector<int> benchShardOfBatches(const BenchConfig& config, const BenchPlan& plan, int count) {
-  std::map<std::pair<std::size_t, int>, long> training_cost;  // a config loads once
+  std::map<std::pair<std::size_t, BenchScenario>, long> training_cost;  // a config loads once
   std::vector<long> cost(plan.batches.size());
   for (std::size_t b = 0; b < plan.batches.size(); ++b) {
     const BenchBatch& batch = plan.batches[b];

@@ -50,11 +50,11 @@ double tQuantile95(int df) {
 std::vector<BenchTableRow> benchTable(const BenchConfig& config,
                                       const std::vector<BenchRunRecord>& runs) {
   // (scenario, environment) solved by every compare system.
-  std::map<std::tuple<std::string, int, int>, bool> solved;
+  std::map<std::tuple<std::string, BenchScenario, int>, bool> solved;
   for (const BenchRunRecord& run : runs) {
     if (run.ran()) solved[{run.system, run.scenario, run.environment}] = run.solved;
   }
-  auto solvedByCompare = [&](int scenario, int env) {
+  auto solvedByCompare = [&](const BenchScenario& scenario, int env) {
     for (const std::string& system : config.compare) {
       const auto it = solved.find({system, scenario, env});
       if (it == solved.end() || !it->second) return false;
@@ -64,11 +64,11 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
 
   std::vector<BenchTableRow> rows;
   for (const BenchSystem& system : config.systems) {
-    for (int scenario : config.scenarios) {
+    for (const BenchScenario& scenario : config.scenarios) {
       BenchTableRow row;
       row.system = system.name;
       row.scenario = scenario;
-      std::vector<double> walls, calls, times, straights, checks;
+      std::vector<double> walls, calls, times, straights, checks, plan_lengths;
       double own_calls = 0.0;
       for (const BenchRunRecord& run : runs) {
         if (run.system != system.name || run.scenario != scenario) continue;
@@ -81,6 +81,7 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
         if (!run.solved) continue;
         ++row.solved;
         own_calls += static_cast<double>(run.mp_calls);
+        if (run.plan_length) plan_lengths.push_back(static_cast<double>(*run.plan_length));
         if (!solvedByCompare(scenario, run.environment)) continue;
         calls.push_back(static_cast<double>(run.mp_calls));
         times.push_back(run.mp_time_s);
@@ -104,6 +105,7 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
       }
       if (!walls.empty()) row.median_wall_s = median(walls);
       if (row.solved > 0) row.own_mp_calls = own_calls / row.solved;
+      if (!plan_lengths.empty()) row.avg_plan_length = mean(plan_lengths);
       rows.push_back(row);
     }
   }
@@ -113,12 +115,13 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
 std::string benchTableCsv(const std::vector<BenchTableRow>& rows) {
   std::ostringstream csv;
   csv << "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-         "avg_straight_checks,avg_collision_checks\n";
+         "avg_straight_checks,avg_collision_checks,avg_plan_length\n";
   for (const BenchTableRow& row : rows) {
     csv << row.system << ',' << row.scenario << ',' << fixed(row.solved_pct, 2) << ','
         << fixed(row.avg_mp_time_s, 4) << ',' << fixed(row.avg_mp_calls, 3) << ','
         << fixed(row.median_wall_s, 4) << ',' << row.n_envs << ','
-        << fixed(row.avg_straight_checks, 2) << ',' << fixed(row.avg_collision_checks, 1) << '\n';
+        << fixed(row.avg_straight_checks, 2) << ',' << fixed(row.avg_collision_checks, 1) << ','
+        << fixed(row.avg_plan_length, 2) << '\n';
   }
   return csv.str();
 }
@@ -128,10 +131,10 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
   std::ostringstream md;
   md << "| System | Scenario | % Solved | Avg MP Time (s) | Avg # MP Calls | 95% CI MP calls | "
         "averaged over | Median wall (s) | envs run | Avg # MP calls, all own successes | "
-        "Avg # straight checks | Avg # collision checks |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "Avg # straight checks | Avg # collision checks | Avg plan length (steps) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto dash = [](const std::string& text) { return text.empty() ? std::string("–") : text; };
-  for (int scenario : config.scenarios) {
+  for (const BenchScenario& scenario : config.scenarios) {
     for (const BenchTableRow& row : rows) {
       if (row.scenario != scenario) continue;
       std::string ci = "–";
@@ -142,7 +145,8 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
          << " | " << row.n_envs
          << (row.not_run > 0 ? " (" + std::to_string(row.not_run) + " not run)" : "") << " | "
          << dash(fixed(row.own_mp_calls, 2)) << " | " << dash(fixed(row.avg_straight_checks, 2))
-         << " | " << dash(fixed(row.avg_collision_checks, 0)) << " |\n";
+         << " | " << dash(fixed(row.avg_collision_checks, 0)) << " | "
+         << dash(fixed(row.avg_plan_length, 2)) << " |\n";
     }
   }
   md << "\n";
@@ -154,9 +158,12 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
      << " solve (\"averaged over\"); the 95% confidence interval of the mean MP calls uses "
         "Student's t. % solved is over the environments run. \"all own successes\" averages the "
         "MP calls over every environment the row's system solves, whoever else fails it. The "
-        "last two columns are the work no MP call counts, over the same environments as the MP "
+        "straight and collision checks are the work no MP call counts, over the same environments "
+        "as the MP "
         "calls: the straight pieces (approach, lift, place, retreat) checked before a transit, "
-        "and the collision checks of those pieces and of the MP calls together.\n";
+        "and the collision checks of those pieces and of the MP calls together. The plan length is "
+        "the "
+        "mean number of symbolic steps of the row's own solutions.\n";
   for (const std::string& note : notes) md << "\n" << note << "\n";
   return md.str();
 }

@@ -16,7 +16,7 @@ namespace refinery {
 
 struct BenchTableRow {
   std::string system;
-  int scenario = 0;
+  BenchScenario scenario;
   int n_envs = 0;   ///< environments run (finished)
   int not_run = 0;  ///< environments of the plan not run (interrupted, time limit)
   int solved = 0;
@@ -35,6 +35,9 @@ struct BenchTableRow {
   /// Mean MP calls over all of this row's own successes (table1.md only): the only
   /// average left where a compare system solves nothing (our B in scenario 4).
   std::optional<double> own_mp_calls;
+  /// Mean symbolic steps of the plan over the row's own successes (a failed run's last plan
+  /// is no solution): how long the plans are, which the MP calls of a longer plan grow with.
+  std::optional<double> avg_plan_length;
 };
 
 /// Two-sided 95% quantile of Student's t with `df` degrees of freedom (0 for df <= 0).
@@ -46,8 +49,8 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
                                       const std::vector<BenchRunRecord>& runs);
 
 /// table1.csv: exactly `system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,
-/// n_envs,avg_straight_checks,avg_collision_checks` (an average with no environment to average over
-/// is an empty field).
+/// n_envs,avg_straight_checks,avg_collision_checks,avg_plan_length` (an average with no
+/// environment to average over is an empty field).
 std::string benchTableCsv(const std::vector<BenchTableRow>& rows);
 
 /// table1.md: the paper's layout (scenario by scenario, the systems in config order) and
