@@ -353,16 +353,21 @@ std::vector<std::string> PickPlaceRefinement::failureFacts(std::size_t op,
                                                            const StepOutcome& outcome) const {
   const auto [pose, object] = ops_[op]->obstructionTarget(params_);
   if (pose.empty()) return {};
+  const int base = ops_[op]->baseParameter();
+  const std::string out_of_reach =
+      "(out-of-reach " + pose + (base >= 0 ? " " + params_[base].name : "") + ")";
   if (outcome.kind == StepOutcome::Kind::PreconditionViolation &&
       outcome.predicate.rfind("(ik-feasible ", 0) == 0) {
     // No IK solution for the pose from where the robot stands, after the refinement's
     // resamples: the plan must try it with another arm or from another base pose.
-    const int base = ops_[op]->baseParameter();
-    return {"(out-of-reach " + pose + (base >= 0 ? " " + params_[base].name : "") + ")"};
+    return {out_of_reach};
   }
   const Scene& scene = *problem_.scene;
   std::set<std::string> blockers;
+  bool robot_in_its_own_way = false;
   for (const auto& contact : outcome.collisions.contacts) {
+    robot_in_its_own_way |=
+        scene.bodyIndex(contact.body_a) < 0 && scene.bodyIndex(contact.body_b) < 0;
     for (const auto* body : {&contact.body_a, &contact.body_b}) {
       const int index = scene.bodyIndex(*body);
       if (index >= 0 && scene.bodies()[index].kind == BodyKind::Movable && *body != object)
@@ -372,6 +377,9 @@ std::vector<std::string> PickPlaceRefinement::failureFacts(std::size_t op,
   std::vector<std::string> facts;
   for (const auto& blocker : blockers)
     facts.push_back("(obstructs " + blocker + " " + pose + " " + object + ")");
+  // The arm meets the robot itself (the other arm at its start posture, where clearing it
+  // cannot help): that pose is out of this arm's reach from there.
+  if (facts.empty() && robot_in_its_own_way) facts.push_back(out_of_reach);
   return facts;
 }
 

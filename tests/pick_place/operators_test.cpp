@@ -171,6 +171,10 @@ TEST(PickPlaceOperators, FailureFactsNameMovableBlockersOnly) {
   EXPECT_TRUE(refinement.failureFacts(0, outcome).empty());
   outcome.collisions.contacts.clear();
   EXPECT_TRUE(refinement.failureFacts(0, outcome).empty());
+  // The arm against the robot itself (the other arm at home): out of reach from there.
+  outcome.collisions.contacts = {contact("l_forearm_link", "r_elbow_flex_link")};
+  EXPECT_EQ(refinement.failureFacts(1, outcome),
+            (std::vector<std::string>{"(out-of-reach pd_target_left bp_start)"}));
   // No IK solution for a pose from its base pose: the plan must try another arm or base.
   outcome.kind = StepOutcome::Kind::PreconditionViolation;
   outcome.predicate = "(ik-feasible pd_target_left)";

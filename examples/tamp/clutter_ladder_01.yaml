@@ -1,0 +1,19 @@
+# The clutter ladder, 1 object (scenes/clutter_ladder_01.yaml; planet's clutter_1.xml):
+# the blue stick onto table3, no red sticks.
+# Hand-coded samplers, randomized refinement.
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: {plugin: pick_place}
+problem:
+  scene: scenes/clutter_ladder_01.yaml
+  goal:
+    - {object: blue1, region: blue_spot1}
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  collision_world: {plugin: bullet, padding: 0.004}
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline}
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}

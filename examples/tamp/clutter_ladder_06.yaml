@@ -1,0 +1,24 @@
+# The clutter ladder, 6 objects (scenes/clutter_ladder_06.yaml; planet's clutter_6.xml):
+# each blue stick onto table3, each green one onto table4, no red sticks.
+# Hand-coded samplers, randomized refinement.
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: {plugin: pick_place}
+problem:
+  scene: scenes/clutter_ladder_06.yaml
+  goal:
+    - {object: blue1, region: blue_spot1}
+    - {object: blue2, region: blue_spot2}
+    - {object: blue3, region: blue_spot3}
+    - {object: green1, region: green_spot1}
+    - {object: green2, region: green_spot2}
+    - {object: green3, region: green_spot3}
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  collision_world: {plugin: bullet, padding: 0.004}
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline}
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}

@@ -1,0 +1,22 @@
+# The real PR2: the clutter ladder, 4 objects (scenes/clutter_ladder_04.yaml; planet's clutter_4.xml):
+# each blue stick onto table3, each green one onto table4, no red sticks.
+# Same scene as examples/tamp/clutter_ladder_04.yaml (pr2_lite); base poses reach further.
+robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
+domain: {plugin: pick_place, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+problem:
+  scene: ../scenes/clutter_ladder_04.yaml
+  goal:
+    - {object: blue1, region: blue_spot1}
+    - {object: blue2, region: blue_spot2}
+    - {object: green1, region: green_spot1}
+    - {object: green2, region: green_spot2}
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  collision_world: {plugin: fcl, padding: 0.004}  # as examples/pick_place/pr2/ (docs/collision.md)
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline, base_distance: 0.8}  # hand-tuned to the real PR2's reach (pr2_lite: 0.5 m)
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}

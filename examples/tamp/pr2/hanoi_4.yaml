@@ -1,0 +1,15 @@
+# The real PR2: tower of Hanoi, 4 discs (scenes/hanoi_4.yaml): 15 moves at the least.
+# Same scene as examples/tamp/hanoi_4.yaml (pr2_lite); base poses reach further.
+robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
+domain: {plugin: stack, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+problem: {scene: ../scenes/hanoi_4.yaml, tower: [d1, d2, d3, d4], region: peg3}  # top first
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  collision_world: {plugin: fcl, padding: 0.004}  # as examples/pick_place/pr2/ (docs/collision.md)
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline, base_distance: 0.8}  # hand-tuned to the real PR2's reach (pr2_lite: 0.5 m)
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}

@@ -1,0 +1,21 @@
+# The real PR2: swap two cans (scenes/swap.yaml): can1 from spot_a to spot_b and can2 from spot_b to
+# spot_a, one of them through the free stash spot.
+# Same scene as examples/tamp/swap.yaml (pr2_lite); base poses reach further.
+robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
+domain: {plugin: pick_place, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+problem:
+  scene: ../scenes/swap.yaml
+  goal:
+    - {object: can1, region: spot_b}
+    - {object: can2, region: spot_a}
+  stash_regions: [stash]
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  collision_world: {plugin: fcl, padding: 0.004}  # as examples/pick_place/pr2/ (docs/collision.md)
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline, base_distance: 0.8}  # hand-tuned to the real PR2's reach (pr2_lite: 0.5 m)
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}

@@ -1,0 +1,24 @@
+# Set a table 2 m away (scenes/set_table_far.yaml): six objects onto their six mats; the
+# robot starts out of reach and drives to the table.
+# Hand-coded samplers, randomized refinement.
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: {plugin: pick_place}
+problem:
+  scene: scenes/set_table_far.yaml
+  goal:
+    - {object: cup, region: cup_mat}
+    - {object: bowl, region: bowl_mat}
+    - {object: jar, region: jar_mat}
+    - {object: glass, region: glass_mat}
+    - {object: mug, region: mug_mat}
+    - {object: bottle, region: bottle_mat}
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  collision_world: {plugin: bullet, padding: 0.004}
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline}
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}

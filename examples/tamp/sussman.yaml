@@ -1,0 +1,15 @@
+# The Sussman anomaly (scenes/sussman.yaml): C on A at the start; build A on B on C.
+# Hand-coded samplers, randomized refinement.
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: {plugin: stack}
+problem: {scene: scenes/sussman.yaml, tower: [A, B, C]}  # top first: A on B on C
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  collision_world: {plugin: bullet, padding: 0.004}
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline}
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}

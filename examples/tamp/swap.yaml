@@ -1,0 +1,21 @@
+# Swap two cans (scenes/swap.yaml): can1 from spot_a to spot_b and can2 from spot_b to
+# spot_a, one of them through the free stash spot.
+# Hand-coded samplers, randomized refinement.
+robot: ../models/pr2_lite/pr2_lite.urdf
+domain: {plugin: pick_place}
+problem:
+  scene: scenes/swap.yaml
+  goal:
+    - {object: can1, region: spot_b}
+    - {object: can2, region: spot_a}
+  stash_regions: [stash]
+seed: 1
+plugins:
+  task_planner: {plugin: ff}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  collision_world: {plugin: bullet, padding: 0.004}
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline}
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}
