@@ -1,5 +1,5 @@
 # The TAMP suite: the problems of examples/tamp/ (Lagriffoul et al. 2018's benchmarks and the
-# clutter ladder, written for pr2_lite: examples/tamp/NOTES.md), each a named scenario whose
+# clutter ladder, written for pr2_lite: examples/tamp/PROVENANCE.md), each a named scenario whose
 # run config is examples/tamp/<name>.yaml. Every problem is a scene file, so its 20 test
 # environments are 20 run seeds of the same problem (the seeds derive from `seed`).
 # One run config serves all three systems: B runs it as it is (hand-coded samplers,

@@ -1,5 +1,5 @@
 # The TAMP suite on the real PR2 (examples/models/pr2, checked with FCL): the problems of
-# examples/tamp/pr2/, the same scenes as tamp.yaml's (examples/tamp/NOTES.md, "Real PR2"),
+# examples/tamp/pr2/, the same scenes as tamp.yaml's (examples/tamp/PROVENANCE.md, "Real PR2"),
 # each a named scenario whose run config is examples/tamp/pr2/<name>.yaml, and tamp.yaml's
 # protocol: 20 test environments (run seeds) per problem, B as the config is, U and L by
 # `overrides:`. The overrides replace each sampler's whole mapping, so the baseline base

@@ -3,9 +3,9 @@
 # caelan/pybullet-planning, rebuilt for pr2_lite). block_a stands alone mid-table; the other
 # cubes start in two stacks, b, d, f, h, ... on the blue tray and c, e, g, ... on the red tray
 # (an object with no `on:` stands on the one below it). Goal (in the run config): one tower,
-# block_a at the bottom, then b, c, d, ... in order. Cubes of 0.06 m (the benchmark's 0.08 m);
+# block_a at the bottom, then b, c, d, ... in order. Blocks 0.06 x 0.06 x 0.10 m (the benchmark: 0.08 m cubes; taller for pr2_lite's side grasp);
 # both trays at table height on the one table (the benchmark's red tray is 0.45 m lower and
-# both trays stand beside its table); no ceiling (see examples/tamp/NOTES.md). Spare spots
+# both trays stand beside its table); no ceiling (see examples/tamp/PROVENANCE.md). Spare spots
 # take cubes that are in the way.
 tables:
   - name: table

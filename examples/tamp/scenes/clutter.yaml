@@ -8,7 +8,7 @@
 # tables 3 and 4) when they block a grasp. The benchmark's 0.1 m grid of stick positions is
 # stretched 1.2x in depth and 1.5x along the table (0.12 m and 0.15 m), and the tables to
 # 0.72 x 1.8 m, so that a PR2 hand fits between sticks; no arena walls, so the robot may
-# reach the far rows from the tables' far sides. See examples/tamp/NOTES.md.
+# reach the far rows from the tables' far sides. See examples/tamp/PROVENANCE.md.
 tables:
   # source table ahead (the benchmark's 1.5 x 0.7 m tables, here 1.8 x 0.72)
   - name: table1

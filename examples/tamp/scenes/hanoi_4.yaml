@@ -4,7 +4,7 @@
 # spread out for a PR2 hand); the discs, d1 the smallest, start stacked on peg1: each disc
 # stands on the one below it (no `on:`, its bottom on the lower disc's top). Goal (in the
 # run config): the same tower on peg3, never a wider disc on a narrower one. Discs are
-# 0.06 m high (the benchmark's 0.065 m without its handle), radii 0.035, 0.04, 0.045, 0.05 m
+# 0.10 m high (the benchmark's 0.065 m without its handle, taller for pr2_lite's side grasp), radii 0.035, 0.04, 0.045, 0.05 m
 # (the benchmark's 0.03-0.08 m, shrunk into a PR2 side grasp). The pegs are regions, not rods.
 tables:
   # the benchmark's table_narrow: 0.68 x 0.85 m

@@ -1,6 +1,6 @@
 # The Sussman anomaly for the stack domain: C on A, A and B on the table; goal (in the run
 # config) A on B on C. Undoing C first is required, and stacking A on B first (the greedy
-# subgoal) has to be undone. Cubes of 0.06 m like examples/tamp/scenes/blocks_*.yaml; two
+# subgoal) has to be undone. Blocks of 0.06 x 0.06 x 0.10 m like examples/tamp/scenes/blocks_*.yaml; two
 # spare spots take a cube that is in the way.
 tables:
   - name: table
