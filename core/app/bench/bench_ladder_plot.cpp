@@ -12,6 +12,7 @@ namespace {
 
 using bench_svg::escape;
 using bench_svg::num;
+using bench_svg::svgOpening;
 using bench_svg::systemColor;
 
 /// The shortest text of an x value ("4", "2.5").
@@ -51,11 +52,7 @@ std::string benchLadderSvg(const BenchConfig& config, const std::vector<BenchLad
   };
 
   std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-      << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
-      << escape(title) << "</text>\n";
+  svg << svgOpening(width, height, title);
   for (int d = decade_lo; d <= decade_hi; ++d) {
     const double y = sy(std::pow(10.0, d));
     svg << "<line x1=\"" << num(px) << "\" y1=\"" << num(y) << "\" x2=\"" << num(px + pw)

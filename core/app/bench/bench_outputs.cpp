@@ -18,19 +18,13 @@ void writeBenchOutputs(const std::filesystem::path& out, const BenchConfig& conf
   writeFileAtomically(out / "table1.md", "# Table I (refinery bench)\n\n" +
                                              benchTableMarkdown(config, rows, text.notes));
   writeFileAtomically(out / "table1.csv", benchTableCsv(rows));
-  writeFileAtomically(
-      out / "table1.svg",
-      benchPlotSvg(config, rows,
-                   "Table I: " + text.config + (text.quick ? " (--quick)" : "") + ", " +
-                       std::to_string(config.environments) + " environments per scenario"));
+  const std::string what = text.config + (text.quick ? " (--quick)" : "") + ", " +
+                           std::to_string(config.environments) + " environments per scenario";
+  writeFileAtomically(out / "table1.svg", benchPlotSvg(config, rows, "Table I: " + what));
   if (config.ladder.scenarios.empty()) return;
   const std::vector<BenchLadderRow> ladder = benchLadder(config, rows);
   writeFileAtomically(out / "ladder.csv", benchLadderCsv(ladder));
-  writeFileAtomically(
-      out / "ladder.svg",
-      benchLadderSvg(config, ladder,
-                     "Ladder: " + text.config + (text.quick ? " (--quick)" : "") + ", " +
-                         std::to_string(config.environments) + " environments per scenario"));
+  writeFileAtomically(out / "ladder.svg", benchLadderSvg(config, ladder, "Ladder: " + what));
 }
 
 }  // namespace refinery

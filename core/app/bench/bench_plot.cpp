@@ -12,6 +12,7 @@ namespace {
 using bench_svg::escape;
 using bench_svg::niceCeiling;
 using bench_svg::num;
+using bench_svg::svgOpening;
 using bench_svg::systemColor;
 
 const BenchTableRow* findRow(const std::vector<BenchTableRow>& rows, const std::string& system,
@@ -99,11 +100,7 @@ std::string benchPlotSvg(const BenchConfig& config, const std::vector<BenchTable
                                  [](const BenchScenario& s) { return s.named(); });
   const double width = 1000, height = named ? 500 : 400;
   std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-      << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\">\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
-      << escape(title) << "</text>\n";
+  svg << svgOpening(width, height, title);
 
   double calls_max = 0.0;
   for (const BenchTableRow& row : rows) {

@@ -41,4 +41,14 @@ double niceCeiling(double value) {
   return 10.0 * power;
 }
 
+std::string svgOpening(double width, double height, const std::string& title) {
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
+      << escape(title) << "</text>\n";
+  return svg.str();
+}
+
 }  // namespace refinery::bench_svg

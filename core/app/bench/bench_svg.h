@@ -17,6 +17,10 @@ std::string escape(const std::string& text);
 /// `value` with `precision` digits after the point.
 std::string num(double value, int precision = 1);
 
+/// The opening of a plot: the <svg> element of `width` x `height`, a white background and
+/// `title` centred on top (the caller closes it with </svg>).
+std::string svgOpening(double width, double height, const std::string& title);
+
 /// A "nice" upper bound for an axis: 1, 2 or 5 times a power of ten, at least `value`.
 double niceCeiling(double value);
 
