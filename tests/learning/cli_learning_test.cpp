@@ -71,7 +71,7 @@ TEST(CliLearning, TrainRunWithWeightsAndPlotTheHistory) {
 
   const auto run = test::runCommand(cli() + " run '" + config.string() + "' --weights '" +
                                     weights.string() + "' --seed 2");
-  EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1) << run.output;
+  EXPECT_EQ(run.exit_code, 0) << run.output;  // scenario 1 solves with the trained weights
   EXPECT_NE(run.output.find("final refinement"), std::string::npos) << run.output;
 
   const fs::path svg = dir / "history.svg";

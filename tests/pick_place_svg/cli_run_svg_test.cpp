@@ -37,7 +37,7 @@ TEST(CliRunSvg, WritesThePictureOfTheRun) {
   const auto r =
       test::runCommand(test::cliPath().string() + " run '" + config.string() + "' --svg '" +
                        svg.string() + "' --json '" + json.string() + "' --validate-with fcl");
-  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;  // scenario 1 solves with the config's seed
   ASSERT_TRUE(fs::exists(svg)) << r.output;
   const nlohmann::json run = nlohmann::json::parse(readFile(json));
 

@@ -1,5 +1,7 @@
 """refinery.train with a Python learnable sampler, refinery.bench's Table I rows."""
 
+import json
+
 import numpy as np
 
 import refinery
@@ -21,10 +23,25 @@ def test_a_python_learnable_sampler_learns(examples, tmp_path):
     theta = result.weights["grasp_pose"]["theta"]
     assert any(np.any(np.asarray(w) != 0.0) for w in theta.values())  # from theta = 0
     assert [r["problems_done"] for r in reports][-1] == 2
-    assert "learned_ring" not in out.read_text() or "theta" in out.read_text()
-    # The written file is a weights file a run takes back (load() of the Python sampler).
+    # The file holds the Python sampler's features and its trained theta.
+    written = yaml_like_sections(out.read_text())
+    assert "sector_0" in written["grasp_pose"] and "theta" in written["grasp_pose"]
+    # The written file is a weights file a run takes back (load() of the Python sampler),
+    # and scenario 1 solves with it.
     ran = refinery.run(config, weights=out)
-    assert ran.status in ("solved", "refinement_failed", "timeout")
+    assert ran.status == "solved", ran.message
+
+
+def yaml_like_sections(text):
+    """The weights file's `samplers:` entries by name, each as its lines' text."""
+    sections, name = {}, None
+    for line in text.splitlines():
+        if line.startswith("  ") and not line.startswith("   ") and line.strip().endswith(":"):
+            name = line.strip()[:-1]
+            sections[name] = ""
+        elif name is not None and line.startswith("    "):
+            sections[name] += line + "\n"
+    return sections
 
 
 def test_bench_returns_the_table_i_rows(examples, tmp_path):
@@ -34,7 +51,11 @@ def test_bench_returns_the_table_i_rows(examples, tmp_path):
                      f"systems:\n  - {{name: R, config: \"{scenario}\"}}\n")
     rows = refinery.bench(bench, out=tmp_path / "out")
     assert [(r.system, r.scenario, r.n_envs) for r in rows] == [("R", 1, 1)]
-    assert 0.0 <= rows[0].solved_pct <= 100.0
+    # The row is the one environment's run: solved (scenario 1, randomized refinement).
+    runs = [json.loads(line) for line in
+            (tmp_path / "out" / "runs.jsonl").read_text().splitlines()]
+    assert len(runs) == 1 and runs[0]["solved"]
+    assert rows[0].solved_pct == 100.0
     assert (tmp_path / "out" / "table1.csv").read_text().startswith("system,scenario")
     # The files of `refinery bench` (bench_outputs.h), the plot too.
     names = {p.name for p in (tmp_path / "out").iterdir() if p.is_file()}
