@@ -149,13 +149,12 @@ void decideReach(PickPlaceProblem& problem, const GeometricState& initial, Colli
     // environments whose putdowns are fine).
     reacher.reaches(initial, target, /*collision_free=*/false, &arms);
     const bool from_start = !arms.empty();
-    const std::size_t arms_reached = arms.size();
+    const bool every_arm = arms.size() == check.arms->size();
     problem.arms_reaching[target.name] = std::move(arms);
     // With a base, a target that some base pose near it reaches gets one, unless every arm
     // reaches it from the start already (a base pose of its own would offer nothing more):
     // whether the base moves there is the task planner's choice. A target some arm reaches
     // from the start needs no search for one (the start is such a pose).
-    const bool every_arm = arms_reached == check.arms->size();
     if (has_base && !every_arm && (from_start || reacher.reachableFromSomewhere(target))) {
       problem.base_targets.insert(target.name);
       continue;

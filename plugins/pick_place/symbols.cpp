@@ -112,8 +112,8 @@ std::map<std::string, std::string> pddlSpellings(const PickPlaceProblem& problem
                                                  const std::vector<ArmInfo>& arms) {
   std::map<std::string, std::string> spellings;
   auto add = [&](const std::string& name) { spellings.emplace(lowerCase(name), name); };
-  const std::vector<std::string> names = sceneNames(problem, arms);
-  for (const auto& name : names) {
+  for (const auto& arm : arms) add(arm.name);
+  for (const auto& name : sceneNames(problem, {})) {  // the targets: objects and regions
     add(name);
     add(baseSymbol(name));
     for (const auto& arm : arms) {
