@@ -18,6 +18,7 @@ refinery_add_plugin_objects(ff_task_objects INCLUDE_DIR "${PROJECT_SOURCE_DIR}/p
     relaxed_plan.cpp
     search_context.cpp
     enforced_hill_climbing.cpp
-    best_first.cpp)
+    best_first.cpp
+    plan_elimination.cpp)
 
 refinery_add_plugin(ff_task SOURCES ff_planner.cpp LINK_LIBRARIES ff_task_objects)

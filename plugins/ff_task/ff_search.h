@@ -34,6 +34,8 @@ struct FfOptions {
   /// plateaus are too wide).
   enum class Relaxation { Layered, Add };
   Relaxation fallback_heuristic = Relaxation::Add;
+  /// The plan found loses its detours (plan_elimination.h) before it is returned.
+  bool shorten_plan = true;
 };
 
 /// Grounds `task` and searches. Unsolvable when the relaxed goal is unreachable or the

@@ -3,6 +3,9 @@
 #include "ff_task/search_context.h"
 
 #include <algorithm>
+#include <utility>
+
+#include "ff_task/plan_elimination.h"
 
 namespace refinery::pddl::ff_detail {
 
@@ -69,6 +72,11 @@ void SearchContext::solved(std::uint32_t goal) {
   for (std::uint32_t id = goal; registry.parent(id) != kNoParent; id = registry.parent(id))
     ops.push_back(registry.op(id));
   std::reverse(ops.begin(), ops.end());
+  if (options.shorten_plan) {
+    ops = shortenPlan(task, std::move(ops), [this](const State& s, std::vector<std::size_t>& out) {
+      applicable(s, out);
+    });
+  }
   result.status = TaskPlanStatus::Solved;
   result.plan.clear();
   result.cost = 0.0;
