@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "refinery/error.h"
@@ -152,21 +153,30 @@ void requirePddlNames(const PickPlaceProblem& problem, const std::vector<ArmInfo
 
 void writeProblemObjects(std::ostream& out, const PickPlaceProblem& problem,
                          const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
-  out << "  (:objects";
-  for (const auto& arm : arms) out << " " << arm.name;
-  out << " - arm\n   ";
-  for (const auto& object : parts.objects) out << " " << object;
-  out << " - obj\n   ";
-  for (const auto& location : parts.locations) out << " " << location;
-  out << " - location\n   ";
+  // One line per type; a type without names (a scene with no region) gets no line, as
+  // "- location" alone is not PDDL.
+  auto line = [&out](const std::vector<std::string>& names, const char* type) {
+    if (names.empty()) return;
+    out << "\n   ";
+    for (const auto& name : names) out << " " << name;
+    out << " - " << type;
+  };
+  std::vector<std::string> arm_names;
+  for (const auto& arm : arms) arm_names.push_back(arm.name);
+  std::vector<std::string> grasps;
   for (const auto& object : parts.objects)
-    for (const auto& arm : arms) out << " " << graspSymbol(object, arm.name);
-  out << " - grasp_pose\n   ";
+    for (const auto& arm : arms) grasps.push_back(graspSymbol(object, arm.name));
+  std::vector<std::string> putdowns;
   for (const auto& target : parts.putdown_targets)
-    for (const auto& arm : arms) out << " " << putdownSymbol(target, arm.name);
-  out << " - putdown_pose";
+    for (const auto& arm : arms) putdowns.push_back(putdownSymbol(target, arm.name));
+  out << "  (:objects";
+  line(arm_names, "arm");
+  line(parts.objects, "obj");
+  line(parts.locations, "location");
+  line(grasps, "grasp_pose");
+  line(putdowns, "putdown_pose");
   if (!problem.fixed_base) {
-    out << "\n    " << startBaseSymbol();
+    std::vector<std::string> bases{startBaseSymbol()};
     std::vector<std::string> written;
     for (const auto* list : {&parts.objects, &parts.putdown_targets}) {
       for (const auto& target : *list) {
@@ -174,10 +184,10 @@ void writeProblemObjects(std::ostream& out, const PickPlaceProblem& problem,
             std::find(written.begin(), written.end(), target) != written.end())
           continue;
         written.push_back(target);
-        out << " " << baseSymbol(target);
+        bases.push_back(baseSymbol(target));
       }
     }
-    out << " - base_pose";
+    line(bases, "base_pose");
   }
   out << ")\n";
 }
@@ -186,12 +196,15 @@ void writeReachFacts(std::ostream& out, const PickPlaceProblem& problem,
                      const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
   if (!problem.fixed_base) out << "    (robot-at " << startBaseSymbol() << ")\n";
   for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
+  // An object is both grasped and stacked onto (stack): its reach facts are written once.
+  std::set<std::string> reach_written;
   auto reach = [&](const std::string& target, const char* predicate,
                    std::string (*symbol)(const std::string&, const std::string&)) {
     for (const auto& arm : arms) {
       if (!armReaches(problem, arm.name, target)) continue;
       out << "    (" << predicate << " " << symbol(target, arm.name) << " " << arm.name << " "
           << target << ")\n";
+      if (!reach_written.insert(arm.name + " " + target).second) continue;
       for (const auto& base : basesReaching(problem, arm.name, target))
         out << "    (reaches " << base << " " << arm.name << " " << target << ")\n";
     }

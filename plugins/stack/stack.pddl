@@ -23,7 +23,9 @@
     (at ?o - obj ?l - location)
     (on ?o - obj ?below - obj)
     (unmoved ?o - obj)                          ; ?o stands where it started
-    (above ?o - obj ?l - location)              ; ?o is in the tower that stands in ?l
+    ; ?o is in a tower that is reached as ?x is: ?x a location the tower stands in, or an
+    ; unmoved object at its bottom (reached where it started)
+    (above ?o - obj ?x - object)
     (clear ?o - obj)
     (fits-on ?o - obj ?below - obj)             ; ?o is no wider than ?below (Hanoi's rule)
     (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
@@ -38,13 +40,14 @@
     :parameters (?a - arm ?o - obj ?g - grasp_pose ?b - base_pose)
     :precondition (and (robot-at ?b) (forall (?h - arm) (empty ?h))
                        (grasp-of ?g ?a ?o) (clear ?o)
-                       ; reached where it started, or in the tower the plan put it in
+                       ; reached where it started, or as the tower it stands in
                        (or (and (unmoved ?o) (reaches ?b ?a ?o))
-                           (exists (?l - location) (and (above ?o ?l) (reaches ?b ?a ?l))))
+                           (exists (?x - object) (and (above ?o ?x) (reaches ?b ?a ?x))))
                        (not (out-of-reach ?g ?b))
                        (forall (?x - obj) (not (obstructs ?x ?g ?o))))
     :effect (and (holding ?a ?o) (not (empty ?a)) (not (unmoved ?o))
-                 (forall (?l - location) (and (not (at ?o ?l)) (not (above ?o ?l))))
+                 (forall (?l - location) (not (at ?o ?l)))
+                 (forall (?x - object) (not (above ?o ?x)))
                  (forall (?y - obj) (when (on ?o ?y) (and (not (on ?o ?y)) (clear ?y))))))
 
   (:action putdown
@@ -61,9 +64,10 @@
     :precondition (and (robot-at ?b) (holding ?a ?o) (putdown-of ?p ?a ?below)
                        (clear ?below) (fits-on ?o ?below) (not (= ?o ?below))
                        (or (and (unmoved ?below) (reaches ?b ?a ?below))
-                           (exists (?l - location) (and (above ?below ?l) (reaches ?b ?a ?l))))
+                           (exists (?x - object) (and (above ?below ?x) (reaches ?b ?a ?x))))
                        (not (out-of-reach ?p ?b))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (on ?o ?below) (not (clear ?below))
-                 (forall (?l - location) (when (above ?below ?l) (above ?o ?l)))
+                 (forall (?x - object) (when (above ?below ?x) (above ?o ?x)))
+                 (when (unmoved ?below) (above ?o ?below))
                  (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y))))))

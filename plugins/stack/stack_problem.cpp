@@ -209,12 +209,14 @@ std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInf
       out << "    (clear " << object << ")\n";
   }
   if (!problem.fixed_base) {
-    // Which location each tower stands in (its bottom's), for reach (stack.pddl's above).
+    // How each tower is reached (stack.pddl's above): as its bottom object, where that
+    // stands, and as the location it stands in, if any.
     const std::map<std::string, std::string> location_of = initialPlacements(problem, parts);
     for (const auto& object : parts.objects) {
       std::string bottom = object;
       for (std::string below; !(below = detail::supportOf(initial, bottom)).empty();)
         bottom = below;
+      if (bottom != object) out << "    (above " << object << " " << bottom << ")\n";
       const auto it = location_of.find(bottom);
       if (it != location_of.end()) out << "    (above " << object << " " << it->second << ")\n";
     }

@@ -146,5 +146,39 @@ TEST(CliTamp, AGoalNoPlanReachesIsExplained) {
       << check.output;
 }
 
+// A tower on a table out of reach from the start, whose bottom block stands in no region:
+// what is stacked onto the moved green is reached as blue is, where blue stands. Before
+// `above` could name an object this had no plan. `check --pddl` writes the task the
+// planner is given, and `refinery plan` solves it as the run does.
+TEST(CliTamp, ATowerIsBuiltOnABlockThatStandsInNoRegion) {
+  const fs::path config = test::sourceDir() / "tests/tamp/data/far_tower.yaml";
+  const TampRun run = runTamp(config, 1);
+  expectSolvedAndValid(run);
+  int green_on_blue = -1, red_on_green = -1;
+  const auto plan = run.plan();
+  for (int i = 0; i < static_cast<int>(plan.size()); ++i) {
+    if (plan[i].rfind("(stack ", 0) != 0) continue;
+    if (plan[i].find(" green ") != std::string::npos && plan[i].find(" blue ") != std::string::npos)
+      green_on_blue = i;
+    if (plan[i].find(" red ") != std::string::npos && plan[i].find(" green ") != std::string::npos)
+      red_on_green = i;
+  }
+  ASSERT_GE(green_on_blue, 0) << run.output;
+  EXPECT_GT(red_on_green, green_on_blue) << run.output;
+  EXPECT_TRUE(run.planHas("(move-base bp_start ")) << run.output;
+
+  test::TempDir dir;
+  const fs::path prefix = dir.path() / "far";
+  const auto check = test::runCommand(quoted(test::cliPath()) + " check " + quoted(config) +
+                                      " --pddl " + quoted(prefix));
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  const auto solved =
+      test::runCommand(quoted(test::cliPath()) + " plan " + quoted(dir.path() / "far-domain.pddl") +
+                       " " + quoted(dir.path() / "far-problem.pddl"));
+  EXPECT_EQ(solved.exit_code, 0) << solved.output;
+  EXPECT_NE(solved.output.find("(stack left red pd_green_left green "), std::string::npos)
+      << solved.output;
+}
+
 }  // namespace
 }  // namespace refinery
