@@ -64,6 +64,7 @@ nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
           {"seed", seed},
           {"plan", plan},
           {"task_plans", outcome.task_plans},
+          {"fact_resets", outcome.fact_resets},
           {"wall_time_s", outcome.wall_time_s},
           {"facts", outcome.facts},
           {"final_refinement", statsJson(outcome.final_refinement)},
@@ -75,8 +76,11 @@ nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
 void printRun(std::ostream& out, const RunOutcome& outcome) {
   out << "status: " << outcome.status
       << (outcome.message.empty() ? "" : " (" + outcome.message + ")") << "\n";
-  out << "plan (" << outcome.task_plans << " symbolic plan" << (outcome.task_plans == 1 ? "" : "s")
-      << "):\n";
+  out << "plan (" << outcome.task_plans << " symbolic plan" << (outcome.task_plans == 1 ? "" : "s");
+  if (outcome.fact_resets > 0)
+    out << "; the learned facts forgotten " << outcome.fact_resets << " time"
+        << (outcome.fact_resets == 1 ? "" : "s") << " when they left no plan";
+  out << "):\n";
   for (const auto& step : outcome.plan) out << "  " << step.toString() << "\n";
   for (const auto& fact : outcome.facts) out << "learned: " << fact << "\n";
   if (!outcome.parameters.empty()) out << "parameters:\n";

@@ -36,6 +36,9 @@ struct RunOutcome {
   std::string message;
   std::vector<PlanStep> plan;  ///< the last symbolic plan (the one refined last)
   int task_plans = 0;          ///< symbolic plans made
+  /// Times the learned facts were forgotten because together they left no plan (each
+  /// start over is one of the task_plans)
+  int fact_resets = 0;
   double wall_time_s = 0.0;
   RefinementStats final_refinement;       ///< of the last plan's refinement (Table I's numbers)
   RefinementStats all_refinements;        ///< summed over every plan

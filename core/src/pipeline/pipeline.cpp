@@ -227,18 +227,28 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
 
   const bool training = options.training_resamples > 0;
   const int max_replans = training ? 0 : config_.refinement.max_replans;
+  // The failure facts the task planner is given; outcome.facts keeps every one learned.
+  std::vector<std::string> facts;
   for (int attempt = 0; attempt <= max_replans; ++attempt) {
     if (deadline.expired()) return finish("timeout", "the time limit passed");
     const pddl::Task task = pddl::Task::fromStrings(
-        domain_->pddlDomain(), problem.pddlProblem(outcome.facts), domain_->pddlSource(),
+        domain_->pddlDomain(), problem.pddlProblem(facts), domain_->pddlSource(),
         "generated problem (" + problem.description() + ")");
     TaskPlanResult plan = task_planner_->plan(task, deadline);
     ++outcome.task_plans;
     if (!plan.solved()) {
       if (plan.status == TaskPlanStatus::Timeout)
         return finish("timeout", "task planning ran out of time");
+      if (plan.status == TaskPlanStatus::Unsolvable && !facts.empty()) {
+        // The facts hold of the values refinement tried, not of every value: when together
+        // they leave no plan, they are forgotten and planning starts over, refined with
+        // fresh samples (the interface layer's reset, Srivastava et al. 2014).
+        facts.clear();
+        ++outcome.fact_resets;
+        continue;
+      }
       return finish("task_planning_failed",
-                    "no symbolic plan: " + noPlanMessage(problem, plan, outcome.facts));
+                    "no symbolic plan: " + noPlanMessage(problem, plan, facts));
     }
     problem.restoreNames(plan.plan);
     outcome.plan = plan.plan;
@@ -279,9 +289,9 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     if (result.last_failure) {
       for (const auto& fact :
            bound->failureFacts(result.last_failure->op, result.last_failure->outcome)) {
-        if (std::find(outcome.facts.begin(), outcome.facts.end(), fact) == outcome.facts.end()) {
+        if (std::find(facts.begin(), facts.end(), fact) == facts.end()) facts.push_back(fact);
+        if (std::find(outcome.facts.begin(), outcome.facts.end(), fact) == outcome.facts.end())
           outcome.facts.push_back(fact);
-        }
       }
       outcome.message = "last failure: " + bound->operatorName(result.last_failure->op) + ": " +
                         result.last_failure->outcome.detail;
