@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command.h"
+#include "refinery/atomic_file.h"
 #include "refinery/collision_world.h"
 #include "refinery/deadline.h"
 #include "refinery/error.h"
@@ -25,6 +26,7 @@ constexpr double kFirstPlanSeconds = 10.0;
 
 struct CheckOptions {
   std::string config;
+  std::string pddl_prefix;  ///< write PREFIX-domain.pddl and PREFIX-problem.pddl when set
 };
 
 void createPlugin(PluginLoader& loader, const RunConfig& config, const PluginSpec& spec) {
@@ -49,7 +51,8 @@ void createPlugin(PluginLoader& loader, const RunConfig& config, const PluginSpe
 
 /// A full run config (robot + domain): everything `run` would load, and the problem it
 /// would solve, parsed with the domain.
-std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader) {
+std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader,
+                          const std::string& pddl_prefix) {
   Pipeline pipeline(config, loader);
   pipeline.makeWorld();
   if (config.problem.settings.IsDefined() && !config.problem.settings.IsNull()) {
@@ -58,8 +61,16 @@ std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader) {
     const std::unique_ptr<DomainProblem> problem = pipeline.problem(config.seed);
     problem->initialState();
     const Domain& domain = pipeline.domain();
-    pddl::Task::fromStrings(domain.pddlDomain(), problem->pddlProblem({}), domain.pddlSource(),
+    const std::string problem_text = problem->pddlProblem({});
+    pddl::Task::fromStrings(domain.pddlDomain(), problem_text, domain.pddlSource(),
                             "generated problem (" + problem->description() + ")");
+    if (!pddl_prefix.empty()) {
+      // What the task planner sees, for `refinery plan` or another PDDL planner.
+      writeFileAtomically(pddl_prefix + "-domain.pddl", domain.pddlDomain());
+      writeFileAtomically(pddl_prefix + "-problem.pddl", problem_text);
+      std::cout << "wrote " << pddl_prefix << "-domain.pddl and " << pddl_prefix
+                << "-problem.pddl\n";
+    }
     // Binding the first plan is where a parameter type without a sampler shows (a
     // ConfigError, as in `run`). Not finding a plan is no fault of the input: `run`
     // reports it as a result, so it is only a note here.
@@ -87,7 +98,7 @@ int runCheck(const CheckOptions& options) {
   PluginLoader loader(loader_options);
   std::size_t created = 0;
   if (!config.robot.empty()) {
-    created = checkRunnable(config, loader);
+    created = checkRunnable(config, loader, options.pddl_prefix);
   } else {
     for (const auto& spec : config.pluginSpecs()) {
       if (spec.interface == PluginInterface::Domain) continue;
@@ -107,6 +118,9 @@ const RegisterCommand registration(20, [](CLI::App& root) {
       "Validate a run config: every key, every plugin it names with its settings, the robot "
       "and the problem (what `run` would refuse, `check` refuses)");
   app->add_option("config", options->config, "Run config (YAML)")->required();
+  app->add_option("--pddl", options->pddl_prefix,
+                  "Also write the generated task as PREFIX-domain.pddl and PREFIX-problem.pddl "
+                  "(atomically; a config with a robot and a problem)");
   return Command{app, [options] { return runCheck(*options); }};
 });
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
@@ -29,6 +30,7 @@ struct PlanOptions {
   std::string out;
   bool json = false;
   double time_limit = 0.0;  // seconds, <= 0: none
+  std::string settings;     // the planner's settings as a YAML map, e.g. "{ehc: false}"
 };
 
 std::string costText(double cost) {
@@ -46,8 +48,18 @@ TaskPlanResult solve(const PlanOptions& options, const pddl::Task& task) {
   PluginLoader loader;
   PluginContext context;
   context.key_path = "--planner " + options.planner;
-  auto planner =
-      loader.create<TaskPlanner>(options.planner, YAML::Node(YAML::NodeType::Map), context);
+  YAML::Node settings(YAML::NodeType::Map);
+  if (!options.settings.empty()) {
+    try {
+      settings = YAML::Load(options.settings);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError("--settings: not YAML: " + e.msg);
+    }
+    if (!settings.IsMap())
+      throw ConfigError("--settings: expected a YAML map, e.g. '{ehc: false}'");
+    context.key_path = "--settings";
+  }
+  auto planner = loader.create<TaskPlanner>(options.planner, settings, context);
   return planner->plan(task, deadline);
 }
 
@@ -89,6 +101,9 @@ const RegisterCommand registration(30, [](CLI::App& root) {
   app->add_option("--out", options->out, "also write the plan to this file (atomically)");
   app->add_flag("--json", options->json, "print status, plan, cost and statistics as JSON");
   app->add_option("--time-limit", options->time_limit, "seconds (default: no limit)");
+  app->add_option("--settings", options->settings,
+                  "the planner's settings as a YAML map, as under plugins.task_planner in a run "
+                  "config (e.g. '{ehc: false}')");
   return Command{app, [options] { return runPlan(*options); }};
 });
 

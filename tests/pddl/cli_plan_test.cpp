@@ -138,6 +138,26 @@ TEST_F(CliPlan, BadPlannerOrMissingFileExitsTwo) {
   EXPECT_EQ(plan(quoted(d)).exit_code, 2);
 }
 
+// --settings passes the planner its settings, as plugins.task_planner in a run config
+// does; a key the planner does not know, or text that is no map, is exit 2 naming it.
+TEST_F(CliPlan, SettingsReachThePlannerAndBadOnesExitTwo) {
+  const auto d = write("d.pddl", kDomain);
+  const auto p = write("p.pddl",
+                       "(define (problem p) (:domain hand) (:objects x y) (:init (free)) (:goal "
+                       "(and (done x) (done y))))");
+  const std::string files = quoted(d) + " " + quoted(p);
+  EXPECT_EQ(plan(files + " --settings '{ehc: false, shorten_plan: false}'").exit_code, 0);
+  const auto unknown = plan(files + " --settings '{ehc_typo: 1}'");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("ehc_typo"), std::string::npos) << unknown.output;
+  const auto both_off = plan(files + " --settings '{ehc: false, fallback: false}'");
+  EXPECT_EQ(both_off.exit_code, 2) << both_off.output;
+  const auto not_map = plan(files + " --settings '[1, 2]'");
+  EXPECT_EQ(not_map.exit_code, 2) << not_map.output;
+  EXPECT_NE(not_map.output.find("--settings: expected a YAML map"), std::string::npos)
+      << not_map.output;
+}
+
 TEST_F(CliPlan, OutReplacesTheFileAtomically) {
   const auto d = write("d.pddl", kDomain);
   const auto p = write(
