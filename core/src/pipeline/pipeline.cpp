@@ -237,16 +237,20 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     TaskPlanResult plan = task_planner_->plan(task, deadline);
     ++outcome.task_plans;
     if (!plan.solved()) {
-      if (plan.status == TaskPlanStatus::Timeout)
-        return finish("timeout", "task planning ran out of time");
-      if (plan.status == TaskPlanStatus::Unsolvable && !facts.empty()) {
-        // The facts hold of the values refinement tried, not of every value: when together
-        // they leave no plan, they are forgotten and planning starts over, refined with
-        // fresh samples (the interface layer's reset, Srivastava et al. 2014).
+      // The facts hold of the values refinement tried, not of every value: when together
+      // they leave no plan, or none the planner finds within its own time limit (its
+      // `time_limit` setting, with time left for the run), they are forgotten and planning
+      // starts over, refined with fresh samples (the interface layer's reset, Srivastava
+      // et al. 2014). Without facts the problem is the first one, which had a plan.
+      const bool planner_gave_up = plan.status == TaskPlanStatus::Unsolvable ||
+                                   (plan.status == TaskPlanStatus::Timeout && !deadline.expired());
+      if (planner_gave_up && !facts.empty()) {
         facts.clear();
         ++outcome.fact_resets;
         continue;
       }
+      if (plan.status == TaskPlanStatus::Timeout)
+        return finish("timeout", "task planning ran out of time");
       return finish("task_planning_failed",
                     "no symbolic plan: " + noPlanMessage(problem, plan, facts));
     }

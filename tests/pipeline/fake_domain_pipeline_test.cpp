@@ -1,0 +1,299 @@
+// The Pipeline's loop (plan -> bind -> refine -> facts -> replan) driven by a fake domain,
+// with no geometry of its own: a robot must pass one of a few doors; a door's step fails in
+// the first N plans that use it (N from the problem), and its failure is the fact
+// (blocked DOOR). What is tested is the loop, not a domain: replanning around a failure,
+// forgetting the facts when together they leave no plan, the replan bound and the deadline.
+// The robot, collision world, task planner and sampler are the build tree's real plugins.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "plugin_support.h"
+#include "refinery/config.h"
+#include "refinery/domain.h"
+#include "refinery/error.h"
+#include "refinery/pipeline.h"
+#include "refinery/plugin_loader.h"
+#include "refinery/robot_model.h"
+#include "refinery/robot_state.h"
+#include "refinery/run_config.h"
+#include "refinery/scene.h"
+#include "robot/temp_files.h"
+
+namespace refinery {
+namespace {
+
+const char* const kDoorsPddl = R"PDDL(
+(define (domain doors)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types door knob)
+  (:predicates (passed) (knob-of ?k - knob ?d - door) (blocked ?d - door))
+  (:action pass
+    :parameters (?d - door ?k - knob)
+    :precondition (and (knob-of ?k ?d) (not (blocked ?d)))
+    :effect (passed)))
+)PDDL";
+
+/// The doors, in order, and how many plans each still fails in (shared by its plans).
+class DoorsProblem final : public DomainProblem {
+ public:
+  DoorsProblem(std::shared_ptr<const Scene> scene, std::shared_ptr<const RobotModel> robot,
+               std::vector<std::string> doors, std::map<std::string, int> fails)
+      : scene_(std::move(scene)),
+        robot_(std::move(robot)),
+        doors_(std::move(doors)),
+        fails_left_(std::move(fails)) {}
+
+  std::string description() const override { return "doors"; }
+  std::shared_ptr<const Scene> scene() const override { return scene_; }
+  GeometricState initialState() const override {
+    RobotState robot(robot_);
+    scene_->applyRobotInit(robot);
+    return GeometricState{robot, SceneState(scene_)};
+  }
+  std::string pddlProblem(const std::vector<std::string>& facts) const override {
+    std::ostringstream out;
+    out << "(define (problem doors) (:domain doors) (:objects";
+    for (const auto& door : doors_) out << " " << door;
+    out << " - door";
+    for (const auto& door : doors_) out << " k_" << door;
+    out << " - knob) (:init";
+    for (const auto& door : doors_) out << " (knob-of k_" << door << " " << door << ")";
+    for (const auto& fact : facts) out << " " << fact;
+    out << ") (:goal (passed)))";
+    return out.str();
+  }
+  /// True when a plan bound now fails at `door` (and one failure fewer is left).
+  bool takeFailure(const std::string& door) const {
+    int& left = fails_left_[door];
+    if (left <= 0) return false;
+    --left;
+    return true;
+  }
+
+ private:
+  std::shared_ptr<const Scene> scene_;
+  std::shared_ptr<const RobotModel> robot_;
+  std::vector<std::string> doors_;
+  mutable std::map<std::string, int> fails_left_;
+};
+
+/// One step per plan step, one 1-D knob parameter per step; a failing door fails every
+/// motion plan of its step.
+class DoorsPlan final : public BoundPlan {
+ public:
+  DoorsPlan(const DoorsProblem& problem, const std::vector<PlanStep>& plan,
+            const BindContext& context)
+      : initial_(problem.initialState()), context_(context) {
+    for (const auto& step : plan) {
+      PlanParameter p;
+      p.name = step.arguments.at(1);
+      p.type = "knob";
+      p.target = step.arguments.at(0);
+      p.bounds.lower = Eigen::VectorXd::Zero(1);
+      p.bounds.upper = Eigen::VectorXd::Ones(1);
+      p.frame = Pose::Identity();
+      params_.push_back(p);
+      doors_.push_back(step.arguments.at(0));
+      failing_.push_back(problem.takeFailure(step.arguments.at(0)));
+      steps_.push_back({step.action, {{p.target, "door", "", -1}, {p.name, "knob", "", 0}}});
+    }
+  }
+
+  std::size_t operatorCount() const override { return steps_.size(); }
+  std::string operatorName(std::size_t op) const override { return "(pass " + doors_[op] + ")"; }
+  std::vector<PlanParameter>& parameters() override { return params_; }
+  const std::vector<PlanParameter>& parameters() const override { return params_; }
+  std::vector<int> operatorParameters(std::size_t op) const override {
+    return {static_cast<int>(op)};
+  }
+  bool sample(int param, Rng& rng) override {
+    params_[param].value = context_.samplers.at("knob")->sample(sampleContext(param), rng);
+    params_[param].assigned = true;
+    ++stats_.samples;
+    return true;
+  }
+  bool canEnumerate(int) const override { return false; }
+  std::vector<ParameterValue> enumerate(int) const override { return {}; }
+  bool assign(int param, const ParameterValue& value) override {
+    params_[param].value = value;
+    params_[param].assigned = true;
+    return true;
+  }
+  StepOutcome motionPlan(std::size_t op) override {
+    ++stats_.mp_calls;
+    StepOutcome outcome;
+    if (failing_[op]) {
+      ++stats_.mp_failures;
+      outcome.kind = StepOutcome::Kind::MotionFailure;
+      outcome.detail = doors_[op] + " is stuck";
+    }
+    return outcome;
+  }
+  const std::vector<PlanStepInfo>& steps() const override { return steps_; }
+  SampleContext sampleContext(int param) const override {
+    SampleContext c;
+    c.parameter = params_[param].name;
+    c.type = "knob";
+    c.target = params_[param].target;
+    c.bounds = params_[param].bounds;
+    c.frame = params_[param].frame;
+    c.scene = &initial_.scene.scene();
+    c.state = &initial_.scene;
+    c.parameters = &params_;
+    c.index = param;
+    c.steps = &steps_;
+    return c;
+  }
+  std::vector<Trajectory> trajectories() const override { return {}; }
+  const GeometricState& finalState() const override { return initial_; }
+  std::vector<std::string> failureFacts(std::size_t op, const StepOutcome&) const override {
+    return {"(blocked " + doors_[op] + ")"};
+  }
+
+ private:
+  GeometricState initial_;
+  BindContext context_;
+  std::vector<PlanParameter> params_;
+  std::vector<std::string> doors_;
+  std::vector<bool> failing_;
+  std::vector<PlanStepInfo> steps_;
+};
+
+/// problem: {scene: FILE, doors: [{name: door1, fails: 1}, ...]}
+class DoorsDomain final : public Domain {
+ public:
+  explicit DoorsDomain(std::shared_ptr<const RobotModel> robot) : robot_(std::move(robot)) {}
+  std::string pddlDomain() const override { return kDoorsPddl; }
+  std::string pddlSource() const override { return "doors.pddl"; }
+  std::vector<ParameterTypeInfo> parameterTypes() const override { return {{"knob", ""}}; }
+  std::vector<std::string> planRoles() const override { return {}; }
+  std::unique_ptr<DomainProblem> makeProblem(const ProblemSource& source,
+                                             CollisionWorld&) const override {
+    ConfigReader reader(source.settings, source.config_file, "problem");
+    const auto scene = Scene::load(reader.getPath("scene", source.config_dir, true));
+    std::vector<std::string> doors;
+    std::map<std::string, int> fails;
+    for (const auto& door : source.settings["doors"]) {
+      doors.push_back(door["name"].as<std::string>());
+      fails[doors.back()] = door["fails"].as<int>();
+    }
+    reader.allow("doors");
+    reader.finish();
+    return std::make_unique<DoorsProblem>(scene, robot_, doors, fails);
+  }
+  void syncToStart(const DomainProblem& problem, CollisionWorld& world) const override {
+    world.setRobotState(problem.initialState().robot);
+  }
+  std::unique_ptr<BoundPlan> bind(const DomainProblem& problem, const std::vector<PlanStep>& plan,
+                                  const BindContext& context) const override {
+    return std::make_unique<DoorsPlan>(dynamic_cast<const DoorsProblem&>(problem), plan, context);
+  }
+  TrajectoryValidation validate(const DomainProblem&, const std::vector<Trajectory>&,
+                                CollisionWorld&) const override {
+    return {};
+  }
+
+ private:
+  std::shared_ptr<const RobotModel> robot_;
+};
+
+class DoorsFactory final : public DomainFactory {
+ public:
+  std::unique_ptr<Domain> create(const std::string&, const YAML::Node&,
+                                 const PluginContext& context) const override {
+    return std::make_unique<DoorsDomain>(context.robot);
+  }
+};
+
+class FakeDomainPipeline : public ::testing::Test {
+ protected:
+  /// Runs the doors problem `doors` ("[{name: door1, fails: 1}, ...]") once.
+  RunOutcome run(const std::string& doors, int max_replans = 5,
+                 Deadline deadline = Deadline::in(30.0)) {
+    const std::string source = REFINERY_SOURCE_DIR;
+    const auto file = dir_.path() / "doors.yaml";
+    std::ofstream(file) << "robot: " << source << "/examples/models/pr2_lite/pr2_lite.urdf\n"
+                        << "domain: {plugin: test_doors}\n"
+                        << "problem: {scene: " << source << "/examples/scenes/three_blocks.yaml"
+                        << ", doors: " << doors << "}\n"
+                        << "seed: 1\n"
+                        << "plugins:\n"
+                        << "  task_planner: {plugin: ff}\n"
+                        << "  collision_world: {plugin: bullet}\n"
+                        << "  samplers: {knob: {plugin: uniform}}\n"
+                        << "refinement: {algorithm: randomized, max_iterations: 3, max_replans: "
+                        << max_replans << ", time_limit: 30}\n";
+    PluginLoader loader(test::buildTreePlugins());
+    loader.addFactory(PluginInterface::Domain, "test_doors", std::make_shared<DoorsFactory>(),
+                      "fake_domain_pipeline_test");
+    const RunConfig config = RunConfig::load(file);
+    Pipeline pipeline(config, loader);
+    const std::unique_ptr<DomainProblem> problem = pipeline.problem(1);
+    return pipeline.run(*problem, 1, deadline);
+  }
+
+  static std::string planText(const RunOutcome& outcome) {
+    std::string text;
+    for (const auto& step : outcome.plan) text += step.toString();
+    return text;
+  }
+
+  test::TempDir dir_;
+};
+
+TEST_F(FakeDomainPipeline, SolvesAtOnceWhenNothingFails) {
+  const RunOutcome outcome = run("[{name: door1, fails: 0}, {name: door2, fails: 0}]");
+  ASSERT_TRUE(outcome.solved) << outcome.message;
+  EXPECT_EQ(outcome.status, "solved");
+  EXPECT_EQ(outcome.task_plans, 1);
+  EXPECT_TRUE(outcome.facts.empty());
+  EXPECT_EQ(outcome.final_refinement.mp_calls, 1);
+}
+
+TEST_F(FakeDomainPipeline, ReplansAroundTheFactOfAFailure) {
+  const RunOutcome outcome = run("[{name: door1, fails: 9}, {name: door2, fails: 0}]");
+  ASSERT_TRUE(outcome.solved) << outcome.message;
+  EXPECT_EQ(outcome.task_plans, 2);
+  EXPECT_EQ(outcome.facts, std::vector<std::string>{"(blocked door1)"});
+  EXPECT_EQ(planText(outcome), "(pass door2 k_door2)");
+  EXPECT_EQ(outcome.fact_resets, 0);
+  // Three iterations on door1 (each a failed motion plan), one on door2.
+  EXPECT_EQ(outcome.all_refinements.mp_calls, 4);
+  EXPECT_EQ(outcome.final_refinement.mp_calls, 1);
+}
+
+TEST_F(FakeDomainPipeline, ForgetsTheFactsWhenTogetherTheyLeaveNoPlan) {
+  // door1 fails once, door2 once: with both blocked there is no plan, so the facts are
+  // forgotten and the plan through door1 refined again, which now works.
+  const RunOutcome outcome = run("[{name: door1, fails: 1}, {name: door2, fails: 1}]");
+  ASSERT_TRUE(outcome.solved) << outcome.message;
+  EXPECT_EQ(outcome.fact_resets, 1);
+  EXPECT_EQ(outcome.task_plans, 4);  // door1, door2, none (reset), door1
+  EXPECT_EQ(planText(outcome), "(pass door1 k_door1)");
+  EXPECT_EQ(outcome.facts, (std::vector<std::string>{"(blocked door1)", "(blocked door2)"}));
+}
+
+TEST_F(FakeDomainPipeline, StopsAfterMaxReplans) {
+  const RunOutcome outcome = run("[{name: door1, fails: 99}, {name: door2, fails: 99}]", 4);
+  EXPECT_FALSE(outcome.solved);
+  EXPECT_EQ(outcome.status, "refinement_failed") << outcome.message;
+  EXPECT_EQ(outcome.task_plans, 5);  // the first plan and 4 replans, one of them a reset
+  EXPECT_EQ(outcome.fact_resets, 1);
+  EXPECT_NE(outcome.message.find("door"), std::string::npos) << outcome.message;
+}
+
+TEST_F(FakeDomainPipeline, ADeadlineThatHasPassedIsATimeout) {
+  const RunOutcome outcome =
+      run("[{name: door1, fails: 0}, {name: door2, fails: 0}]", 5, Deadline::in(1e-9));
+  EXPECT_FALSE(outcome.solved);
+  EXPECT_EQ(outcome.status, "timeout") << outcome.message;
+}
+
+}  // namespace
+}  // namespace refinery
