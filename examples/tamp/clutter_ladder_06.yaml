@@ -14,11 +14,11 @@ problem:
     - {object: green3, region: green_spot3}
 seed: 1
 plugins:
-  task_planner: {plugin: ff}
+  task_planner: {plugin: ff, time_limit: 3}
   motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
   collision_world: {plugin: bullet, padding: 0.004}
   samplers:
     grasp_pose: {plugin: baseline}
     putdown_pose: {plugin: baseline}
     base_pose: {plugin: baseline}
-refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 200, time_limit: 60}

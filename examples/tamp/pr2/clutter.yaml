@@ -23,11 +23,11 @@ problem:
     - {object: green7, region: green_spot7}
 seed: 1
 plugins:
-  task_planner: {plugin: ff}
+  task_planner: {plugin: ff, time_limit: 3}
   motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
   collision_world: {plugin: fcl, padding: 0.004}  # as examples/pick_place/pr2/ (docs/collision.md)
   samplers:
     grasp_pose: {plugin: baseline}
     putdown_pose: {plugin: baseline}
     base_pose: {plugin: baseline, base_distance: 0.8}  # hand-tuned to the real PR2's reach (pr2_lite: 0.5 m)
-refinement: {algorithm: randomized, max_iterations: 100, max_replans: 40, time_limit: 60}
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 200, time_limit: 60}
