@@ -179,9 +179,12 @@ cases:
   - name: scene_joint_out_of_limits
     args: 'check scene/run_joint_out_of_limits.yaml'
     error: 'scene/joint_out_of_limits\.yaml: robot\.joints\.l_elbow_flex_joint: 5 is outside the joint.s limits \[-2\.3213, 0\]'
+  - name: scene_torso_without_torso_group
+    args: 'check scene/run_torso_without_group.yaml'
+    error: 'scene/torso_without_group\.yaml.*robot\.torso: robot .panda. has no SRDF group .torso. of one joint; name the joint with robot\.torso_joint'
   - name: scene_goal_in_scene
     args: 'check scene/run_goal_in_scene.yaml'
-    error: 'scene/goal_in_scene\.yaml:10:\d+: tower: is a problem key, not a scene key: write it in the run config.s problem:'
+    error: 'scene/goal_in_scene\.yaml:10:\d+: unknown key .tower. \(valid keys: objects, obstacles, regions, robot, tables\); if it is the problem.s, such as its goal, it goes in the run config.s problem: \{scene: FILE, tower: \.\.\.\}'
   - name: scene_object_unknown_key_lists_rpy
     args: 'check scene/run_object_unknown_key.yaml'
     error: 'scene/object_unknown_key\.yaml:8:\d+: objects\[0\]: unknown key .colour. \(valid keys: name, on, position, rpy, shape, yaw\)'

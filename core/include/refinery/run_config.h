@@ -89,7 +89,7 @@ struct TrainingSettings {
 ///     velocity: {linear: 0.5, angular: 1.0}      # m/s, rad/s where the URDF gives none
 ///     acceleration: {linear: 1.0, angular: 1.5}  # m/s², rad/s² of every variable
 ///     joints:                                    # a joint (all its variables) or a variable
-///       torso_lift_joint: {velocity: 0.01, acceleration: 0.1}
+///       JOINT_NAME: {velocity: 0.01, acceleration: 0.1}
 ///
 /// `velocity` and `acceleration` also take one number for both kinds. A joint's
 /// `velocity` may lower its URDF limit, not raise it. Every number must be > 0.

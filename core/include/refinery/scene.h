@@ -47,7 +47,7 @@
 ///   base: [0.0, 0.0, 0.0]         # x, y, theta of the planar base joint (or of the
 ///   base_group: base              #   three variables of this group when there is none)
 ///   torso: 0.3                    # value of `torso_joint`
-///   torso_joint: torso_lift_joint # optional
+///   torso_joint: JOINT            # optional; default: the SRDF group `torso`'s one joint
 ///   group_states: {right_arm: tuck}   # SRDF group_state per group, applied first
 ///   joints: {r_elbow_flex_joint: -1.0} # then single joint values
 /// ```
@@ -111,7 +111,8 @@ struct SceneRobotInit {
   /// Without a planar base joint, the group whose three variables are x, y, theta.
   std::string base_group = "base";
   std::optional<double> torso;
-  std::string torso_joint = "torso_lift_joint";
+  /// "": the one variable of the robot's SRDF group `torso`.
+  std::string torso_joint;
   std::vector<std::pair<std::string, std::string>> group_states;  ///< (group, state)
   std::vector<std::pair<std::string, double>> joints;             ///< (joint/variable, value)
 };

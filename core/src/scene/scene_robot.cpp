@@ -52,8 +52,15 @@ void Scene::applyRobotInit(RobotState& state) const {
     });
   }
   if (robot_.torso) {
-    asSceneKey(source_, "robot.torso",
-               [&] { state.setPosition(robot_.torso_joint, *robot_.torso); });
+    asSceneKey(source_, "robot.torso", [&] {
+      if (!robot_.torso_joint.empty()) return state.setPosition(robot_.torso_joint, *robot_.torso);
+      // Which joint lifts the torso is the robot's to say (its SRDF), not the scene's.
+      if (model.hasGroup("torso") && model.group("torso").variables.size() == 1)
+        return state.setPosition(model.group("torso").variables.front(), *robot_.torso);
+      throw ModelError("robot '" + model.name() +
+                       "' has no SRDF group 'torso' of one joint; name the joint with "
+                       "robot.torso_joint");
+    });
   }
   if (robot_.base) {
     for (const RobotJoint& joint : model.joints()) {

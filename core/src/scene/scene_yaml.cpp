@@ -267,12 +267,19 @@ std::shared_ptr<const Scene> Scene::fromYaml(const YAML::Node& root,
   readObjects(reader.child("obstacles"), "obstacles", BodyKind::Fixed, name, dir, builder);
   readRegions(reader.child("regions"), name, builder);
   builder.setRobotInit(readRobot(reader.childReader("robot")));
-  // A goal written into the scene: say where it belongs, not only that the key is unknown.
-  for (const char* key : {"tower", "goal", "object", "region", "stash_regions"}) {
-    if (reader.has(key))
-      reader.failAt(key, std::string("is a problem key, not a scene key: write it in the run "
-                                     "config's problem: (e.g. problem: {scene: FILE, ") +
-                             key + ": ...}), see docs/scenes.md");
+  // An unknown key may be a typo or the problem's (a domain's goal written into the
+  // scene): the message says both. Which keys a problem has is the domain's business, so
+  // none is named here.
+  for (const auto& item : root) {
+    const std::string key = item.first.Scalar();
+    if (key == "tables" || key == "objects" || key == "obstacles" || key == "regions" ||
+        key == "robot")
+      continue;
+    throw ConfigError(nodeLocation(name, item.first) + ": unknown key '" + key +
+                      "' (valid keys: objects, obstacles, regions, robot, tables); if it is "
+                      "the problem's, such as its goal, it goes in the run config's problem: "
+                      "{scene: FILE, " +
+                      key + ": ...}, see docs/scenes.md");
   }
   reader.finish();
   return builder.build();
