@@ -6,7 +6,7 @@ problem: {scene: scenes/hanoi_4.yaml, tower: [d1, d2, d3, d4], region: peg3}  # 
 seed: 1
 plugins:
   task_planner: {plugin: ff, time_limit: 3}
-  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 20000, time_limit: 2.0}
   collision_world: {plugin: bullet, padding: 0.004}
   samplers:
     grasp_pose: {plugin: baseline}

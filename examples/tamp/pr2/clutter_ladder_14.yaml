@@ -23,7 +23,7 @@ problem:
 seed: 1
 plugins:
   task_planner: {plugin: ff, time_limit: 3}
-  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 100000, time_limit: 2.0}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 20000, time_limit: 2.0}
   collision_world: {plugin: fcl, padding: 0.004}  # as examples/pick_place/pr2/ (docs/collision.md)
   samplers:
     grasp_pose: {plugin: baseline}
