@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <set>
 
 #include "refinery/config.h"
@@ -229,12 +230,21 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
   const int max_replans = training ? 0 : config_.refinement.max_replans;
   // The failure facts the task planner is given; outcome.facts keeps every one learned.
   std::vector<std::string> facts;
+  // The plan found for each set of facts: a refinement that fails without a new fact (or
+  // after a reset) refines the same plan again with fresh samples, without planning again.
+  std::map<std::vector<std::string>, TaskPlanResult> plans_by_facts;
   for (int attempt = 0; attempt <= max_replans; ++attempt) {
     if (deadline.expired()) return finish("timeout", "the time limit passed");
-    const pddl::Task task = pddl::Task::fromStrings(
-        domain_->pddlDomain(), problem.pddlProblem(facts), domain_->pddlSource(),
-        "generated problem (" + problem.description() + ")");
-    TaskPlanResult plan = task_planner_->plan(task, deadline);
+    TaskPlanResult plan;
+    if (const auto known = plans_by_facts.find(facts); known != plans_by_facts.end()) {
+      plan = known->second;
+    } else {
+      const pddl::Task task = pddl::Task::fromStrings(
+          domain_->pddlDomain(), problem.pddlProblem(facts), domain_->pddlSource(),
+          "generated problem (" + problem.description() + ")");
+      plan = task_planner_->plan(task, deadline);
+      if (plan.solved()) plans_by_facts[facts] = plan;
+    }
     ++outcome.task_plans;
     if (!plan.solved()) {
       // The facts hold of the values refinement tried, not of every value: when together
