@@ -77,14 +77,10 @@ OperatorResult applyClearingIdleArms(PickPlaceRefinement::Operator& op, const Ar
   if (first.outcome.ok()) return first;
   std::vector<const ArmInfo*> idle =
       idleArmsInTheWay(first.outcome.collisions, working, start, res.arms);
-  // The arm the step after a base motion uses stays as it is when it carries an object
-  // on to where the plan puts it down; a free one may go home like the others (its next
-  // grasp starts from there).
+  // The arm the step after a base motion uses is not idle: it stays as it is (it carries
+  // its object on to where the plan puts it down).
   idle.erase(std::remove_if(idle.begin(), idle.end(),
-                            [&](const ArmInfo* arm) {
-                              return next && arm->name == next->name &&
-                                     !start.scene.heldBy(arm->tip_link).empty();
-                            }),
+                            [&](const ArmInfo* arm) { return next && arm->name == next->name; }),
              idle.end());
   if (idle.empty()) return first;
   // The arms go home one after the other, each carrying what it holds.
