@@ -4,6 +4,7 @@
 #include <cmath>
 #include <queue>
 #include <utility>
+#include <vector>
 
 namespace refinery::detail {
 
@@ -74,11 +75,22 @@ long firstInvalidSegment(const ob::SpaceInformationPtr& si, const StepMotionVali
   const auto& space = si->getStateSpace();
   ob::State* probe = si->allocState();
   // Within bounds up to rounding (SO2 interpolation can land a hair past pi, which OMPL's
-  // satisfiesBounds refuses although the angle is fine).
+  // satisfiesBounds refuses although the angle is fine). Compared value by value, not by
+  // the space's distance: SO2StateSpace::distance asserts that both states are in bounds,
+  // and OMPL's Debian build keeps its assertions.
+  std::vector<double> given;
+  std::vector<double> bounded;
   const auto in_bounds = [&](const ob::State* state) {
     si->copyState(probe, state);
     space->enforceBounds(probe);
-    return space->distance(probe, state) < 1e-9;
+    space->copyToReals(given, state);
+    space->copyToReals(bounded, probe);
+    for (std::size_t k = 0; k < given.size(); ++k) {
+      const double moved = std::abs(given[k] - bounded[k]);
+      // An angle a hair past pi comes back a whole turn away.
+      if (moved > 1e-9 && std::abs(moved - 2.0 * M_PI) > 1e-9) return false;
+    }
+    return true;
   };
   long bad = -1;
   const std::size_t count = path.getStateCount();
