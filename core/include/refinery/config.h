@@ -6,6 +6,7 @@
 ///   weights)".
 
 #include <filesystem>
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -70,6 +71,8 @@ class ConfigReader {
 
   /// Throws ConfigError for the first key that was never read or allowed, listing the valid keys.
   void finish() const;
+  /// The same, the message followed by hint(key) (e.g. where such a key belongs instead).
+  void finish(const std::function<std::string(const std::string& key)>& hint) const;
 
   /// The text of a key of this mapping (e.g. `item.first` while iterating over node()); a
   /// key that is not a plain scalar (YAML allows lists and mappings as keys) is a

@@ -131,6 +131,10 @@ std::string ConfigReader::keyText(const YAML::Node& key) const {
 }
 
 void ConfigReader::finish() const {
+  finish(nullptr);
+}
+
+void ConfigReader::finish(const std::function<std::string(const std::string& key)>& hint) const {
   if (!node_.IsMap()) return;
   for (const auto& item : node_) {
     const std::string key = keyText(item.first);
@@ -139,7 +143,8 @@ void ConfigReader::finish() const {
     for (const auto& k : known_) valid += (valid.empty() ? "" : ", ") + k;
     const std::string where = key_path_.empty() ? "" : key_path_ + ": ";
     throw ConfigError(nodeLocation(file_, item.first) + ": " + where + "unknown key '" + key +
-                      "' (valid keys: " + (valid.empty() ? "none" : valid) + ")");
+                      "' (valid keys: " + (valid.empty() ? "none" : valid) + ")" +
+                      (hint ? hint(key) : std::string()));
   }
 }
 

@@ -270,18 +270,11 @@ std::shared_ptr<const Scene> Scene::fromYaml(const YAML::Node& root,
   // An unknown key may be a typo or the problem's (a domain's goal written into the
   // scene): the message says both. Which keys a problem has is the domain's business, so
   // none is named here.
-  for (const auto& item : root) {
-    const std::string key = item.first.Scalar();
-    if (key == "tables" || key == "objects" || key == "obstacles" || key == "regions" ||
-        key == "robot")
-      continue;
-    throw ConfigError(nodeLocation(name, item.first) + ": unknown key '" + key +
-                      "' (valid keys: objects, obstacles, regions, robot, tables); if it is "
-                      "the problem's, such as its goal, it goes in the run config's problem: "
-                      "{scene: FILE, " +
-                      key + ": ...}, see docs/scenes.md");
-  }
-  reader.finish();
+  reader.finish([](const std::string& key) {
+    return "; if it is the problem's, such as its goal, it goes in the run config's problem: "
+           "{scene: FILE, " +
+           key + ": ...}, see docs/scenes.md";
+  });
   return builder.build();
 }
 
