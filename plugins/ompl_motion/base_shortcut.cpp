@@ -101,6 +101,10 @@ std::optional<og::PathGeometric> connectBase(const ob::SpaceInformationPtr& si, 
 void shortcutBase(const ob::SpaceInformationPtr& si, og::PathGeometric& path, ompl::RNG& rng,
                   int attempts, const ob::PlannerTerminationCondition& ptc) {
   if (path.getStateCount() < 2) return;
+  // SO2StateSpace::distance asserts that both states are in bounds (OMPL's Debian build
+  // keeps its assertions) and the planner's heading can lie a hair past pi; the states the
+  // shortcuts splice in are wrapped already, so once here is enough.
+  for (ob::State* state : path.getStates()) si->enforceBounds(state);
   // Replaces the states strictly between `from` and `to` with the interior of `link`.
   const auto splice = [&](std::size_t from, std::size_t to, const og::PathGeometric& link) {
     og::PathGeometric out(si);
@@ -141,9 +145,6 @@ void shortcutBase(const ob::SpaceInformationPtr& si, og::PathGeometric& path, om
   for (int attempt = 0; attempt < attempts && !ptc && path.getStateCount() >= 2; ++attempt) {
     const auto s = states();
     std::vector<double> at(s.size(), 0.0);  // length along the path at each waypoint
-    // SO2StateSpace::distance asserts that both states are in bounds (OMPL's Debian build
-    // keeps its assertions) and an interpolated heading can lie a hair past pi.
-    for (ob::State* state : path.getStates()) si->enforceBounds(state);
     for (std::size_t k = 1; k < s.size(); ++k) at[k] = at[k - 1] + si->distance(s[k - 1], s[k]);
     if (!(at.back() > 0.0)) break;
     double t1 = rng.uniformReal(0.0, at.back()), t2 = rng.uniformReal(0.0, at.back());
