@@ -15,6 +15,7 @@ option(REFINERY_WERROR "Treat warnings in Refinery's own code as errors (CI buil
 option(REFINERY_BUILD_TESTS "Build the test suite" ON)
 option(REFINERY_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
 option(REFINERY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REFINERY_BUILD_APPS "Build the applications (apps/): the `refinery` executable and its library" ON)
 option(REFINERY_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only) instead of the tests" OFF)
 # The Python module (python/). Off by default in sanitizer and fuzz builds: an extension
 # built with ASan cannot be imported by an interpreter that was not.
@@ -68,6 +69,14 @@ endif()
 add_subdirectory(core)
 add_subdirectory(sdk)
 add_subdirectory(plugins)
+# The applications (apps/) build on the installed shape of core and the plugins; core itself
+# needs none of what they need (three.js for the replay, Chromium and Slurm for their tests).
+if(REFINERY_BUILD_APPS)
+  add_subdirectory(apps)
+elseif(REFINERY_BUILD_PYTHON OR (REFINERY_BUILD_TESTS AND NOT REFINERY_BUILD_FUZZERS))
+  message(FATAL_ERROR "REFINERY_BUILD_PYTHON and REFINERY_BUILD_TESTS need REFINERY_BUILD_APPS=ON "
+                      "(the module and the tests use the applications' library and the CLI)")
+endif()
 if(REFINERY_BUILD_PYTHON)
   include(RefineryPython)
   add_subdirectory(python)

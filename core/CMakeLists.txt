@@ -34,9 +34,6 @@ refinery_set_warnings(refinery_core)
 
 configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/refinery/version.h" @ONLY)
 
-add_subdirectory(app)
-add_subdirectory(cli)
-
 # Installed as <prefix>/lib/librefinery_core.so with its headers (and the generated
 # version.h) under <prefix>/include; exported as refinery::core (see sdk/CMakeLists.txt).
 install(TARGETS refinery_core EXPORT RefineryTargets

@@ -17,8 +17,6 @@
 #include "bench/bench_table.h"
 #include "bindings.h"
 #include "interrupt.h"
-#include "pictures/replay/replay_page.h"
-#include "pictures/replay/sample_recorder.h"
 #include "python_sampler.h"
 #include "refinery/atomic_file.h"
 #include "refinery/deadline.h"
@@ -26,12 +24,15 @@
 #include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "run_output.h"
+#include "run_problem.h"
 #include "yaml_python.h"
 
 namespace py = pybind11;
 namespace fs = std::filesystem;
 
 namespace refinery::python {
+
+using namespace refinery::app;  // the applications' library: the run JSON, the bench, the replay
 
 namespace {
 
@@ -62,28 +63,16 @@ py::object run(const LoadedConfig& loaded, std::optional<std::uint64_t> seed_opt
     RunConfig config = weights ? loaded.forTraining() : loaded.forRun();
     if (weights) config.weights = *weights;
     const auto loader = loaderFor(config, samplers);
-    Pipeline pipeline(config, *loader);
-    const std::uint64_t seed = seed_option.value_or(config.seed);
-    const std::unique_ptr<DomainProblem> problem = pipeline.problem(seed);
-    // Cancel points, and the replay's rejected samples: a RefinementObserver changes no
-    // draw and no result.
-    SampleRecorder recorder;
-    InterruptObserver cancel_points(html ? &recorder : nullptr);
-    const RunOutcome outcome = pipeline.run(*problem, seed, deadline, &cancel_points);
-    nlohmann::json document = cli::runJson(outcome, seed);
-    if (validate_with) {  // `run --validate-with PLUGIN`: the same check and fields
-      cli::addValidationJson(document, *validate_with,
-                             cli::validateRun(pipeline, *problem, outcome, *validate_with));
-    }
-    json = document.dump();
-    if (html) {
-      const std::string description = problem->description();
-      const std::string subtitle = (description.empty() ? "" : description + "  \xc2\xb7  ") +
-                                   loaded.file.string() + "  \xc2\xb7  run seed " +
-                                   std::to_string(seed);
-      writeFileAtomically(*html,
-                          renderRunReplay(pipeline, *problem, outcome, seed, &recorder, subtitle));
-    }
+    InterruptObserver cancel_points;  // Ctrl-C stops the run at these
+    RunRequest request;
+    request.seed = seed_option;
+    if (validate_with) request.validate_with = *validate_with;
+    request.record_samples = html.has_value();
+    request.observer = &cancel_points;
+    request.config_label = loaded.file.string();
+    ProblemRun run(config, *loader, request, deadline);
+    json = run.json().dump();
+    if (html) writeFileAtomically(*html, run.replayHtml());
   }
   return jsonToPython(json);
 }
@@ -109,7 +98,7 @@ py::dict trainingAnswer(const TrainingResult& result, std::uint64_t seed,
   }
   answer["episodes"] = episodes;
   answer["rewards"] = rewards;  // R(xi) of every episode, in order: the reward trace
-  answer["stats"] = jsonToPython(cli::statsJson(result.stats).dump());
+  answer["stats"] = jsonToPython(app::statsJson(result.stats).dump());
   answer["updates"] = result.updates;
   answer["wall_time_s"] = result.wall_time_s;
   answer["first_quarter_mean_reward"] = result.firstQuarterMeanReward();

@@ -55,7 +55,7 @@ PyObject* newErrorClass(py::module_& m, const char* name, PyObject* base, const 
 
 void setError(PyObject* cls, const std::exception& e) {
   // The message the CLI prints after "refinery: error: ".
-  PyErr_SetString(cls, cli::oneLine(e.what()).c_str());
+  PyErr_SetString(cls, app::oneLine(e.what()).c_str());
 }
 
 LoadedConfig loadConfig(const std::string& file, const py::object& overrides) {
@@ -74,7 +74,7 @@ py::object plugins(const std::vector<std::string>& paths, bool verbose) {
   nlohmann::json json;
   {
     py::gil_scoped_release release;
-    json = cli::pluginsJson(loader, verbose);
+    json = app::pluginsJson(loader, verbose);
   }
   return jsonToPython(json.dump());
 }
@@ -96,7 +96,7 @@ py::object planPddl(const std::string& domain, const std::string& problem,
     const TaskPlanResult result = task_planner->plan(task, Deadline::in(time_limit));
     if (result.status == TaskPlanStatus::Error)
       throw PluginError("planner '" + planner + "': " + result.message);
-    j = cli::taskPlanJson(result);
+    j = app::taskPlanJson(result);
   }
   return jsonToPython(j.dump());
 }

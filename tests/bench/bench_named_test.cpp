@@ -17,7 +17,7 @@
 #include "refinery/rng.h"
 #include "test_support.h"
 
-namespace refinery {
+namespace refinery::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -194,4 +194,4 @@ TEST(BenchLadder, OneRowPerSystemAndLadderScenarioWithItsXAndALinePerSystem) {
 }
 
 }  // namespace
-}  // namespace refinery
+}  // namespace refinery::app

@@ -8,7 +8,7 @@
 #include "refinery/learning/trainer.h"
 #include "test_support.h"
 
-namespace refinery {
+namespace refinery::app {
 namespace {
 
 BenchConfig exampleConfig() {
@@ -71,4 +71,4 @@ TEST(BenchPlan, EnvironmentSeedsDependOnScenarioAndIndexOnly) {
 }
 
 }  // namespace
-}  // namespace refinery
+}  // namespace refinery::app

@@ -15,7 +15,7 @@
 #include "refinery/error.h"
 #include "test_support.h"
 
-namespace refinery {
+namespace refinery::app {
 namespace {
 
 BenchConfig exampleConfig() {
@@ -130,4 +130,4 @@ TEST(BenchCompare, TheChangeIsSignificantWhenItsWelchIntervalExcludesZero) {
 }
 
 }  // namespace
-}  // namespace refinery
+}  // namespace refinery::app

@@ -8,7 +8,7 @@
 #include "refinery/error.h"
 #include "test_support.h"
 
-namespace refinery {
+namespace refinery::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -74,4 +74,4 @@ TEST(BenchSweep, ABadGridIsALocatedError) {
 }
 
 }  // namespace
-}  // namespace refinery
+}  // namespace refinery::app

@@ -8,7 +8,7 @@
 #include "bench/bench_plot.h"
 #include "bench/bench_table.h"
 
-namespace refinery {
+namespace refinery::app {
 namespace {
 
 BenchConfig twoSystems() {
@@ -151,4 +151,4 @@ TEST(BenchPlot, OneBarPerSystemAndScenarioInEachPanel) {
 }
 
 }  // namespace
-}  // namespace refinery
+}  // namespace refinery::app

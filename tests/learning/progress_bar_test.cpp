@@ -6,7 +6,7 @@
 
 #include "progress_bar.h"
 
-namespace refinery::cli {
+namespace refinery::app {
 namespace {
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -55,4 +55,4 @@ TEST(ProgressBar, FormatsSeconds) {
 }
 
 }  // namespace
-}  // namespace refinery::cli
+}  // namespace refinery::app

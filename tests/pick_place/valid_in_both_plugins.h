@@ -1,6 +1,6 @@
 #pragma once
 // A run's final trajectories checked again in both collision plugins, as `refinery run
-// --validate-with` checks them (cli::validateRun, in refinery_app).
+// --validate-with` checks them (app::validateRun, in refinery_app).
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -19,7 +19,7 @@ inline std::size_t expectValidInBothPlugins(Pipeline& session, const DomainProbl
                                             const RunOutcome& outcome) {
   std::size_t fewest = static_cast<std::size_t>(-1);
   for (const std::string plugin : {"fcl", "bullet"}) {
-    const cli::RunValidation validation = cli::validateRun(session, problem, outcome, plugin);
+    const app::RunValidation validation = app::validateRun(session, problem, outcome, plugin);
     EXPECT_TRUE(validation.validated) << plugin << ": " << validation.detail;
     fewest = std::min(fewest, validation.states_checked);
   }

@@ -17,7 +17,7 @@
 #include "svg_xml.h"
 #include "test_support.h"
 
-namespace refinery {
+namespace refinery::app {
 namespace {
 
 using test::byTagAndClass;
@@ -75,7 +75,7 @@ struct Fixture {
 
 /// What the pick-place domain would have the picture highlight.
 SvgRenderOptions svgOptionsFor(const PickPlaceProblem& problem) {
-  return refinery::svgOptionsFor(PickPlaceTask(problem, nullptr, {}).pictureHints());
+  return app::svgOptionsFor(PickPlaceTask(problem, nullptr, {}).pictureHints());
 }
 
 /// An unsolved run: the scene, the robot at the origin, three sampled values and one
@@ -360,4 +360,4 @@ TEST(RunSvg, ARunWithoutASceneIsAnError) {
 }
 
 }  // namespace
-}  // namespace refinery
+}  // namespace refinery::app

@@ -19,7 +19,7 @@
 #include "run_command.h"
 #include "test_support.h"
 
-namespace refinery {
+namespace refinery::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -218,4 +218,4 @@ TEST(ReplayPage, AFileThatCannotBeWrittenIsBadInput) {
 }
 
 }  // namespace
-}  // namespace refinery
+}  // namespace refinery::app
