@@ -57,7 +57,7 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
                                          const std::vector<PlanStep>& plan,
                                          const GeometricState& initial,
                                          const PickPlaceResources& resources)
-    : problem_(problem), initial_(initial), resources_(resources) {
+    : BoundPlan(resources.samplers), problem_(problem), initial_(initial), resources_(resources) {
   std::map<std::string, int> last_grasp;  // "arm/object" -> grasp parameter
   // Where each object the plan puts down comes to rest (its frame's position), for the
   // bounds of putdowns onto it (stack) and their feasibility checks.
@@ -69,18 +69,6 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
   for (std::size_t op = 0; op < ops_.size(); ++op) {
     for (int p : ops_[op]->params()) {
       if (owner_[p] < 0) owner_[p] = static_cast<int>(op);
-    }
-  }
-  for (auto& p : params_) {
-    if (!p.fixed && resources_.samplers.find(p.type) == resources_.samplers.end()) {
-      std::string known;
-      for (const auto& [type, sampler] : resources_.samplers)
-        known += (known.empty() ? "" : ", ") + type;
-      const std::string family = parameterFamilyOf(p.type);
-      throw ConfigError("plugins.samplers: no sampler for parameter type '" + p.type + "' (of " +
-                        p.name + "); configured: " + (known.empty() ? "none" : known) + "; add " +
-                        p.type + (family != p.type ? " or " + family : std::string()) +
-                        ": {plugin: baseline} or another sampler");
     }
   }
   cache_.resize(ops_.size());
@@ -246,58 +234,16 @@ SampleContext PickPlaceRefinement::sampleContext(int param) const {
   return context;
 }
 
-bool PickPlaceRefinement::checkFeasible(int param) {
-  ++stats_.ik_calls;
-  const bool ok =
-      owner_[param] < 0 || ops_[owner_[param]]->feasible(param, params_, initial_, resources_,
-                                                         *resources_.world_attachments);
-  if (!ok) ++stats_.ik_failures;
-  if (observer_ != nullptr) observer_->onSample(param, ok);
-  return ok;
-}
-
-bool PickPlaceRefinement::sample(int param, Rng& rng) {
-  const SampleContext context = sampleContext(param);
-  ParameterSampler* sampler = resources_.samplers.at(params_[param].type);
-  ParameterValue value;
-  try {
-    value = sampler->sample(context, rng);
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw PluginError("sampler for '" + params_[param].type + "' failed: " + e.what());
-  }
-  if (value.values.size() != context.bounds.lower.size()) {
-    throw PluginError("sampler for '" + params_[param].type + "' returned a value of dimension " +
-                      std::to_string(value.values.size()) + ", expected " +
-                      std::to_string(context.bounds.lower.size()));
-  }
-  ++stats_.samples;
-  params_[param].value = std::move(value);
-  params_[param].assigned = true;
-  return checkFeasible(param);
-}
-
-bool PickPlaceRefinement::canEnumerate(int param) const {
-  return resources_.samplers.at(params_[param].type)->canEnumerate();
-}
-
-std::vector<ParameterValue> PickPlaceRefinement::enumerate(int param) const {
-  return resources_.samplers.at(params_[param].type)->enumerate(sampleContext(param));
-}
-
-bool PickPlaceRefinement::assign(int param, const ParameterValue& value) {
-  ++stats_.samples;
-  params_[param].value = value;
-  params_[param].assigned = true;
-  return checkFeasible(param);
+bool PickPlaceRefinement::feasible(int param) {
+  return owner_[param] < 0 || ops_[owner_[param]]->feasible(param, params_, initial_, resources_,
+                                                            *resources_.world_attachments);
 }
 
 const GeometricState& PickPlaceRefinement::startStateOf(std::size_t op) const {
   return op == 0 ? initial_ : cache_[op - 1]->result.end;
 }
 
-StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
+StepPlanning PickPlaceRefinement::planStep(std::size_t op) {
   if (op > 0 && (!cache_[op - 1] || !cache_[op - 1]->result.outcome.ok())) {
     throw Error("operator " + ops_[op]->name() + " was planned before its predecessor succeeded");
   }
@@ -305,8 +251,11 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
   for (int p : ops_[op]->params()) inputs.push_back(params_[p].value.values);
   const std::uint64_t start_serial = op == 0 ? 0 : cache_[op - 1]->serial;
   auto& cached = cache_[op];
+  StepPlanning planned;
   if (cached && cached->start_serial == start_serial && cached->inputs == inputs) {
-    return cached->result.outcome;  // same inputs: the same motion, no new planner call
+    planned.outcome = cached->result.outcome;  // same inputs: the same motion, no new call
+    planned.reused = true;
+    return planned;
   }
   static thread_local std::uint64_t next_serial = 0;
   Operator& step = *ops_[op];
@@ -319,21 +268,15 @@ StepOutcome PickPlaceRefinement::motionPlan(std::size_t op) {
                 step.arm() == nullptr && op + 1 < ops_.size() ? ops_[op + 1]->arm() : nullptr,
                 startStateOf(op), initial_, params_, resources_, attached)
           : step.apply(startStateOf(op), params_, resources_, attached);
-  auto fresh = std::make_unique<Cached>(
+  cached = std::make_unique<Cached>(
       Cached{std::move(inputs), start_serial, ++next_serial, std::move(result)});
-  if (fresh->result.planner_calls > 0) {
-    stats_.mp_calls += static_cast<std::size_t>(fresh->result.planner_calls);
-    stats_.mp_time_s += fresh->result.planner_time_s;
-  }
-  stats_.straight_checks += static_cast<std::size_t>(fresh->result.straight_checks);
-  stats_.collision_checks += fresh->result.collision_checks;
-  const StepOutcome& outcome = fresh->result.outcome;
-  if (outcome.kind == StepOutcome::Kind::MotionFailure) ++stats_.mp_failures;
-  if (outcome.kind == StepOutcome::Kind::PreconditionViolation) ++stats_.precondition_violations;
-  if (observer_ != nullptr && fresh->result.planner_calls > 0)
-    observer_->onMotion(static_cast<int>(op), outcome);
-  cached = std::move(fresh);
-  return cached->result.outcome;
+  const OperatorResult& fresh = cached->result;
+  planned.outcome = fresh.outcome;
+  planned.planner_calls = fresh.planner_calls;
+  planned.planner_time_s = fresh.planner_time_s;
+  planned.straight_checks = static_cast<std::size_t>(fresh.straight_checks);
+  planned.collision_checks = fresh.collision_checks;
+  return planned;
 }
 
 std::vector<Trajectory> PickPlaceRefinement::trajectories() const {

@@ -96,11 +96,6 @@ class PickPlaceRefinement final : public BoundPlan {
   std::vector<PlanParameter>& parameters() override { return params_; }
   const std::vector<PlanParameter>& parameters() const override { return params_; }
   std::vector<int> operatorParameters(std::size_t op) const override;
-  bool sample(int param, Rng& rng) override;
-  bool canEnumerate(int param) const override;
-  std::vector<ParameterValue> enumerate(int param) const override;
-  bool assign(int param, const ParameterValue& value) override;
-  StepOutcome motionPlan(std::size_t op) override;
 
   const std::vector<PlanStepInfo>& steps() const override { return steps_; }
   /// The sample context of a parameter (bounds, frame, scene), as its sampler sees it.
@@ -117,6 +112,13 @@ class PickPlaceRefinement final : public BoundPlan {
 
   class Operator;
 
+ protected:
+  /// Whether the first operator that uses `param` finds its value feasible (IK).
+  bool feasible(int param) override;
+  /// Applies operator `op` from where the previous one left the robot (the idle arm moved
+  /// out of the way first when it blocks); the same inputs give the cached result.
+  StepPlanning planStep(std::size_t op) override;
+
  private:
   int parameterIndex(const std::string& symbol, const std::string& type, const std::string& role,
                      const std::string& target, const Bounds& bounds, const Pose& frame);
@@ -127,8 +129,6 @@ class PickPlaceRefinement final : public BoundPlan {
   void bindStep(const PlanStep& step, std::map<std::string, int>& last_grasp,
                 std::map<std::string, Eigen::Vector3d>& planned_rest);
   const GeometricState& startStateOf(std::size_t op) const;
-
-  bool checkFeasible(int param);
 
   const PickPlaceProblem& problem_;
   GeometricState initial_;

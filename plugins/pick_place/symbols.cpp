@@ -55,13 +55,6 @@ std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo
               "' is not a pose reference of the pick-place domain (gp_, pd_ or bp_)");
 }
 
-std::string parameterFamilyOf(const std::string& type) {
-  for (const std::string family : {"grasp_pose", "putdown_pose"}) {
-    if (type.rfind(family + "_", 0) == 0) return family;
-  }
-  return type;
-}
-
 bool armReaches(const PickPlaceProblem& problem, const std::string& arm,
                 const std::string& target) {
   if (problem.hasBaseTarget(target)) return true;  // from its own base pose, every arm

@@ -26,10 +26,6 @@ inline const char* startBaseSymbol() {
 
 /// The parameter type of a pose reference symbol ("gp_can1_left" -> "grasp_pose_left").
 std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo>& arms);
-/// The family whose sampler entry also serves `type` (Pipeline::loadSamplers): grasp_pose
-/// for grasp_pose_left, putdown_pose for putdown_pose_right; base_pose is its own.
-std::string parameterFamilyOf(const std::string& type);
-
 /// Whether the problem offers `arm` a grasp or putdown at `target`: it reaches it from the
 /// start (arms_reaching), or the target has a base pose of its own (base_targets), or
 /// reach was not decided for it (every arm then).

@@ -21,7 +21,11 @@ class VisitPlan final : public refinery::BoundPlan {
  public:
   VisitPlan(const refinery::DomainProblem& problem, const std::vector<refinery::PlanStep>& plan,
             const refinery::BindContext& context, const VisitArm& arm)
-      : initial_(problem.initialState()), context_(context), arm_(arm), ik_rng_(context.rng) {
+      : BoundPlan(context.samplers),
+        initial_(problem.initialState()),
+        context_(context),
+        arm_(arm),
+        ik_rng_(context.rng) {
     const refinery::Scene& scene = *problem.scene();
     for (const auto& step : plan) {
       if (step.action != "touch" || step.arguments.size() != 2)
@@ -39,8 +43,6 @@ class VisitPlan final : public refinery::BoundPlan {
       params_.push_back(p);
       const int index = static_cast<int>(params_.size() - 1);
       steps_.push_back({step.action, {{spot, "spot", "", -1}, {p.name, "touch_pose", "", index}}});
-      if (context.samplers.count(p.type) == 0)
-        throw refinery::ConfigError("no sampler for parameter type 'touch_pose'");
     }
     results_.resize(steps_.size());
   }
@@ -52,27 +54,6 @@ class VisitPlan final : public refinery::BoundPlan {
   std::vector<int> operatorParameters(std::size_t op) const override {
     return {static_cast<int>(op)};  // step i touches with parameter i
   }
-
-  bool sample(int param, refinery::Rng& rng) override {
-    refinery::ParameterSampler* sampler = context_.samplers.at(params_[param].type);
-    refinery::ParameterValue value = sampler->sample(sampleContext(param), rng);
-    if (value.values.size() != 3)
-      throw refinery::PluginError("the touch_pose sampler returned a value that is not 3-D");
-    ++stats_.samples;
-    return assignValue(param, std::move(value));
-  }
-  bool canEnumerate(int param) const override {
-    return context_.samplers.at(params_[param].type)->canEnumerate();
-  }
-  std::vector<refinery::ParameterValue> enumerate(int param) const override {
-    return context_.samplers.at(params_[param].type)->enumerate(sampleContext(param));
-  }
-  bool assign(int param, const refinery::ParameterValue& value) override {
-    ++stats_.samples;
-    return assignValue(param, value);
-  }
-
-  refinery::StepOutcome motionPlan(std::size_t op) override;
 
   const std::vector<refinery::PlanStepInfo>& steps() const override { return steps_; }
   refinery::SampleContext sampleContext(int param) const override {
@@ -106,6 +87,12 @@ class VisitPlan final : public refinery::BoundPlan {
     return {};  // nothing in this domain can be moved out of the way
   }
 
+ protected:
+  // Core's sample() and motionPlan() draw from the sampler, count, and tell the observer;
+  // the domain only says whether a value is feasible and plans a step.
+  bool feasible(int param) override { return solve(param, initial_.robot).has_value(); }
+  refinery::StepPlanning planStep(std::size_t op) override;
+
  private:
   struct Result {
     bool planned = false;
@@ -129,16 +116,6 @@ class VisitPlan final : public refinery::BoundPlan {
     return solved.groupPositions(from.model().group(arm_.arm.group));
   }
 
-  bool assignValue(int param, refinery::ParameterValue value) {
-    params_[param].value = std::move(value);
-    params_[param].assigned = true;
-    ++stats_.ik_calls;
-    const bool ok = solve(param, initial_.robot).has_value();
-    if (!ok) ++stats_.ik_failures;
-    if (observer_ != nullptr) observer_->onSample(param, ok);
-    return ok;
-  }
-
   refinery::GeometricState initial_;
   refinery::BindContext context_;
   VisitArm arm_;
@@ -148,16 +125,20 @@ class VisitPlan final : public refinery::BoundPlan {
   std::vector<Result> results_;
 };
 
-refinery::StepOutcome VisitPlan::motionPlan(std::size_t op) {
+refinery::StepPlanning VisitPlan::planStep(std::size_t op) {
   if (op > 0 && !results_[op - 1].end)
     throw refinery::Error("step " + operatorName(op) + " planned before the one before it");
   const refinery::GeometricState start = op == 0 ? initial_ : *results_[op - 1].end;
   const refinery::JointGroup& group = start.robot.model().group(arm_.arm.group);
   const Eigen::VectorXd from = start.robot.groupPositions(group);
   Result& result = results_[op];
+  refinery::StepPlanning planned;
   // The same value from the same start: the same motion, no new planner call.
-  if (result.planned && result.input == params_[op].value.values && result.start == from)
-    return result.outcome;
+  if (result.planned && result.input == params_[op].value.values && result.start == from) {
+    planned.outcome = result.outcome;
+    planned.reused = true;
+    return planned;
+  }
   result = Result{true, params_[op].value.values, from, {}, std::nullopt, {}};
   const auto goal = solve(static_cast<int>(op), start.robot);
   if (!goal) {
@@ -165,17 +146,19 @@ refinery::StepOutcome VisitPlan::motionPlan(std::size_t op) {
     result.outcome.violated_parameters = {static_cast<int>(op)};
     result.outcome.predicate = "(ik-feasible " + params_[op].name + ")";
     result.outcome.detail = "no IK solution for the touch from where the arm is";
-    return result.outcome;
+    planned.outcome = result.outcome;
+    return planned;
   }
   context_.world->setRobotState(start.robot);
   const auto t0 = std::chrono::steady_clock::now();
   const refinery::MotionPlanResult motion =
       context_.motion_planner->plan(refinery::MotionRequest{arm_.arm.group, start.robot, *goal},
                                     *context_.world, context_.deadline);
-  ++stats_.mp_calls;
-  stats_.mp_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  planned.planner_calls = 1;
+  planned.planner_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  planned.collision_checks = motion.states_checked;
   if (!motion.solved()) {
-    ++stats_.mp_failures;
     result.outcome.kind = refinery::StepOutcome::Kind::MotionFailure;
     result.outcome.detail = std::string("arm motion: ") + refinery::toString(motion.status);
     result.outcome.collisions = motion.collisions;
@@ -191,8 +174,8 @@ refinery::StepOutcome VisitPlan::motionPlan(std::size_t op) {
     t.arm_group = arm_.arm.group;
     t.start = std::make_shared<const refinery::GeometricState>(start);
   }
-  if (observer_ != nullptr) observer_->onMotion(static_cast<int>(op), result.outcome);
-  return result.outcome;
+  planned.outcome = result.outcome;
+  return planned;
 }
 
 }  // namespace

@@ -43,28 +43,22 @@ class TwoStepProblem : public RefinementProblem {
   std::vector<int> operatorParameters(std::size_t op) const override {
     return op == 0 ? std::vector<int>{0, 2} : std::vector<int>{0, 1};
   }
-  bool sample(int param, Rng& rng) override {
-    ++stats_.samples;
-    SampleContext context;
-    context.bounds = params_[param].bounds;
-    return assign(param, samplers_.at(params_[param].type)->sample(context, rng));
-  }
   bool canEnumerate(int) const override { return false; }
   std::vector<ParameterValue> enumerate(int) const override { return {}; }
-  bool assign(int param, const ParameterValue& value) override {
-    params_[param].value = value;
-    params_[param].assigned = true;
-    const bool ok = value.values[0] > 0.3;  // "IK-feasible"
-    if (observer_ != nullptr) observer_->onSample(param, ok);
-    return ok;
+
+ protected:
+  ParameterValue draw(int param, Rng& rng) override {
+    SampleContext context;
+    context.bounds = params_[param].bounds;
+    return samplers_.at(params_[param].type)->sample(context, rng);
   }
-  StepOutcome motionPlan(std::size_t op) override {
-    ++stats_.mp_calls;
-    StepOutcome out;
+  bool feasible(int param) override { return params_[param].value.values[0] > 0.3; }  // "IK"
+  StepPlanning planStep(std::size_t op) override {
+    StepPlanning planned;
+    planned.planner_calls = 1;
     const double v = params_[op == 0 ? 0 : 1].value.values[0];
-    if (v < 0.6) out.kind = StepOutcome::Kind::MotionFailure;
-    if (observer_ != nullptr) observer_->onMotion(static_cast<int>(op), out);
-    return out;
+    if (v < 0.6) planned.outcome.kind = StepOutcome::Kind::MotionFailure;
+    return planned;
   }
 
  private:

@@ -262,7 +262,7 @@ TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
   EXPECT_EQ(in_the_way[0]->name, "left");
 }
 
-TEST(PickPlaceOperators, UnknownActionsAndMissingSamplersAreErrors) {
+TEST(PickPlaceOperators, UnknownActionsAndArmsAreErrors) {
   const PickPlaceProblem problem = tableProblem(0.78, 0.05);
   test::OperatorRig rig(problem);
   EXPECT_THROW(PickPlaceRefinement(problem, {step("stack", {"left", "can1"})}, rig.initial(),
@@ -272,14 +272,7 @@ TEST(PickPlaceOperators, UnknownActionsAndMissingSamplersAreErrors) {
                    problem, {step("grasp", {"middle", "can1", "gp_can1_middle", "bp_start"})},
                    rig.initial(), rig.resources()),
                Error);
-  PickPlaceResources none = rig.resources();
-  none.samplers.erase("putdown_pose_left");
-  try {
-    PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), none);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("putdown_pose_left"), std::string::npos) << e.what();
-  }
+  // A parameter type without a sampler is the Pipeline's check (tests/pipeline).
 }
 
 }  // namespace

@@ -89,7 +89,7 @@ class DoorsPlan final : public BoundPlan {
  public:
   DoorsPlan(const DoorsProblem& problem, const std::vector<PlanStep>& plan,
             const BindContext& context)
-      : initial_(problem.initialState()), context_(context) {
+      : BoundPlan(context.samplers), initial_(problem.initialState()) {
     for (const auto& step : plan) {
       PlanParameter p;
       p.name = step.arguments.at(1);
@@ -112,29 +112,6 @@ class DoorsPlan final : public BoundPlan {
   std::vector<int> operatorParameters(std::size_t op) const override {
     return {static_cast<int>(op)};
   }
-  bool sample(int param, Rng& rng) override {
-    params_[param].value = context_.samplers.at("knob")->sample(sampleContext(param), rng);
-    params_[param].assigned = true;
-    ++stats_.samples;
-    return true;
-  }
-  bool canEnumerate(int) const override { return false; }
-  std::vector<ParameterValue> enumerate(int) const override { return {}; }
-  bool assign(int param, const ParameterValue& value) override {
-    params_[param].value = value;
-    params_[param].assigned = true;
-    return true;
-  }
-  StepOutcome motionPlan(std::size_t op) override {
-    ++stats_.mp_calls;
-    StepOutcome outcome;
-    if (failing_[op]) {
-      ++stats_.mp_failures;
-      outcome.kind = StepOutcome::Kind::MotionFailure;
-      outcome.detail = doors_[op] + " is stuck";
-    }
-    return outcome;
-  }
   const std::vector<PlanStepInfo>& steps() const override { return steps_; }
   SampleContext sampleContext(int param) const override {
     SampleContext c;
@@ -156,9 +133,20 @@ class DoorsPlan final : public BoundPlan {
     return {"(blocked " + doors_[op] + ")"};
   }
 
+ protected:
+  bool feasible(int) override { return true; }
+  StepPlanning planStep(std::size_t op) override {
+    StepPlanning planned;
+    planned.planner_calls = 1;
+    if (failing_[op]) {
+      planned.outcome.kind = StepOutcome::Kind::MotionFailure;
+      planned.outcome.detail = doors_[op] + " is stuck";
+    }
+    return planned;
+  }
+
  private:
   GeometricState initial_;
-  BindContext context_;
   std::vector<PlanParameter> params_;
   std::vector<std::string> doors_;
   std::vector<bool> failing_;
@@ -215,7 +203,8 @@ class FakeDomainPipeline : public ::testing::Test {
  protected:
   /// Runs the doors problem `doors` ("[{name: door1, fails: 1}, ...]") once.
   RunOutcome run(const std::string& doors, int max_replans = 5,
-                 Deadline deadline = Deadline::in(30.0)) {
+                 Deadline deadline = Deadline::in(30.0),
+                 const std::string& samplers = "{knob: {plugin: uniform}}") {
     const std::string source = REFINERY_SOURCE_DIR;
     const auto file = dir_.path() / "doors.yaml";
     std::ofstream(file) << "robot: " << source << "/examples/models/pr2_lite/pr2_lite.urdf\n"
@@ -226,7 +215,7 @@ class FakeDomainPipeline : public ::testing::Test {
                         << "plugins:\n"
                         << "  task_planner: {plugin: ff}\n"
                         << "  collision_world: {plugin: bullet}\n"
-                        << "  samplers: {knob: {plugin: uniform}}\n"
+                        << "  samplers: " << samplers << "\n"
                         << "refinement: {algorithm: randomized, max_iterations: 3, max_replans: "
                         << max_replans << ", time_limit: 30}\n";
     PluginLoader loader(test::buildTreePlugins());
@@ -286,6 +275,20 @@ TEST_F(FakeDomainPipeline, StopsAfterMaxReplans) {
   EXPECT_EQ(outcome.task_plans, 5);  // the first plan and 4 replans, one of them a reset
   EXPECT_EQ(outcome.fact_resets, 1);
   EXPECT_NE(outcome.message.find("door"), std::string::npos) << outcome.message;
+}
+
+TEST_F(FakeDomainPipeline, AParameterTypeWithoutASamplerIsAConfigErrorNamingIt) {
+  // The domain does not check it: the Pipeline does, for every domain, once bound.
+  try {
+    run("[{name: door1, fails: 0}]", 5, Deadline::in(30.0), "{}");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("doors.yaml: plugins.samplers: no sampler for parameter type 'knob'"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("configured: none"), std::string::npos) << message;
+  }
 }
 
 TEST_F(FakeDomainPipeline, ADeadlineThatHasPassedIsATimeout) {

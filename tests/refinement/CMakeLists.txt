@@ -1,1 +1,2 @@
 refinery_add_test(refiner_test LABELS sanitize SOURCES refiner_test.cpp)
+refinery_add_test(refinement_bookkeeping_test LABELS sanitize SOURCES refinement_bookkeeping_test.cpp)

@@ -31,7 +31,7 @@ class FakeProblem : public RefinementProblem {
   }
 
   std::vector<Op> ops;
-  std::function<bool(int, double)> feasible = [](int, double) { return true; };
+  std::function<bool(int, double)> is_feasible = [](int, double) { return true; };
   bool enumerable = true;
   std::vector<int> resampled;  // what the refiner chose, in order
 
@@ -43,45 +43,37 @@ class FakeProblem : public RefinementProblem {
   const std::vector<PlanParameter>& parameters() const override { return params_; }
   std::vector<int> operatorParameters(std::size_t op) const override { return ops[op].params; }
 
-  bool sample(int param, Rng& rng) override {
-    ++stats_.samples;
-    ParameterValue v;
-    v.values = Eigen::VectorXd::Constant(1, rng.uniform01());
-    return assign(param, v);
-  }
   bool canEnumerate(int) const override { return enumerable; }
   std::vector<ParameterValue> enumerate(int) const override {
     std::vector<ParameterValue> values;
     for (int i = 1; i <= 9; ++i) values.push_back({Eigen::VectorXd::Constant(1, i / 10.0)});
     return values;
   }
-  bool assign(int param, const ParameterValue& value) override {
-    params_[param].value = value;
-    params_[param].assigned = true;
-    ++stats_.ik_calls;
-    const bool ok = feasible(param, value.values[0]);
-    if (!ok) ++stats_.ik_failures;
-    if (observer_ != nullptr) observer_->onSample(param, ok);
-    return ok;
-  }
-  StepOutcome motionPlan(std::size_t op) override {
-    ++stats_.mp_calls;
-    const auto values = current();
-    StepOutcome out;
-    if (!ops[op].succeeds(values)) {
-      out.kind = StepOutcome::Kind::MotionFailure;
-      out.detail = "fake failure";
-    } else if (ops[op].preconditions && !ops[op].preconditions(values)) {
-      out.kind = StepOutcome::Kind::PreconditionViolation;
-      out.violated_parameters = ops[op].violated;
-    }
-    if (observer_ != nullptr) observer_->onMotion(static_cast<int>(op), out);
-    return out;
-  }
   std::vector<double> current() const {
     std::vector<double> v;
     for (const auto& p : params_) v.push_back(p.assigned ? p.value.values[0] : -1.0);
     return v;
+  }
+
+ protected:
+  ParameterValue draw(int, Rng& rng) override {
+    ParameterValue v;
+    v.values = Eigen::VectorXd::Constant(1, rng.uniform01());
+    return v;
+  }
+  bool feasible(int param) override { return is_feasible(param, params_[param].value.values[0]); }
+  StepPlanning planStep(std::size_t op) override {
+    const auto values = current();
+    StepPlanning planned;
+    planned.planner_calls = 1;
+    if (!ops[op].succeeds(values)) {
+      planned.outcome.kind = StepOutcome::Kind::MotionFailure;
+      planned.outcome.detail = "fake failure";
+    } else if (ops[op].preconditions && !ops[op].preconditions(values)) {
+      planned.outcome.kind = StepOutcome::Kind::PreconditionViolation;
+      planned.outcome.violated_parameters = ops[op].violated;
+    }
+    return planned;
   }
 
  private:
@@ -113,7 +105,7 @@ bool near(double a, double b) {
 
 TEST(Backtracking, FindsTheOnlyCombinationAfterTheKnownNumberOfAttempts) {
   FakeProblem problem(2);
-  problem.feasible = [](int param, double v) { return param != 0 || v >= 0.3 - 1e-9; };
+  problem.is_feasible = [](int param, double v) { return param != 0 || v >= 0.3 - 1e-9; };
   problem.ops.push_back(makeOp({0}, [](const auto&) { return true; }));
   problem.ops.push_back(
       makeOp({0, 1}, [](const auto& v) { return near(v[0], 0.5) && near(v[1], 0.8); }));
@@ -158,7 +150,7 @@ TEST(Backtracking, RefusesSamplersThatCannotEnumerate) {
 
 TEST(Randomized, InitialisesEveryParameterWithAFeasibleValue) {
   FakeProblem problem(3);
-  problem.feasible = [](int, double v) { return v > 0.5; };
+  problem.is_feasible = [](int, double v) { return v > 0.5; };
   problem.ops.push_back(makeOp({0, 1, 2}, [](const auto&) { return true; }));
   Rng rng(1);
   const RefinementResult result = refineRandomized(problem, {}, rng, Deadline::never());

@@ -104,6 +104,9 @@ struct BindContext {
 class BoundPlan : public RefinementProblem {
  public:
   ~BoundPlan() override;
+  /// Whether the sampler of `param`'s type can enumerate, and its values (backtracking).
+  bool canEnumerate(int param) const final;
+  std::vector<ParameterValue> enumerate(int param) const final;
   /// The plan's steps, typed (what samplers see of the plan).
   virtual const std::vector<PlanStepInfo>& steps() const = 0;
   /// The context parameter `param`'s sampler sees.
@@ -115,6 +118,18 @@ class BoundPlan : public RefinementProblem {
   /// The symbolic facts a failure of step `op` means (raised to the task planner).
   virtual std::vector<std::string> failureFacts(std::size_t op,
                                                 const StepOutcome& outcome) const = 0;
+
+ protected:
+  /// `samplers` by parameter type (BindContext::samplers): the Pipeline has checked that
+  /// every type of the plan's free parameters has one.
+  explicit BoundPlan(std::map<std::string, ParameterSampler*> samplers);
+  /// The value the sampler of `param`'s type draws in sampleContext(param).
+  ParameterValue draw(int param, Rng& rng) final;
+
+ private:
+  ParameterSampler& samplerOf(int param) const;
+
+  std::map<std::string, ParameterSampler*> samplers_;
 };
 
 /// How trajectories fared when checked again in another collision world.

@@ -116,6 +116,7 @@ class Pipeline {
   std::vector<PluginPtr<ParameterSampler>> samplers_;
   std::map<std::string, ParameterSampler*> samplers_by_type_;
   std::map<std::string, ParameterSampler*> samplers_by_key_;
+  std::map<std::string, std::string> family_of_type_;  ///< the domain's parameter families
 };
 
 }  // namespace refinery

@@ -18,6 +18,29 @@ ParameterSampler::~ParameterSampler() = default;
 Domain::~Domain() = default;
 DomainProblem::~DomainProblem() = default;
 BoundPlan::~BoundPlan() = default;
+
+BoundPlan::BoundPlan(std::map<std::string, ParameterSampler*> samplers)
+    : samplers_(std::move(samplers)) {}
+
+ParameterSampler& BoundPlan::samplerOf(int param) const {
+  const PlanParameter& p = parameters()[param];
+  const auto it = samplers_.find(p.type);
+  if (it == samplers_.end() || it->second == nullptr)
+    throw Error("no sampler for parameter type '" + p.type + "' (of " + p.name + ")");
+  return *it->second;
+}
+
+ParameterValue BoundPlan::draw(int param, Rng& rng) {
+  return samplerOf(param).sample(sampleContext(param), rng);
+}
+
+bool BoundPlan::canEnumerate(int param) const {
+  return samplerOf(param).canEnumerate();
+}
+
+std::vector<ParameterValue> BoundPlan::enumerate(int param) const {
+  return samplerOf(param).enumerate(sampleContext(param));
+}
 LearnableSampler::~LearnableSampler() = default;
 
 std::vector<ParameterValue> ParameterSampler::enumerate(const SampleContext& context) const {

@@ -106,6 +106,7 @@ void Pipeline::loadSamplers() {
                       "' (valid: " + valid + ")");
   }
   for (const auto& t : types) {
+    family_of_type_[t.type] = t.family;
     auto it = samplers_by_key_.find(t.type);
     if (it == samplers_by_key_.end() && !t.family.empty()) it = samplers_by_key_.find(t.family);
     if (it != samplers_by_key_.end()) samplers_by_type_[t.type] = it->second;
@@ -144,14 +145,33 @@ std::unique_ptr<DomainProblem> Pipeline::problem(std::uint64_t seed) const {
 std::unique_ptr<BoundPlan> Pipeline::bind(const DomainProblem& problem,
                                           const std::vector<PlanStep>& plan,
                                           const BindContext& context) const {
+  std::unique_ptr<BoundPlan> bound;
   try {
-    return domain_->bind(problem, plan, context);
+    bound = domain_->bind(problem, plan, context);
   } catch (const ConfigError& e) {
-    // The domain knows the key (plugins.samplers: a type without a sampler), not the file.
+    // The domain knows the key, not the file.
     const std::string file = config_.file.string();
     if (std::string_view(e.what()).substr(0, file.size()) == file) throw;
     throw ConfigError(file + ": " + e.what());
   }
+  // Every free parameter is drawn by the sampler of its type: one missing is the config's
+  // fault, said before refinement starts (once here, for every domain).
+  for (const PlanParameter& p : bound->parameters()) {
+    if (p.fixed || context.samplers.count(p.type) != 0) continue;
+    std::string configured;
+    for (const auto& [type, sampler] : context.samplers)
+      configured += (configured.empty() ? "" : ", ") + type;
+    const auto family = family_of_type_.find(p.type);
+    const std::string add =
+        family != family_of_type_.end() && !family->second.empty() && family->second != p.type
+            ? p.type + " or " + family->second
+            : p.type;
+    throw ConfigError(config_.file.string() +
+                      ": plugins.samplers: no sampler for parameter type '" + p.type + "' (of " +
+                      p.name + "); configured: " + (configured.empty() ? "none" : configured) +
+                      "; add " + add + " with the sampler plugin that should draw it");
+  }
+  return bound;
 }
 
 FirstPlan Pipeline::bindFirstPlan(const DomainProblem& problem, std::uint64_t seed,

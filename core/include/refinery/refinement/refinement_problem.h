@@ -81,6 +81,24 @@ class RefinementObserver {
   virtual void onResample(int /*param*/) {}
 };
 
+/// What planning one operator did, as a problem reports it to RefinementProblem::motionPlan,
+/// which counts it.
+struct StepPlanning {
+  StepOutcome outcome;
+  /// The result of an earlier call, returned again because its inputs did not change:
+  /// nothing is counted for it.
+  bool reused = false;
+  /// Calls of MotionPlanner::plan made for it (0 for a step refused before any call).
+  int planner_calls = 0;
+  double planner_time_s = 0.0;       ///< time inside those calls
+  std::size_t straight_checks = 0;   ///< see RefinementStats
+  std::size_t collision_checks = 0;  ///< see RefinementStats
+};
+
+/// The refiners' view of a plan. The public sampling and planning calls are not virtual:
+/// they keep the counters (stats) and tell the observer, the same for every problem, and
+/// call the protected hooks a problem implements (draw, feasible, planStep). Learning and
+/// the Table I counts rely on that bookkeeping, so no problem can forget it.
 class RefinementProblem {
  public:
   virtual ~RefinementProblem();
@@ -94,19 +112,21 @@ class RefinementProblem {
   /// resamples one of these (Algorithm 1, line 11).
   virtual std::vector<int> operatorParameters(std::size_t op) const = 0;
 
-  /// Draws a new value for `param` from its sampler and checks it for IK feasibility
-  /// (counted in stats). Returns whether it is feasible; the value is kept either way.
-  virtual bool sample(int param, Rng& rng) = 0;
+  /// Draws a new value for `param` from its sampler (draw) and checks its dimension against
+  /// the parameter's bounds (PluginError otherwise), keeps it and checks it for IK
+  /// feasibility (feasible). Counts the sample and the check and tells the observer.
+  /// Returns whether it is feasible; the value is kept either way.
+  bool sample(int param, Rng& rng);
   /// Whether the sampler of `param` can enumerate values (backtracking).
   virtual bool canEnumerate(int param) const = 0;
   virtual std::vector<ParameterValue> enumerate(int param) const = 0;
-  /// Sets `param` to `value` and checks IK feasibility (counted).
-  virtual bool assign(int param, const ParameterValue& value) = 0;
+  /// Sets `param` to `value` and checks it as sample() does (counted the same).
+  bool assign(int param, const ParameterValue& value);
 
   /// Motion plans operator `op` from the state operator op-1 left (op 0: the initial
-  /// state) and checks its preconditions. Results whose inputs have not changed may be
-  /// reused without calling the motion planner again.
-  virtual StepOutcome motionPlan(std::size_t op) = 0;
+  /// state) and checks its preconditions (planStep), then counts what that did and tells
+  /// the observer of each real planner call.
+  StepOutcome motionPlan(std::size_t op);
 
   RefinementStats& stats() { return stats_; }
   const RefinementStats& stats() const { return stats_; }
@@ -115,6 +135,18 @@ class RefinementProblem {
   RefinementObserver* observer() const { return observer_; }
 
  protected:
+  /// A value for `param` from its sampler (sample() checks and keeps it).
+  virtual ParameterValue draw(int param, Rng& rng) = 0;
+  /// Whether the value `param` now holds is feasible (e.g. an arm reaches it); not counted
+  /// here: sample() and assign() count it.
+  virtual bool feasible(int param) = 0;
+  /// Plans operator `op` (see motionPlan). A result whose inputs have not changed may be
+  /// returned again, marked reused, without calling the motion planner.
+  virtual StepPlanning planStep(std::size_t op) = 0;
+
+ private:
+  bool keep(int param, ParameterValue value);
+
   RefinementStats stats_;
   RefinementObserver* observer_ = nullptr;
 };

@@ -219,9 +219,7 @@ TEST_P(DomainConformance, APlanBindsToTypedStepsAndSamplesStayInTheirBounds) {
     EXPECT_EQ(context.index, static_cast<int>(p));
     EXPECT_EQ(context.steps, &bound.steps());
     EXPECT_EQ(context.bounds.dimension(), params[p].bounds.dimension());
-    const std::size_t samples = bound.stats().samples;
-    bound.sample(static_cast<int>(p), rng);
-    EXPECT_EQ(bound.stats().samples, samples + 1);
+    bound.sample(static_cast<int>(p), rng);  // core counts it and checks its dimension
     EXPECT_TRUE(params[p].assigned);
     EXPECT_TRUE(params[p].bounds.contains(params[p].value.values)) << params[p].name;
   }

@@ -1,0 +1,126 @@
+// RefinementProblem's public calls are core's: they count every sample, IK check and
+// planner call, tell the observer, and refuse a sampler's value of the wrong dimension or
+// outside its parameter's bounds, whatever problem implements the hooks behind them.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "refinery/error.h"
+#include "refinery/refinement/refinement_problem.h"
+
+namespace refinery {
+namespace {
+
+/// One 1-D parameter in [0, 1] and one operator; what its hooks return is set by the test.
+class HookProblem final : public RefinementProblem {
+ public:
+  HookProblem() {
+    PlanParameter p;
+    p.name = "p0";
+    p.type = "t";
+    p.bounds.lower = Eigen::VectorXd::Zero(1);
+    p.bounds.upper = Eigen::VectorXd::Ones(1);
+    params_.push_back(p);
+  }
+  Eigen::VectorXd next_value = Eigen::VectorXd::Constant(1, 0.5);
+  bool is_feasible = true;
+  StepPlanning next_step;
+
+  std::size_t operatorCount() const override { return 1; }
+  std::string operatorName(std::size_t) const override { return "(op0)"; }
+  std::vector<PlanParameter>& parameters() override { return params_; }
+  const std::vector<PlanParameter>& parameters() const override { return params_; }
+  std::vector<int> operatorParameters(std::size_t) const override { return {0}; }
+  bool canEnumerate(int) const override { return false; }
+  std::vector<ParameterValue> enumerate(int) const override { return {}; }
+
+ protected:
+  ParameterValue draw(int, Rng&) override { return {next_value}; }
+  bool feasible(int) override { return is_feasible; }
+  StepPlanning planStep(std::size_t) override { return next_step; }
+
+ private:
+  std::vector<PlanParameter> params_;
+};
+
+/// Records the events, in order, as text.
+class Recorder final : public RefinementObserver {
+ public:
+  std::vector<std::string> events;
+  void onSample(int param, bool ok) override {
+    events.push_back("sample " + std::to_string(param) + (ok ? " ok" : " infeasible"));
+  }
+  void onMotion(int op, const StepOutcome& outcome) override {
+    events.push_back("motion " + std::to_string(op) + (outcome.ok() ? " ok" : " failed"));
+  }
+};
+
+TEST(RefinementBookkeeping, SamplesAndIkChecksAreCountedAndObserved) {
+  HookProblem problem;
+  Recorder recorder;
+  problem.setObserver(&recorder);
+  Rng rng(1);
+  EXPECT_TRUE(problem.sample(0, rng));
+  problem.is_feasible = false;
+  EXPECT_FALSE(problem.assign(0, {Eigen::VectorXd::Constant(1, 0.25)}));
+  EXPECT_EQ(problem.stats().samples, 2u);
+  EXPECT_EQ(problem.stats().ik_calls, 2u);
+  EXPECT_EQ(problem.stats().ik_failures, 1u);
+  EXPECT_TRUE(problem.parameters()[0].assigned);
+  EXPECT_DOUBLE_EQ(problem.parameters()[0].value.values[0], 0.25);  // kept though infeasible
+  EXPECT_EQ(recorder.events, (std::vector<std::string>{"sample 0 ok", "sample 0 infeasible"}));
+}
+
+TEST(RefinementBookkeeping, PlannerCallsAreCountedAndAReusedResultIsNot) {
+  HookProblem problem;
+  Recorder recorder;
+  problem.setObserver(&recorder);
+  problem.next_step.planner_calls = 2;
+  problem.next_step.planner_time_s = 0.5;
+  problem.next_step.straight_checks = 3;
+  problem.next_step.collision_checks = 40;
+  problem.next_step.outcome.kind = StepOutcome::Kind::MotionFailure;
+  EXPECT_FALSE(problem.motionPlan(0).ok());
+  problem.next_step.reused = true;  // the same inputs again: nothing new happened
+  EXPECT_FALSE(problem.motionPlan(0).ok());
+  problem.next_step = StepPlanning{};  // refused before any planner call
+  problem.next_step.outcome.kind = StepOutcome::Kind::PreconditionViolation;
+  EXPECT_FALSE(problem.motionPlan(0).ok());
+  const RefinementStats& stats = problem.stats();
+  EXPECT_EQ(stats.mp_calls, 2u);
+  EXPECT_DOUBLE_EQ(stats.mp_time_s, 0.5);
+  EXPECT_EQ(stats.straight_checks, 3u);
+  EXPECT_EQ(stats.collision_checks, 40u);
+  EXPECT_EQ(stats.mp_failures, 1u);
+  EXPECT_EQ(stats.precondition_violations, 1u);
+  // Only a real planner call is a motion event for learning.
+  EXPECT_EQ(recorder.events, std::vector<std::string>{"motion 0 failed"});
+}
+
+TEST(RefinementBookkeeping, AValueOfTheWrongDimensionOrOutsideItsBoundsIsAPluginError) {
+  HookProblem problem;
+  Rng rng(1);
+  problem.next_value = Eigen::VectorXd::Constant(2, 0.5);
+  try {
+    problem.sample(0, rng);
+    FAIL() << "expected a PluginError";
+  } catch (const PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find("dimension 2 for p0, expected 1"), std::string::npos)
+        << e.what();
+  }
+  problem.next_value = Eigen::VectorXd::Constant(1, 1.5);
+  try {
+    problem.sample(0, rng);
+    FAIL() << "expected a PluginError";
+  } catch (const PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the bounds of p0"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(problem.stats().samples, 0u);  // neither was kept
+  EXPECT_FALSE(problem.parameters()[0].assigned);
+  problem.next_value = Eigen::VectorXd::Constant(1, 1.0);  // on the bound is inside
+  EXPECT_TRUE(problem.sample(0, rng));
+}
+
+}  // namespace
+}  // namespace refinery
