@@ -106,7 +106,7 @@ std::shared_ptr<const BulletCollisionWorld::Geometry> makeGeometry(
 
 BulletCollisionWorld::BulletCollisionWorld(std::shared_ptr<const RobotModel> robot,
                                            const CollisionSettings& settings)
-    : table_(std::move(robot)), settings_(settings) {
+    : BodyTableWorld(BodyTable(std::move(robot)), settings) {
   createWorld();
   for (std::size_t i = 0; i < table_.size(); ++i) {
     const Body& b = table_.body(i);
@@ -116,7 +116,7 @@ BulletCollisionWorld::BulletCollisionWorld(std::shared_ptr<const RobotModel> rob
 }
 
 BulletCollisionWorld::BulletCollisionWorld(const BulletCollisionWorld& other, int)
-    : CollisionWorld(), table_(other.table_), settings_(other.settings_) {
+    : BodyTableWorld(other.table_, other.settings_) {
   createWorld();
   for (std::size_t i = 0; i < table_.size(); ++i) {
     objects_.push_back(makeObject(i, other.objects_[i].geometry));
@@ -181,12 +181,6 @@ void BulletCollisionWorld::syncPose(std::size_t id) {
   if (objects_[id].object) objects_[id].object->setWorldTransform(toBt(table_.body(id).pose));
 }
 
-void BulletCollisionWorld::setRobotState(const RobotState& state) {
-  table_.setRobotState(state);
-  for (std::size_t i = 0; i < table_.size(); ++i)
-    if (table_.movedInLastState(i)) syncPose(i);
-}
-
 void BulletCollisionWorld::addObject(const std::string& name,
                                      const std::vector<PlacedShape>& shapes, const Pose& pose) {
   validateShapes(name, shapes);
@@ -201,39 +195,6 @@ void BulletCollisionWorld::removeObject(const std::string& name) {
   const std::size_t id = table_.removeObject(name);
   algorithms_->clear(0);  // the ids of later bodies change; the next query makes them anew
   objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(id));
-}
-
-bool BulletCollisionWorld::hasObject(const std::string& name) const {
-  const int id = table_.find(name);
-  return id >= 0 && !table_.body(static_cast<std::size_t>(id)).isLink();
-}
-
-void BulletCollisionWorld::setObjectPose(const std::string& name, const Pose& pose) {
-  syncPose(table_.setObjectPose(name, pose));
-}
-
-Pose BulletCollisionWorld::objectPose(const std::string& name) const {
-  const std::size_t id = table_.require(name, "objectPose");
-  if (table_.body(id).isLink()) throw Error("objectPose: '" + name + "' is a robot link");
-  return table_.body(id).pose;
-}
-
-void BulletCollisionWorld::attachObject(const std::string& object, const std::string& link,
-                                        const Pose& link_T_object) {
-  const std::size_t id = table_.attach(object, link, link_T_object);
-  updatePadding(id);
-  syncPose(id);
-}
-
-void BulletCollisionWorld::detachObject(const std::string& object) {
-  const std::size_t id = table_.detach(object);
-  updatePadding(id);
-  syncPose(id);
-}
-
-void BulletCollisionWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,
-                                               bool allowed) {
-  table_.setAllowed(body_a, body_b, allowed);
 }
 
 void BulletCollisionWorld::processPair(std::size_t a, std::size_t b) {
@@ -325,12 +286,7 @@ bool BulletCollisionWorld::inCollision(CollisionReport* report) {
     processPair(a, b);
     return report_ != nullptr || !found_;  // without a report, the first contact decides
   });
-  if (report_ != nullptr) {
-    std::sort(report_->contacts.begin(), report_->contacts.end(),
-              [](const Contact& x, const Contact& y) {
-                return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
-              });
-  }
+  if (report_ != nullptr) sortContacts(*report_);
   report_ = nullptr;
   return found_;
 }

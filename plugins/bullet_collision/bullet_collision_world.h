@@ -16,32 +16,21 @@
 
 #include <btBulletCollisionCommon.h>
 
-#include "body_table.h"
-#include "collision_settings.h"
+#include "body_table_world.h"
 #include "free_pair_cache.h"
 #include "moved_body_broadphase.h"
 #include "pair_algorithms.h"
-#include "refinery/collision_world.h"
 
 namespace refinery::detail {
 
-class BulletCollisionWorld final : public CollisionWorld {
+class BulletCollisionWorld final : public BodyTableWorld {
  public:
   BulletCollisionWorld(std::shared_ptr<const RobotModel> robot, const CollisionSettings& settings);
   ~BulletCollisionWorld() override;
 
-  void setRobotState(const RobotState& state) override;
   void addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
                  const Pose& pose) override;
   void removeObject(const std::string& name) override;
-  bool hasObject(const std::string& name) const override;
-  void setObjectPose(const std::string& name, const Pose& pose) override;
-  Pose objectPose(const std::string& name) const override;
-  void attachObject(const std::string& object, const std::string& link,
-                    const Pose& link_T_object) override;
-  void detachObject(const std::string& object) override;
-  void setCollisionAllowed(const std::string& body_a, const std::string& body_b,
-                           bool allowed) override;
   bool inCollision(CollisionReport* report = nullptr) override;
   double distance(const std::string& body_a, const std::string& body_b) override;
   std::unique_ptr<CollisionWorld> clone() const override;
@@ -62,9 +51,8 @@ class BulletCollisionWorld final : public CollisionWorld {
   BulletCollisionWorld(const BulletCollisionWorld& other, int /*clone tag*/);
   void createWorld();
   BodyObject makeObject(std::size_t id, std::shared_ptr<const Geometry> geometry);
-  /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
-  void updatePadding(std::size_t id);
-  void syncPose(std::size_t id);
+  void updatePadding(std::size_t id) override;
+  void syncPose(std::size_t id) override;
   /// Gives the body's tight box to the broadphase.
   void updateBox(std::size_t id);
   /// The body's shapes padded by self_padding / 2 (built once, then shared with clones).
@@ -80,8 +68,6 @@ class BulletCollisionWorld final : public CollisionWorld {
   /// deepest one's depth and point.
   bool deepestOfManifolds(double* depth, btVector3* point);
 
-  BodyTable table_;
-  CollisionSettings settings_;
   // Declaration order matters: the algorithms are freed first (into the dispatcher's
   // pool, their manifolds naming the objects), then the objects, then the dispatcher.
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;

@@ -4,6 +4,7 @@
 # plugin) linked into both plugin modules; hidden visibility like them.
 add_library(refinery_collision_common STATIC
   body_table.cpp
+  body_table_world.cpp
   collision_settings.cpp
   convex_hull.cpp
   convex_hull_cache.cpp)

@@ -103,7 +103,7 @@ void FclCollisionWorld::TightObject::refitLeaf() {
 
 FclCollisionWorld::FclCollisionWorld(std::shared_ptr<const RobotModel> robot,
                                      const CollisionSettings& settings)
-    : table_(std::move(robot)), settings_(settings) {
+    : BodyTableWorld(BodyTable(std::move(robot)), settings) {
   // update() refits the tree; its default then re-inserts 10 leaves per call to keep it
   // balanced, which costs more than the whole query for a teleporting robot. The refitted
   // tree stays correct, and FCL still rebuilds it top-down if it gets much too deep.
@@ -164,12 +164,6 @@ void FclCollisionWorld::syncPose(std::size_t id) {
   }
 }
 
-void FclCollisionWorld::setRobotState(const RobotState& state) {
-  table_.setRobotState(state);
-  for (std::size_t i = 0; i < table_.size(); ++i)
-    if (table_.movedInLastState(i)) syncPose(i);
-}
-
 void FclCollisionWorld::addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
                                   const Pose& pose) {
   validateShapes(name, shapes);
@@ -187,39 +181,6 @@ void FclCollisionWorld::removeObject(const std::string& name) {
   for (std::size_t i = id; i < objects_.size(); ++i)
     for (auto& s : objects_[i].shapes) s->body = i;
   manager_dirty_ = true;
-}
-
-bool FclCollisionWorld::hasObject(const std::string& name) const {
-  const int id = table_.find(name);
-  return id >= 0 && !table_.body(static_cast<std::size_t>(id)).isLink();
-}
-
-void FclCollisionWorld::setObjectPose(const std::string& name, const Pose& pose) {
-  syncPose(table_.setObjectPose(name, pose));
-}
-
-Pose FclCollisionWorld::objectPose(const std::string& name) const {
-  const std::size_t id = table_.require(name, "objectPose");
-  if (table_.body(id).isLink()) throw Error("objectPose: '" + name + "' is a robot link");
-  return table_.body(id).pose;
-}
-
-void FclCollisionWorld::attachObject(const std::string& object, const std::string& link,
-                                     const Pose& link_T_object) {
-  const std::size_t id = table_.attach(object, link, link_T_object);
-  updatePadding(id);
-  syncPose(id);
-}
-
-void FclCollisionWorld::detachObject(const std::string& object) {
-  const std::size_t id = table_.detach(object);
-  updatePadding(id);
-  syncPose(id);
-}
-
-void FclCollisionWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,
-                                            bool allowed) {
-  table_.setAllowed(body_a, body_b, allowed);
 }
 
 bool FclCollisionWorld::onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2) {
@@ -320,12 +281,7 @@ bool FclCollisionWorld::inCollision(CollisionReport* report) {
     return onPair(o1, o2);
   };
   if (manager_.size() > 0) treeSelfCollide(manager_.getTree().getRoot(), visit);
-  if (report_ != nullptr) {
-    std::sort(report_->contacts.begin(), report_->contacts.end(),
-              [](const Contact& x, const Contact& y) {
-                return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
-              });
-  }
+  if (report_ != nullptr) sortContacts(*report_);
   report_ = nullptr;
   return found_;
 }

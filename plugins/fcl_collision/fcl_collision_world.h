@@ -17,30 +17,19 @@
 #include <fcl/narrowphase/collision_request.h>
 #include <fcl/narrowphase/collision_result.h>
 
-#include "body_table.h"
-#include "collision_settings.h"
+#include "body_table_world.h"
 #include "free_pair_cache.h"
-#include "refinery/collision_world.h"
 
 namespace refinery::detail {
 
-class FclCollisionWorld final : public CollisionWorld {
+class FclCollisionWorld final : public BodyTableWorld {
  public:
   FclCollisionWorld(std::shared_ptr<const RobotModel> robot, const CollisionSettings& settings);
   ~FclCollisionWorld() override;
 
-  void setRobotState(const RobotState& state) override;
   void addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
                  const Pose& pose) override;
   void removeObject(const std::string& name) override;
-  bool hasObject(const std::string& name) const override;
-  void setObjectPose(const std::string& name, const Pose& pose) override;
-  Pose objectPose(const std::string& name) const override;
-  void attachObject(const std::string& object, const std::string& link,
-                    const Pose& link_T_object) override;
-  void detachObject(const std::string& object) override;
-  void setCollisionAllowed(const std::string& body_a, const std::string& body_b,
-                           bool allowed) override;
   bool inCollision(CollisionReport* report = nullptr) override;
   double distance(const std::string& body_a, const std::string& body_b) override;
   std::unique_ptr<CollisionWorld> clone() const override;
@@ -84,9 +73,8 @@ class FclCollisionWorld final : public CollisionWorld {
   };
 
   BodyObjects makeObjects(std::size_t id, std::shared_ptr<const Geometry> geometry);
-  /// Swaps an object's geometry for the padded or unpadded one after attach/detach.
-  void updatePadding(std::size_t id);
-  void syncPose(std::size_t id);
+  void updatePadding(std::size_t id) override;
+  void syncPose(std::size_t id) override;
   /// The tree's boxes after bodies moved: FCL's update() after objects were registered,
   /// else only the moved shapes' leaves and their ancestors.
   void updateTree();
@@ -96,8 +84,6 @@ class FclCollisionWorld final : public CollisionWorld {
   /// One pair of shapes whose boxes overlap; true when the query can stop.
   bool onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2);
 
-  BodyTable table_;
-  CollisionSettings settings_;
   std::vector<BodyObjects> objects_;  // parallel to table_.bodies()
   fcl::DynamicAABBTreeCollisionManagerd manager_;
   bool manager_dirty_ = true;

@@ -46,7 +46,7 @@ LearnableSampler::~LearnableSampler() = default;
 std::vector<ParameterValue> ParameterSampler::enumerate(const SampleContext& context) const {
   throw PluginError("sampler for parameter type '" + context.type +
                     "' cannot enumerate its values (backtracking refinement needs a sampler "
-                    "that can, e.g. the baseline samplers)");
+                    "whose plugin can: canEnumerate() true)");
 }
 
 bool Bounds::contains(const Eigen::VectorXd& x) const {

@@ -46,8 +46,8 @@ Trainer::Trainer(Pipeline& pipeline) : pipeline_(pipeline) {
   }
   if (by_key_.empty()) {
     throw ConfigError(pipeline_.config().file.string() +
-                      ": plugins.samplers: training needs at least one learnable sampler (e.g. "
-                      "{plugin: learned}); the config has " +
+                      ": plugins.samplers: training needs at least one learnable sampler (a "
+                      "sampler plugin that is a LearnableSampler); the config has " +
                       (configured.empty() ? std::string("none") : configured));
   }
 }

@@ -1,0 +1,44 @@
+#pragma once
+// BodyTableWorld: the part of a CollisionWorld the Bullet and FCL plugins share. It keeps the
+// BodyTable (bodies, poses, attachments, allowed pairs) and the settings, and answers every
+// call that only changes or reads the table; a subclass mirrors the bodies into its
+// library's objects through two hooks (syncPose, updatePadding) and does the queries.
+
+#include <memory>
+#include <string>
+
+#include "body_table.h"
+#include "collision_settings.h"
+#include "refinery/collision_world.h"
+
+namespace refinery::detail {
+
+class BodyTableWorld : public CollisionWorld {
+ public:
+  void setRobotState(const RobotState& state) final;
+  bool hasObject(const std::string& name) const final;
+  void setObjectPose(const std::string& name, const Pose& pose) final;
+  Pose objectPose(const std::string& name) const final;
+  void attachObject(const std::string& object, const std::string& link,
+                    const Pose& link_T_object) final;
+  void detachObject(const std::string& object) final;
+  void setCollisionAllowed(const std::string& body_a, const std::string& body_b,
+                           bool allowed) final;
+
+ protected:
+  BodyTableWorld(BodyTable table, const CollisionSettings& settings)
+      : table_(std::move(table)), settings_(settings) {}
+
+  /// Puts body `id`'s objects where the table has it now.
+  virtual void syncPose(std::size_t id) = 0;
+  /// After an attach or detach: gives body `id` its padded or its unpadded geometry
+  /// (Body::isPadded), when the settings pad.
+  virtual void updatePadding(std::size_t id) = 0;
+  /// A report's contacts in the order both plugins give them: by body pair.
+  static void sortContacts(CollisionReport& report);
+
+  BodyTable table_;
+  CollisionSettings settings_;
+};
+
+}  // namespace refinery::detail
