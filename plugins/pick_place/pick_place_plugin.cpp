@@ -1,5 +1,7 @@
-// Registers the pick-place domain.
-#include "pick_place/pick_place_domain.h"
+// The pick-place domain: the manipulation library (plugins/manipulation) with this
+// domain's PDDL (pick_place.pddl, and pick_place_fixed_base.pddl for a robot without a
+// base) and the operator of each of its actions.
+#include "manipulation/manipulation_domain.h"
 #include "refinery/sdk/register.h"
 
 namespace refinery {
@@ -17,11 +19,14 @@ class PickPlaceDomainFactory final : public refinery::DomainFactory {
   }
   std::unique_ptr<refinery::Domain> create(const std::string& /*name*/, const YAML::Node& config,
                                            const refinery::PluginContext& context) const override {
-    return std::make_unique<refinery::PickPlaceDomain>(
+    return std::make_unique<refinery::ManipulationDomain>(
         config, context,
         refinery::BuiltinPddl{refinery::kPickPlacePddl, "pick_place.pddl (built in)",
                               refinery::kPickPlaceFixedBasePddl,
-                              "pick_place_fixed_base.pddl (built in)"});
+                              "pick_place_fixed_base.pddl (built in)"},
+        refinery::ActionOperators{{"move-base", refinery::OperatorKind::MoveBase},
+                                  {"grasp", refinery::OperatorKind::Grasp},
+                                  {"putdown", refinery::OperatorKind::PutdownInRegion}});
   }
 };
 

@@ -1,10 +1,10 @@
 // The `stack` domain: objects put on top of other objects, e.g. a tower of three blocks.
-// It is the pick-place domain with another PDDL, problem reader and goal; the operators
-// (grasp, putdown, stack as a putdown onto an object, base motion), reach, validation and
-// the failure facts are pick-place's own.
+// Its PDDL, problem reader and goal are its own; the operators (grasp, putdown, `stack` as
+// a putdown onto an object, base motion), reach, validation and the failure facts are the
+// manipulation library's (plugins/manipulation), as for the pick_place domain.
 #include <cstdio>
 
-#include "pick_place/pick_place_domain.h"
+#include "manipulation/manipulation_domain.h"
 #include "refinery/sdk/register.h"
 #include "stack/stack_problem.h"
 
@@ -15,11 +15,11 @@ extern const char* const kStackFixedBasePddl;  // stack_fixed_base.pddl
 
 namespace {
 
-class StackTask final : public PickPlaceTask {
+class StackTask final : public ManipulationTask {
  public:
   StackTask(StackProblem problem, std::shared_ptr<const RobotModel> robot,
             std::vector<ArmInfo> arms)
-      : PickPlaceTask(problem.base, std::move(robot), std::move(arms)),
+      : ManipulationTask(problem.base, std::move(robot), std::move(arms)),
         on_(std::move(problem.on)) {}
 
   std::string pddlProblem(const std::vector<std::string>& facts) const override {
@@ -27,7 +27,7 @@ class StackTask final : public PickPlaceTask {
   }
   std::vector<std::string> explainNoPlan(const std::vector<std::string>& unreachable_goals,
                                          const std::vector<std::string>& facts) const override {
-    std::vector<std::string> lines = PickPlaceTask::explainNoPlan(unreachable_goals, facts);
+    std::vector<std::string> lines = ManipulationTask::explainNoPlan(unreachable_goals, facts);
     const Scene& scene = *problem_.scene;
     for (const auto& [top, below] : on_) {
       const double wide = horizontalRadius(scene.body(top));
@@ -49,7 +49,7 @@ class StackTask final : public PickPlaceTask {
 
  private:
   std::vector<std::pair<std::string, std::vector<std::string>>> goalAtoms() const override {
-    auto atoms = PickPlaceTask::goalAtoms();
+    auto atoms = ManipulationTask::goalAtoms();
     for (const auto& [top, below] : on_)
       atoms.push_back({"(on " + top + " " + below + ")", {top, below}});
     return atoms;
@@ -63,12 +63,16 @@ class StackTask final : public PickPlaceTask {
   std::vector<std::pair<std::string, std::string>> on_;
 };
 
-class StackDomain final : public PickPlaceDomain {
+class StackDomain final : public ManipulationDomain {
  public:
   StackDomain(const YAML::Node& settings, const PluginContext& context)
-      : PickPlaceDomain(settings, context,
-                        BuiltinPddl{kStackPddl, "stack.pddl (built in)", kStackFixedBasePddl,
-                                    "stack_fixed_base.pddl (built in)"}) {}
+      : ManipulationDomain(settings, context,
+                           BuiltinPddl{kStackPddl, "stack.pddl (built in)", kStackFixedBasePddl,
+                                       "stack_fixed_base.pddl (built in)"},
+                           ActionOperators{{"move-base", OperatorKind::MoveBase},
+                                           {"grasp", OperatorKind::Grasp},
+                                           {"putdown", OperatorKind::PutdownInRegion},
+                                           {"stack", OperatorKind::PutdownOnObject}}) {}
 
   std::unique_ptr<DomainProblem> makeProblem(const ProblemSource& source,
                                              CollisionWorld& world) const override {
@@ -83,7 +87,7 @@ class StackDomain final : public PickPlaceDomain {
 class StackDomainFactory final : public DomainFactory {
  public:
   std::string description() const override {
-    return "stacking: objects onto objects, goals of (on a b), e.g. a tower (the pick-place "
+    return "stacking: objects onto objects, goals of (on a b), e.g. a tower (the manipulation "
            "operators)";
   }
   std::unique_ptr<Domain> create(const std::string& /*name*/, const YAML::Node& config,

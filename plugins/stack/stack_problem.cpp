@@ -5,9 +5,9 @@
 #include <map>
 #include <sstream>
 
-#include "pick_place/scenarios.h"
-#include "pick_place/symbols.h"
-#include "pick_place/world_sync.h"
+#include "manipulation/scenarios.h"
+#include "manipulation/symbols.h"
+#include "manipulation/world_sync.h"
 #include "refinery/config.h"
 #include "refinery/error.h"
 #include "refinery/rng.h"
@@ -178,7 +178,7 @@ StackProblem stackProblemFromConfig(const YAML::Node& node, const std::string& c
 
 std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInfo>& arms,
                              const std::vector<std::string>& extra_facts) {
-  const PickPlaceProblem& problem = stack.base;
+  const ManipulationProblem& problem = stack.base;
   const Scene& scene = *problem.scene;
   const SceneState initial(problem.scene);
   ProblemPddlParts parts;

@@ -18,14 +18,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "pick_place/problem.h"
-#include "pick_place/scenarios.h"
+#include "manipulation/problem.h"
+#include "manipulation/scenarios.h"
 #include "refinery/arms.h"
 
 namespace refinery {
 
 struct StackProblem {
-  PickPlaceProblem base;  ///< scene, spare regions, reach; its placements are empty
+  ManipulationProblem base;  ///< scene, spare regions, reach; its placements are empty
   std::vector<std::pair<std::string, std::string>> on;  ///< (top, below) pairs of the goal
 };
 

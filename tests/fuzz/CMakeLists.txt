@@ -71,5 +71,5 @@ file(GLOB problem_seeds "${src}/examples/pick_place/*.yaml" "${src}/examples/sta
      "${src}/tests/bad_inputs/config/*.yaml" "${src}/tests/pick_place/data/run_*.yaml")
 refinery_add_fuzzer(fuzz_problem SOURCES fuzz_problem.cpp SEEDS ${problem_seeds})
 # The problem readers live in the domain plugins: link their objects (not the modules).
-target_link_libraries(fuzz_problem PRIVATE stack_objects pick_place_objects)
+target_link_libraries(fuzz_problem PRIVATE stack_objects manipulation_objects)
 target_compile_definitions(fuzz_problem PRIVATE REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

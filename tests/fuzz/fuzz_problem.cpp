@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fuzz_common.h"
-#include "pick_place/scenarios.h"
+#include "manipulation/scenarios.h"
 #include "refinery/config.h"
 #include "stack/stack_problem.h"
 

@@ -132,7 +132,7 @@ TEST(PddlParser, RefusesUnsupportedRequirementsByName) {
 }
 
 TEST(PddlParser, AddsInitFactsAndObjectsProgrammatically) {
-  Task task = Task::fromStrings(test::kPickPlaceDomain, test::kPickPlaceProblem);
+  Task task = Task::fromStrings(test::kManipulationDomain, test::kManipulationProblem);
   task.addInitFact("(obstructs can2 gp_can1 can1)");
   EXPECT_TRUE(task.hasInitFact("obstructs", {"can2", "gp_can1", "can1"}));
   task.addInitFact("OBSTRUCTS", {"can2", "gp_can1", "can1"});  // no duplicate
@@ -147,7 +147,7 @@ TEST(PddlParser, AddsInitFactsAndObjectsProgrammatically) {
 }
 
 TEST(PddlParser, PrintsParseableDomainAndProblem) {
-  Task task = Task::fromStrings(test::kPickPlaceDomain, test::kPickPlaceProblem);
+  Task task = Task::fromStrings(test::kManipulationDomain, test::kManipulationProblem);
   task.addInitFact("(obstructs can2 gp_can1 can1)");
   const Task again = Task::fromStrings(task.domainText(), task.problemText());
   EXPECT_EQ(again.domainText(), task.domainText());

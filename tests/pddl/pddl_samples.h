@@ -5,7 +5,7 @@ namespace refinery::test {
 
 /// A pick-and-place domain in the style of the TAMP scenarios: a grasp needs that no
 /// object obstructs it (forall in a precondition), learned facts add (obstructs ...).
-inline const char* kPickPlaceDomain = R"PDDL(
+inline const char* kManipulationDomain = R"PDDL(
 (define (domain pick-place)
   (:requirements :typing :negative-preconditions :universal-preconditions :equality)
   (:types obj pose - object grasp - pose)
@@ -24,7 +24,7 @@ inline const char* kPickPlaceDomain = R"PDDL(
     :effect (and (handempty) (not (holding ?t)) (at ?t ?p) (not (clear-pose ?p)))))
 )PDDL";
 
-inline const char* kPickPlaceProblem = R"PDDL(
+inline const char* kManipulationProblem = R"PDDL(
 (define (problem two-cans)
   (:domain pick-place)
   (:objects can1 can2 - obj gp_can1 gp_can2 - grasp table goal spare - pose)

@@ -78,7 +78,7 @@ TEST(ExternalPlugin, DrivesTheRefineryCliAsItsPlanner) {
   auto planner = makePlanner(
       "external", "{command: '{planner} plan {domain} {problem} --out {plan}', planner: '" +
                       test::cliPath().string() + "'}");
-  pddl::Task task = pddl::Task::fromStrings(test::kPickPlaceDomain, test::kPickPlaceProblem);
+  pddl::Task task = pddl::Task::fromStrings(test::kManipulationDomain, test::kManipulationProblem);
   task.addInitFact("(obstructs can2 gp_can1 can1)");  // the learned fact reaches the files
   const TaskPlanResult r = planner->plan(task, Deadline::in(20));
   ASSERT_TRUE(r.solved()) << r.message;

@@ -36,7 +36,7 @@ TEST(PddlGrounding, PrunesActionsWhosePreconditionIsUnreachable) {
 }
 
 TEST(PddlSearch, ForallPreconditionBlocksAnObstructedGrasp) {
-  Task task = Task::fromStrings(test::kPickPlaceDomain, test::kPickPlaceProblem);
+  Task task = Task::fromStrings(test::kManipulationDomain, test::kManipulationProblem);
   const TaskPlanResult direct = solve(task);
   ASSERT_TRUE(direct.solved()) << direct.message;
   EXPECT_EQ(direct.plan.size(), 2u);  // grasp can1, place can1 goal

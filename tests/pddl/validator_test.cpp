@@ -49,7 +49,7 @@ TEST(PddlValidator, RefusesUnknownActionsObjectsAndWrongTypes) {
 }
 
 TEST(PddlValidator, ExplainsAFailingForall) {
-  Task task = Task::fromStrings(test::kPickPlaceDomain, test::kPickPlaceProblem);
+  Task task = Task::fromStrings(test::kManipulationDomain, test::kManipulationProblem);
   task.addInitFact("(obstructs can2 gp_can1 can1)");
   const PlanValidation v = validatePlan(task, parsePlan("(grasp can1 gp_can1 table)"));
   EXPECT_FALSE(v.valid);

@@ -1,13 +1,13 @@
-// The operators of the pick-place interface layer through PickPlaceRefinement, on small
+// The operators of the pick-place interface layer through ManipulationPlan, on small
 // hand-built scenes at the paper's table with pr2_lite: a clear pick and place, grasps
 // that cannot work, the failure-to-fact translation, base-pose feasibility.
 #include <gtest/gtest.h>
 
 #include <functional>
 
-#include "pick_place/idle_arms.h"
-#include "pick_place/scenarios.h"
-#include "pick_place/validation.h"
+#include "manipulation/idle_arms.h"
+#include "manipulation/scenarios.h"
+#include "manipulation/validation.h"
 #include "pick_place_fixture.h"
 #include "refinery/error.h"
 #include "refinery/refinement/refiner.h"
@@ -23,9 +23,9 @@ constexpr double kTableX = 1.0;
 
 /// The paper's table, can1 at (can_x, can_y), the target square at (0.80, -0.24), and
 /// whatever `extra` adds; the robot at `base` with its arms untucked.
-PickPlaceProblem tableProblem(double can_x, double can_y,
-                              const std::function<void(SceneBuilder&)>& extra = nullptr,
-                              const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
+ManipulationProblem tableProblem(double can_x, double can_y,
+                                 const std::function<void(SceneBuilder&)>& extra = nullptr,
+                                 const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
   return test::paperTableProblem(can_x, can_y, 0.80, -0.24, extra, base);
 }
 
@@ -34,10 +34,10 @@ const std::vector<PlanStep> kPickPlace{
     step("putdown", {"left", "can1", "pd_target_left", "target", "bp_start"})};
 
 TEST(PickPlaceOperators, ClearPickAndPlaceRefinesAndLeavesTheCanInTheTarget) {
-  const PickPlaceProblem problem = tableProblem(0.78, 0.05);
+  const ManipulationProblem problem = tableProblem(0.78, 0.05);
   for (std::uint64_t seed : {1, 2}) {
     test::OperatorRig rig(problem, "uniform", "bullet", seed);
-    PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), rig.resources());
+    ManipulationPlan refinement(problem, kPickPlace, rig.initial(), rig.resources());
     ASSERT_EQ(refinement.operatorCount(), 2u);
     EXPECT_EQ(refinement.operatorName(0), "(grasp left can1 gp_can1_left bp_start)");
     Rng rng(seed);
@@ -95,9 +95,9 @@ TEST(PickPlaceOperators, ClearPickAndPlaceRefinesAndLeavesTheCanInTheTarget) {
 }
 
 TEST(PickPlaceOperators, PreGraspInsideTheObjectIsAPreconditionViolationOfTheGrasp) {
-  const PickPlaceProblem problem = tableProblem(0.78, 0.05);
+  const ManipulationProblem problem = tableProblem(0.78, 0.05);
   test::OperatorRig rig(problem);
-  PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), rig.resources());
+  ManipulationPlan refinement(problem, kPickPlace, rig.initial(), rig.resources());
   const int gp = parameterNamed(refinement, "gp_can1_left");
   ASSERT_GE(gp, 0);
   EXPECT_FALSE(refinement.assign(gp, valueOf({0.01, 0.0, 0.0})));  // 1 cm from the axis
@@ -113,12 +113,12 @@ TEST(PickPlaceOperators, PreGraspInsideTheObjectIsAPreconditionViolationOfTheGra
 
 TEST(PickPlaceOperators, GraspTowardAWalledInObjectFailsNamingTheWall) {
   // A fixed wall on the table between the robot and can1, taller than the can.
-  const PickPlaceProblem problem = tableProblem(0.80, 0.05, [](SceneBuilder& b) {
+  const ManipulationProblem problem = tableProblem(0.80, 0.05, [](SceneBuilder& b) {
     const Shape wall = Shape::box(0.02, 0.40, 0.32);
     b.addFixed("wall", wall, b.poseOn("table", wall, 0.725, 0.05));
   });
   test::OperatorRig rig(problem);
-  PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), rig.resources());
+  ManipulationPlan refinement(problem, kPickPlace, rig.initial(), rig.resources());
   const int gp = parameterNamed(refinement, "gp_can1_left");
   // From the robot's side, through the wall: IK works, the motion does not.
   EXPECT_TRUE(refinement.assign(gp, valueOf({-0.14, 0.0, 0.0})));
@@ -139,7 +139,7 @@ TEST(PickPlaceOperators, GraspTowardAWalledInObjectFailsNamingTheWall) {
 }
 
 TEST(PickPlaceOperators, FailureFactsNameMovableBlockersOnly) {
-  const PickPlaceProblem problem = tableProblem(0.78, 0.05, [](SceneBuilder& b) {
+  const ManipulationProblem problem = tableProblem(0.78, 0.05, [](SceneBuilder& b) {
     const Shape can = Shape::cylinder(0.05, 0.25);
     b.addMovable("can2", can, b.poseOn("table", can, 0.78, 0.20));
     b.addMovable("can3", can, b.poseOn("table", can, 0.92, 0.20));
@@ -147,7 +147,7 @@ TEST(PickPlaceOperators, FailureFactsNameMovableBlockersOnly) {
     b.addFixed("post", post, b.poseOn("table", post, 0.92, -0.05));
   });
   test::OperatorRig rig(problem);
-  PickPlaceRefinement refinement(problem, kPickPlace, rig.initial(), rig.resources());
+  ManipulationPlan refinement(problem, kPickPlace, rig.initial(), rig.resources());
   StepOutcome outcome;
   outcome.kind = StepOutcome::Kind::MotionFailure;
   auto contact = [](const std::string& a, const std::string& b) {
@@ -184,12 +184,12 @@ TEST(PickPlaceOperators, FailureFactsNameMovableBlockersOnly) {
 
 TEST(PickPlaceOperators, BasePoseInsideTheTableIsInfeasibleBesideItFeasible) {
   // The robot starts away from the table and drives to can1.
-  const PickPlaceProblem problem =
+  const ManipulationProblem problem =
       tableProblem(0.78, 0.05, nullptr, Eigen::Vector3d(-0.6, 0.0, 0.0));
   const std::vector<PlanStep> plan{step("move-base", {"bp_start", "bp_can1"}),
                                    step("grasp", {"left", "can1", "gp_can1_left", "bp_can1"})};
   test::OperatorRig rig(problem);
-  PickPlaceRefinement refinement(problem, plan, rig.initial(), rig.resources());
+  ManipulationPlan refinement(problem, plan, rig.initial(), rig.resources());
   const int bp = parameterNamed(refinement, "bp_can1");
   ASSERT_GE(bp, 0);
   EXPECT_EQ(refinement.parameters()[bp].type, "base_pose");
@@ -215,14 +215,14 @@ TEST(PickPlaceOperators, BasePoseInsideTheTableIsInfeasibleBesideItFeasible) {
 // `base_square` (the domain's setting) is the side of the square of base poses around a
 // target: the paper's 1 m by default, wider for a robot that must stand farther back.
 TEST(PickPlaceOperators, BaseSquareSetsTheBoundsOfBasePoses) {
-  const PickPlaceProblem problem =
+  const ManipulationProblem problem =
       tableProblem(0.78, 0.05, nullptr, Eigen::Vector3d(-0.6, 0.0, 0.0));
   const std::vector<PlanStep> plan{step("move-base", {"bp_start", "bp_can1"})};
   test::OperatorRig rig(problem);
   for (const double side : {1.0, 1.8}) {
-    PickPlaceResources resources = rig.resources();
+    ManipulationResources resources = rig.resources();
     if (side != 1.0) resources.settings.base_square = side;
-    PickPlaceRefinement refinement(problem, plan, rig.initial(), resources);
+    ManipulationPlan refinement(problem, plan, rig.initial(), resources);
     const Bounds& bounds = refinement.parameters()[parameterNamed(refinement, "bp_can1")].bounds;
     EXPECT_EQ(bounds.lower, Eigen::Vector2d(-side / 2, -side / 2)) << side;
     EXPECT_EQ(bounds.upper, Eigen::Vector2d(side / 2, side / 2)) << side;
@@ -232,7 +232,7 @@ TEST(PickPlaceOperators, BaseSquareSetsTheBoundsOfBasePoses) {
 // Which idle arm a failure names (idle_arms.h): another arm's links, or what its hand
 // holds, against the working arm; never the working arm against itself or the scenery.
 TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
-  const PickPlaceProblem problem = tableProblem(0.78, 0.05);
+  const ManipulationProblem problem = tableProblem(0.78, 0.05);
   test::OperatorRig rig(problem);
   GeometricState state = rig.initial();
   const ArmInfo* left = armOfGroup(rig.arms(), "left_arm");
@@ -263,15 +263,15 @@ TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
 }
 
 TEST(PickPlaceOperators, UnknownActionsAndArmsAreErrors) {
-  const PickPlaceProblem problem = tableProblem(0.78, 0.05);
+  const ManipulationProblem problem = tableProblem(0.78, 0.05);
   test::OperatorRig rig(problem);
-  EXPECT_THROW(PickPlaceRefinement(problem, {step("stack", {"left", "can1"})}, rig.initial(),
-                                   rig.resources()),
-               Error);
-  EXPECT_THROW(PickPlaceRefinement(
-                   problem, {step("grasp", {"middle", "can1", "gp_can1_middle", "bp_start"})},
-                   rig.initial(), rig.resources()),
-               Error);
+  EXPECT_THROW(
+      ManipulationPlan(problem, {step("stack", {"left", "can1"})}, rig.initial(), rig.resources()),
+      Error);
+  EXPECT_THROW(
+      ManipulationPlan(problem, {step("grasp", {"middle", "can1", "gp_can1_middle", "bp_start"})},
+                       rig.initial(), rig.resources()),
+      Error);
   // A parameter type without a sampler is the Pipeline's check (tests/pipeline).
 }
 

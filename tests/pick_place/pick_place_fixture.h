@@ -1,7 +1,7 @@
 #pragma once
 // What the pick-place tests share: plugins made through the PluginLoader from the build
 // tree only, pr2_lite, and the resources one refinement needs (built as
-// the pick-place domain builds them), for tests that drive PickPlaceRefinement directly.
+// the pick-place domain builds them), for tests that drive ManipulationPlan directly.
 
 #include <algorithm>
 #include <filesystem>
@@ -13,10 +13,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "pick_place/pick_place_domain.h"
-#include "pick_place/pick_place_refinement.h"
-#include "pick_place/robot_start.h"
-#include "pick_place/scenarios.h"
+#include "manipulation/manipulation_domain.h"
+#include "manipulation/manipulation_plan.h"
+#include "manipulation/robot_start.h"
+#include "manipulation/scenarios.h"
 #include "plugin_support.h"
 #include "refinery/collision_world.h"
 #include "refinery/error.h"
@@ -51,10 +51,10 @@ inline std::filesystem::path pickPlaceDomain() {
 
 /// The paper's table with can1 at (can_x, can_y) and the region "target" (12 cm square) at
 /// (goal_x, goal_y); `extra` adds more; the robot at `base` with its arms untucked.
-inline PickPlaceProblem paperTableProblem(double can_x, double can_y, double goal_x = 0.80,
-                                          double goal_y = -0.24,
-                                          const std::function<void(SceneBuilder&)>& extra = nullptr,
-                                          const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
+inline ManipulationProblem paperTableProblem(
+    double can_x, double can_y, double goal_x = 0.80, double goal_y = -0.24,
+    const std::function<void(SceneBuilder&)>& extra = nullptr,
+    const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
   const PaperTableLayout layout;
   SceneBuilder builder;
   addPaperTable(builder, layout);
@@ -63,7 +63,7 @@ inline PickPlaceProblem paperTableProblem(double can_x, double can_y, double goa
   builder.addRegionOn("target", "table", goal_x, goal_y, Eigen::Vector2d(0.12, 0.12));
   if (extra) extra(builder);
   builder.setRobotInit(sceneRobotInit(pr2LiteStart(), base));
-  PickPlaceProblem problem;
+  ManipulationProblem problem;
   problem.scene = builder.build();
   return problem;
 }
@@ -104,11 +104,11 @@ PluginPtr<I> makePlugin(PluginLoader& loader, const std::string& name, const std
 }
 
 /// The robot, a collision world holding a problem's scene, the ompl planner, one sampler
-/// plugin for every parameter type, and IK per arm: PickPlaceResources for one
+/// plugin for every parameter type, and IK per arm: ManipulationResources for one
 /// refinement of `problem`. Settings as the example configs use them.
 class OperatorRig {
  public:
-  explicit OperatorRig(const PickPlaceProblem& problem, const std::string& sampler = "uniform",
+  explicit OperatorRig(const ManipulationProblem& problem, const std::string& sampler = "uniform",
                        const std::string& collision = "bullet", std::uint64_t seed = 1)
       : loader_(buildTreePlugins()) {
     robot_ = RobotModel::load(pr2LiteUrdf());
@@ -133,6 +133,10 @@ class OperatorRig {
       resources_.samplers["grasp_pose_" + arm.name] = sampler_.get();
       resources_.samplers["putdown_pose_" + arm.name] = sampler_.get();
     }
+    // The pick_place domain's actions (its plugin gives the same table).
+    resources_.actions = {{"move-base", OperatorKind::MoveBase},
+                          {"grasp", OperatorKind::Grasp},
+                          {"putdown", OperatorKind::PutdownInRegion}};
     resources_.rng = Rng(seed).fork("ik");
     resources_.ik = [this](const RobotState& state, const ArmInfo& arm, const Pose& target,
                            Rng& rng) -> std::optional<Eigen::VectorXd> {
@@ -147,7 +151,7 @@ class OperatorRig {
   const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
   const std::vector<ArmInfo>& arms() const { return arms_; }
   const GeometricState& initial() const { return *initial_; }
-  const PickPlaceResources& resources() const { return resources_; }
+  const ManipulationResources& resources() const { return resources_; }
   CollisionWorld& world() { return *world_; }
   PluginLoader& loader() { return loader_; }
 
@@ -160,7 +164,7 @@ class OperatorRig {
   PluginPtr<ParameterSampler> sampler_;
   std::unique_ptr<GeometricState> initial_;
   std::map<std::string, IkSolver> ik_;
-  PickPlaceResources resources_;
+  ManipulationResources resources_;
 };
 
 /// A plan step from its PDDL text's parts.

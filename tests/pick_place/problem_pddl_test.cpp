@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "pick_place/scenarios.h"
-#include "pick_place/symbols.h"
+#include "manipulation/scenarios.h"
+#include "manipulation/symbols.h"
 #include "pick_place_fixture.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
@@ -33,7 +33,7 @@ class ProblemPddl : public ::testing::Test {
   }
 
   /// Plans for `problem` with `facts`; the plan is checked by the independent validator.
-  std::vector<PlanStep> plan(const PickPlaceProblem& problem,
+  std::vector<PlanStep> plan(const ManipulationProblem& problem,
                              const std::vector<std::string>& facts) {
     const std::string text = pickPlaceProblemPddl(problem, arms_, facts);
     const pddl::Task task = pddl::Task::fromStrings(domain_, text, "pick_place.pddl", "generated");
@@ -181,7 +181,7 @@ TEST_F(ProblemPddl, PlansComeBackSpelledAsTheSceneWritesNames) {
     builder.addRegionOn("Target", "table", 0.80, -0.24, Eigen::Vector2d(0.12, 0.12));
     return builder.build();
   };
-  PickPlaceProblem problem;
+  ManipulationProblem problem;
   problem.scene = sceneWith({"Can1"});
   problem.goal = {{"Can1", "Target"}};
   EXPECT_NO_THROW(requirePddlNames(problem, arms_, "test.yaml: problem"));

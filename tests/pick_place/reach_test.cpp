@@ -3,25 +3,25 @@
 // target that cannot be reached from anywhere is reported at once, naming it.
 #include <gtest/gtest.h>
 
-#include "pick_place/pick_place_domain.h"
-#include "pick_place/reach.h"
-#include "pick_place/scenarios.h"
-#include "pick_place/symbols.h"
+#include "manipulation/manipulation_domain.h"
+#include "manipulation/reach.h"
+#include "manipulation/scenarios.h"
+#include "manipulation/symbols.h"
 #include "pick_place_fixture.h"
 #include "refinery/error.h"
 
 namespace refinery {
 namespace {
 
-PickPlaceProblem problemWith(double can_x, double can_y, double goal_x, double goal_y,
-                             const std::function<void(SceneBuilder&)>& extra = nullptr,
-                             const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
+ManipulationProblem problemWith(double can_x, double can_y, double goal_x, double goal_y,
+                                const std::function<void(SceneBuilder&)>& extra = nullptr,
+                                const Eigen::Vector3d& base = Eigen::Vector3d::Zero()) {
   return test::paperTableProblem(can_x, can_y, goal_x, goal_y, extra, base);
 }
 
 class Reach : public ::testing::Test {
  protected:
-  void decide(PickPlaceProblem& problem) {
+  void decide(ManipulationProblem& problem) {
     test::OperatorRig rig(problem);
     ReachCheck check;
     check.arms = &rig.arms();
@@ -32,7 +32,7 @@ class Reach : public ::testing::Test {
 };
 
 TEST_F(Reach, WhatEveryArmReachesFromTheStartGetsNoBasePoseOfItsOwn) {
-  PickPlaceProblem problem = problemWith(0.78, 0.05, 0.80, -0.24);
+  ManipulationProblem problem = problemWith(0.78, 0.05, 0.80, -0.24);
   decide(problem);
   EXPECT_TRUE(problem.reachedFromStart("can1"));
   EXPECT_TRUE(problem.reachedFromStart("target"));
@@ -45,7 +45,7 @@ TEST_F(Reach, WhatEveryArmReachesFromTheStartGetsNoBasePoseOfItsOwn) {
 
 TEST_F(Reach, AGoalOutOfReachOfTheStartIsOfferedFromItsOwnBasePoseOnly) {
   // The goal region on the table's far side, 1.4 m along y: out of reach from the start.
-  PickPlaceProblem problem =
+  ManipulationProblem problem =
       problemWith(0.74, 0.62, 0.80, -0.62, nullptr, Eigen::Vector3d(0.0, 0.62, 0.0));
   decide(problem);
   EXPECT_FALSE(problem.reachedFromStart("target"));
@@ -57,12 +57,12 @@ TEST_F(Reach, AGoalOutOfReachOfTheStartIsOfferedFromItsOwnBasePoseOnly) {
 
 TEST_F(Reach, PaperScenarioFiveReachesNothingFromTheStartAndScenarioOneDoes) {
   for (std::uint64_t seed : {1, 2, 3}) {
-    PickPlaceProblem five = generateScenario(paperScenario(5, seed), test::pr2LiteStart());
+    ManipulationProblem five = generateScenario(paperScenario(5, seed), test::pr2LiteStart());
     decide(five);
     for (const auto& [target, arms] : five.arms_reaching) EXPECT_TRUE(arms.empty()) << target;
     EXPECT_TRUE(five.hasBaseTarget("can1")) << seed;
     EXPECT_TRUE(five.hasBaseTarget("target")) << seed;
-    PickPlaceProblem one = generateScenario(paperScenario(1, seed), test::pr2LiteStart());
+    ManipulationProblem one = generateScenario(paperScenario(1, seed), test::pr2LiteStart());
     decide(one);
     EXPECT_TRUE(one.reachedFromStart("can1")) << seed;
   }
@@ -70,7 +70,7 @@ TEST_F(Reach, PaperScenarioFiveReachesNothingFromTheStartAndScenarioOneDoes) {
 
 TEST_F(Reach, AnArmThatDoesNotReachATargetFromTheStartIsOfferedItFromItsBasePose) {
   // Far to the robot's left: the left arm reaches it, the right arm does not.
-  PickPlaceProblem problem = problemWith(0.74, 0.50, 0.80, 0.30);
+  ManipulationProblem problem = problemWith(0.74, 0.50, 0.80, 0.30);
   decide(problem);
   ASSERT_TRUE(problem.reachedFromStart("can1"));
   EXPECT_EQ(problem.arms_reaching.at("can1").count("left"), 1u);
@@ -82,7 +82,7 @@ TEST_F(Reach, AnArmThatDoesNotReachATargetFromTheStartIsOfferedItFromItsBasePose
 TEST_F(Reach, AnObjectNoBasePoseReachesIsOfferedToNoArmAndSaysWhy) {
   // A second can walled in; the goal's can is free: the problem stands, the walled-in can
   // is offered to nobody, and the reason is kept for explanations.
-  PickPlaceProblem problem = problemWith(0.78, 0.05, 0.80, -0.24, [](SceneBuilder& b) {
+  ManipulationProblem problem = problemWith(0.78, 0.05, 0.80, -0.24, [](SceneBuilder& b) {
     const Shape can = Shape::cylinder(0.05, 0.25);
     // Out of the arms' reach from the start (1.27 m away), walled in on the table.
     b.addMovable("can2", can, b.poseOn("table", can, 1.15, 0.55));
@@ -104,7 +104,7 @@ TEST_F(Reach, AnObjectNoBasePoseReachesIsOfferedToNoArmAndSaysWhy) {
 TEST_F(Reach, AWalledInObjectIsReportedAtOnceByName) {
   // Tall walls close around the can: no arm gets to it from the start or from any base
   // pose near it.
-  PickPlaceProblem problem = problemWith(
+  ManipulationProblem problem = problemWith(
       1.0, 0.0, 0.80, -0.40,
       [](SceneBuilder& b) {
         const Shape wall_x = Shape::box(0.02, 0.30, 1.2);

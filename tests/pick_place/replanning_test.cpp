@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "pick_place/validation.h"
+#include "manipulation/validation.h"
 #include "pick_place_fixture.h"
 #include "refinery/run_config.h"
 #include "valid_in_both_plugins.h"

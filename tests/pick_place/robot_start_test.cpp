@@ -8,10 +8,10 @@
 #include <regex>
 #include <sstream>
 
-#include "pick_place/arm_reach.h"
+#include "manipulation/arm_reach.h"
+#include "manipulation/robot_start.h"
+#include "manipulation/scenarios.h"
 #include "pick_place/pick_place_fixture.h"
-#include "pick_place/robot_start.h"
-#include "pick_place/scenarios.h"
 #include "robot/temp_files.h"
 #include "stack/stack_problem.h"
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <string>
 
-#include "pick_place/arm_reach.h"
+#include "manipulation/arm_reach.h"
+#include "manipulation/scenarios.h"
+#include "manipulation/symbols.h"
 #include "pick_place/pick_place_fixture.h"
-#include "pick_place/scenarios.h"
-#include "pick_place/symbols.h"
 #include "refinery/error.h"
 #include "test_support.h"
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "pick_place/pick_place_domain.h"
-#include "pick_place/world_sync.h"
+#include "manipulation/manipulation_domain.h"
+#include "manipulation/world_sync.h"
 #include "refinery/arms.h"
 #include "refinery/error.h"
 #include "test_support.h"
@@ -63,9 +63,9 @@ std::string domainError(const std::string& arms_yaml, std::vector<ArmInfo>* arms
   context.key_path = "domain";
   const YAML::Node settings = YAML::Load("{plugin: pick_place, arms: " + arms_yaml + "}");
   try {
-    PickPlaceDomain domain(
+    ManipulationDomain domain(
         settings, context,
-        BuiltinPddl{"(define (domain d))", "builtin", "(define (domain d))", "builtin"});
+        BuiltinPddl{"(define (domain d))", "builtin", "(define (domain d))", "builtin"}, {});
     if (arms != nullptr) *arms = domain.arms();
   } catch (const ConfigError& e) {
     return e.what();

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pick_place/scenarios.h"
+#include "manipulation/scenarios.h"
 #include "run_command.h"
 #include "svg_xml.h"
 #include "test_support.h"
@@ -51,7 +51,7 @@ TEST(CliRunSvg, WritesThePictureOfTheRun) {
   for (const auto* g : test::byTagAndClass(root, "g", "body"))
     drawn.insert(g->Attribute("data-name"));
   std::set<std::string> expected;
-  const PickPlaceProblem problem = generateScenario(paperScenario(1, 1));
+  const ManipulationProblem problem = generateScenario(paperScenario(1, 1));
   for (const auto& body : problem.scene->bodies()) expected.insert(body.name);
   EXPECT_EQ(drawn, expected);
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <set>
 
-#include "pick_place/pick_place_domain.h"
+#include "manipulation/manipulation_domain.h"
 #include "pictures/svg_render.h"
 #include "refinery/error.h"
 #include "refinery/pipeline.h"
@@ -31,7 +31,7 @@ std::shared_ptr<const RobotModel> pr2Lite() {
   return RobotModel::load(test::sourceDir() / "examples/models/pr2_lite/pr2_lite.urdf", options);
 }
 
-PickPlaceProblem testProblem() {
+ManipulationProblem testProblem() {
   SceneBuilder b;
   Pose floor = Pose::Identity();
   floor.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
@@ -46,7 +46,7 @@ PickPlaceProblem testProblem() {
   b.addFixed("post1", post, b.poseOn("table", post, 1.25, 0.4));
   b.addRegionOn("target", "table", 1.1, -0.4, Eigen::Vector2d(0.15, 0.15));
   b.addRegionOn("stash1", "table", 0.8, 0.5, Eigen::Vector2d(0.12, 0.12));
-  PickPlaceProblem problem;
+  ManipulationProblem problem;
   problem.scene = b.build();
   problem.stash_regions = {"stash1"};
   return problem;
@@ -68,14 +68,14 @@ PlanParameter parameter(const std::string& name, const std::string& type, const 
 }
 
 struct Fixture {
-  PickPlaceProblem problem = testProblem();
+  ManipulationProblem problem = testProblem();
   std::shared_ptr<const RobotModel> robot = pr2Lite();
   std::vector<ArmInfo> arms = findArms(*robot);
 };
 
 /// What the pick-place domain would have the picture highlight.
-SvgRenderOptions svgOptionsFor(const PickPlaceProblem& problem) {
-  return app::svgOptionsFor(PickPlaceTask(problem, nullptr, {}).pictureHints());
+SvgRenderOptions svgOptionsFor(const ManipulationProblem& problem) {
+  return app::svgOptionsFor(ManipulationTask(problem, nullptr, {}).pictureHints());
 }
 
 /// An unsolved run: the scene, the robot at the origin, three sampled values and one

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "pick_place/pick_place_fixture.h"
-#include "pick_place/scenarios.h"
+#include "manipulation/scenarios.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"

@@ -66,7 +66,7 @@ inline SampleContext cubeContext(const std::string& type, const std::string& tar
 }
 
 /// The parameter types of the pick-place scenarios, with the bounds the interface layer
-/// gives them (core/src/pick_place/pick_place_refinement.cpp).
+/// gives them (plugins/manipulation/manipulation_plan.cpp).
 inline std::vector<SampleContext> pickPlaceContexts() {
   return {cubeContext("grasp_pose", "can1", 3, 0.15), cubeContext("putdown_pose", "goal", 3, 0.15),
           cubeContext("base_pose", "can1", 2, 0.5)};

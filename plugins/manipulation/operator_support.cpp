@@ -1,8 +1,8 @@
-#include "pick_place/operator_support.h"
+#include "manipulation/operator_support.h"
 
 #include <chrono>
 
-#include "pick_place/world_sync.h"
+#include "manipulation/world_sync.h"
 
 namespace refinery::detail {
 
@@ -13,7 +13,7 @@ std::string describe(const CollisionReport& report) {
   return out.empty() ? "nothing named" : out;
 }
 
-MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
+MotionPlanResult planMotion(ManipulationResources& res, const std::string& group,
                             const RobotState& start, const Eigen::VectorXd& goal,
                             OperatorResult& out) {
   MotionRequest request{group, start, goal};

@@ -1,22 +1,20 @@
 // The grasp and putdown operators; the base motion, which shares only the helpers of
 // operator_support.h with them, is in move_base_operator.cpp.
-#include "pick_place/operators.h"
+#include "manipulation/operators.h"
 
 #include <cmath>
 #include <initializer_list>
 
-#include "pick_place/operator_support.h"
-#include "pick_place/world_sync.h"
+#include "manipulation/operator_support.h"
+#include "manipulation/world_sync.h"
 #include "refinery/error.h"
 
 namespace refinery {
 
-PickPlaceRefinement::Operator::~Operator() = default;
+ManipulationPlan::Operator::~Operator() = default;
 
 namespace {
 
-using detail::allowHand;
-using detail::allowSupports;
 using detail::checkSegment;
 using detail::describe;
 using detail::downwardToolPose;
@@ -130,7 +128,8 @@ RobotState nominalState(const GeometricState& initial, const std::vector<PlanPar
 }
 
 /// Solves the arm's IK for `target`, from `state`; on success `state` holds the solution.
-bool solveInto(PickPlaceResources& res, RobotState& state, const ArmInfo& arm, const Pose& target) {
+bool solveInto(ManipulationResources& res, RobotState& state, const ArmInfo& arm,
+               const Pose& target) {
   const auto solution = res.ik(state, arm, target, res.rng);
   if (!solution) return false;
   state.setGroupPositions(state.model().group(arm.group), *solution);
@@ -149,7 +148,7 @@ void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
 
 /// Checks a straight piece of `state`'s arm `group` from `from` to `to` (approach, lift,
 /// place, retreat) and counts it, with its collision checks, in `out`.
-std::optional<CollisionReport> checkPiece(PickPlaceResources& res, OperatorResult& out,
+std::optional<CollisionReport> checkPiece(ManipulationResources& res, OperatorResult& out,
                                           const RobotState& state, const JointGroup& group,
                                           const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
   ++out.straight_checks;
@@ -187,7 +186,7 @@ void addArmTrajectories(OperatorResult& out, const std::string& action, const st
 /// call for a pose that cannot work). The transit cannot change the pieces: it ends at
 /// `pre` up to whole turns of continuous joints, and continueFrom shifts the states after
 /// it by the same turns.
-MotionPlanResult planTransit(PickPlaceResources& res, const ArmInfo& arm,
+MotionPlanResult planTransit(ManipulationResources& res, const ArmInfo& arm,
                              const GeometricState& start, const RobotState& pre,
                              std::map<std::string, std::string>& attached, OperatorResult& out,
                              const char* what) {
@@ -205,13 +204,13 @@ MotionPlanResult planTransit(PickPlaceResources& res, const ArmInfo& arm,
   return transit;
 }
 
-class GraspOperator final : public PickPlaceRefinement::Operator {
+class GraspOperator final : public ManipulationPlan::Operator {
  public:
   GraspOperator(std::string name, GraspBinding b)
       : Operator(std::move(name), {b.grasp, b.base}), b_(std::move(b)) {}
 
   bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
-                PickPlaceResources& res,
+                ManipulationResources& res,
                 std::map<std::string, std::string>& /*attached*/) override {
     if (param != b_.grasp) return true;
     const SceneBody& body = initial.scene.scene().body(b_.object);
@@ -230,7 +229,7 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
   }
 
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                       PickPlaceResources& res,
+                       ManipulationResources& res,
                        std::map<std::string, std::string>& attached) override {
     OperatorResult out{{}, start, {}, 0, 0.0};
     const int gp = b_.grasp;
@@ -265,13 +264,16 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     const JointGroup& arm = start.robot.model().group(b_.arm.group);
     // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
-    allowHand(*res.world, b_.arm, b_.object, true);
-    if (auto hit =
-            checkPiece(res, out, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm))) {
-      allowHand(*res.world, b_.arm, b_.object, false);
-      out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
-                              "the approach collides: " + describe(*hit), *hit);
-      return out;
+    {
+      // The fingers close around it: allowed for the approach only (once attached, the
+      // world sync allows the holding hand).
+      const detail::HandContactScope touching(*res.world, b_.arm, b_.object);
+      if (auto hit =
+              checkPiece(res, out, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm))) {
+        out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
+                                "the approach collides: " + describe(*hit), *hit);
+        return out;
+      }
     }
     // Grasp: the object now moves with the tool frame.
     const Pose tip = grasp.linkPose(grasp.model().linkIndex(b_.arm.tip_link));
@@ -280,10 +282,12 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
     out.end.robot = grasp;
     detail::syncWorld(*res.world, attached, out.end, res.arms);
     const std::string below = detail::supportOf(start.scene, b_.object);
-    allowSupports(*res.world, start.scene.scene(), b_.object, below, true);  // it leaves them
-    auto hit =
-        checkPiece(res, out, grasp, arm, grasp.groupPositions(arm), lift.groupPositions(arm));
-    allowSupports(*res.world, start.scene.scene(), b_.object, below, false);
+    std::optional<CollisionReport> hit;
+    {
+      // It leaves what it stood on: contact allowed for the lift only.
+      const detail::SupportContactScope leaving(*res.world, start.scene.scene(), b_.object, below);
+      hit = checkPiece(res, out, grasp, arm, grasp.groupPositions(arm), lift.groupPositions(arm));
+    }
     if (!hit) {
       res.world->setRobotState(lift);
       CollisionReport report;
@@ -311,7 +315,7 @@ class GraspOperator final : public PickPlaceRefinement::Operator {
   GraspBinding b_;
 };
 
-class PutdownOperator final : public PickPlaceRefinement::Operator {
+class PutdownOperator final : public ManipulationPlan::Operator {
  public:
   PutdownOperator(std::string name, PutdownBinding b)
       : Operator(std::move(name), b.grasp >= 0 ? std::vector<int>{b.putdown, b.grasp, b.base}
@@ -319,7 +323,7 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
         b_(std::move(b)) {}
 
   bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
-                PickPlaceResources& res,
+                ManipulationResources& res,
                 std::map<std::string, std::string>& /*attached*/) override {
     if (param != b_.putdown) return true;
     const SceneBody& body = initial.scene.scene().body(b_.object);
@@ -345,7 +349,7 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
   }
 
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                       PickPlaceResources& res,
+                       ManipulationResources& res,
                        std::map<std::string, std::string>& attached) override {
     OperatorResult out{{}, start, {}, 0, 0.0};
     const int pd = b_.putdown;
@@ -373,38 +377,44 @@ class PutdownOperator final : public PickPlaceRefinement::Operator {
     const JointGroup& arm = start.robot.model().group(b_.arm.group);
     // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
-    // It comes down onto the surface (or the object below).
-    allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, true);
-    if (auto hit =
-            checkPiece(res, out, pre, arm, pre.groupPositions(arm), place.groupPositions(arm))) {
-      allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, false);
-      out.outcome = violation("(collision-free place " + values[pd].name + ")", blame,
-                              "the placing motion collides: " + describe(*hit), *hit);
-      return out;
-    }
     // Release: the object comes to rest on the surface below where it was let go.
     Pose rest = place.linkPose(place.model().linkIndex(b_.arm.tip_link)) * held->link_T_object;
-    rest.translation().z() = rest_point.z();
-    if (rest.linear()(2, 2) > 0.9) {
-      // Set down upright, it settles flat on the surface: the IK's orientation tolerance
-      // does not tilt where it rests.
-      const double yaw = std::atan2(rest.linear()(1, 0), rest.linear()(0, 0));
-      rest.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    }
-    if (!restsWhereWanted(start.scene, rest.translation(), rest_point)) {
-      allowSupports(*res.world, start.scene.scene(), b_.object, b_.support, false);
-      const std::string where = b_.support.empty() ? b_.region : b_.support;
-      out.outcome = violation(
-          std::string(b_.support.empty() ? "(in-region " : "(on ") + b_.object + " " + where + ")",
-          {pd}, b_.object + " would not rest " + (b_.support.empty() ? "inside " : "on ") + where);
-      return out;
+    {
+      // It comes down onto the surface (or the object below): contact allowed for the place
+      // only (once it rests there, the world sync allows it).
+      const detail::SupportContactScope arriving(*res.world, start.scene.scene(), b_.object,
+                                                 b_.support);
+      if (auto hit =
+              checkPiece(res, out, pre, arm, pre.groupPositions(arm), place.groupPositions(arm))) {
+        out.outcome = violation("(collision-free place " + values[pd].name + ")", blame,
+                                "the placing motion collides: " + describe(*hit), *hit);
+        return out;
+      }
+      rest.translation().z() = rest_point.z();
+      if (rest.linear()(2, 2) > 0.9) {
+        // Set down upright, it settles flat on the surface: the IK's orientation tolerance
+        // does not tilt where it rests.
+        const double yaw = std::atan2(rest.linear()(1, 0), rest.linear()(0, 0));
+        rest.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      }
+      if (!restsWhereWanted(start.scene, rest.translation(), rest_point)) {
+        const std::string where = b_.support.empty() ? b_.region : b_.support;
+        out.outcome = violation(
+            std::string(b_.support.empty() ? "(in-region " : "(on ") + b_.object + " " + where +
+                ")",
+            {pd},
+            b_.object + " would not rest " + (b_.support.empty() ? "inside " : "on ") + where);
+        return out;
+      }
     }
     out.end.scene.detach(b_.object, rest);
     out.end.robot = place;
     detail::syncWorld(*res.world, attached, out.end, res.arms);
-    allowHand(*res.world, b_.arm, b_.object, true);  // the fingers open around it
-    auto hit = checkPiece(res, out, place, arm, place.groupPositions(arm), pre.groupPositions(arm));
-    allowHand(*res.world, b_.arm, b_.object, false);
+    std::optional<CollisionReport> hit;
+    {
+      const detail::HandContactScope opening(*res.world, b_.arm, b_.object);  // around it
+      hit = checkPiece(res, out, place, arm, place.groupPositions(arm), pre.groupPositions(arm));
+    }
     if (hit) {
       out.outcome = violation("(collision-free retreat " + values[pd].name + ")", blame,
                               "the retreat collides: " + describe(*hit), *hit);
@@ -459,12 +469,12 @@ Eigen::Vector3d baseFromParameter(const PlanParameter& parameter) {
   return Eigen::Vector3d(x, y, std::atan2(centre.y() - y, centre.x() - x));
 }
 
-std::unique_ptr<PickPlaceRefinement::Operator> makeGraspOperator(std::string name,
-                                                                 GraspBinding binding) {
+std::unique_ptr<ManipulationPlan::Operator> makeGraspOperator(std::string name,
+                                                              GraspBinding binding) {
   return std::make_unique<GraspOperator>(std::move(name), std::move(binding));
 }
-std::unique_ptr<PickPlaceRefinement::Operator> makePutdownOperator(std::string name,
-                                                                   PutdownBinding binding) {
+std::unique_ptr<ManipulationPlan::Operator> makePutdownOperator(std::string name,
+                                                                PutdownBinding binding) {
   return std::make_unique<PutdownOperator>(std::move(name), std::move(binding));
 }
 

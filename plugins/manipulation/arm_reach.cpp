@@ -1,4 +1,4 @@
-#include "pick_place/arm_reach.h"
+#include "manipulation/arm_reach.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,8 @@
 /// detach, retreat) — with typed continuous parameters, and serves them to the refiners
 /// through RefinementProblem.
 ///
-/// The stack domain reuses it: its `stack` action is a putdown onto another object.
+/// Which operator each action is comes from the domain (ActionOperators): the pick_place
+/// and stack domains share this layer, stack's `stack` being a putdown onto an object.
 ///
 /// Parameters and their coordinates (Chitnis et al. 2016, Sec. VI-A):
 ///   grasp_pose_<arm>:   the pre-grasp position of the arm's tool frame, relative to the
@@ -26,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/problem.h"
-#include "pick_place/symbols.h"
+#include "manipulation/problem.h"
+#include "manipulation/symbols.h"
 #include "refinery/arms.h"
 #include "refinery/collision_world.h"
 #include "refinery/domain.h"
@@ -66,8 +67,20 @@ struct OperatorSettings {
   double base_square = 1.0;
 };
 
+/// The operator a plan's action binds to. A domain names its PDDL's actions and says which
+/// operator each one is (ActionOperators); the library knows no domain's action names.
+enum class OperatorKind {
+  MoveBase,         ///< (ACTION FROM_BASE TO_BASE): the base drives between two base poses
+  Grasp,            ///< (ACTION ARM OBJ GRASP_POSE [BASE])
+  PutdownInRegion,  ///< (ACTION ARM OBJ PUTDOWN_POSE REGION [BASE]): into a region
+  /// (ACTION ARM OBJ PUTDOWN_POSE BELOW [BASE]): onto another object, where the plan has
+  /// put that one by then.
+  PutdownOnObject,
+};
+using ActionOperators = std::map<std::string, OperatorKind>;
+
 /// Everything the operators share during one refinement. Not owned.
-struct PickPlaceResources {
+struct ManipulationResources {
   std::shared_ptr<const RobotModel> robot;
   std::vector<ArmInfo> arms;
   CollisionWorld* world = nullptr;
@@ -79,17 +92,19 @@ struct PickPlaceResources {
   std::map<std::string, ParameterSampler*> samplers;
   ArmIkSolver ik;
   OperatorSettings settings;
+  /// What each action of the domain's plans is (the domain's table).
+  ActionOperators actions;
   Deadline deadline = Deadline::never();
   Rng rng{1};  ///< for IK restarts (the refiner's Rng draws the samples)
 };
 
-class PickPlaceRefinement final : public BoundPlan {
+class ManipulationPlan final : public BoundPlan {
  public:
-  /// Binds `plan` (actions of the pick-place or stack domain) to operators. Throws Error
+  /// Binds `plan` to operators, by resources.actions. Throws Error
   /// for an action the layer does not know.
-  PickPlaceRefinement(const PickPlaceProblem& problem, const std::vector<PlanStep>& plan,
-                      const GeometricState& initial, const PickPlaceResources& resources);
-  ~PickPlaceRefinement() override;
+  ManipulationPlan(const ManipulationProblem& problem, const std::vector<PlanStep>& plan,
+                   const GeometricState& initial, const ManipulationResources& resources);
+  ~ManipulationPlan() override;
 
   std::size_t operatorCount() const override;
   std::string operatorName(std::size_t op) const override;
@@ -126,13 +141,21 @@ class PickPlaceRefinement final : public BoundPlan {
   /// an object where the plan has put it by then, `planned_rest`).
   int baseParameter(const std::string& symbol,
                     const std::map<std::string, Eigen::Vector3d>& planned_rest);
-  void bindStep(const PlanStep& step, std::map<std::string, int>& last_grasp,
-                std::map<std::string, Eigen::Vector3d>& planned_rest);
+  /// What binding the steps so far has learned: the grasp parameter of each held
+  /// "arm/object", and where each object the plan puts down comes to rest.
+  struct BindingMemo {
+    std::map<std::string, int> last_grasp;
+    std::map<std::string, Eigen::Vector3d> planned_rest;
+  };
+  void bindStep(const PlanStep& step, BindingMemo& memo);
+  void bindMoveBase(const PlanStep& step, BindingMemo& memo, PlanStepInfo& info);
+  void bindGrasp(const PlanStep& step, BindingMemo& memo, PlanStepInfo& info);
+  void bindPutdown(const PlanStep& step, bool onto_object, BindingMemo& memo, PlanStepInfo& info);
   const GeometricState& startStateOf(std::size_t op) const;
 
-  const PickPlaceProblem& problem_;
+  const ManipulationProblem& problem_;
   GeometricState initial_;
-  PickPlaceResources resources_;  ///< a copy: its IK Rng is this refinement's own
+  ManipulationResources resources_;  ///< a copy: its IK Rng is this refinement's own
   std::vector<PlanParameter> params_;
   std::vector<std::unique_ptr<Operator>> ops_;
   std::vector<PlanStepInfo> steps_;  ///< the plan as samplers see it

@@ -1,15 +1,15 @@
-#include "pick_place/pick_place_domain.h"
+#include "manipulation/manipulation_domain.h"
 
 #include <algorithm>
 #include <fstream>
 #include <optional>
 #include <sstream>
 
-#include "pick_place/reach.h"
-#include "pick_place/scenarios.h"
-#include "pick_place/symbols.h"
-#include "pick_place/validation.h"
-#include "pick_place/world_sync.h"
+#include "manipulation/reach.h"
+#include "manipulation/scenarios.h"
+#include "manipulation/symbols.h"
+#include "manipulation/validation.h"
+#include "manipulation/world_sync.h"
 #include "refinery/config.h"
 #include "refinery/error.h"
 
@@ -27,25 +27,26 @@ std::string readText(const std::filesystem::path& path, const ConfigReader& read
 
 }  // namespace
 
-PickPlaceTask::PickPlaceTask(PickPlaceProblem problem, std::shared_ptr<const RobotModel> robot,
-                             std::vector<ArmInfo> arms)
+ManipulationTask::ManipulationTask(ManipulationProblem problem,
+                                   std::shared_ptr<const RobotModel> robot,
+                                   std::vector<ArmInfo> arms)
     : problem_(std::move(problem)),
       robot_(std::move(robot)),
       arms_(std::move(arms)),
       spellings_(pddlSpellings(problem_, arms_)) {}
 
-void PickPlaceTask::restoreNames(std::vector<PlanStep>& plan) const {
+void ManipulationTask::restoreNames(std::vector<PlanStep>& plan) const {
   respell(plan, spellings_);
 }
 
-std::vector<std::pair<std::string, std::vector<std::string>>> PickPlaceTask::goalAtoms() const {
+std::vector<std::pair<std::string, std::vector<std::string>>> ManipulationTask::goalAtoms() const {
   std::vector<std::pair<std::string, std::vector<std::string>>> atoms;
   for (const auto& p : problem_.goal)
     atoms.push_back({"(at " + p.object + " " + p.region + ")", {p.object, p.region}});
   return atoms;
 }
 
-std::vector<std::string> PickPlaceTask::explainNoPlan(
+std::vector<std::string> ManipulationTask::explainNoPlan(
     const std::vector<std::string>& /*unreachable_goals*/,
     const std::vector<std::string>& facts) const {
   std::vector<std::string> lines;
@@ -83,22 +84,22 @@ IkOptions feasibilityIkOptions(const ArmInfo& arm) {
   return options;
 }
 
-GeometricState initialState(const PickPlaceProblem& problem,
+GeometricState initialState(const ManipulationProblem& problem,
                             const std::shared_ptr<const RobotModel>& robot) {
   RobotState state(robot);
   problem.scene->applyRobotInit(state);
   return GeometricState{state, SceneState(problem.scene)};
 }
 
-GeometricState PickPlaceTask::initialState() const {
+GeometricState ManipulationTask::initialState() const {
   return refinery::initialState(problem_, robot_);
 }
 
-std::string PickPlaceTask::pddlProblem(const std::vector<std::string>& facts) const {
+std::string ManipulationTask::pddlProblem(const std::vector<std::string>& facts) const {
   return pickPlaceProblemPddl(problem_, arms_, facts);
 }
 
-PictureHints PickPlaceTask::pictureHints() const {
+PictureHints ManipulationTask::pictureHints() const {
   PictureHints hints;
   for (const auto& placement : problem_.goal) {
     hints.goal_objects.push_back(placement.object);
@@ -108,9 +109,9 @@ PictureHints PickPlaceTask::pictureHints() const {
   return hints;
 }
 
-PickPlaceDomain::PickPlaceDomain(const YAML::Node& settings, const PluginContext& context,
-                                 const BuiltinPddl& builtin)
-    : robot_(context.robot) {
+ManipulationDomain::ManipulationDomain(const YAML::Node& settings, const PluginContext& context,
+                                       const BuiltinPddl& builtin, ActionOperators actions)
+    : robot_(context.robot), actions_(std::move(actions)) {
   ConfigReader reader(settings, context.config_file, context.key_path);
   reader.require<std::string>("plugin");
   reader.allow("pddl");
@@ -159,7 +160,7 @@ std::optional<Eigen::Vector3d> axisNamed(const std::string& text) {
 
 }  // namespace
 
-void PickPlaceDomain::readArmOverrides(ConfigReader& reader) {
+void ManipulationDomain::readArmOverrides(ConfigReader& reader) {
   if (!reader.has("arms")) {
     reader.allow("arms");
     return;
@@ -188,7 +189,7 @@ void PickPlaceDomain::readArmOverrides(ConfigReader& reader) {
   arms.finish();  // an arm the robot does not have is an unknown key, listing the arms
 }
 
-void PickPlaceDomain::readGrasps(ConfigReader& reader) {
+void ManipulationDomain::readGrasps(ConfigReader& reader) {
   const auto kinds = reader.get<std::vector<std::string>>("grasps", {"side"});
   if (kinds.empty()) reader.failAt("grasps", "name at least one of: side, top");
   for (const std::string& kind : kinds) {
@@ -202,7 +203,7 @@ void PickPlaceDomain::readGrasps(ConfigReader& reader) {
   operator_settings_.top_grasps = std::find(kinds.begin(), kinds.end(), "top") != kinds.end();
 }
 
-void PickPlaceDomain::readBaseMotionArms(ConfigReader& reader) {
+void ManipulationDomain::readBaseMotionArms(ConfigReader& reader) {
   if (!reader.has("base_motion_arms")) {
     reader.allow("base_motion_arms");
     return;
@@ -213,8 +214,8 @@ void PickPlaceDomain::readBaseMotionArms(ConfigReader& reader) {
   arms.finish();
 }
 
-std::map<std::string, std::string> PickPlaceDomain::readArmStates(ConfigReader& arms,
-                                                                  const std::string& key) const {
+std::map<std::string, std::string> ManipulationDomain::readArmStates(ConfigReader& arms,
+                                                                     const std::string& key) const {
   // One name for every arm (pr2_lite's `tucked`), or one per arm group, as MoveIt's SRDFs
   // name them (`{left_arm: tuck_left_arm, right_arm: tuck_right_arm}`).
   std::map<std::string, std::string> states;
@@ -243,7 +244,7 @@ std::map<std::string, std::string> PickPlaceDomain::readArmStates(ConfigReader& 
   return states;
 }
 
-std::vector<ParameterTypeInfo> PickPlaceDomain::parameterTypes() const {
+std::vector<ParameterTypeInfo> ManipulationDomain::parameterTypes() const {
   std::vector<ParameterTypeInfo> types;
   if (robot_->hasGroup("base")) types.push_back({"base_pose", ""});
   for (const auto& arm : arms_) {
@@ -253,7 +254,7 @@ std::vector<ParameterTypeInfo> PickPlaceDomain::parameterTypes() const {
   return types;
 }
 
-std::vector<std::string> PickPlaceDomain::planRoles() const {
+std::vector<std::string> ManipulationDomain::planRoles() const {
   return {std::string(roles::kObject), std::string(roles::kGrasp), std::string(roles::kPlace),
           std::string(roles::kBase),   std::string(roles::kArm),   std::string(roles::kSupport)};
 }
@@ -298,8 +299,8 @@ void requireFreeGeneratedStart(const GeometricState& initial, CollisionWorld& wo
 
 }  // namespace
 
-void PickPlaceDomain::decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
-                                    CollisionWorld& world) const {
+void ManipulationDomain::decideReachOf(ManipulationProblem& problem, const ProblemSource& source,
+                                       CollisionWorld& world) const {
   const GeometricState initial = initialState(problem, robot_);
   requirePddlNames(problem, arms_, nodeLocation(source.config_file, source.settings) + ": problem");
   populateCollisionWorld(initial.scene, world);
@@ -312,28 +313,28 @@ void PickPlaceDomain::decideReachOf(PickPlaceProblem& problem, const ProblemSour
               nodeLocation(source.config_file, source.settings) + ": problem");
 }
 
-std::unique_ptr<DomainProblem> PickPlaceDomain::makeProblem(const ProblemSource& source,
-                                                            CollisionWorld& world) const {
-  PickPlaceProblem problem =
+std::unique_ptr<DomainProblem> ManipulationDomain::makeProblem(const ProblemSource& source,
+                                                               CollisionWorld& world) const {
+  ManipulationProblem problem =
       problemFromConfig(source.settings, source.config_file, source.config_dir.string(),
                         source.seed, generatorRobot());
   decideReachOf(problem, source, world);
-  return std::make_unique<PickPlaceTask>(std::move(problem), robot_, arms_);
+  return std::make_unique<ManipulationTask>(std::move(problem), robot_, arms_);
 }
 
-const PickPlaceProblem& PickPlaceDomain::problemOf(const DomainProblem& problem) const {
-  const auto* task = dynamic_cast<const PickPlaceTask*>(&problem);
+const ManipulationProblem& ManipulationDomain::problemOf(const DomainProblem& problem) const {
+  const auto* task = dynamic_cast<const ManipulationTask*>(&problem);
   if (task == nullptr) throw Error("the pick-place domain was given another domain's problem");
   return task->problem();
 }
 
-void PickPlaceDomain::syncToStart(const DomainProblem& problem, CollisionWorld& world) const {
+void ManipulationDomain::syncToStart(const DomainProblem& problem, CollisionWorld& world) const {
   std::map<std::string, std::string> attached;
   detail::syncWorld(world, attached, problem.initialState(), arms_);
 }
 
-PickPlaceResources PickPlaceDomain::resourcesFor(const BindContext& context) const {
-  PickPlaceResources resources;
+ManipulationResources ManipulationDomain::resourcesFor(const BindContext& context) const {
+  ManipulationResources resources;
   resources.robot = robot_;
   resources.arms = arms_;
   resources.world = context.world;
@@ -342,6 +343,7 @@ PickPlaceResources PickPlaceDomain::resourcesFor(const BindContext& context) con
   resources.deadline = context.deadline;
   resources.rng = context.rng;
   resources.settings = operator_settings_;
+  resources.actions = actions_;
   if (context.world_memo != nullptr) {
     // One record of what the world has attached, kept across the binds on that world.
     if (!*context.world_memo)
@@ -362,18 +364,18 @@ PickPlaceResources PickPlaceDomain::resourcesFor(const BindContext& context) con
   return resources;
 }
 
-std::unique_ptr<BoundPlan> PickPlaceDomain::bind(const DomainProblem& problem,
-                                                 const std::vector<PlanStep>& plan,
-                                                 const BindContext& context) const {
+std::unique_ptr<BoundPlan> ManipulationDomain::bind(const DomainProblem& problem,
+                                                    const std::vector<PlanStep>& plan,
+                                                    const BindContext& context) const {
   // The refinement keeps a copy of the initial state and refers to the problem, which the
   // caller keeps alive (BoundPlan's contract).
-  return std::make_unique<PickPlaceRefinement>(problemOf(problem), plan, problem.initialState(),
-                                               resourcesFor(context));
+  return std::make_unique<ManipulationPlan>(problemOf(problem), plan, problem.initialState(),
+                                            resourcesFor(context));
 }
 
-TrajectoryValidation PickPlaceDomain::validate(const DomainProblem& /*problem*/,
-                                               const std::vector<Trajectory>& trajectories,
-                                               CollisionWorld& world) const {
+TrajectoryValidation ManipulationDomain::validate(const DomainProblem& /*problem*/,
+                                                  const std::vector<Trajectory>& trajectories,
+                                                  CollisionWorld& world) const {
   return validateTrajectories(trajectories, world, arms_);
 }
 

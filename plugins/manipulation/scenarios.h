@@ -17,9 +17,9 @@
 
 #include "refinery/config.h"
 
-#include "pick_place/arm_reach.h"
-#include "pick_place/problem.h"
-#include "pick_place/robot_start.h"
+#include "manipulation/arm_reach.h"
+#include "manipulation/problem.h"
+#include "manipulation/robot_start.h"
 
 namespace refinery {
 
@@ -52,7 +52,7 @@ ScenarioSpec paperScenario(int number, std::uint64_t seed);
 /// Builds the environment, the robot started as `start` says (robot_start.h; its default,
 /// for tests without a robot, sets only the base). Deterministic in the spec. Throws
 /// ConfigError for scenario 5 (robot_out_of_reach) on a fixed-base robot: it needs base motion.
-PickPlaceProblem generateScenario(const ScenarioSpec& spec, const RobotStart& start = {});
+ManipulationProblem generateScenario(const ScenarioSpec& spec, const RobotStart& start = {});
 
 /// Reads a config's `problem:` mapping: `{scenario: paper, number: 1..5, seed: N}`,
 /// `{scenario: obstructed_pick_place, obstructions: 2, cardinal_posts: false, post_offset:
@@ -62,9 +62,9 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec, const RobotStart& st
 /// Unknown keys are errors. Whether the base moves is not read: reach.h decides it.
 /// The generators start `robot` as robot_start.h says (`arm_state: NAME` picks the arms'
 /// state) and take `layout: fixed` (default) or `layout: reach` (readGeneratorKeys).
-PickPlaceProblem problemFromConfig(const YAML::Node& problem, const std::string& config_file,
-                                   const std::string& config_dir, std::uint64_t run_seed,
-                                   const GeneratorRobot& robot = {});
+ManipulationProblem problemFromConfig(const YAML::Node& problem, const std::string& config_file,
+                                      const std::string& config_dir, std::uint64_t run_seed,
+                                      const GeneratorRobot& robot = {});
 
 /// What the keys every generator shares give: the robot's start and where the table goes.
 struct GeneratorKeys {

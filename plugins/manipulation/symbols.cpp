@@ -1,4 +1,4 @@
-#include "pick_place/symbols.h"
+#include "manipulation/symbols.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,19 +10,19 @@
 
 namespace refinery {
 
-std::string PickPlaceProblem::goalRegionOf(const std::string& object) const {
+std::string ManipulationProblem::goalRegionOf(const std::string& object) const {
   for (const auto& placement : goal) {
     if (placement.object == object) return placement.region;
   }
   return "";
 }
 
-bool PickPlaceProblem::reachedFromStart(const std::string& target) const {
+bool ManipulationProblem::reachedFromStart(const std::string& target) const {
   const auto it = arms_reaching.find(target);
   return it != arms_reaching.end() && !it->second.empty();
 }
 
-bool PickPlaceProblem::isGoalRegion(const std::string& region) const {
+bool ManipulationProblem::isGoalRegion(const std::string& region) const {
   for (const auto& placement : goal) {
     if (placement.region == region) return true;
   }
@@ -55,7 +55,7 @@ std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo
               "' is not a pose reference of the pick-place domain (gp_, pd_ or bp_)");
 }
 
-bool armReaches(const PickPlaceProblem& problem, const std::string& arm,
+bool armReaches(const ManipulationProblem& problem, const std::string& arm,
                 const std::string& target) {
   if (problem.hasBaseTarget(target)) return true;  // from its own base pose, every arm
   const auto it = problem.arms_reaching.find(target);
@@ -63,7 +63,7 @@ bool armReaches(const PickPlaceProblem& problem, const std::string& arm,
   return it->second.count(arm) != 0;
 }
 
-std::vector<std::string> basesReaching(const PickPlaceProblem& problem, const std::string& arm,
+std::vector<std::string> basesReaching(const ManipulationProblem& problem, const std::string& arm,
                                        const std::string& target) {
   if (problem.fixed_base) return {};
   std::vector<std::string> bases;
@@ -85,7 +85,7 @@ std::string lowerCase(std::string text) {
 }
 
 /// Every name of the problem's PDDL that comes from the scene or the robot.
-std::vector<std::string> sceneNames(const PickPlaceProblem& problem,
+std::vector<std::string> sceneNames(const ManipulationProblem& problem,
                                     const std::vector<ArmInfo>& arms) {
   std::vector<std::string> names;
   for (const auto& arm : arms) names.push_back(arm.name);
@@ -102,7 +102,7 @@ bool validPddlName(const std::string& name) {
 
 }  // namespace
 
-std::map<std::string, std::string> pddlSpellings(const PickPlaceProblem& problem,
+std::map<std::string, std::string> pddlSpellings(const ManipulationProblem& problem,
                                                  const std::vector<ArmInfo>& arms) {
   std::map<std::string, std::string> spellings;
   auto add = [&](const std::string& name) { spellings.emplace(lowerCase(name), name); };
@@ -127,7 +127,7 @@ void respell(std::vector<PlanStep>& plan, const std::map<std::string, std::strin
   }
 }
 
-void requirePddlNames(const PickPlaceProblem& problem, const std::vector<ArmInfo>& arms,
+void requirePddlNames(const ManipulationProblem& problem, const std::vector<ArmInfo>& arms,
                       const std::string& where) {
   std::map<std::string, std::string> seen;  // lower-case -> as written
   for (const auto& name : sceneNames(problem, arms)) {
@@ -144,7 +144,7 @@ void requirePddlNames(const PickPlaceProblem& problem, const std::vector<ArmInfo
   }
 }
 
-void writeProblemObjects(std::ostream& out, const PickPlaceProblem& problem,
+void writeProblemObjects(std::ostream& out, const ManipulationProblem& problem,
                          const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
   // One line per type; a type without names (a scene with no region) gets no line, as
   // "- location" alone is not PDDL.
@@ -185,7 +185,7 @@ void writeProblemObjects(std::ostream& out, const PickPlaceProblem& problem,
   out << ")\n";
 }
 
-void writeReachFacts(std::ostream& out, const PickPlaceProblem& problem,
+void writeReachFacts(std::ostream& out, const ManipulationProblem& problem,
                      const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
   if (!problem.fixed_base) out << "    (robot-at " << startBaseSymbol() << ")\n";
   for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
@@ -209,7 +209,7 @@ void writeReachFacts(std::ostream& out, const PickPlaceProblem& problem,
   for (const auto& target : parts.putdown_targets) reach(target, "putdown-of", putdownSymbol);
 }
 
-std::map<std::string, std::string> initialPlacements(const PickPlaceProblem& problem,
+std::map<std::string, std::string> initialPlacements(const ManipulationProblem& problem,
                                                      const ProblemPddlParts& parts) {
   const Scene& scene = *problem.scene;
   const SceneState initial(problem.scene);
@@ -231,7 +231,7 @@ std::map<std::string, std::string> initialPlacements(const PickPlaceProblem& pro
   return placements;
 }
 
-void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
+void writeInitialPlacements(std::ostream& out, const ManipulationProblem& problem,
                             const ProblemPddlParts& parts) {
   const auto placements = initialPlacements(problem, parts);
   for (const auto& object : parts.objects) {  // in the scene's order
@@ -240,7 +240,8 @@ void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
   }
 }
 
-std::string pickPlaceProblemPddl(const PickPlaceProblem& problem, const std::vector<ArmInfo>& arms,
+std::string pickPlaceProblemPddl(const ManipulationProblem& problem,
+                                 const std::vector<ArmInfo>& arms,
                                  const std::vector<std::string>& extra_facts) {
   ProblemPddlParts parts;
   parts.objects = problem.scene->bodyNames(BodyKind::Movable);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/pick_place_refinement.h"
+#include "manipulation/manipulation_plan.h"
 
 namespace refinery {
 
@@ -23,7 +23,7 @@ struct OperatorResult {
   std::size_t collision_checks = 0;
 };
 
-class PickPlaceRefinement::Operator {
+class ManipulationPlan::Operator {
  public:
   /// `params` may hold -1 for a parameter the plan does not have (a fixed-base robot's
   /// base pose); it is left out.
@@ -38,11 +38,11 @@ class PickPlaceRefinement::Operator {
   /// IK feasibility of parameter `param` (one it owns) with the plan's current values,
   /// from the nominal state `initial` (the base moved to the operator's base pose).
   virtual bool feasible(int param, const std::vector<PlanParameter>& values,
-                        const GeometricState& initial, PickPlaceResources& resources,
+                        const GeometricState& initial, ManipulationResources& resources,
                         std::map<std::string, std::string>& attached) = 0;
   virtual OperatorResult apply(const GeometricState& start,
                                const std::vector<PlanParameter>& values,
-                               PickPlaceResources& resources,
+                               ManipulationResources& resources,
                                std::map<std::string, std::string>& attached) = 0;
   /// The arm it moves (a grasp or putdown), or null (base motion).
   virtual const ArmInfo* arm() const { return nullptr; }
@@ -85,12 +85,12 @@ struct MoveBaseBinding {
   int to = -1;
 };
 
-std::unique_ptr<PickPlaceRefinement::Operator> makeGraspOperator(std::string name,
-                                                                 GraspBinding binding);
-std::unique_ptr<PickPlaceRefinement::Operator> makePutdownOperator(std::string name,
-                                                                   PutdownBinding binding);
-std::unique_ptr<PickPlaceRefinement::Operator> makeMoveBaseOperator(std::string name,
-                                                                    MoveBaseBinding binding);
+std::unique_ptr<ManipulationPlan::Operator> makeGraspOperator(std::string name,
+                                                              GraspBinding binding);
+std::unique_ptr<ManipulationPlan::Operator> makePutdownOperator(std::string name,
+                                                                PutdownBinding binding);
+std::unique_ptr<ManipulationPlan::Operator> makeMoveBaseOperator(std::string name,
+                                                                 MoveBaseBinding binding);
 
 /// Base pose (x, y, theta) a base parameter stands for: its value relative to its frame,
 /// facing the frame's origin; a fixed parameter holds (x, y, theta) directly.

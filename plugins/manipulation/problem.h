@@ -21,7 +21,7 @@ struct Placement {
   std::string region;
 };
 
-struct PickPlaceProblem {
+struct ManipulationProblem {
   std::shared_ptr<const Scene> scene;
   std::vector<Placement> goal{{"can1", "target"}};
   /// Objects the goal involves beyond its placements (e.g. the blocks of a tower, in the

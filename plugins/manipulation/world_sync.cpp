@@ -1,4 +1,4 @@
-#include "pick_place/world_sync.h"
+#include "manipulation/world_sync.h"
 
 #include <cmath>
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/problem.h"
+#include "manipulation/problem.h"
 #include "refinery/arms.h"
 #include "refinery/task_planner.h"
 
@@ -29,24 +29,25 @@ std::string parameterTypeOf(const std::string& symbol, const std::vector<ArmInfo
 /// Whether the problem offers `arm` a grasp or putdown at `target`: it reaches it from the
 /// start (arms_reaching), or the target has a base pose of its own (base_targets), or
 /// reach was not decided for it (every arm then).
-bool armReaches(const PickPlaceProblem& problem, const std::string& arm, const std::string& target);
+bool armReaches(const ManipulationProblem& problem, const std::string& arm,
+                const std::string& target);
 /// The base pose symbols from which `arm` may try `target` (empty for a fixed-base robot):
 /// bp_start when it reaches it from the start (or reach was not decided), bp_<target>
 /// when the target has one.
-std::vector<std::string> basesReaching(const PickPlaceProblem& problem, const std::string& arm,
+std::vector<std::string> basesReaching(const ManipulationProblem& problem, const std::string& arm,
                                        const std::string& target);
 
 /// Every PDDL name the problem's text uses (arms, objects, regions, pose references), by
 /// its lower-case spelling: PDDL folds case, so a plan comes back lower-cased and is
 /// spelled again as the scene writes it (DomainProblem::restoreNames).
-std::map<std::string, std::string> pddlSpellings(const PickPlaceProblem& problem,
+std::map<std::string, std::string> pddlSpellings(const ManipulationProblem& problem,
                                                  const std::vector<ArmInfo>& arms);
 /// A plan step's arguments spelled through `spellings` (unknown ones are left as they are).
 void respell(std::vector<PlanStep>& plan, const std::map<std::string, std::string>& spellings);
 /// Throws ConfigError (at `where`) for a scene name PDDL cannot hold (it must start with a
 /// letter and have only letters, digits, '-' and '_') and for two names that differ only
 /// in case (PDDL would take them for one).
-void requirePddlNames(const PickPlaceProblem& problem, const std::vector<ArmInfo>& arms,
+void requirePddlNames(const ManipulationProblem& problem, const std::vector<ArmInfo>& arms,
                       const std::string& where);
 
 /// What a pick-place or stack PDDL problem shares: the typed objects (arms, movable
@@ -59,22 +60,23 @@ struct ProblemPddlParts {
   std::vector<std::string> locations;
   std::vector<std::string> putdown_targets;
 };
-void writeProblemObjects(std::ostream& out, const PickPlaceProblem& problem,
+void writeProblemObjects(std::ostream& out, const ManipulationProblem& problem,
                          const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
-void writeReachFacts(std::ostream& out, const PickPlaceProblem& problem,
+void writeReachFacts(std::ostream& out, const ManipulationProblem& problem,
                      const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
 
 /// The objects that start standing in one of the locations (on its surface, not on
 /// another object), with that location: object -> location.
-std::map<std::string, std::string> initialPlacements(const PickPlaceProblem& problem,
+std::map<std::string, std::string> initialPlacements(const ManipulationProblem& problem,
                                                      const ProblemPddlParts& parts);
 /// (at OBJECT LOCATION) for each of them: such a location is taken until it leaves.
-void writeInitialPlacements(std::ostream& out, const PickPlaceProblem& problem,
+void writeInitialPlacements(std::ostream& out, const ManipulationProblem& problem,
                             const ProblemPddlParts& parts);
 
 /// The PDDL problem for `problem` with the given arms, plus `extra_facts` (learned
 /// failure facts such as "(obstructs can2 gp_can1_left can1)") in the initial state.
-std::string pickPlaceProblemPddl(const PickPlaceProblem& problem, const std::vector<ArmInfo>& arms,
+std::string pickPlaceProblemPddl(const ManipulationProblem& problem,
+                                 const std::vector<ArmInfo>& arms,
                                  const std::vector<std::string>& extra_facts);
 
 }  // namespace refinery

@@ -1,4 +1,4 @@
-#include "pick_place/robot_start.h"
+#include "manipulation/robot_start.h"
 
 #include <algorithm>
 

@@ -1,11 +1,11 @@
-#include "pick_place/pick_place_refinement.h"
+#include "manipulation/manipulation_plan.h"
 
 #include <set>
 
-#include "pick_place/idle_arms.h"
-#include "pick_place/operators.h"
-#include "pick_place/symbols.h"
-#include "pick_place/world_sync.h"
+#include "manipulation/idle_arms.h"
+#include "manipulation/operators.h"
+#include "manipulation/symbols.h"
+#include "manipulation/world_sync.h"
 #include "refinery/error.h"
 
 namespace refinery {
@@ -46,23 +46,19 @@ bool requireArity(const PlanStep& step, std::size_t n) {
 
 }  // namespace
 
-struct PickPlaceRefinement::Cached {
+struct ManipulationPlan::Cached {
   std::vector<Eigen::VectorXd> inputs;  // the operator's parameter values when planned
   std::uint64_t start_serial = 0;       // which result of the previous operator it started from
   std::uint64_t serial = 0;
   OperatorResult result;
 };
 
-PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
-                                         const std::vector<PlanStep>& plan,
-                                         const GeometricState& initial,
-                                         const PickPlaceResources& resources)
+ManipulationPlan::ManipulationPlan(const ManipulationProblem& problem,
+                                   const std::vector<PlanStep>& plan, const GeometricState& initial,
+                                   const ManipulationResources& resources)
     : BoundPlan(resources.samplers), problem_(problem), initial_(initial), resources_(resources) {
-  std::map<std::string, int> last_grasp;  // "arm/object" -> grasp parameter
-  // Where each object the plan puts down comes to rest (its frame's position), for the
-  // bounds of putdowns onto it (stack) and their feasibility checks.
-  std::map<std::string, Eigen::Vector3d> planned_rest;
-  for (const PlanStep& step : plan) bindStep(step, last_grasp, planned_rest);
+  BindingMemo memo;
+  for (const PlanStep& step : plan) bindStep(step, memo);
 
   // Each parameter's feasibility is checked by the first operator that uses it.
   owner_.assign(params_.size(), -1);
@@ -74,8 +70,8 @@ PickPlaceRefinement::PickPlaceRefinement(const PickPlaceProblem& problem,
   cache_.resize(ops_.size());
 }
 
-int PickPlaceRefinement::baseParameter(const std::string& symbol,
-                                       const std::map<std::string, Eigen::Vector3d>& planned_rest) {
+int ManipulationPlan::baseParameter(const std::string& symbol,
+                                    const std::map<std::string, Eigen::Vector3d>& planned_rest) {
   const Scene& scene = *problem_.scene;
   if (symbol == startBaseSymbol()) {
     PlanParameter p;
@@ -106,88 +102,107 @@ int PickPlaceRefinement::baseParameter(const std::string& symbol,
                         cube(2, resources_.settings.base_square / 2), translation(centre));
 }
 
-void PickPlaceRefinement::bindStep(const PlanStep& step, std::map<std::string, int>& last_grasp,
-                                   std::map<std::string, Eigen::Vector3d>& planned_rest) {
-  const Scene& scene = *problem_.scene;
-  const std::string name = step.toString();
+void ManipulationPlan::bindStep(const PlanStep& step, BindingMemo& memo) {
+  const auto kind = resources_.actions.find(step.action);
+  if (kind == resources_.actions.end()) {
+    throw Error("plan step " + step.toString() + ": the domain has no operator for '" +
+                step.action + "'");
+  }
   PlanStepInfo info;
   info.action = step.action;
-  auto argument = [&](std::size_t i, const char* type, std::string_view role, int param = -1) {
-    info.arguments.push_back({step.arguments[i], type, std::string(role), param});
-  };
-  if (step.action == "move-base") {
-    if (!requireArity(step, 2)) throw Error("plan step " + name + ": expected 2 arguments");
-    MoveBaseBinding b{baseParameter(step.arguments[0], planned_rest),
-                      baseParameter(step.arguments[1], planned_rest)};
-    argument(0, "base_pose", "", b.from);
-    argument(1, "base_pose", roles::kBase, b.to);
-    ops_.push_back(makeMoveBaseOperator(name, b));
-  } else if (step.action == "grasp") {
-    const bool with_base = requireArity(step, 4);
-    GraspBinding b;
-    b.arm = armNamed(resources_.arms, step.arguments[0]);
-    b.object = step.arguments[1];
-    const SceneBody& body = scene.body(b.object);
-    b.grasp = parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
-                             std::string(roles::kGrasp), b.object, cube(3, kPoseCubeHalf),
-                             translation(body.pose.translation()));
-    // Without a base pose in the plan (fixed base) the robot stands where it starts: -1.
-    b.base = with_base ? baseParameter(step.arguments[3], planned_rest) : -1;
-    last_grasp[b.arm.name + "/" + b.object] = b.grasp;
-    argument(0, "arm", roles::kArm);
-    argument(1, "obj", roles::kObject);
-    argument(2, "grasp_pose", roles::kGrasp, b.grasp);
-    if (with_base) argument(3, "base_pose", roles::kBase, b.base);
-    ops_.push_back(makeGraspOperator(name, b));
-  } else if (step.action == "putdown" || step.action == "stack") {
-    // (putdown ARM OBJ POSE REGION BASE): into a region; (stack ARM OBJ POSE BELOW BASE):
-    // onto another object, wherever the plan has put that one.
-    const bool with_base = requireArity(step, 5);
-    PutdownBinding b;
-    b.arm = armNamed(resources_.arms, step.arguments[0]);
-    b.object = step.arguments[1];
-    const SceneBody& body = scene.body(b.object);
-    Eigen::Vector3d rest;
-    std::string frame_target;
-    if (step.action == "putdown") {
-      b.region = step.arguments[3];
-      rest = scene.region(b.region).pose.translation() + Eigen::Vector3d(0, 0, body.bottom_offset);
-      frame_target = b.region;
-    } else {
-      b.support = step.arguments[3];
-      const SceneBody& below = scene.body(b.support);
-      const auto planned = planned_rest.find(b.support);
-      const Eigen::Vector3d support =
-          planned != planned_rest.end() ? planned->second : below.pose.translation();
-      rest = support + Eigen::Vector3d(0, 0, below.bottom_offset + body.bottom_offset);
-      frame_target = b.support;
-    }
-    planned_rest[b.object] = rest;
-    b.rest = rest;
-    b.putdown = parameterIndex(
-        step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
-        std::string(roles::kPlace), frame_target, cube(3, kPoseCubeHalf), translation(rest));
-    const auto grasp = last_grasp.find(b.arm.name + "/" + b.object);
-    b.grasp = grasp == last_grasp.end() ? -1 : grasp->second;
-    b.base = with_base ? baseParameter(step.arguments[4], planned_rest) : -1;
-    argument(0, "arm", roles::kArm);
-    argument(1, "obj", roles::kObject);
-    argument(2, "putdown_pose", roles::kPlace, b.putdown);
-    argument(3, step.action == "putdown" ? "location" : "obj", roles::kSupport);
-    if (with_base) argument(4, "base_pose", roles::kBase, b.base);
-    ops_.push_back(makePutdownOperator(name, b));
-  } else {
-    throw Error("plan step " + name + ": the pick-place interface layer has no operator for '" +
-                step.action + "'");
+  switch (kind->second) {
+    case OperatorKind::MoveBase: bindMoveBase(step, memo, info); break;
+    case OperatorKind::Grasp: bindGrasp(step, memo, info); break;
+    case OperatorKind::PutdownInRegion: bindPutdown(step, false, memo, info); break;
+    case OperatorKind::PutdownOnObject: bindPutdown(step, true, memo, info); break;
   }
   steps_.push_back(std::move(info));
 }
 
-PickPlaceRefinement::~PickPlaceRefinement() = default;
+namespace {
 
-int PickPlaceRefinement::parameterIndex(const std::string& symbol, const std::string& type,
-                                        const std::string& role, const std::string& target,
-                                        const Bounds& bounds, const Pose& frame) {
+/// Adds argument `i` of `step` to `info`, typed, with its role and parameter.
+void addArgument(PlanStepInfo& info, const PlanStep& step, std::size_t i, const char* type,
+                 std::string_view role, int param = -1) {
+  info.arguments.push_back({step.arguments[i], type, std::string(role), param});
+}
+
+}  // namespace
+
+void ManipulationPlan::bindMoveBase(const PlanStep& step, BindingMemo& memo, PlanStepInfo& info) {
+  const std::string name = step.toString();
+  if (!requireArity(step, 2)) throw Error("plan step " + name + ": expected 2 arguments");
+  MoveBaseBinding b{baseParameter(step.arguments[0], memo.planned_rest),
+                    baseParameter(step.arguments[1], memo.planned_rest)};
+  addArgument(info, step, 0, "base_pose", "", b.from);
+  addArgument(info, step, 1, "base_pose", roles::kBase, b.to);
+  ops_.push_back(makeMoveBaseOperator(name, b));
+}
+
+void ManipulationPlan::bindGrasp(const PlanStep& step, BindingMemo& memo, PlanStepInfo& info) {
+  const bool with_base = requireArity(step, 4);
+  GraspBinding b;
+  b.arm = armNamed(resources_.arms, step.arguments[0]);
+  b.object = step.arguments[1];
+  const SceneBody& body = problem_.scene->body(b.object);
+  b.grasp = parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
+                           std::string(roles::kGrasp), b.object, cube(3, kPoseCubeHalf),
+                           translation(body.pose.translation()));
+  // Without a base pose in the plan (fixed base) the robot stands where it starts: -1.
+  b.base = with_base ? baseParameter(step.arguments[3], memo.planned_rest) : -1;
+  memo.last_grasp[b.arm.name + "/" + b.object] = b.grasp;
+  addArgument(info, step, 0, "arm", roles::kArm);
+  addArgument(info, step, 1, "obj", roles::kObject);
+  addArgument(info, step, 2, "grasp_pose", roles::kGrasp, b.grasp);
+  if (with_base) addArgument(info, step, 3, "base_pose", roles::kBase, b.base);
+  ops_.push_back(makeGraspOperator(step.toString(), b));
+}
+
+void ManipulationPlan::bindPutdown(const PlanStep& step, bool onto_object, BindingMemo& memo,
+                                   PlanStepInfo& info) {
+  const Scene& scene = *problem_.scene;
+  const bool with_base = requireArity(step, 5);
+  PutdownBinding b;
+  b.arm = armNamed(resources_.arms, step.arguments[0]);
+  b.object = step.arguments[1];
+  const SceneBody& body = scene.body(b.object);
+  Eigen::Vector3d rest;
+  std::string frame_target;
+  if (!onto_object) {
+    b.region = step.arguments[3];
+    rest = scene.region(b.region).pose.translation() + Eigen::Vector3d(0, 0, body.bottom_offset);
+    frame_target = b.region;
+  } else {
+    b.support = step.arguments[3];
+    const SceneBody& below = scene.body(b.support);
+    const auto planned = memo.planned_rest.find(b.support);
+    const Eigen::Vector3d support =
+        planned != memo.planned_rest.end() ? planned->second : below.pose.translation();
+    rest = support + Eigen::Vector3d(0, 0, below.bottom_offset + body.bottom_offset);
+    frame_target = b.support;
+  }
+  // Where the object comes to rest: the bounds of putdowns onto it, and their checks.
+  memo.planned_rest[b.object] = rest;
+  b.rest = rest;
+  b.putdown = parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
+                             std::string(roles::kPlace), frame_target, cube(3, kPoseCubeHalf),
+                             translation(rest));
+  const auto grasp = memo.last_grasp.find(b.arm.name + "/" + b.object);
+  b.grasp = grasp == memo.last_grasp.end() ? -1 : grasp->second;
+  b.base = with_base ? baseParameter(step.arguments[4], memo.planned_rest) : -1;
+  addArgument(info, step, 0, "arm", roles::kArm);
+  addArgument(info, step, 1, "obj", roles::kObject);
+  addArgument(info, step, 2, "putdown_pose", roles::kPlace, b.putdown);
+  addArgument(info, step, 3, onto_object ? "obj" : "location", roles::kSupport);
+  if (with_base) addArgument(info, step, 4, "base_pose", roles::kBase, b.base);
+  ops_.push_back(makePutdownOperator(step.toString(), b));
+}
+
+ManipulationPlan::~ManipulationPlan() = default;
+
+int ManipulationPlan::parameterIndex(const std::string& symbol, const std::string& type,
+                                     const std::string& role, const std::string& target,
+                                     const Bounds& bounds, const Pose& frame) {
   for (std::size_t i = 0; i < params_.size(); ++i) {
     if (params_[i].name == symbol) return static_cast<int>(i);
   }
@@ -202,14 +217,14 @@ int PickPlaceRefinement::parameterIndex(const std::string& symbol, const std::st
   return static_cast<int>(params_.size() - 1);
 }
 
-std::size_t PickPlaceRefinement::operatorCount() const {
+std::size_t ManipulationPlan::operatorCount() const {
   return ops_.size();
 }
-std::string PickPlaceRefinement::operatorName(std::size_t op) const {
+std::string ManipulationPlan::operatorName(std::size_t op) const {
   return ops_[op]->name();
 }
 
-std::vector<int> PickPlaceRefinement::operatorParameters(std::size_t op) const {
+std::vector<int> ManipulationPlan::operatorParameters(std::size_t op) const {
   std::vector<int> out;
   for (int p : ops_[op]->params()) {
     if (!params_[p].fixed) out.push_back(p);
@@ -217,7 +232,7 @@ std::vector<int> PickPlaceRefinement::operatorParameters(std::size_t op) const {
   return out;
 }
 
-SampleContext PickPlaceRefinement::sampleContext(int param) const {
+SampleContext ManipulationPlan::sampleContext(int param) const {
   const PlanParameter& p = params_[param];
   SampleContext context;
   context.parameter = p.name;
@@ -234,16 +249,16 @@ SampleContext PickPlaceRefinement::sampleContext(int param) const {
   return context;
 }
 
-bool PickPlaceRefinement::feasible(int param) {
+bool ManipulationPlan::feasible(int param) {
   return owner_[param] < 0 || ops_[owner_[param]]->feasible(param, params_, initial_, resources_,
                                                             *resources_.world_attachments);
 }
 
-const GeometricState& PickPlaceRefinement::startStateOf(std::size_t op) const {
+const GeometricState& ManipulationPlan::startStateOf(std::size_t op) const {
   return op == 0 ? initial_ : cache_[op - 1]->result.end;
 }
 
-StepPlanning PickPlaceRefinement::planStep(std::size_t op) {
+StepPlanning ManipulationPlan::planStep(std::size_t op) {
   if (op > 0 && (!cache_[op - 1] || !cache_[op - 1]->result.outcome.ok())) {
     throw Error("operator " + ops_[op]->name() + " was planned before its predecessor succeeded");
   }
@@ -279,7 +294,7 @@ StepPlanning PickPlaceRefinement::planStep(std::size_t op) {
   return planned;
 }
 
-std::vector<Trajectory> PickPlaceRefinement::trajectories() const {
+std::vector<Trajectory> ManipulationPlan::trajectories() const {
   std::vector<Trajectory> out;
   for (const auto& cached : cache_) {
     if (!cached) break;
@@ -288,12 +303,12 @@ std::vector<Trajectory> PickPlaceRefinement::trajectories() const {
   return out;
 }
 
-const GeometricState& PickPlaceRefinement::finalState() const {
+const GeometricState& ManipulationPlan::finalState() const {
   return cache_.empty() || !cache_.back() ? initial_ : cache_.back()->result.end;
 }
 
-std::vector<std::string> PickPlaceRefinement::failureFacts(std::size_t op,
-                                                           const StepOutcome& outcome) const {
+std::vector<std::string> ManipulationPlan::failureFacts(std::size_t op,
+                                                        const StepOutcome& outcome) const {
   const auto [pose, object] = ops_[op]->obstructionTarget(params_);
   if (pose.empty()) return {};
   const int base = ops_[op]->baseParameter();

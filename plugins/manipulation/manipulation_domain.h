@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/pick_place_refinement.h"
-#include "pick_place/problem.h"
-#include "pick_place/robot_start.h"
+#include "manipulation/manipulation_plan.h"
+#include "manipulation/problem.h"
+#include "manipulation/robot_start.h"
 #include "refinery/arms.h"
 #include "refinery/config.h"
 #include "refinery/domain.h"
@@ -30,14 +30,14 @@ namespace refinery {
 IkOptions feasibilityIkOptions(const ArmInfo& arm);
 
 /// The state a problem starts in: the robot as the scene's robot section sets it.
-GeometricState initialState(const PickPlaceProblem& problem,
+GeometricState initialState(const ManipulationProblem& problem,
                             const std::shared_ptr<const RobotModel>& robot);
 
 /// A pick-place problem as the pipeline holds it.
-class PickPlaceTask : public DomainProblem {
+class ManipulationTask : public DomainProblem {
  public:
-  PickPlaceTask(PickPlaceProblem problem, std::shared_ptr<const RobotModel> robot,
-                std::vector<ArmInfo> arms);
+  ManipulationTask(ManipulationProblem problem, std::shared_ptr<const RobotModel> robot,
+                   std::vector<ArmInfo> arms);
   std::string description() const override { return problem_.description; }
   std::shared_ptr<const Scene> scene() const override { return problem_.scene; }
   GeometricState initialState() const override;
@@ -47,14 +47,14 @@ class PickPlaceTask : public DomainProblem {
   std::vector<std::string> explainNoPlan(const std::vector<std::string>& unreachable_goals,
                                          const std::vector<std::string>& facts) const override;
 
-  const PickPlaceProblem& problem() const { return problem_; }
+  const ManipulationProblem& problem() const { return problem_; }
 
  protected:
   /// The goal's atoms, each with the objects and regions it involves: ("(at cup mat)",
   /// {cup, mat}).
   virtual std::vector<std::pair<std::string, std::vector<std::string>>> goalAtoms() const;
 
-  PickPlaceProblem problem_;
+  ManipulationProblem problem_;
   std::shared_ptr<const RobotModel> robot_;
   std::vector<ArmInfo> arms_;
   std::map<std::string, std::string> spellings_;  ///< lower case -> as written (symbols.h)
@@ -69,12 +69,12 @@ struct BuiltinPddl {
   const char* fixed_base_name;
 };
 
-class PickPlaceDomain : public Domain {
+class ManipulationDomain : public Domain {
  public:
   /// `settings` is the config's `domain:` mapping; a `pddl:` file there replaces `builtin`
   /// whatever the robot. Throws ConfigError/ModelError.
-  PickPlaceDomain(const YAML::Node& settings, const PluginContext& context,
-                  const BuiltinPddl& builtin);
+  ManipulationDomain(const YAML::Node& settings, const PluginContext& context,
+                     const BuiltinPddl& builtin, ActionOperators actions);
 
   std::string pddlDomain() const override { return pddl_text_; }
   std::string pddlSource() const override { return pddl_source_; }
@@ -92,14 +92,14 @@ class PickPlaceDomain : public Domain {
   const std::vector<ArmInfo>& arms() const { return arms_; }
   const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
   /// The resources the operators of a plan on `context`'s world use.
-  PickPlaceResources resourcesFor(const BindContext& context) const;
+  ManipulationResources resourcesFor(const BindContext& context) const;
 
  protected:
   /// Decides what the robot reaches in `problem` (reach.h), with `world` (empty) filled
   /// with its scene; a goal out of reach from anywhere is a ConfigError at `source`.
-  void decideReachOf(PickPlaceProblem& problem, const ProblemSource& source,
+  void decideReachOf(ManipulationProblem& problem, const ProblemSource& source,
                      CollisionWorld& world) const;
-  const PickPlaceProblem& problemOf(const DomainProblem& problem) const;
+  const ManipulationProblem& problemOf(const DomainProblem& problem) const;
   /// The robot the scenario generators start (robot_start.h): the model and the arms found.
   GeneratorRobot generatorRobot() const { return {robot_, arms_}; }
   /// `base_motion_arms: {free: STATE, holding: STATE}`: the SRDF group_states of every arm
@@ -120,6 +120,7 @@ class PickPlaceDomain : public Domain {
   std::string pddl_text_;
   std::string pddl_source_;
   OperatorSettings operator_settings_;
+  ActionOperators actions_;  ///< which operator each action of the domain's PDDL is
 };
 
 }  // namespace refinery

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "pick_place/pick_place_refinement.h"
+#include "manipulation/manipulation_plan.h"
 
 namespace refinery::detail {
 
@@ -42,6 +42,44 @@ void allowTables(CollisionWorld& world, const Scene& scene, const std::string& o
 /// table, and `support` (another object, for stacking) unless it is "".
 void allowSupports(CollisionWorld& world, const Scene& scene, const std::string& object,
                    const std::string& support, bool allowed);
+/// Contact allowed between `object` and every hand link of `arm` while it lives, forbidden
+/// again on every way out of its scope (a straight piece that touches the object on purpose).
+class HandContactScope {
+ public:
+  HandContactScope(CollisionWorld& world, const ArmInfo& arm, std::string object)
+      : world_(world), arm_(arm), object_(std::move(object)) {
+    allowHand(world_, arm_, object_, true);
+  }
+  ~HandContactScope() { allowHand(world_, arm_, object_, false); }
+  HandContactScope(const HandContactScope&) = delete;
+  HandContactScope& operator=(const HandContactScope&) = delete;
+
+ private:
+  CollisionWorld& world_;
+  const ArmInfo& arm_;
+  std::string object_;
+};
+
+/// Contact allowed between `object` and its supports (allowSupports) while it lives,
+/// forbidden again on every way out of its scope (a lift off them, a place onto them).
+class SupportContactScope {
+ public:
+  SupportContactScope(CollisionWorld& world, const Scene& scene, std::string object,
+                      std::string support)
+      : world_(world), scene_(scene), object_(std::move(object)), support_(std::move(support)) {
+    allowSupports(world_, scene_, object_, support_, true);
+  }
+  ~SupportContactScope() { allowSupports(world_, scene_, object_, support_, false); }
+  SupportContactScope(const SupportContactScope&) = delete;
+  SupportContactScope& operator=(const SupportContactScope&) = delete;
+
+ private:
+  CollisionWorld& world_;
+  const Scene& scene_;
+  std::string object_;
+  std::string support_;
+};
+
 /// The movable object `object` stands on in `state` ("" when none: on a table, or held).
 std::string supportOf(const SceneState& state, const std::string& object);
 

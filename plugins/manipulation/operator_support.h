@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/operators.h"
+#include "manipulation/operators.h"
 
 namespace refinery::detail {
 
@@ -14,7 +14,7 @@ std::string describe(const CollisionReport& report);
 
 /// Calls the motion planner, timing it; fills the diagnosis of what is in the way when
 /// the planner itself could not say (a straight-line check of the same motion).
-MotionPlanResult planMotion(PickPlaceResources& res, const std::string& group,
+MotionPlanResult planMotion(ManipulationResources& res, const std::string& group,
                             const RobotState& start, const Eigen::VectorXd& goal,
                             OperatorResult& out);
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/problem.h"
+#include "manipulation/problem.h"
 #include "refinery/arms.h"
 #include "refinery/collision_world.h"
 #include "refinery/geometric_state.h"
@@ -33,7 +33,7 @@ struct ReachCheck {
 /// scene.
 /// Throws ConfigError (naming `where`, the target and why) for a goal target out of reach
 /// from the start when the robot cannot move its base, or out of reach from anywhere.
-void decideReach(PickPlaceProblem& problem, const GeometricState& initial, CollisionWorld& world,
+void decideReach(ManipulationProblem& problem, const GeometricState& initial, CollisionWorld& world,
                  const ReachCheck& check, const std::string& where);
 
 }  // namespace refinery

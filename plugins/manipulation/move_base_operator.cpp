@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/operator_support.h"
-#include "pick_place/operators.h"
-#include "pick_place/world_sync.h"
+#include "manipulation/operator_support.h"
+#include "manipulation/operators.h"
+#include "manipulation/world_sync.h"
 
 namespace refinery {
 
@@ -16,13 +16,13 @@ using detail::describe;
 using detail::makeTrajectory;
 using detail::planMotion;
 
-class MoveBaseOperator final : public PickPlaceRefinement::Operator {
+class MoveBaseOperator final : public ManipulationPlan::Operator {
  public:
   MoveBaseOperator(std::string name, MoveBaseBinding b)
       : Operator(std::move(name), {b.from, b.to}), b_(b) {}
 
   bool feasible(int param, const std::vector<PlanParameter>& values, const GeometricState& initial,
-                PickPlaceResources& res, std::map<std::string, std::string>& attached) override {
+                ManipulationResources& res, std::map<std::string, std::string>& attached) override {
     if (param != b_.to) return true;
     // A base pose is feasible when the robot, as it starts, fits there among the tables
     // and fixed obstacles (movable objects may be cleared by replanning). With arms tucked
@@ -39,7 +39,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   }
 
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
-                       PickPlaceResources& res,
+                       ManipulationResources& res,
                        std::map<std::string, std::string>& attached) override {
     OperatorResult out{{}, start, {}, 0, 0.0};
     const Eigen::Vector3d goal = baseFromParameter(values[b_.to]);
@@ -66,7 +66,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   // Before the base moves, each arm takes its base-motion pose (OperatorSettings): the
   // free arms tuck first, so that the arm that holds an object has room to fold it in.
   // False, with the failure in `out`, when an arm cannot get there.
-  bool armsForBaseMotion(PickPlaceResources& res, OperatorResult& out) const {
+  bool armsForBaseMotion(ManipulationResources& res, OperatorResult& out) const {
     if (res.settings.tuck_states.empty()) return true;
     for (const bool holding : {false, true}) {
       for (const ArmInfo& arm : res.arms) {
@@ -82,7 +82,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   // After the base motion, the free arms unfold again to the joint values they had before
   // tucking: the next grasp's transit and IK start from a manipulation posture, as they
   // would without tucking. The arm that carries stays in its carry pose.
-  void untuckArms(PickPlaceResources& res, const RobotState& before, OperatorResult& out) const {
+  void untuckArms(ManipulationResources& res, const RobotState& before, OperatorResult& out) const {
     if (res.settings.tuck_states.empty()) return;
     // In the reverse order of tucking: tucked arms may fold one over the other.
     for (auto it = res.arms.rbegin(); it != res.arms.rend(); ++it) {
@@ -93,7 +93,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
     }
   }
 
-  static bool fitsAmongFixedBodies(const GeometricState& state, PickPlaceResources& res,
+  static bool fitsAmongFixedBodies(const GeometricState& state, ManipulationResources& res,
                                    std::map<std::string, std::string>& attached) {
     detail::syncWorld(*res.world, attached, state, res.arms);
     CollisionReport report;
@@ -113,8 +113,8 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   }
 
   // The SRDF group_state `arm` takes for base motion: carry when it holds something.
-  static const std::string& baseMotionState(const PickPlaceResources& res, const SceneState& scene,
-                                            const ArmInfo& arm) {
+  static const std::string& baseMotionState(const ManipulationResources& res,
+                                            const SceneState& scene, const ArmInfo& arm) {
     return (holds(scene, arm) ? res.settings.carry_states : res.settings.tuck_states).at(arm.group);
   }
 
@@ -123,7 +123,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
       robot.setPosition(variable, value);
   }
 
-  bool moveArmTo(PickPlaceResources& res, const ArmInfo& arm, const std::string& state,
+  bool moveArmTo(ManipulationResources& res, const ArmInfo& arm, const std::string& state,
                  const char* phase, OperatorResult& out) const {
     RobotState target = out.end.robot;
     setArmState(target, arm, state);
@@ -131,7 +131,7 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
   }
 
   // Plans `arm` from out.end to `goal` (nothing when it is there), appending the piece.
-  bool moveArm(PickPlaceResources& res, const ArmInfo& arm, const Eigen::VectorXd& goal,
+  bool moveArm(ManipulationResources& res, const ArmInfo& arm, const Eigen::VectorXd& goal,
                const char* phase, OperatorResult& out) const {
     const JointGroup& group = res.robot->group(arm.group);
     if ((out.end.robot.groupPositions(group) - goal).cwiseAbs().maxCoeff() < 1e-9) return true;
@@ -155,8 +155,8 @@ class MoveBaseOperator final : public PickPlaceRefinement::Operator {
 
 }  // namespace
 
-std::unique_ptr<PickPlaceRefinement::Operator> makeMoveBaseOperator(std::string name,
-                                                                    MoveBaseBinding binding) {
+std::unique_ptr<ManipulationPlan::Operator> makeMoveBaseOperator(std::string name,
+                                                                 MoveBaseBinding binding) {
   return std::make_unique<MoveBaseOperator>(std::move(name), binding);
 }
 

@@ -1,8 +1,8 @@
-#include "pick_place/validation.h"
+#include "manipulation/validation.h"
 
 #include <cmath>
 
-#include "pick_place/world_sync.h"
+#include "manipulation/world_sync.h"
 
 namespace refinery {
 

@@ -1,4 +1,4 @@
-#include "pick_place/scenarios.h"
+#include "manipulation/scenarios.h"
 
 #include <cmath>
 #include <filesystem>
@@ -44,8 +44,8 @@ bool onTable(const PaperTableLayout& table, const Eigen::Vector2d& p) {
 }
 
 /// `{scene: FILE, goal: [...] | object: O, region: R, stash_regions: [...]}`.
-PickPlaceProblem sceneProblem(ConfigReader& reader, const std::string& config_dir) {
-  PickPlaceProblem problem;
+ManipulationProblem sceneProblem(ConfigReader& reader, const std::string& config_dir) {
+  ManipulationProblem problem;
   problem.scene = loadSceneAt(reader, config_dir);
   const Scene& scene = *problem.scene;
   if (reader.has("goal") && (reader.has("object") || reader.has("region"))) {
@@ -142,7 +142,7 @@ ScenarioSpec paperScenario(int number, std::uint64_t seed) {
   return spec;
 }
 
-PickPlaceProblem generateScenario(const ScenarioSpec& spec, const RobotStart& start) {
+ManipulationProblem generateScenario(const ScenarioSpec& spec, const RobotStart& start) {
   if (spec.robot_out_of_reach && !start.mobile_base)
     throw ConfigError("scenario: the robot starts out of reach, but it has no base to move");
   if (spec.obstructions < 0 || spec.obstructions > 3) {
@@ -188,7 +188,7 @@ PickPlaceProblem generateScenario(const ScenarioSpec& spec, const RobotStart& st
                        builder.poseOn("table", post, p.x(), p.y()));
     }
   }
-  PickPlaceProblem problem;
+  ManipulationProblem problem;
   for (int i = 0; i < spec.obstructions; ++i) {
     const std::string name = "stash" + std::to_string(i + 1);
     builder.addRegionOn(name, "table", stash_centres[i].x(), stash_centres[i].y(),
@@ -278,9 +278,9 @@ GeneratorKeys readGeneratorKeys(ConfigReader& reader, const GeneratorRobot& robo
   return keys;
 }
 
-PickPlaceProblem problemFromConfig(const YAML::Node& node, const std::string& config_file,
-                                   const std::string& config_dir, std::uint64_t run_seed,
-                                   const GeneratorRobot& robot) {
+ManipulationProblem problemFromConfig(const YAML::Node& node, const std::string& config_file,
+                                      const std::string& config_dir, std::uint64_t run_seed,
+                                      const GeneratorRobot& robot) {
   ConfigReader reader(node, config_file, "problem");
   if (reader.has("scene") == reader.has("scenario")) {
     reader.fail("give exactly one of 'scenario' (a generator) or 'scene' (a scene file)");

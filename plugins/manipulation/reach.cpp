@@ -1,9 +1,9 @@
-#include "pick_place/reach.h"
+#include "manipulation/reach.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "pick_place/world_sync.h"
+#include "manipulation/world_sync.h"
 #include "refinery/error.h"
 #include "refinery/rng.h"
 
@@ -19,7 +19,7 @@ struct Target {
   bool region = false;
 };
 
-std::vector<Target> targetsOf(const PickPlaceProblem& problem, const SceneState& state) {
+std::vector<Target> targetsOf(const ManipulationProblem& problem, const SceneState& state) {
   const Scene& scene = *problem.scene;
   std::vector<Target> out;
   double tallest = 0.0;
@@ -123,7 +123,7 @@ class Reacher {
 
 }  // namespace
 
-void decideReach(PickPlaceProblem& problem, const GeometricState& initial, CollisionWorld& world,
+void decideReach(ManipulationProblem& problem, const GeometricState& initial, CollisionWorld& world,
                  const ReachCheck& check, const std::string& where) {
   std::map<std::string, std::string> attached;
   detail::syncWorld(world, attached, initial, *check.arms);

@@ -1,9 +1,9 @@
-#include "pick_place/idle_arms.h"
+#include "manipulation/idle_arms.h"
 
 #include <algorithm>
 
-#include "pick_place/operator_support.h"
-#include "pick_place/world_sync.h"
+#include "manipulation/operator_support.h"
+#include "manipulation/world_sync.h"
 
 namespace refinery::detail {
 
@@ -67,11 +67,11 @@ std::vector<const ArmInfo*> idleArmsInTheWay(const CollisionReport& report, cons
   return idle;
 }
 
-OperatorResult applyClearingIdleArms(PickPlaceRefinement::Operator& op, const ArmInfo* working,
+OperatorResult applyClearingIdleArms(ManipulationPlan::Operator& op, const ArmInfo* working,
                                      const ArmInfo* next, const GeometricState& start,
                                      const GeometricState& home,
                                      const std::vector<PlanParameter>& values,
-                                     PickPlaceResources& res,
+                                     ManipulationResources& res,
                                      std::map<std::string, std::string>& attached) {
   OperatorResult first = op.apply(start, values, res, attached);
   if (first.outcome.ok()) return first;

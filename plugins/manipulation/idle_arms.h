@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "pick_place/operators.h"
+#include "manipulation/operators.h"
 
 namespace refinery::detail {
 
@@ -26,11 +26,11 @@ std::vector<const ArmInfo*> idleArmsInTheWay(const CollisionReport& report, cons
 /// after a base motion, which is not idle (null: none). The result counts the work of
 /// every attempt and starts with the arms' motions (phase "clear"). An arm already at home
 /// is not moved: then the first failure stands.
-OperatorResult applyClearingIdleArms(PickPlaceRefinement::Operator& op, const ArmInfo* working,
+OperatorResult applyClearingIdleArms(ManipulationPlan::Operator& op, const ArmInfo* working,
                                      const ArmInfo* next, const GeometricState& start,
                                      const GeometricState& home,
                                      const std::vector<PlanParameter>& values,
-                                     PickPlaceResources& res,
+                                     ManipulationResources& res,
                                      std::map<std::string, std::string>& attached);
 
 }  // namespace refinery::detail
