@@ -87,6 +87,14 @@ std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader,
     } catch (const Error& e) {
       std::cerr << "note: " << e.what() << "\n";
     }
+    // What each parameter type's values mean, as the domain declares it.
+    for (const ParameterTypeInfo& t : domain.parameterTypes()) {
+      std::string coordinates;
+      for (const auto& c : t.coordinates) coordinates += (coordinates.empty() ? "" : ", ") + c;
+      std::cout << "parameter type " << t.type << (t.role.empty() ? "" : " (role " + t.role + ")")
+                << ": " << (coordinates.empty() ? "coordinates not declared" : coordinates)
+                << (t.frame.empty() ? "" : "; " + t.frame) << "\n";
+    }
   }
   return config.pluginSpecs().size();
 }

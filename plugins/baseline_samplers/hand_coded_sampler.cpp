@@ -4,15 +4,12 @@
 
 #include "refinery/config.h"
 #include "refinery/error.h"
+#include "refinery/plan_steps.h"
 #include "refinery/sdk/register.h"
 
 namespace refinery::baseline {
 
 namespace {
-
-bool startsWith(const std::string& text, const std::string& prefix) {
-  return text.rfind(prefix, 0) == 0;
-}
 
 ParameterValue clampedInto(const Bounds& bounds, Eigen::VectorXd values) {
   return ParameterValue{values.cwiseMax(bounds.lower).cwiseMin(bounds.upper)};
@@ -23,9 +20,11 @@ ParameterValue clampedInto(const Bounds& bounds, Eigen::VectorXd values) {
 std::vector<ParameterValue> HandCodedSampler::enumerate(const SampleContext& context) const {
   const Bounds& bounds = context.bounds;
   std::vector<ParameterValue> values;
-  if (startsWith(context.type, "grasp_pose")) {
+  // Which distribution is the parameter's declared role (SampleContext::role), not its
+  // type's name.
+  if (context.role == roles::kGrasp) {
     if (bounds.dimension() != 3)
-      throw PluginError("baseline sampler: grasp_pose needs 3 dimensions");
+      throw PluginError("baseline sampler: a grasp parameter needs 3 dimensions");
     // The robot's side (-x) first, then alternating around the object.
     std::vector<double> angles{M_PI};
     const double step = 2.0 * M_PI / settings_.grasp_approaches;
@@ -50,25 +49,26 @@ std::vector<ParameterValue> HandCodedSampler::enumerate(const SampleContext& con
                                                 settings_.top_grasp_height)));
       }
     }
-  } else if (startsWith(context.type, "putdown_pose")) {
+  } else if (context.role == roles::kPlace) {
     if (bounds.dimension() != 3)
-      throw PluginError("baseline sampler: putdown_pose needs 3 dimensions");
+      throw PluginError("baseline sampler: a place parameter needs 3 dimensions");
     for (double angle : {M_PI, M_PI / 2, -M_PI / 2, 0.0}) {
       values.push_back(clampedInto(
           bounds,
           Eigen::Vector3d(settings_.putdown_standoff * std::cos(angle),
                           settings_.putdown_standoff * std::sin(angle), settings_.putdown_height)));
     }
-  } else if (startsWith(context.type, "base_pose")) {
+  } else if (context.role == roles::kBase) {
     if (bounds.dimension() != 2)
-      throw PluginError("baseline sampler: base_pose needs 2 dimensions");
+      throw PluginError("baseline sampler: a base parameter needs 2 dimensions");
     const double d = settings_.base_distance;
     const Eigen::Vector2d spots[] = {{-d, 0.0}, {-d, 0.5 * d}, {-d, -0.5 * d}, {-d, d}, {-d, -d},
                                      {0.0, d},  {0.0, -d},     {d, 0.0},       {d, d},  {d, -d}};
     for (const auto& spot : spots) values.push_back(clampedInto(bounds, spot));
   } else {
     throw PluginError("baseline sampler: no hand-coded distribution for parameter type '" +
-                      context.type + "' (it serves grasp_pose*, putdown_pose* and base_pose)");
+                      context.type + "' of role '" + context.role +
+                      "' (it serves the roles grasp, place and base)");
   }
   return values;
 }

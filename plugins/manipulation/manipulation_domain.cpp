@@ -245,11 +245,27 @@ std::map<std::string, std::string> ManipulationDomain::readArmStates(ConfigReade
 }
 
 std::vector<ParameterTypeInfo> ManipulationDomain::parameterTypes() const {
+  // What the values mean (manipulation_plan.h has the details): the samplers and pictures
+  // read this and the parameters' roles.
+  const std::vector<std::string> xyz{"x (m)", "y (m)", "z (m)"};
   std::vector<ParameterTypeInfo> types;
-  if (robot_->hasGroup("base")) types.push_back({"base_pose", ""});
+  if (robot_->hasGroup("base")) {
+    types.push_back(
+        {"base_pose",
+         "",
+         std::string(roles::kBase),
+         "origin at the target's centre on the floor, world axes; the base faces the target",
+         {"x (m)", "y (m)"}});
+  }
   for (const auto& arm : arms_) {
-    types.push_back({"grasp_pose_" + arm.name, "grasp_pose"});
-    types.push_back({"putdown_pose_" + arm.name, "putdown_pose"});
+    types.push_back({"grasp_pose_" + arm.name, "grasp_pose", std::string(roles::kGrasp),
+                     "origin at the object's centre, world axes; the " + arm.name +
+                         " tool frame's pre-grasp position",
+                     xyz});
+    types.push_back({"putdown_pose_" + arm.name, "putdown_pose", std::string(roles::kPlace),
+                     "origin where the object's centre comes to rest, world axes; the " + arm.name +
+                         " tool frame's pre-place position",
+                     xyz});
   }
   return types;
 }

@@ -85,7 +85,12 @@ std::string VisitDomain::pddlDomain() const {
 }
 
 std::vector<refinery::ParameterTypeInfo> VisitDomain::parameterTypes() const {
-  return {{"touch_pose", ""}};
+  // What a value means, for samplers and pictures: no role of plan_steps.h fits a touch.
+  return {{"touch_pose",
+           "",
+           "",
+           "origin 10 cm above the spot's centre, world axes; the tool frame's position",
+           {"x (m)", "y (m)", "z (m)"}}};
 }
 
 std::unique_ptr<refinery::DomainProblem> VisitDomain::makeProblem(

@@ -213,6 +213,23 @@ TEST(CliRunDomains, AGoalOutOfReachMovesTheBaseWithoutAFlag) {
   EXPECT_NE(result.output.find("validated with fcl: yes"), std::string::npos) << result.output;
 }
 
+TEST(CliRunDomains, CheckSaysWhatEachParameterTypeMeans) {
+  // The domain's declaration (ParameterTypeInfo: role, coordinates, frame), one line a type.
+  const auto result =
+      test::runCommand(quoted(test::cliPath()) + " check " +
+                       quoted(test::sourceDir() / "examples/pick_place/scenario1.yaml"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("parameter type base_pose (role base): x (m), y (m); origin at the "
+                               "target's centre"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("parameter type grasp_pose_left (role grasp): x (m), y (m), z (m)"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("parameter type putdown_pose_right (role place)"), std::string::npos)
+      << result.output;
+}
+
 TEST(CliRunDomains, AWalledInObjectExitsTwoNamingIt) {
   const fs::path config = test::sourceDir() / "tests/pick_place/data/run_walled_in.yaml";
   // `check` refuses what `run` refuses.

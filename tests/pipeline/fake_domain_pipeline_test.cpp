@@ -156,10 +156,14 @@ class DoorsPlan final : public BoundPlan {
 /// problem: {scene: FILE, doors: [{name: door1, fails: 1}, ...]}
 class DoorsDomain final : public Domain {
  public:
-  explicit DoorsDomain(std::shared_ptr<const RobotModel> robot) : robot_(std::move(robot)) {}
+  /// `knob_role`: the role the domain declares for its knob type (its parameters have none).
+  DoorsDomain(std::shared_ptr<const RobotModel> robot, std::string knob_role)
+      : robot_(std::move(robot)), knob_role_(std::move(knob_role)) {}
   std::string pddlDomain() const override { return kDoorsPddl; }
   std::string pddlSource() const override { return "doors.pddl"; }
-  std::vector<ParameterTypeInfo> parameterTypes() const override { return {{"knob", ""}}; }
+  std::vector<ParameterTypeInfo> parameterTypes() const override {
+    return {{"knob", "", knob_role_, "the door's knob, turned", {"turn (0 to 1)"}}};
+  }
   std::vector<std::string> planRoles() const override { return {}; }
   std::unique_ptr<DomainProblem> makeProblem(const ProblemSource& source,
                                              CollisionWorld&) const override {
@@ -189,13 +193,14 @@ class DoorsDomain final : public Domain {
 
  private:
   std::shared_ptr<const RobotModel> robot_;
+  std::string knob_role_;
 };
 
 class DoorsFactory final : public DomainFactory {
  public:
-  std::unique_ptr<Domain> create(const std::string&, const YAML::Node&,
+  std::unique_ptr<Domain> create(const std::string&, const YAML::Node& settings,
                                  const PluginContext& context) const override {
-    return std::make_unique<DoorsDomain>(context.robot);
+    return std::make_unique<DoorsDomain>(context.robot, settings["knob_role"].as<std::string>(""));
   }
 };
 
@@ -204,11 +209,12 @@ class FakeDomainPipeline : public ::testing::Test {
   /// Runs the doors problem `doors` ("[{name: door1, fails: 1}, ...]") once.
   RunOutcome run(const std::string& doors, int max_replans = 5,
                  Deadline deadline = Deadline::in(30.0),
-                 const std::string& samplers = "{knob: {plugin: uniform}}") {
+                 const std::string& samplers = "{knob: {plugin: uniform}}",
+                 const std::string& domain = "{plugin: test_doors}") {
     const std::string source = REFINERY_SOURCE_DIR;
     const auto file = dir_.path() / "doors.yaml";
     std::ofstream(file) << "robot: " << source << "/examples/models/pr2_lite/pr2_lite.urdf\n"
-                        << "domain: {plugin: test_doors}\n"
+                        << "domain: " << domain << "\n"
                         << "problem: {scene: " << source << "/examples/scenes/three_blocks.yaml"
                         << ", doors: " << doors << "}\n"
                         << "seed: 1\n"
@@ -288,6 +294,21 @@ TEST_F(FakeDomainPipeline, AParameterTypeWithoutASamplerIsAConfigErrorNamingIt) 
               std::string::npos)
         << message;
     EXPECT_NE(message.find("configured: none"), std::string::npos) << message;
+  }
+}
+
+TEST_F(FakeDomainPipeline, AParameterThatContradictsItsTypesDeclaredRoleIsRefused) {
+  // The domain declares its knobs "grasp" parameters but binds them with no role: samplers
+  // would read them wrongly, so the Pipeline says so before refining.
+  try {
+    run("[{name: door1, fails: 0}]", 5, Deadline::in(30.0), "{knob: {plugin: uniform}}",
+        "{plugin: test_doors, knob_role: grasp}");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "parameter k_door1 of type 'knob' has role '', its type declares 'grasp'"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -81,9 +81,20 @@ struct ProblemSource {
 
 /// A parameter type a domain's plans may have, and the config key that may serve a whole
 /// family of them ("grasp_pose" serves grasp_pose_left and grasp_pose_right).
+/// One parameter type of a domain and what its values mean: samplers, pictures and learned
+/// features read this (and a parameter's role, SampleContext::role), never the type's name.
 struct ParameterTypeInfo {
   std::string type;
   std::string family;  ///< "" when none
+  /// What parameters of this type are for: one of the domain's planRoles() (plan_steps.h:
+  /// "grasp", "place", "base", ...). The Pipeline checks that each bound parameter of the
+  /// type has it.
+  std::string role;
+  /// The frame the values are expressed in, for people: "the object's centre, world axes".
+  std::string frame;
+  /// One entry per component of a value, in order, with its unit: "x (m)". The Pipeline
+  /// checks that each bound parameter of the type has this many dimensions.
+  std::vector<std::string> coordinates;
 };
 
 /// What a bound plan uses while it is refined. Not owned.

@@ -101,7 +101,10 @@ class Pipeline {
  private:
   PluginContext contextFor(const std::string& key_path, std::uint64_t seed) const;
   void loadSamplers();
-  /// domain_->bind, its ConfigErrors (keys of this config) prefixed with the config file.
+  /// Each bound parameter has its type's declared role and dimensions (Error otherwise).
+  void checkDeclaredSemantics(const BoundPlan& bound) const;
+  /// domain_->bind, its ConfigErrors (keys of this config) prefixed with the config file;
+  /// then checkDeclaredSemantics and that every free parameter's type has a sampler.
   std::unique_ptr<BoundPlan> bind(const DomainProblem& problem, const std::vector<PlanStep>& plan,
                                   const BindContext& context) const;
 
@@ -116,7 +119,7 @@ class Pipeline {
   std::vector<PluginPtr<ParameterSampler>> samplers_;
   std::map<std::string, ParameterSampler*> samplers_by_type_;
   std::map<std::string, ParameterSampler*> samplers_by_key_;
-  std::map<std::string, std::string> family_of_type_;  ///< the domain's parameter families
+  std::map<std::string, ParameterTypeInfo> type_info_;  ///< the domain's, by type
 };
 
 }  // namespace refinery

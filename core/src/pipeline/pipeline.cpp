@@ -106,7 +106,7 @@ void Pipeline::loadSamplers() {
                       "' (valid: " + valid + ")");
   }
   for (const auto& t : types) {
-    family_of_type_[t.type] = t.family;
+    type_info_[t.type] = t;
     auto it = samplers_by_key_.find(t.type);
     if (it == samplers_by_key_.end() && !t.family.empty()) it = samplers_by_key_.find(t.family);
     if (it != samplers_by_key_.end()) samplers_by_type_[t.type] = it->second;
@@ -154,6 +154,7 @@ std::unique_ptr<BoundPlan> Pipeline::bind(const DomainProblem& problem,
     if (std::string_view(e.what()).substr(0, file.size()) == file) throw;
     throw ConfigError(file + ": " + e.what());
   }
+  checkDeclaredSemantics(*bound);
   // Every free parameter is drawn by the sampler of its type: one missing is the config's
   // fault, said before refinement starts (once here, for every domain).
   for (const PlanParameter& p : bound->parameters()) {
@@ -161,10 +162,10 @@ std::unique_ptr<BoundPlan> Pipeline::bind(const DomainProblem& problem,
     std::string configured;
     for (const auto& [type, sampler] : context.samplers)
       configured += (configured.empty() ? "" : ", ") + type;
-    const auto family = family_of_type_.find(p.type);
+    const auto info = type_info_.find(p.type);
     const std::string add =
-        family != family_of_type_.end() && !family->second.empty() && family->second != p.type
-            ? p.type + " or " + family->second
+        info != type_info_.end() && !info->second.family.empty() && info->second.family != p.type
+            ? p.type + " or " + info->second.family
             : p.type;
     throw ConfigError(config_.file.string() +
                       ": plugins.samplers: no sampler for parameter type '" + p.type + "' (of " +
@@ -172,6 +173,25 @@ std::unique_ptr<BoundPlan> Pipeline::bind(const DomainProblem& problem,
                       "; add " + add + " with the sampler plugin that should draw it");
   }
   return bound;
+}
+
+void Pipeline::checkDeclaredSemantics(const BoundPlan& bound) const {
+  // A bound parameter that contradicts its type's declaration is the domain's bug: samplers
+  // and pictures would read its values wrongly.
+  for (const PlanParameter& p : bound.parameters()) {
+    const auto info = type_info_.find(p.type);
+    if (info == type_info_.end()) continue;  // a fixed value of a type no sampler serves
+    const ParameterTypeInfo& t = info->second;
+    const std::string where =
+        "domain '" + config_.domain.plugin + "': parameter " + p.name + " of type '" + p.type + "'";
+    if (!t.role.empty() && p.role != t.role)
+      throw Error(where + " has role '" + p.role + "', its type declares '" + t.role + "'");
+    if (!t.coordinates.empty() && !p.fixed &&
+        static_cast<std::size_t>(p.bounds.dimension()) != t.coordinates.size()) {
+      throw Error(where + " has " + std::to_string(p.bounds.dimension()) +
+                  " dimensions, its type declares " + std::to_string(t.coordinates.size()));
+    }
+  }
 }
 
 FirstPlan Pipeline::bindFirstPlan(const DomainProblem& problem, std::uint64_t seed,

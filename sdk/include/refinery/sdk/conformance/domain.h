@@ -26,6 +26,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -153,8 +154,19 @@ TEST_P(DomainConformance, ParameterTypesAreUniqueAndRolesComeFromTheVocabulary) 
   const std::set<std::string> vocabulary{std::string(roles::kObject), std::string(roles::kGrasp),
                                          std::string(roles::kPlace),  std::string(roles::kBase),
                                          std::string(roles::kArm),    std::string(roles::kSupport)};
-  for (const auto& role : domain_->planRoles())
+  const std::vector<std::string> plan_roles = domain_->planRoles();
+  for (const auto& role : plan_roles)
     EXPECT_EQ(vocabulary.count(role), 1u) << "role '" << role << "' is not in plan_steps.h";
+  // Each type says what its values mean: a role of the domain's (or none), a frame and one
+  // coordinate per component.
+  for (const auto& t : types) {
+    if (!t.role.empty()) {
+      EXPECT_NE(std::find(plan_roles.begin(), plan_roles.end(), t.role), plan_roles.end())
+          << t.type << ": role '" << t.role << "' is not one of the domain's planRoles()";
+    }
+    EXPECT_FALSE(t.frame.empty()) << t.type << " declares no frame";
+    EXPECT_FALSE(t.coordinates.empty()) << t.type << " declares no coordinates";
+  }
   EXPECT_FALSE(domain_->pddlSource().empty());
 }
 
@@ -214,6 +226,12 @@ TEST_P(DomainConformance, APlanBindsToTypedStepsAndSamplesStayInTheirBounds) {
   for (std::size_t p = 0; p < params.size(); ++p) {
     if (params[p].fixed) continue;
     EXPECT_EQ(types.count(params[p].type), 1u) << params[p].type;
+    for (const auto& t : domain_->parameterTypes()) {
+      if (t.type != params[p].type) continue;
+      EXPECT_EQ(params[p].role, t.role) << params[p].name << ": the role its type declares";
+      EXPECT_EQ(static_cast<std::size_t>(params[p].bounds.dimension()), t.coordinates.size())
+          << params[p].name << ": one dimension per declared coordinate";
+    }
     const SampleContext context = bound.sampleContext(static_cast<int>(p));
     EXPECT_EQ(context.type, params[p].type);
     EXPECT_EQ(context.index, static_cast<int>(p));

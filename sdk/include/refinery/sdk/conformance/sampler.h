@@ -53,12 +53,14 @@ namespace refinery::testing {
 /// Makes a fresh sampler (each call a new, untrained instance).
 using SamplerFactoryFn = std::function<std::shared_ptr<ParameterSampler>()>;
 
-/// A context of parameter type `type` with bounds [-half, half]^dimension.
+/// A context of parameter type `type` (and role `role`, plan_steps.h) with bounds
+/// [-half, half]^dimension.
 inline SampleContext cubeContext(const std::string& type, const std::string& target, int dimension,
-                                 double half) {
+                                 double half, const std::string& role = "") {
   SampleContext context;
   context.parameter = type + "_" + target;
   context.type = type;
+  context.role = role;
   context.target = target;
   context.bounds.lower = Eigen::VectorXd::Constant(dimension, -half);
   context.bounds.upper = Eigen::VectorXd::Constant(dimension, half);
@@ -68,8 +70,9 @@ inline SampleContext cubeContext(const std::string& type, const std::string& tar
 /// The parameter types of the pick-place scenarios, with the bounds the interface layer
 /// gives them (plugins/manipulation/manipulation_plan.cpp).
 inline std::vector<SampleContext> pickPlaceContexts() {
-  return {cubeContext("grasp_pose", "can1", 3, 0.15), cubeContext("putdown_pose", "goal", 3, 0.15),
-          cubeContext("base_pose", "can1", 2, 0.5)};
+  return {cubeContext("grasp_pose", "can1", 3, 0.15, "grasp"),
+          cubeContext("putdown_pose", "goal", 3, 0.15, "place"),
+          cubeContext("base_pose", "can1", 2, 0.5, "base")};
 }
 
 struct SamplerFactoryParam {
