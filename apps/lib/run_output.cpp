@@ -59,7 +59,7 @@ nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
     trajectories.push_back(std::move(piece));
   }
   return {{"solved", outcome.solved},
-          {"status", outcome.status},
+          {"status", toString(outcome.status)},
           {"message", outcome.message},
           {"seed", seed},
           {"plan", plan},

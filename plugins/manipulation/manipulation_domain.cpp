@@ -349,6 +349,16 @@ void ManipulationDomain::syncToStart(const DomainProblem& problem, CollisionWorl
   detail::syncWorld(world, attached, problem.initialState(), arms_);
 }
 
+namespace {
+
+/// What the manipulation domains keep beside a world: what they have attached there.
+struct AttachmentMemo final : WorldMemo {
+  std::shared_ptr<std::map<std::string, std::string>> attached =
+      std::make_shared<std::map<std::string, std::string>>();
+};
+
+}  // namespace
+
 ManipulationResources ManipulationDomain::resourcesFor(const BindContext& context) const {
   ManipulationResources resources;
   resources.robot = robot_;
@@ -362,10 +372,10 @@ ManipulationResources ManipulationDomain::resourcesFor(const BindContext& contex
   resources.actions = actions_;
   if (context.world_memo != nullptr) {
     // One record of what the world has attached, kept across the binds on that world.
-    if (!*context.world_memo)
-      *context.world_memo = std::make_shared<std::map<std::string, std::string>>();
-    resources.world_attachments =
-        std::static_pointer_cast<std::map<std::string, std::string>>(*context.world_memo);
+    if (!*context.world_memo) *context.world_memo = std::make_unique<AttachmentMemo>();
+    auto* memo = dynamic_cast<AttachmentMemo*>(context.world_memo->get());
+    if (memo == nullptr) throw Error("the world's memo was made by another domain");
+    resources.world_attachments = memo->attached;
   }
   const Deadline deadline = context.deadline;
   const std::map<std::string, IkSolver>* ik = &ik_;

@@ -35,7 +35,7 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
   // tighter one made the result depend on the machine's load (72 s under ASan on a busy box).
   const RunOutcome outcome = session.run(*problem, seed, Deadline::never());
   ASSERT_TRUE(outcome.solved) << outcome.status << ": " << outcome.message;
-  EXPECT_EQ(outcome.status, "solved");
+  EXPECT_EQ(outcome.status, RunStatus::Solved);
   EXPECT_GE(outcome.task_plans, 2);  // the first plan grasps can1 straight away and fails
 
   EXPECT_NE(

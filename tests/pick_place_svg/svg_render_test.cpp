@@ -83,7 +83,7 @@ SvgRenderOptions svgOptionsFor(const ManipulationProblem& problem) {
 RunOutcome unsolvedRun(const Fixture& f) {
   RunOutcome out;
   out.solved = false;
-  out.status = "refinement_failed";
+  out.status = RunStatus::RefinementFailed;
   out.message = "replans used up";
   out.scene = f.problem.scene;
   out.initial_state = std::make_unique<GeometricState>(initialState(f.problem, f.robot));
@@ -127,7 +127,7 @@ Trajectory armTrajectory(const GeometricState& start, const std::string& group,
 RunOutcome solvedRun(const Fixture& f) {
   RunOutcome out = unsolvedRun(f);
   out.solved = true;
-  out.status = "solved";
+  out.status = RunStatus::Solved;
   out.message.clear();
   const GeometricState& initial = *out.initial_state;
   out.trajectories.push_back(armTrajectory(initial, "left_arm", "transit", 4, 0.2));
@@ -355,7 +355,7 @@ TEST(RunSvg, TextIsEscaped) {
 TEST(RunSvg, ARunWithoutASceneIsAnError) {
   Fixture f;
   RunOutcome nothing;
-  nothing.status = "task_planning_failed";
+  nothing.status = RunStatus::TaskPlanningFailed;
   EXPECT_THROW(renderRunSvg(nothing, *f.robot, f.arms), Error);
 }
 

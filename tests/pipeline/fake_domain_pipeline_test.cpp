@@ -245,7 +245,7 @@ class FakeDomainPipeline : public ::testing::Test {
 TEST_F(FakeDomainPipeline, SolvesAtOnceWhenNothingFails) {
   const RunOutcome outcome = run("[{name: door1, fails: 0}, {name: door2, fails: 0}]");
   ASSERT_TRUE(outcome.solved) << outcome.message;
-  EXPECT_EQ(outcome.status, "solved");
+  EXPECT_EQ(outcome.status, RunStatus::Solved);
   EXPECT_EQ(outcome.task_plans, 1);
   EXPECT_TRUE(outcome.facts.empty());
   EXPECT_EQ(outcome.final_refinement.mp_calls, 1);
@@ -277,7 +277,7 @@ TEST_F(FakeDomainPipeline, ForgetsTheFactsWhenTogetherTheyLeaveNoPlan) {
 TEST_F(FakeDomainPipeline, StopsAfterMaxReplans) {
   const RunOutcome outcome = run("[{name: door1, fails: 99}, {name: door2, fails: 99}]", 4);
   EXPECT_FALSE(outcome.solved);
-  EXPECT_EQ(outcome.status, "refinement_failed") << outcome.message;
+  EXPECT_EQ(outcome.status, RunStatus::RefinementFailed) << outcome.message;
   EXPECT_EQ(outcome.task_plans, 5);  // the first plan and 4 replans, one of them a reset
   EXPECT_EQ(outcome.fact_resets, 1);
   EXPECT_NE(outcome.message.find("door"), std::string::npos) << outcome.message;
@@ -316,7 +316,7 @@ TEST_F(FakeDomainPipeline, ADeadlineThatHasPassedIsATimeout) {
   const RunOutcome outcome =
       run("[{name: door1, fails: 0}, {name: door2, fails: 0}]", 5, Deadline::in(1e-9));
   EXPECT_FALSE(outcome.solved);
-  EXPECT_EQ(outcome.status, "timeout") << outcome.message;
+  EXPECT_EQ(outcome.status, RunStatus::Timeout) << outcome.message;
 }
 
 }  // namespace

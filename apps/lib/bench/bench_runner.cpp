@@ -231,7 +231,7 @@ class BenchScheduler {
       timed_out_ = true;
       return;  // stays "not_run"
     }
-    record.status = outcome.status;
+    record.status = toString(outcome.status);
     record.solved = outcome.solved;
     record.mp_calls = outcome.final_refinement.mp_calls;
     record.mp_time_s = outcome.final_refinement.mp_time_s;

@@ -16,13 +16,14 @@ using Vec2 = Eigen::Vector2d;
 /// The run in one line: status, plan length, motion-planner calls, task plans, wall time.
 std::string titleOf(const RunOutcome& outcome) {
   char buffer[256];
-  std::snprintf(
-      buffer, sizeof buffer,
-      "%s  \xc2\xb7  plan of %zu steps  \xc2\xb7  %zu MP calls (%zu over all plans)  "
-      "\xc2\xb7  %d task plan%s  \xc2\xb7  %.2f s",
-      outcome.status.empty() ? (outcome.solved ? "solved" : "not solved") : outcome.status.c_str(),
-      outcome.plan.size(), outcome.final_refinement.mp_calls, outcome.all_refinements.mp_calls,
-      outcome.task_plans, outcome.task_plans == 1 ? "" : "s", outcome.wall_time_s);
+  std::snprintf(buffer, sizeof buffer,
+                "%s  \xc2\xb7  plan of %zu steps  \xc2\xb7  %zu MP calls (%zu over all plans)  "
+                "\xc2\xb7  %d task plan%s  \xc2\xb7  %.2f s",
+                outcome.status == RunStatus::NotRun ? (outcome.solved ? "solved" : "not solved")
+                                                    : toString(outcome.status),
+                outcome.plan.size(), outcome.final_refinement.mp_calls,
+                outcome.all_refinements.mp_calls, outcome.task_plans,
+                outcome.task_plans == 1 ? "" : "s", outcome.wall_time_s);
   return buffer;
 }
 

@@ -97,6 +97,13 @@ struct ParameterTypeInfo {
   std::vector<std::string> coordinates;
 };
 
+/// What a domain keeps beside a collision world across the binds of one run (BindContext::
+/// world_memo): each domain derives its own record, e.g. which objects it has attached there.
+class WorldMemo {
+ public:
+  virtual ~WorldMemo();
+};
+
 /// What a bound plan uses while it is refined. Not owned.
 struct BindContext {
   CollisionWorld* world = nullptr;  ///< holds the problem's scene
@@ -107,7 +114,7 @@ struct BindContext {
   /// What the domain keeps beside `world` across the binds of one run (e.g. which objects
   /// it has attached to the robot there): the pipeline keeps one per world and passes it
   /// to every bind on that world; the domain fills it on first use. Null: none kept.
-  std::shared_ptr<void>* world_memo = nullptr;
+  std::unique_ptr<WorldMemo>* world_memo = nullptr;
 };
 
 /// A symbolic plan bound to geometric steps: the refiners' view (RefinementProblem) plus

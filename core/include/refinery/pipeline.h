@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -26,13 +27,25 @@
 
 namespace refinery {
 
+/// How a run ended.
+enum class RunStatus {
+  NotRun,              ///< nothing ran (a default RunOutcome)
+  Solved,              ///< every step of the last plan refined
+  RefinementFailed,    ///< replans used up without a valid refinement
+  TaskPlanningFailed,  ///< no symbolic plan (the message says which goal facts and why)
+  Timeout,             ///< the run's time limit passed
+  /// The robot collides at its start state: nothing was planned; the message names the pairs.
+  StartInCollision,
+};
+/// "not_run", "solved", "refinement_failed", "task_planning_failed", "timeout",
+/// "start_in_collision": the names the JSON of a run and the bench use.
+const char* toString(RunStatus status);
+std::ostream& operator<<(std::ostream& out, RunStatus status);
+
 /// What one run produced.
 struct RunOutcome {
   bool solved = false;
-  /// "solved", "refinement_failed" (replans used up), "task_planning_failed", "timeout",
-  /// "start_in_collision" (the robot collides at its start state: nothing was planned; the
-  /// message names the pairs)
-  std::string status;
+  RunStatus status = RunStatus::NotRun;
   std::string message;
   std::vector<PlanStep> plan;  ///< the last symbolic plan (the one refined last)
   int task_plans = 0;          ///< symbolic plans made

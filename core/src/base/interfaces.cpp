@@ -18,6 +18,7 @@ ParameterSampler::~ParameterSampler() = default;
 Domain::~Domain() = default;
 DomainProblem::~DomainProblem() = default;
 BoundPlan::~BoundPlan() = default;
+WorldMemo::~WorldMemo() = default;
 
 BoundPlan::BoundPlan(std::map<std::string, ParameterSampler*> samplers)
     : samplers_(std::move(samplers)) {}

@@ -220,6 +220,22 @@ FirstPlan Pipeline::bindFirstPlan(const DomainProblem& problem, std::uint64_t se
   return first;
 }
 
+const char* toString(RunStatus status) {
+  switch (status) {
+    case RunStatus::NotRun: return "not_run";
+    case RunStatus::Solved: return "solved";
+    case RunStatus::RefinementFailed: return "refinement_failed";
+    case RunStatus::TaskPlanningFailed: return "task_planning_failed";
+    case RunStatus::Timeout: return "timeout";
+    case RunStatus::StartInCollision: return "start_in_collision";
+  }
+  return "unknown";
+}
+
+std::ostream& operator<<(std::ostream& out, RunStatus status) {
+  return out << toString(status);
+}
+
 RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadline deadline,
                          RefinementObserver* observer, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -234,7 +250,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
   populateCollisionWorld(initial.scene, *world);
   const PluginPtr<MotionPlanner> motion_planner = makeMotionPlanner(seed);
 
-  auto finish = [&](const std::string& status, std::string message) {
+  auto finish = [&](RunStatus status, std::string message) {
     outcome.status = status;
     outcome.message = std::move(message);
     outcome.wall_time_s =
@@ -251,14 +267,14 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     if (probe->inCollision(&report)) {
       const std::string pairs = robotContacts(report, *problem.scene());
       if (!pairs.empty() || report.contacts.empty()) {
-        return finish("start_in_collision",
+        return finish(RunStatus::StartInCollision,
                       "the robot is in collision at its start state: " +
                           (pairs.empty() ? std::string("no pair reported") : pairs));
       }
     }
   }
 
-  std::shared_ptr<void> world_memo;
+  std::unique_ptr<WorldMemo> world_memo;
   BindContext context;
   context.world = world.get();
   context.motion_planner = motion_planner.get();
@@ -274,7 +290,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
   // after a reset) refines the same plan again with fresh samples, without planning again.
   std::map<std::vector<std::string>, TaskPlanResult> plans_by_facts;
   for (int attempt = 0; attempt <= max_replans; ++attempt) {
-    if (deadline.expired()) return finish("timeout", "the time limit passed");
+    if (deadline.expired()) return finish(RunStatus::Timeout, "the time limit passed");
     TaskPlanResult plan;
     if (const auto known = plans_by_facts.find(facts); known != plans_by_facts.end()) {
       plan = known->second;
@@ -300,8 +316,8 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
         continue;
       }
       if (plan.status == TaskPlanStatus::Timeout)
-        return finish("timeout", "task planning ran out of time");
-      return finish("task_planning_failed",
+        return finish(RunStatus::Timeout, "task planning ran out of time");
+      return finish(RunStatus::TaskPlanningFailed,
                     "no symbolic plan: " + noPlanMessage(problem, plan, facts));
     }
     problem.restoreNames(plan.plan);
@@ -336,10 +352,10 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
       outcome.trajectories = bound->trajectories();
       for (Trajectory& t : outcome.trajectories) timeTrajectory(t, *robot_, timing_limits_);
       outcome.final_state = std::make_unique<GeometricState>(bound->finalState());
-      return finish("solved", "");
+      return finish(RunStatus::Solved, "");
     }
     if (result.status == RefinementResult::Status::Timeout)
-      return finish("timeout", result.message);
+      return finish(RunStatus::Timeout, result.message);
     if (result.last_failure) {
       for (const auto& fact :
            bound->failureFacts(result.last_failure->op, result.last_failure->outcome)) {
@@ -353,9 +369,9 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
       outcome.message = result.message;
     }
   }
-  return finish("refinement_failed", "no valid refinement after " +
-                                         std::to_string(outcome.task_plans) +
-                                         " symbolic plan(s); " + outcome.message);
+  return finish(RunStatus::RefinementFailed, "no valid refinement after " +
+                                                 std::to_string(outcome.task_plans) +
+                                                 " symbolic plan(s); " + outcome.message);
 }
 
 }  // namespace refinery

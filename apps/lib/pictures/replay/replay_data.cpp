@@ -118,7 +118,7 @@ nlohmann::json replayJson(const ReplayInput& input) {
           {"title", input.title},
           {"subtitle", input.subtitle},
           {"solved", outcome.solved},
-          {"status", outcome.status},
+          {"status", toString(outcome.status)},
           {"message", outcome.message},
           {"plan", plan},
           {"goal", {{"objects", input.hints.goal_objects}, {"regions", input.hints.goal_regions}}},

@@ -76,9 +76,9 @@ std::string renderRunReplay(Pipeline& pipeline, const DomainProblem& problem,
   input.urdf = pipeline.config().robot;
   input.limits = robotTimingLimits(*pipeline.robot(), pipeline.config().timing);
   input.hints = problem.pictureHints();
-  input.title = outcome.status + " \xc2\xb7 " + std::to_string(outcome.plan.size()) +
-                "-step plan \xc2\xb7 " + std::to_string(outcome.final_refinement.mp_calls) +
-                " motion-planner calls";
+  input.title = std::string(toString(outcome.status)) + " \xc2\xb7 " +
+                std::to_string(outcome.plan.size()) + "-step plan \xc2\xb7 " +
+                std::to_string(outcome.final_refinement.mp_calls) + " motion-planner calls";
   input.subtitle = subtitle;
   input.recorder = recorder;
   input.densities = detail::replay::learnedDensities(pipeline, problem, seed, Deadline::in(30.0));

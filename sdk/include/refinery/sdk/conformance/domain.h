@@ -117,7 +117,7 @@ class DomainConformance : public ::testing::TestWithParam<DomainSetup> {
     std::shared_ptr<CollisionWorld> world;
     std::shared_ptr<MotionPlanner> motion_planner;
     std::vector<std::shared_ptr<ParameterSampler>> samplers;
-    std::shared_ptr<void> memo;
+    std::unique_ptr<WorldMemo> memo;
     std::unique_ptr<BoundPlan> plan;
   };
 
