@@ -61,13 +61,11 @@ std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader,
     const std::unique_ptr<DomainProblem> problem = pipeline.problem(config.seed);
     problem->initialState();
     const Domain& domain = pipeline.domain();
-    const std::string problem_text = problem->pddlProblem({});
-    pddl::Task::fromStrings(domain.pddlDomain(), problem_text, domain.pddlSource(),
-                            "generated problem (" + problem->description() + ")");
+    const pddl::Task task = pipeline.task(*problem);  // the problem fits its domain's PDDL
     if (!pddl_prefix.empty()) {
       // What the task planner sees, for `refinery plan` or another PDDL planner.
       writeFileAtomically(pddl_prefix + "-domain.pddl", domain.pddlDomain());
-      writeFileAtomically(pddl_prefix + "-problem.pddl", problem_text);
+      writeFileAtomically(pddl_prefix + "-problem.pddl", task.problemText());
       std::cout << "wrote " << pddl_prefix << "-domain.pddl and " << pddl_prefix
                 << "-problem.pddl\n";
     }

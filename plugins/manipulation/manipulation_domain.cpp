@@ -95,8 +95,8 @@ GeometricState ManipulationTask::initialState() const {
   return refinery::initialState(problem_, robot_);
 }
 
-std::string ManipulationTask::pddlProblem(const std::vector<std::string>& facts) const {
-  return pickPlaceProblemPddl(problem_, arms_, facts);
+pddl::Problem ManipulationTask::pddlProblem() const {
+  return pickPlacePddlProblem(problem_, arms_);
 }
 
 PictureHints ManipulationTask::pictureHints() const {

@@ -41,7 +41,7 @@ class ManipulationTask : public DomainProblem {
   std::string description() const override { return problem_.description; }
   std::shared_ptr<const Scene> scene() const override { return problem_.scene; }
   GeometricState initialState() const override;
-  std::string pddlProblem(const std::vector<std::string>& facts) const override;
+  pddl::Problem pddlProblem() const override;
   PictureHints pictureHints() const override;
   void restoreNames(std::vector<PlanStep>& plan) const override;
   std::vector<std::string> explainNoPlan(const std::vector<std::string>& unreachable_goals,

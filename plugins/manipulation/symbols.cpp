@@ -144,16 +144,8 @@ void requirePddlNames(const ManipulationProblem& problem, const std::vector<ArmI
   }
 }
 
-void writeProblemObjects(std::ostream& out, const ManipulationProblem& problem,
-                         const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
-  // One line per type; a type without names (a scene with no region) gets no line, as
-  // "- location" alone is not PDDL.
-  auto line = [&out](const std::vector<std::string>& names, const char* type) {
-    if (names.empty()) return;
-    out << "\n   ";
-    for (const auto& name : names) out << " " << name;
-    out << " - " << type;
-  };
+void addProblemObjects(pddl::ProblemBuilder& out, const ManipulationProblem& problem,
+                       const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
   std::vector<std::string> arm_names;
   for (const auto& arm : arms) arm_names.push_back(arm.name);
   std::vector<std::string> grasps;
@@ -162,12 +154,11 @@ void writeProblemObjects(std::ostream& out, const ManipulationProblem& problem,
   std::vector<std::string> putdowns;
   for (const auto& target : parts.putdown_targets)
     for (const auto& arm : arms) putdowns.push_back(putdownSymbol(target, arm.name));
-  out << "  (:objects";
-  line(arm_names, "arm");
-  line(parts.objects, "obj");
-  line(parts.locations, "location");
-  line(grasps, "grasp_pose");
-  line(putdowns, "putdown_pose");
+  out.objects(arm_names, "arm")
+      .objects(parts.objects, "obj")
+      .objects(parts.locations, "location")
+      .objects(grasps, "grasp_pose")
+      .objects(putdowns, "putdown_pose");
   if (!problem.fixed_base) {
     std::vector<std::string> bases{startBaseSymbol()};
     std::vector<std::string> written;
@@ -180,31 +171,29 @@ void writeProblemObjects(std::ostream& out, const ManipulationProblem& problem,
         bases.push_back(baseSymbol(target));
       }
     }
-    line(bases, "base_pose");
+    out.objects(bases, "base_pose");
   }
-  out << ")\n";
 }
 
-void writeReachFacts(std::ostream& out, const ManipulationProblem& problem,
-                     const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
-  if (!problem.fixed_base) out << "    (robot-at " << startBaseSymbol() << ")\n";
-  for (const auto& arm : arms) out << "    (empty " << arm.name << ")\n";
-  // An object is both grasped and stacked onto (stack): its reach facts are written once.
+void addReachFacts(pddl::ProblemBuilder& out, const ManipulationProblem& problem,
+                   const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts) {
+  if (!problem.fixed_base) out.fact("robot-at", {startBaseSymbol()});
+  for (const auto& arm : arms) out.fact("empty", {arm.name});
+  // An object is both grasped and stacked onto (stack): its reach facts are stated once.
   std::set<std::string> reach_written;
   auto reach = [&](const std::string& target, const char* predicate,
                    std::string (*symbol)(const std::string&, const std::string&)) {
     for (const auto& arm : arms) {
       if (!armReaches(problem, arm.name, target)) continue;
-      out << "    (" << predicate << " " << symbol(target, arm.name) << " " << arm.name << " "
-          << target << ")\n";
+      out.fact(predicate, {symbol(target, arm.name), arm.name, target});
       if (!reach_written.insert(arm.name + " " + target).second) continue;
       for (const auto& base : basesReaching(problem, arm.name, target))
-        out << "    (reaches " << base << " " << arm.name << " " << target << ")\n";
+        out.fact("reaches", {base, arm.name, target});
     }
   };
   for (const auto& object : parts.objects) reach(object, "grasp-of", graspSymbol);
   if (!problem.fixed_base) {
-    for (const auto& object : parts.objects) out << "    (unmoved " << object << ")\n";
+    for (const auto& object : parts.objects) out.fact("unmoved", {object});
   }
   for (const auto& target : parts.putdown_targets) reach(target, "putdown-of", putdownSymbol);
 }
@@ -231,18 +220,17 @@ std::map<std::string, std::string> initialPlacements(const ManipulationProblem& 
   return placements;
 }
 
-void writeInitialPlacements(std::ostream& out, const ManipulationProblem& problem,
-                            const ProblemPddlParts& parts) {
+void addInitialPlacements(pddl::ProblemBuilder& out, const ManipulationProblem& problem,
+                          const ProblemPddlParts& parts) {
   const auto placements = initialPlacements(problem, parts);
   for (const auto& object : parts.objects) {  // in the scene's order
     const auto it = placements.find(object);
-    if (it != placements.end()) out << "    (at " << object << " " << it->second << ")\n";
+    if (it != placements.end()) out.fact("at", {object, it->second});
   }
 }
 
-std::string pickPlaceProblemPddl(const ManipulationProblem& problem,
-                                 const std::vector<ArmInfo>& arms,
-                                 const std::vector<std::string>& extra_facts) {
+pddl::Problem pickPlacePddlProblem(const ManipulationProblem& problem,
+                                   const std::vector<ArmInfo>& arms) {
   ProblemPddlParts parts;
   parts.objects = problem.scene->bodyNames(BodyKind::Movable);
   for (const auto& placement : problem.goal) {
@@ -254,33 +242,20 @@ std::string pickPlaceProblemPddl(const ManipulationProblem& problem,
                          problem.stash_regions.end());
   parts.putdown_targets = parts.locations;
 
-  std::ostringstream out;
-  out << "(define (problem pick-place-" << problem.goal.front().object
-      << ")\n  (:domain pick-place)\n";
-  writeProblemObjects(out, problem, arms, parts);
-  out << "  (:init\n";
-  writeReachFacts(out, problem, arms, parts);
-  writeInitialPlacements(out, problem, parts);
+  pddl::ProblemBuilder out("pick-place-" + problem.goal.front().object, "pick-place",
+                           "generated problem (" + problem.description + ")");
+  addProblemObjects(out, problem, arms, parts);
+  addReachFacts(out, problem, arms, parts);
+  addInitialPlacements(out, problem, parts);
   // A goal region takes only the object that must go there; the stash regions any object,
   // one that a goal places too (it may have to make way and come back: non-monotonic).
   for (const auto& placement : problem.goal)
-    out << "    (may-place " << placement.object << " " << placement.region << ")\n";
+    out.fact("may-place", {placement.object, placement.region});
   for (const auto& object : parts.objects) {
-    for (const auto& stash : problem.stash_regions)
-      out << "    (may-place " << object << " " << stash << ")\n";
+    for (const auto& stash : problem.stash_regions) out.fact("may-place", {object, stash});
   }
-  for (const auto& fact : extra_facts) out << "    " << fact << "\n";
-  out << "  )\n  (:goal ";
-  if (problem.goal.size() == 1) {
-    out << "(at " << problem.goal.front().object << " " << problem.goal.front().region << ")";
-  } else {
-    out << "(and";
-    for (const auto& placement : problem.goal)
-      out << " (at " << placement.object << " " << placement.region << ")";
-    out << ")";
-  }
-  out << "))\n";
-  return out.str();
+  for (const auto& placement : problem.goal) out.goal("at", {placement.object, placement.region});
+  return out.problem();
 }
 
 }  // namespace refinery

@@ -13,6 +13,7 @@
 
 #include "manipulation/problem.h"
 #include "refinery/arms.h"
+#include "refinery/pddl/problem_builder.h"
 #include "refinery/task_planner.h"
 
 namespace refinery {
@@ -60,23 +61,22 @@ struct ProblemPddlParts {
   std::vector<std::string> locations;
   std::vector<std::string> putdown_targets;
 };
-void writeProblemObjects(std::ostream& out, const ManipulationProblem& problem,
-                         const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
-void writeReachFacts(std::ostream& out, const ManipulationProblem& problem,
-                     const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
+void addProblemObjects(pddl::ProblemBuilder& out, const ManipulationProblem& problem,
+                       const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
+void addReachFacts(pddl::ProblemBuilder& out, const ManipulationProblem& problem,
+                   const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
 
 /// The objects that start standing in one of the locations (on its surface, not on
 /// another object), with that location: object -> location.
 std::map<std::string, std::string> initialPlacements(const ManipulationProblem& problem,
                                                      const ProblemPddlParts& parts);
 /// (at OBJECT LOCATION) for each of them: such a location is taken until it leaves.
-void writeInitialPlacements(std::ostream& out, const ManipulationProblem& problem,
-                            const ProblemPddlParts& parts);
+void addInitialPlacements(pddl::ProblemBuilder& out, const ManipulationProblem& problem,
+                          const ProblemPddlParts& parts);
 
-/// The PDDL problem for `problem` with the given arms, plus `extra_facts` (learned
-/// failure facts such as "(obstructs can2 gp_can1_left can1)") in the initial state.
-std::string pickPlaceProblemPddl(const ManipulationProblem& problem,
-                                 const std::vector<ArmInfo>& arms,
-                                 const std::vector<std::string>& extra_facts);
+/// The PDDL problem (of pick_place.pddl) for `problem` with the given arms, as a tree; the
+/// pipeline adds learned failure facts to it.
+pddl::Problem pickPlacePddlProblem(const ManipulationProblem& problem,
+                                   const std::vector<ArmInfo>& arms);
 
 }  // namespace refinery

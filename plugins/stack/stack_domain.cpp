@@ -22,8 +22,8 @@ class StackTask final : public ManipulationTask {
       : ManipulationTask(problem.base, std::move(robot), std::move(arms)),
         on_(std::move(problem.on)) {}
 
-  std::string pddlProblem(const std::vector<std::string>& facts) const override {
-    return stackProblemPddl(StackProblem{problem_, on_}, arms_, facts);
+  pddl::Problem pddlProblem() const override {
+    return stackPddlProblem(StackProblem{problem_, on_}, arms_);
   }
   std::vector<std::string> explainNoPlan(const std::vector<std::string>& unreachable_goals,
                                          const std::vector<std::string>& facts) const override {

@@ -176,8 +176,7 @@ StackProblem stackProblemFromConfig(const YAML::Node& node, const std::string& c
   return generateTower(blocks, seed, keys);
 }
 
-std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInfo>& arms,
-                             const std::vector<std::string>& extra_facts) {
+pddl::Problem stackPddlProblem(const StackProblem& stack, const std::vector<ArmInfo>& arms) {
   const ManipulationProblem& problem = stack.base;
   const Scene& scene = *problem.scene;
   const SceneState initial(problem.scene);
@@ -190,23 +189,21 @@ std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInf
   parts.putdown_targets.insert(parts.putdown_targets.end(), parts.locations.begin(),
                                parts.locations.end());
 
-  std::ostringstream out;
-  out << "(define (problem stack)\n  (:domain stack)\n";
-  writeProblemObjects(out, problem, arms, parts);
-  out << "  (:init\n";
-  writeReachFacts(out, problem, arms, parts);
-  writeInitialPlacements(out, problem, parts);
+  pddl::ProblemBuilder out("stack", "stack", "generated problem (" + problem.description + ")");
+  addProblemObjects(out, problem, arms, parts);
+  addReachFacts(out, problem, arms, parts);
+  addInitialPlacements(out, problem, parts);
   std::vector<std::string> covered;  // objects something stands on
   for (const auto& object : parts.objects) {
     const std::string below = detail::supportOf(initial, object);
     if (!below.empty()) {
-      out << "    (on " << object << " " << below << ")\n";
+      out.fact("on", {object, below});
       covered.push_back(below);
     }
   }
   for (const auto& object : parts.objects) {
     if (std::find(covered.begin(), covered.end(), object) == covered.end())
-      out << "    (clear " << object << ")\n";
+      out.fact("clear", {object});
   }
   if (!problem.fixed_base) {
     // How each tower is reached (stack.pddl's above): as its bottom object, where that
@@ -216,9 +213,9 @@ std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInf
       std::string bottom = object;
       for (std::string below; !(below = detail::supportOf(initial, bottom)).empty();)
         bottom = below;
-      if (bottom != object) out << "    (above " << object << " " << bottom << ")\n";
+      if (bottom != object) out.fact("above", {object, bottom});
       const auto it = location_of.find(bottom);
-      if (it != location_of.end()) out << "    (above " << object << " " << it->second << ")\n";
+      if (it != location_of.end()) out.fact("above", {object, it->second});
     }
   }
   // Hanoi's rule, from the shapes: nothing goes onto an object narrower than itself.
@@ -226,16 +223,12 @@ std::string stackProblemPddl(const StackProblem& stack, const std::vector<ArmInf
     for (const auto& below : parts.objects) {
       if (top != below &&
           horizontalRadius(scene.body(top)) <= horizontalRadius(scene.body(below)) + 1e-3)
-        out << "    (fits-on " << top << " " << below << ")\n";
+        out.fact("fits-on", {top, below});
     }
   }
-  for (const auto& fact : extra_facts) out << "    " << fact << "\n";
-  out << "  )\n  (:goal (and";
-  for (const auto& [top, below] : stack.on) out << " (on " << top << " " << below << ")";
-  for (const auto& placement : problem.goal)
-    out << " (at " << placement.object << " " << placement.region << ")";
-  out << ")))\n";
-  return out.str();
+  for (const auto& [top, below] : stack.on) out.goal("on", {top, below});
+  for (const auto& placement : problem.goal) out.goal("at", {placement.object, placement.region});
+  return out.problem();
 }
 
 }  // namespace refinery

@@ -21,6 +21,7 @@
 #include "manipulation/problem.h"
 #include "manipulation/scenarios.h"
 #include "refinery/arms.h"
+#include "refinery/pddl/ast.h"
 
 namespace refinery {
 
@@ -42,8 +43,7 @@ StackProblem stackProblemFromConfig(const YAML::Node& problem, const std::string
 /// `keys.table_legs` gives, and the spare spots moved along (`layout: reach`).
 StackProblem generateTower(int blocks, std::uint64_t seed, const GeneratorKeys& keys = {});
 
-/// The PDDL problem (of stack.pddl) with `extra_facts` in the initial state.
-std::string stackProblemPddl(const StackProblem& problem, const std::vector<ArmInfo>& arms,
-                             const std::vector<std::string>& extra_facts);
+/// The PDDL problem (of stack.pddl), as a tree; the pipeline adds learned facts to it.
+pddl::Problem stackPddlProblem(const StackProblem& problem, const std::vector<ArmInfo>& arms);
 
 }  // namespace refinery

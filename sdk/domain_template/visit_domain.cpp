@@ -6,6 +6,7 @@
 
 #include <refinery/config.h>
 #include <refinery/error.h>
+#include <refinery/pddl/problem_builder.h>
 #include <refinery/robot_model.h>
 #include <refinery/robot_state.h>
 #include <refinery/scene.h>
@@ -44,19 +45,15 @@ refinery::GeometricState VisitProblem::initialState() const {
   return refinery::GeometricState{robot, refinery::SceneState(scene_)};
 }
 
-std::string VisitProblem::pddlProblem(const std::vector<std::string>& facts) const {
-  std::ostringstream out;
-  out << "(define (problem visit) (:domain visit)\n  (:objects";
-  for (const auto& spot : spots_) out << " " << spot;
-  out << " - spot";
-  for (const auto& spot : spots_) out << " tp_" << spot;
-  out << " - touch_pose)\n  (:init";
-  for (const auto& spot : spots_) out << " (touch-of tp_" << spot << " " << spot << ")";
-  for (const auto& fact : facts) out << " " << fact;
-  out << ")\n  (:goal (and";
-  for (const auto& spot : spots_) out << " (visited " << spot << ")";
-  out << ")))\n";
-  return out.str();
+refinery::pddl::Problem VisitProblem::pddlProblem() const {
+  // A tree, not text: the pipeline checks it against visit.pddl and adds learned facts.
+  refinery::pddl::ProblemBuilder out("visit", "visit", "generated visit problem");
+  std::vector<std::string> touches;
+  for (const auto& spot : spots_) touches.push_back("tp_" + spot);
+  out.objects(spots_, "spot").objects(touches, "touch_pose");
+  for (const auto& spot : spots_) out.fact("touch-of", {"tp_" + spot, spot});
+  for (const auto& spot : spots_) out.goal("visited", {spot});
+  return out.problem();
 }
 
 refinery::PictureHints VisitProblem::pictureHints() const {

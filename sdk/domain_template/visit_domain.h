@@ -25,7 +25,7 @@ class VisitProblem final : public refinery::DomainProblem {
   std::string description() const override;
   std::shared_ptr<const refinery::Scene> scene() const override { return scene_; }
   refinery::GeometricState initialState() const override;
-  std::string pddlProblem(const std::vector<std::string>& facts) const override;
+  refinery::pddl::Problem pddlProblem() const override;
   refinery::PictureHints pictureHints() const override;
 
  private:

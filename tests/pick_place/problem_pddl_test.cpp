@@ -35,10 +35,11 @@ class ProblemPddl : public ::testing::Test {
   /// Plans for `problem` with `facts`; the plan is checked by the independent validator.
   std::vector<PlanStep> plan(const ManipulationProblem& problem,
                              const std::vector<std::string>& facts) {
-    const std::string text = pickPlaceProblemPddl(problem, arms_, facts);
-    const pddl::Task task = pddl::Task::fromStrings(domain_, text, "pick_place.pddl", "generated");
+    pddl::Task task(pddl::Task::parseDomain(domain_, "pick_place.pddl"),
+                    pickPlacePddlProblem(problem, arms_));
+    for (const auto& fact : facts) task.addInitFact(fact);
     const TaskPlanResult result = ff_->plan(task, Deadline::in(10.0));
-    EXPECT_TRUE(result.solved()) << result.message << "\n" << text;
+    EXPECT_TRUE(result.solved()) << result.message << "\n" << task.problemText();
     const pddl::PlanValidation validation = pddl::validatePlan(task, result.plan);
     EXPECT_TRUE(validation.valid) << validation.message;
     return result.plan;
@@ -216,14 +217,15 @@ TEST_F(ProblemPddl, AFixedBaseRobotsProblemHasNoBasePoses) {
   ASSERT_EQ(arm.size(), 1u);
   auto problem = generateScenario(paperScenario(1, 3));
   problem.fixed_base = true;  // as reach decides for a robot without a base group
-  const std::string text =
-      pickPlaceProblemPddl(problem, arm, {"(obstructs can2 gp_can1_arm can1)"});
-  for (const char* absent : {"base_pose", "bp_", "robot-at", "reaches"})
-    EXPECT_EQ(text.find(absent), std::string::npos) << absent << " in\n" << text;
   const std::string domain =
       readText(test::sourceDir() / "plugins/pick_place/pick_place_fixed_base.pddl");
   EXPECT_EQ(domain.find("base_pose"), std::string::npos);
-  const pddl::Task task = pddl::Task::fromStrings(domain, text, "fixed_base.pddl", "generated");
+  pddl::Task task(pddl::Task::parseDomain(domain, "fixed_base.pddl"),
+                  pickPlacePddlProblem(problem, arm));
+  task.addInitFact("(obstructs can2 gp_can1_arm can1)");
+  const std::string text = task.problemText();
+  for (const char* absent : {"base_pose", "bp_", "robot-at", "reaches"})
+    EXPECT_EQ(text.find(absent), std::string::npos) << absent << " in\n" << text;
   const TaskPlanResult result = ff_->plan(task, Deadline::in(10.0));
   ASSERT_TRUE(result.solved()) << result.message << "\n" << text;
   EXPECT_TRUE(pddl::validatePlan(task, result.plan).valid);
@@ -239,9 +241,9 @@ TEST_F(ProblemPddl, AFixedBaseRobotsProblemHasNoBasePoses) {
 
 TEST_F(ProblemPddl, UnknownFactsArePddlErrors) {
   const auto problem = generateScenario(paperScenario(1, 3));
-  const std::string text =
-      pickPlaceProblemPddl(problem, arms_, {"(obstructs can9 gp_can1_left can1)"});
-  EXPECT_THROW(pddl::Task::fromStrings(domain_, text), PddlError);
+  pddl::Task task(pddl::Task::parseDomain(domain_, "pick_place.pddl"),
+                  pickPlacePddlProblem(problem, arms_));
+  EXPECT_THROW(task.addInitFact("(obstructs can9 gp_can1_left can1)"), PddlError);
 }
 
 }  // namespace

@@ -307,9 +307,8 @@ TEST(ProblemFromConfig, AGoalIsAListOfPlacements) {
   EXPECT_EQ(problem.goal[1].region, "jar_mat");
   // The regions no goal names are where obstructions may go.
   EXPECT_EQ(problem.stash_regions, std::vector<std::string>{"bowl_mat"});
-  const std::string pddl = pickPlaceProblemPddl(problem, {}, {});
-  EXPECT_NE(pddl.find("(:goal (and (at cup cup_mat) (at jar jar_mat)))"), std::string::npos)
-      << pddl;
+  EXPECT_EQ(pddl::toPddl(pickPlacePddlProblem(problem, {}).goal),
+            "(and (at cup cup_mat) (at jar jar_mat))");
   auto message = [&](const std::string& yaml) { return test::configErrorOf([&] { load(yaml); }); };
   const std::string twice = message(
       "{scene: set_table.yaml, goal: [{object: cup, region: cup_mat}, {object: cup, region: "

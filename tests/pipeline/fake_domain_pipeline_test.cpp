@@ -17,6 +17,7 @@
 #include "refinery/config.h"
 #include "refinery/domain.h"
 #include "refinery/error.h"
+#include "refinery/pddl/problem_builder.h"
 #include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/robot_model.h"
@@ -56,17 +57,14 @@ class DoorsProblem final : public DomainProblem {
     scene_->applyRobotInit(robot);
     return GeometricState{robot, SceneState(scene_)};
   }
-  std::string pddlProblem(const std::vector<std::string>& facts) const override {
-    std::ostringstream out;
-    out << "(define (problem doors) (:domain doors) (:objects";
-    for (const auto& door : doors_) out << " " << door;
-    out << " - door";
-    for (const auto& door : doors_) out << " k_" << door;
-    out << " - knob) (:init";
-    for (const auto& door : doors_) out << " (knob-of k_" << door << " " << door << ")";
-    for (const auto& fact : facts) out << " " << fact;
-    out << ") (:goal (passed)))";
-    return out.str();
+  pddl::Problem pddlProblem() const override {
+    pddl::ProblemBuilder out("doors", "doors", "doors problem");
+    std::vector<std::string> knobs;
+    for (const auto& door : doors_) knobs.push_back("k_" + door);
+    out.objects(doors_, "door").objects(knobs, "knob");
+    for (const auto& door : doors_) out.fact("knob-of", {"k_" + door, door});
+    out.goal("passed", {});
+    return out.problem();
   }
   /// True when a plan bound now fails at `door` (and one failure fewer is left).
   bool takeFailure(const std::string& door) const {

@@ -2,8 +2,8 @@
 // goals, scene files with a `tower:`, and a tower built by the Pipeline through the plugin.
 #include <gtest/gtest.h>
 
-#include "pick_place/pick_place_fixture.h"
 #include "manipulation/scenarios.h"
+#include "pick_place/pick_place_fixture.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
@@ -40,13 +40,14 @@ TEST(StackPddl, TheTowerIsPlannedAsTwoStacksAndTheValidatorAgrees) {
   const auto robot = RobotModel::load(test::pr2LiteUrdf());
   const auto arms = findArms(*robot);
   const StackProblem problem = generateTower(3, 4);
-  const std::string text = stackProblemPddl(problem, arms, {});
+  const pddl::Task task(
+      pddl::Task::parseDomain(test::readTextFile(test::sourceDir() / "plugins/stack/stack.pddl"),
+                              "stack.pddl"),
+      stackPddlProblem(problem, arms));
+  const std::string text = task.problemText();
   EXPECT_NE(text.find("(:goal (and (on block1 block2) (on block2 block3)))"), std::string::npos)
       << text;
   EXPECT_NE(text.find("(clear block3)"), std::string::npos) << text;
-  const pddl::Task task =
-      pddl::Task::fromStrings(test::readTextFile(test::sourceDir() / "plugins/stack/stack.pddl"),
-                              text, "stack.pddl", "generated");
   PluginLoader loader(test::buildTreePlugins());
   const auto ff = test::makePlugin<TaskPlanner>(loader, "ff", "{}", robot, "plugins.task_planner");
   const TaskPlanResult plan = ff->plan(task, Deadline::in(10.0));

@@ -24,6 +24,7 @@
 #include "refinery/geometric_state.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
+#include "refinery/pddl/ast.h"
 #include "refinery/plan_steps.h"
 #include "refinery/refinement/refinement_problem.h"
 #include "refinery/rng.h"
@@ -51,9 +52,11 @@ class DomainProblem {
   virtual std::shared_ptr<const Scene> scene() const = 0;
   /// The state the problem starts in.
   virtual GeometricState initialState() const = 0;
-  /// The PDDL problem, with `facts` (learned failure facts such as
-  /// "(obstructs can2 gp_can1_left can1)") added to its initial state.
-  virtual std::string pddlProblem(const std::vector<std::string>& facts) const = 0;
+  /// The PDDL problem as a syntax tree (pddl::ProblemBuilder makes one), without learned
+  /// facts: the pipeline checks it against the domain's PDDL once per run and adds the
+  /// failure facts (such as "(obstructs can2 gp_can1_left can1)") to a copy of it for each
+  /// plan, with no PDDL text written or parsed in between.
+  virtual pddl::Problem pddlProblem() const = 0;
   virtual PictureHints pictureHints() const { return {}; }
   /// Spells a plan's names as the problem writes them: PDDL folds case, so a task planner
   /// returns `a` for the scene's `A`. The pipeline calls it on every plan before anything

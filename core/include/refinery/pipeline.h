@@ -19,6 +19,7 @@
 #include "refinery/domain.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
+#include "refinery/pddl/task.h"
 #include "refinery/plugin_loader.h"
 #include "refinery/refinement/refiner.h"
 #include "refinery/run_config.h"
@@ -96,6 +97,9 @@ class Pipeline {
   /// Plans `problem` symbolically (no failure facts) and binds the plan. `problem` must
   /// outlive the result. Throws Error when there is no symbolic plan.
   FirstPlan bindFirstPlan(const DomainProblem& problem, std::uint64_t seed, Deadline deadline);
+  /// The problem's PDDL task, without learned facts: the domain's PDDL (parsed once) and
+  /// problem.pddlProblem(). Throws PddlError when the problem does not fit the domain.
+  pddl::Task task(const DomainProblem& problem) const;
 
   const RunConfig& config() const { return config_; }
   const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
@@ -133,6 +137,7 @@ class Pipeline {
   std::map<std::string, ParameterSampler*> samplers_by_type_;
   std::map<std::string, ParameterSampler*> samplers_by_key_;
   std::map<std::string, ParameterTypeInfo> type_info_;  ///< the domain's, by type
+  pddl::Domain pddl_domain_;                            ///< domain_->pddlDomain(), parsed
 };
 
 }  // namespace refinery

@@ -74,6 +74,10 @@ Task Task::fromStrings(const std::string& domain_text, const std::string& proble
   return Task(std::move(domain), std::move(problem));
 }
 
+Domain Task::parseDomain(const std::string& text, const std::string& name) {
+  return detail::parseDomain(text, name);
+}
+
 Task::Task(Domain domain, Problem problem)
     : domain_(std::move(domain)), problem_(std::move(problem)) {
   index();

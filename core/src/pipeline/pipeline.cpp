@@ -56,6 +56,8 @@ Pipeline::Pipeline(const RunConfig& config, PluginLoader& loader)
   domain_ = loader_.create<Domain>(config_.domain.plugin, config_.domain.settings,
                                    contextFor(config_.domain.key_path, config_.seed));
   plan_roles_ = domain_->planRoles();
+  // Parsed once: each plan's task is this domain with the problem's tree and the facts.
+  pddl_domain_ = pddl::Task::parseDomain(domain_->pddlDomain(), domain_->pddlSource());
   task_planner_ =
       loader_.create<TaskPlanner>(config_.task_planner.plugin, config_.task_planner.settings,
                                   contextFor(config_.task_planner.key_path, config_.seed));
@@ -194,13 +196,14 @@ void Pipeline::checkDeclaredSemantics(const BoundPlan& bound) const {
   }
 }
 
+pddl::Task Pipeline::task(const DomainProblem& problem) const {
+  return pddl::Task(pddl_domain_, problem.pddlProblem());
+}
+
 FirstPlan Pipeline::bindFirstPlan(const DomainProblem& problem, std::uint64_t seed,
                                   Deadline deadline) {
   FirstPlan first;
-  const pddl::Task task =
-      pddl::Task::fromStrings(domain_->pddlDomain(), problem.pddlProblem({}), domain_->pddlSource(),
-                              "generated problem (" + problem.description() + ")");
-  TaskPlanResult plan = task_planner_->plan(task, deadline);
+  TaskPlanResult plan = task_planner_->plan(task(problem), deadline);
   if (!plan.solved()) {
     throw Error("no symbolic plan for " + problem.description() + ": " +
                 noPlanMessage(problem, plan, {}));
@@ -284,6 +287,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
 
   const bool training = options.training_resamples > 0;
   const int max_replans = training ? 0 : config_.refinement.max_replans;
+  const pddl::Task base_task = task(problem);
   // The failure facts the task planner is given; outcome.facts keeps every one learned.
   std::vector<std::string> facts;
   // The plan found for each set of facts: a refinement that fails without a new fact (or
@@ -295,10 +299,9 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     if (const auto known = plans_by_facts.find(facts); known != plans_by_facts.end()) {
       plan = known->second;
     } else {
-      const pddl::Task task = pddl::Task::fromStrings(
-          domain_->pddlDomain(), problem.pddlProblem(facts), domain_->pddlSource(),
-          "generated problem (" + problem.description() + ")");
-      plan = task_planner_->plan(task, deadline);
+      pddl::Task with_facts = base_task;  // no PDDL text is written or parsed again
+      for (const auto& fact : facts) with_facts.addInitFact(fact);
+      plan = task_planner_->plan(with_facts, deadline);
       if (plan.solved()) plans_by_facts[facts] = plan;
     }
     ++outcome.task_plans;

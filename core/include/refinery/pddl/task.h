@@ -30,6 +30,9 @@ class Task {
                           const std::string& problem_name = "problem.pddl");
   /// Builds from already parsed parts (checks them like the parser does).
   Task(Domain domain, Problem problem);
+  /// Parses a domain alone (PddlError naming `name`:line:column on bad input), to make
+  /// several tasks of it.
+  static Domain parseDomain(const std::string& text, const std::string& name);
 
   const Domain& domain() const { return domain_; }
   const Problem& problem() const { return problem_; }

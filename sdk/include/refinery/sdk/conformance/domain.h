@@ -100,9 +100,12 @@ class DomainConformance : public ::testing::TestWithParam<DomainSetup> {
     return domain_->makeProblem(source(), *world);
   }
 
+  /// The domain's PDDL with the problem's tree, checked against it (as the Pipeline does).
   pddl::Task task(const DomainProblem& problem, const std::vector<std::string>& facts = {}) const {
-    return pddl::Task::fromStrings(domain_->pddlDomain(), problem.pddlProblem(facts),
-                                   domain_->pddlSource(), "conformance problem");
+    pddl::Task task(pddl::Task::parseDomain(domain_->pddlDomain(), domain_->pddlSource()),
+                    problem.pddlProblem());
+    for (const auto& fact : facts) task.addInitFact(fact);
+    return task;
   }
 
   std::vector<PlanStep> plan(const DomainProblem& problem) const {
@@ -183,7 +186,7 @@ TEST_P(DomainConformance, AProblemHasASceneADescriptionAndPddlThatParses) {
 TEST_P(DomainConformance, TheSameSourceAndSeedGiveTheSameProblem) {
   const auto a = makeProblem();
   const auto b = makeProblem();
-  EXPECT_EQ(a->pddlProblem({}), b->pddlProblem({}));
+  EXPECT_EQ(task(*a).problemText(), task(*b).problemText());
   EXPECT_EQ(a->description(), b->description());
 }
 

@@ -1,0 +1,61 @@
+#include "refinery/pddl/problem_builder.h"
+
+#include <cctype>
+
+namespace refinery::pddl {
+
+namespace {
+
+std::string lowerCase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+}  // namespace
+
+ProblemBuilder::ProblemBuilder(const std::string& name, const std::string& domain_name,
+                               std::string file) {
+  problem_.name = lowerCase(name);
+  problem_.domain_name = lowerCase(domain_name);
+  problem_.file = std::move(file);
+  problem_.goal.kind = Condition::Kind::And;
+}
+
+Atom ProblemBuilder::atom(const std::string& predicate,
+                          const std::vector<std::string>& args) const {
+  Atom a;
+  a.predicate = lowerCase(predicate);
+  for (const auto& arg : args) a.args.push_back(lowerCase(arg));
+  a.location.file = problem_.file;
+  return a;
+}
+
+ProblemBuilder& ProblemBuilder::objects(const std::vector<std::string>& names,
+                                        const std::string& type) {
+  for (const auto& name : names) {
+    TypedName object;
+    object.name = lowerCase(name);
+    object.type = TypeRef{lowerCase(type)};
+    object.location.file = problem_.file;
+    problem_.objects.push_back(std::move(object));
+  }
+  return *this;
+}
+
+ProblemBuilder& ProblemBuilder::fact(const std::string& predicate,
+                                     const std::vector<std::string>& args) {
+  problem_.init.push_back(atom(predicate, args));
+  return *this;
+}
+
+ProblemBuilder& ProblemBuilder::goal(const std::string& predicate,
+                                     const std::vector<std::string>& args) {
+  Condition c;
+  c.kind = Condition::Kind::Atom;
+  c.atom = atom(predicate, args);
+  c.location.file = problem_.file;
+  problem_.goal.children.push_back(std::move(c));
+  return *this;
+}
+
+}  // namespace refinery::pddl
