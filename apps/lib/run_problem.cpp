@@ -60,7 +60,8 @@ std::string ProblemRun::replayHtml() {
 }
 
 std::string ProblemRun::svg() {
-  SvgRenderOptions options = svgOptionsFor(problem_->pictureHints());
+  SvgRenderOptions options =
+      svgOptionsFor(pictureHintsOf(pipeline_.task(*problem_).problem(), *problem_->scene()));
   options.subtitle = subtitle();
   return renderRunSvg(outcome_, *pipeline_.robot(), findArms(*pipeline_.robot()), options);
 }

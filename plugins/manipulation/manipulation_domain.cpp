@@ -99,16 +99,6 @@ pddl::Problem ManipulationTask::pddlProblem() const {
   return pickPlacePddlProblem(problem_, arms_);
 }
 
-PictureHints ManipulationTask::pictureHints() const {
-  PictureHints hints;
-  for (const auto& placement : problem_.goal) {
-    hints.goal_objects.push_back(placement.object);
-    hints.goal_regions.push_back(placement.region);
-  }
-  hints.spare_regions = problem_.stash_regions;
-  return hints;
-}
-
 ManipulationDomain::ManipulationDomain(const YAML::Node& settings, const PluginContext& context,
                                        const BuiltinPddl& builtin, ActionOperators actions)
     : robot_(context.robot), actions_(std::move(actions)) {

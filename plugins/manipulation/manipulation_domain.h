@@ -42,7 +42,6 @@ class ManipulationTask : public DomainProblem {
   std::shared_ptr<const Scene> scene() const override { return problem_.scene; }
   GeometricState initialState() const override;
   pddl::Problem pddlProblem() const override;
-  PictureHints pictureHints() const override;
   void restoreNames(std::vector<PlanStep>& plan) const override;
   std::vector<std::string> explainNoPlan(const std::vector<std::string>& unreachable_goals,
                                          const std::vector<std::string>& facts) const override;

@@ -40,12 +40,6 @@ class StackTask final : public ManipulationTask {
     }
     return lines;
   }
-  PictureHints pictureHints() const override {
-    PictureHints hints;
-    hints.goal_objects = problem_.goal_bodies;
-    hints.spare_regions = problem_.stash_regions;
-    return hints;
-  }
 
  private:
   std::vector<std::pair<std::string, std::vector<std::string>>> goalAtoms() const override {

@@ -56,12 +56,6 @@ refinery::pddl::Problem VisitProblem::pddlProblem() const {
   return out.problem();
 }
 
-refinery::PictureHints VisitProblem::pictureHints() const {
-  refinery::PictureHints hints;
-  hints.goal_regions = spots_;
-  return hints;
-}
-
 VisitDomain::VisitDomain(const YAML::Node& settings, const refinery::PluginContext& context)
     : robot_(context.robot) {
   refinery::ConfigReader reader(settings, context.config_file, context.key_path);

@@ -26,7 +26,6 @@ class VisitProblem final : public refinery::DomainProblem {
   std::shared_ptr<const refinery::Scene> scene() const override { return scene_; }
   refinery::GeometricState initialState() const override;
   refinery::pddl::Problem pddlProblem() const override;
-  refinery::PictureHints pictureHints() const override;
 
  private:
   std::shared_ptr<const refinery::Scene> scene_;

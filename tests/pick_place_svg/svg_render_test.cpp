@@ -7,8 +7,10 @@
 #include <set>
 
 #include "manipulation/manipulation_domain.h"
+#include "pictures/picture_hints.h"
 #include "pictures/svg_render.h"
 #include "refinery/error.h"
+#include "refinery/pddl/problem_builder.h"
 #include "refinery/pipeline.h"
 #include "refinery/plan_steps.h"
 #include "refinery/robot_model.h"
@@ -75,7 +77,7 @@ struct Fixture {
 
 /// What the pick-place domain would have the picture highlight.
 SvgRenderOptions svgOptionsFor(const ManipulationProblem& problem) {
-  return app::svgOptionsFor(ManipulationTask(problem, nullptr, {}).pictureHints());
+  return app::svgOptionsFor(app::pictureHintsOf(pickPlacePddlProblem(problem, {}), *problem.scene));
 }
 
 /// An unsolved run: the scene, the robot at the origin, three sampled values and one
@@ -175,6 +177,19 @@ struct Parsed {
     return out;
   }
 };
+
+TEST(RunSvg, TheHintsAreReadOffTheProblemsGoal) {
+  // No domain says what to highlight: the goal's bodies and regions, and the regions the
+  // problem offers but no goal names (spare), spelled as the scene spells them.
+  const auto scene = Scene::load(test::sourceDir() / "examples/scenes/set_table.yaml");
+  pddl::ProblemBuilder problem("p", "d", "test");
+  problem.objects({"cup", "bowl", "jar"}, "obj").objects({"cup_mat", "bowl_mat"}, "location");
+  problem.goal("at", {"CUP", "cup_mat"}).goal("near", {"cup", "jar"});
+  const app::PictureHints hints = app::pictureHintsOf(problem.problem(), *scene);
+  EXPECT_EQ(hints.goal_objects, (std::vector<std::string>{"cup", "jar"}));
+  EXPECT_EQ(hints.goal_regions, std::vector<std::string>{"cup_mat"});
+  EXPECT_EQ(hints.spare_regions, std::vector<std::string>{"bowl_mat"});  // jar_mat: not offered
+}
 
 TEST(RunSvg, ParsesAndDrawsEveryBodyAndRegionWithItsName) {
   Fixture f;

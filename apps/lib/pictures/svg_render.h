@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "pictures/picture_hints.h"
 #include "refinery/arms.h"
 #include "refinery/domain.h"
 #include "refinery/pipeline.h"
@@ -34,7 +35,7 @@ struct SvgRenderOptions {
   double max_drawing_px = 1000.0;
   /// A second title line, e.g. the config file and seed ("" for none).
   std::string subtitle;
-  /// What the problem asks (the domain's PictureHints): the objects drawn highlighted, the
+  /// What the problem asks (PictureHints, from its goal): the objects drawn highlighted, the
   /// regions drawn in full colour and the regions drawn lighter. Empty stash_regions: every
   /// region but the goals.
   std::vector<std::string> target_objects{"can1"};

@@ -32,13 +32,6 @@
 
 namespace refinery {
 
-/// What a picture of a run highlights (the domain's part of `refinery run --svg`).
-struct PictureHints {
-  std::vector<std::string> goal_objects;   ///< drawn highlighted
-  std::vector<std::string> goal_regions;   ///< drawn in full colour
-  std::vector<std::string> spare_regions;  ///< drawn lighter (e.g. stash spots)
-};
-
 /// One problem of a domain: a scene, a goal, and what the domain decided about them.
 class DomainProblem {
  public:
@@ -57,7 +50,6 @@ class DomainProblem {
   /// failure facts (such as "(obstructs can2 gp_can1_left can1)") to a copy of it for each
   /// plan, with no PDDL text written or parsed in between.
   virtual pddl::Problem pddlProblem() const = 0;
-  virtual PictureHints pictureHints() const { return {}; }
   /// Spells a plan's names as the problem writes them: PDDL folds case, so a task planner
   /// returns `a` for the scene's `A`. The pipeline calls it on every plan before anything
   /// else sees it. The default leaves the plan as it is.

@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pictures/picture_hints.h"
 #include "pictures/replay/sample_recorder.h"
 #include "refinery/domain.h"
 #include "refinery/pipeline.h"
