@@ -154,9 +154,10 @@ class DoorsPlan final : public BoundPlan {
 /// problem: {scene: FILE, doors: [{name: door1, fails: 1}, ...]}
 class DoorsDomain final : public Domain {
  public:
-  /// `knob_role`: the role the domain declares for its knob type (its parameters have none).
-  DoorsDomain(std::shared_ptr<const RobotModel> robot, std::string knob_role)
-      : robot_(std::move(robot)), knob_role_(std::move(knob_role)) {}
+  /// `knob_role`: the role the domain declares for its knob type (its parameters have none);
+  /// `wall_at_start`: the start state has a wall through the robot's base.
+  DoorsDomain(std::shared_ptr<const RobotModel> robot, std::string knob_role, bool wall_at_start)
+      : robot_(std::move(robot)), knob_role_(std::move(knob_role)), wall_at_start_(wall_at_start) {}
   std::string pddlDomain() const override { return kDoorsPddl; }
   std::string pddlSource() const override { return "doors.pddl"; }
   std::vector<ParameterTypeInfo> parameterTypes() const override {
@@ -179,6 +180,11 @@ class DoorsDomain final : public Domain {
   }
   void syncToStart(const DomainProblem& problem, CollisionWorld& world) const override {
     world.setRobotState(problem.initialState().robot);
+    if (wall_at_start_ && !world.hasObject("wall")) {
+      Pose at = Pose::Identity();
+      at.translation() = Eigen::Vector3d(0.0, 0.0, 0.3);
+      world.addObject("wall", {PlacedShape{Shape::box(0.1, 2.0, 0.6), Pose::Identity()}}, at);
+    }
   }
   std::unique_ptr<BoundPlan> bind(const DomainProblem& problem, const std::vector<PlanStep>& plan,
                                   const BindContext& context) const override {
@@ -192,13 +198,15 @@ class DoorsDomain final : public Domain {
  private:
   std::shared_ptr<const RobotModel> robot_;
   std::string knob_role_;
+  bool wall_at_start_ = false;
 };
 
 class DoorsFactory final : public DomainFactory {
  public:
   std::unique_ptr<Domain> create(const std::string&, const YAML::Node& settings,
                                  const PluginContext& context) const override {
-    return std::make_unique<DoorsDomain>(context.robot, settings["knob_role"].as<std::string>(""));
+    return std::make_unique<DoorsDomain>(context.robot, settings["knob_role"].as<std::string>(""),
+                                         settings["wall_at_start"].as<bool>(false));
   }
 };
 
@@ -308,6 +316,16 @@ TEST_F(FakeDomainPipeline, AParameterThatContradictsItsTypesDeclaredRoleIsRefuse
               std::string::npos)
         << e.what();
   }
+}
+
+TEST_F(FakeDomainPipeline, ARobotThatStartsInCollisionPlansNothingAndSaysWithWhat) {
+  const RunOutcome outcome =
+      run("[{name: door1, fails: 0}]", 5, Deadline::in(30.0), "{knob: {plugin: uniform}}",
+          "{plugin: test_doors, wall_at_start: true}");
+  EXPECT_FALSE(outcome.solved);
+  EXPECT_EQ(outcome.status, RunStatus::StartInCollision) << outcome.message;
+  EXPECT_EQ(outcome.task_plans, 0);
+  EXPECT_NE(outcome.message.find("wall"), std::string::npos) << outcome.message;
 }
 
 TEST_F(FakeDomainPipeline, ADeadlineThatHasPassedIsATimeout) {
