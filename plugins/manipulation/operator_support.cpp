@@ -47,8 +47,8 @@ Trajectory makeTrajectory(const std::string& action, const std::string& phase,
   for (const auto& body : scene.scene().bodies()) {
     if (const auto* a = scene.attachment(body.name)) t.attached.emplace_back(body.name, a->link);
   }
-  t.object = object;
-  t.arm_group = arm_group;
+  if (!object.empty()) t.notes[kNoteObject] = object;
+  if (!arm_group.empty()) t.notes[kNoteArmGroup] = arm_group;
   t.start = std::make_shared<const GeometricState>(GeometricState{robot, scene});
   return t;
 }

@@ -18,6 +18,13 @@ MotionPlanResult planMotion(ManipulationResources& res, const std::string& group
                             const RobotState& start, const Eigen::VectorXd& goal,
                             OperatorResult& out);
 
+/// The notes (Trajectory::notes) the manipulation domains keep on their pieces: the object
+/// a piece handles, the arm (its SRDF group) that handles it, and the object it leaves
+/// (lift) or is put onto (place) where that is not a table. validation.cpp reads them.
+inline constexpr const char* kNoteObject = "object";
+inline constexpr const char* kNoteArmGroup = "arm_group";
+inline constexpr const char* kNoteSupport = "support";
+
 /// A trajectory of `group` through `waypoints`, starting from `robot` among `scene` (whose
 /// attachments it records).
 Trajectory makeTrajectory(const std::string& action, const std::string& phase,

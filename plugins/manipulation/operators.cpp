@@ -307,7 +307,7 @@ class GraspOperator final : public ManipulationPlan::Operator {
     out.end.robot = lift;
     addArmTrajectories(out, name(), b_.arm.group, start, transit.path, b_.object, "approach", pre,
                        grasp, "lift", lift);
-    out.trajectories.back().support = below;
+    if (!below.empty()) out.trajectories.back().notes[detail::kNoteSupport] = below;
     return out;
   }
 
@@ -428,7 +428,8 @@ class PutdownOperator final : public ManipulationPlan::Operator {
     out.end.robot = pre;
     addArmTrajectories(out, name(), b_.arm.group, start, transit.path, b_.object, "place", pre,
                        place, "retreat", pre);
-    out.trajectories[out.trajectories.size() - 2].support = b_.support;
+    if (!b_.support.empty())
+      out.trajectories[out.trajectories.size() - 2].notes[detail::kNoteSupport] = b_.support;
     return out;
   }
 

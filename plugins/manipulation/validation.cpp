@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "manipulation/operator_support.h"
 #include "manipulation/world_sync.h"
 
 namespace refinery {
@@ -14,12 +15,15 @@ TrajectoryValidation validateTrajectories(const std::vector<Trajectory>& traject
   for (const Trajectory& t : trajectories) {
     if (!t.start) continue;
     detail::syncWorld(world, attached, *t.start, arms);
-    const ArmInfo* arm = armOfGroup(arms, t.arm_group);
-    if (arm != nullptr && !t.object.empty() && (t.phase == "approach" || t.phase == "retreat")) {
-      detail::allowHand(world, *arm, t.object, true);
+    // What the operators noted of the piece: the contacts it was planned with.
+    const std::string& object = t.note(detail::kNoteObject);
+    const std::string& support = t.note(detail::kNoteSupport);
+    const ArmInfo* arm = armOfGroup(arms, t.note(detail::kNoteArmGroup));
+    if (arm != nullptr && !object.empty() && (t.phase == "approach" || t.phase == "retreat")) {
+      detail::allowHand(world, *arm, object, true);
     }
-    if (!t.object.empty() && (t.phase == "lift" || t.phase == "place")) {
-      detail::allowSupports(world, t.start->scene.scene(), t.object, t.support, true);
+    if (!object.empty() && (t.phase == "lift" || t.phase == "place")) {
+      detail::allowSupports(world, t.start->scene.scene(), object, support, true);
     }
     RobotState state = t.start->robot;
     const JointGroup& group = state.model().group(t.group);
@@ -43,8 +47,8 @@ TrajectoryValidation validateTrajectories(const std::vector<Trajectory>& traject
       }
     }
     // Leave the world as the next piece's state expects it (sync restores the rest).
-    if (arm != nullptr && !t.object.empty()) detail::allowHand(world, *arm, t.object, false);
-    if (!t.support.empty()) world.setCollisionAllowed(t.object, t.support, false);
+    if (arm != nullptr && !object.empty()) detail::allowHand(world, *arm, object, false);
+    if (!support.empty()) world.setCollisionAllowed(object, support, false);
     if (!out.valid) return out;
   }
   return out;

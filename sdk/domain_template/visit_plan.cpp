@@ -171,7 +171,6 @@ refinery::StepPlanning VisitPlan::planStep(std::size_t op) {
     t.group = arm_.arm.group;
     for (int v : group.variables) t.joint_names.push_back(start.robot.model().variableNames()[v]);
     t.waypoints = motion.path;
-    t.arm_group = arm_.arm.group;
     t.start = std::make_shared<const refinery::GeometricState>(start);
   }
   planned.outcome = result.outcome;

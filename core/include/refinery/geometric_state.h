@@ -3,6 +3,7 @@
 /// The geometric state between two operators of a plan: where the robot is and where the
 /// objects are (and which are held).
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,7 +24,10 @@ struct GeometricState {
 struct Trajectory {
   std::string
       action;  ///< the operator it belongs to, e.g. "(grasp left can1 gp_can1_left bp_start)"
-  std::string phase;  ///< "transit", "approach", "lift", "retreat", "base"
+  /// Which part of its step the piece is, in the domain's words ("transit", "approach",
+  /// "lift", "retreat", "base", ...): a label the pictures colour by and the bench groups
+  /// path lengths by.
+  std::string phase;
   std::string group;
   std::vector<std::string> joint_names;
   std::vector<Eigen::VectorXd> waypoints;
@@ -33,14 +37,17 @@ struct Trajectory {
   std::vector<double> times;
   /// Objects attached to robot links while this piece runs (object -> link).
   std::vector<std::pair<std::string, std::string>> attached;
-  /// The object the piece handles ("" for base motion): the hand may touch it while
-  /// approaching and retreating, and it may touch the table while lifted or placed.
-  std::string object;
-  /// The arm (its SRDF group) that handles it.
-  std::string arm_group;
-  /// The object the handled one leaves (lift) or is put onto (place), where that is not a
-  /// table: they may touch during this piece. "" when none.
-  std::string support;
+  /// What the domain notes of the piece for itself, by key (the manipulation domains: the
+  /// "object" it handles, the "arm_group" that handles it, the "support" it leaves or is
+  /// put onto, for their re-validation). Core and the applications carry the notes and
+  /// never read them.
+  std::map<std::string, std::string> notes;
+  /// notes[key], or "" when the domain noted none.
+  const std::string& note(const std::string& key) const {
+    static const std::string kNone;
+    const auto it = notes.find(key);
+    return it == notes.end() ? kNone : it->second;
+  }
   /// The whole state when the piece starts (to replay it in another collision world).
   std::shared_ptr<const GeometricState> start;
 };
