@@ -2,7 +2,6 @@
 #include "visit_domain.h"
 
 #include <cmath>
-#include <sstream>
 
 #include <refinery/config.h>
 #include <refinery/error.h>
