@@ -19,7 +19,7 @@ class ProblemRun::Observers final : public RefinementObserver {
   void onSample(int param, bool ik_feasible) override {
     for (RefinementObserver* o : each_) o->onSample(param, ik_feasible);
   }
-  void onMotion(int op, const StepOutcome& outcome) override {
+  void onMotion(std::size_t op, const StepOutcome& outcome) override {
     for (RefinementObserver* o : each_) o->onMotion(op, outcome);
   }
   void onResample(int param) override {

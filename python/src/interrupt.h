@@ -52,7 +52,7 @@ class InterruptObserver final : public RefinementObserver {
     SigintGuard::check();
     if (next_) next_->onSample(param, ik_feasible);
   }
-  void onMotion(int op, const StepOutcome& outcome) override {
+  void onMotion(std::size_t op, const StepOutcome& outcome) override {
     SigintGuard::check();
     if (next_) next_->onMotion(op, outcome);
   }

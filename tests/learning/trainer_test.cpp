@@ -74,8 +74,8 @@ class Recording : public EpisodeLearner {
     events.push_back({'s', param, ok});
     EpisodeLearner::onSample(param, ok);
   }
-  void onMotion(int op, const StepOutcome& outcome) override {
-    events.push_back({'m', op, outcome.ok()});
+  void onMotion(std::size_t op, const StepOutcome& outcome) override {
+    events.push_back({'m', static_cast<int>(op), outcome.ok()});
     EpisodeLearner::onMotion(op, outcome);
   }
   void onResample(int param) override {

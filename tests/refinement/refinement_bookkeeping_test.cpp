@@ -50,7 +50,7 @@ class Recorder final : public RefinementObserver {
   void onSample(int param, bool ok) override {
     events.push_back("sample " + std::to_string(param) + (ok ? " ok" : " infeasible"));
   }
-  void onMotion(int op, const StepOutcome& outcome) override {
+  void onMotion(std::size_t op, const StepOutcome& outcome) override {
     events.push_back("motion " + std::to_string(op) + (outcome.ok() ? " ok" : " failed"));
   }
 };

@@ -83,7 +83,7 @@ class FakeProblem : public RefinementProblem {
 class Recorder : public RefinementObserver {
  public:
   void onSample(int param, bool feasible) override { samples.emplace_back(param, feasible); }
-  void onMotion(int op, const StepOutcome& outcome) override {
+  void onMotion(std::size_t op, const StepOutcome& outcome) override {
     motions.emplace_back(op, outcome.ok());
   }
   void onResample(int param) override { resampled.push_back(param); }

@@ -65,12 +65,12 @@ void EpisodeLearner::onSample(int param, bool ik_feasible) {
   give(param, ik_feasible ? settings_.rewards.ik_feasible : settings_.rewards.ik_infeasible);
 }
 
-void EpisodeLearner::onMotion(int op, const StepOutcome& outcome) {
-  if (problem_ == nullptr || op < 0) return;
+void EpisodeLearner::onMotion(std::size_t op, const StepOutcome& outcome) {
+  if (problem_ == nullptr) return;
   const double reward =
       outcome.ok() ? settings_.rewards.motion_success : settings_.rewards.motion_failure;
   const auto& params = problem_->parameters();
-  for (int p : problem_->operatorParameters(static_cast<std::size_t>(op))) {
+  for (int p : problem_->operatorParameters(op)) {
     if (p >= 0 && static_cast<std::size_t>(p) < params.size() && !params[p].fixed) give(p, reward);
   }
 }

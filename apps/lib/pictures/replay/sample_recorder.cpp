@@ -43,7 +43,7 @@ void SampleRecorder::onSample(int param, bool ik_feasible) {
   last_failure_.clear();
 }
 
-void SampleRecorder::onMotion(int /*op*/, const StepOutcome& outcome) {
+void SampleRecorder::onMotion(std::size_t /*op*/, const StepOutcome& outcome) {
   if (outcome.ok()) return;
   if (!outcome.collisions.contacts.empty()) {
     last_failure_ = "collision";

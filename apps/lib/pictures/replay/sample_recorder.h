@@ -36,7 +36,7 @@ class SampleRecorder final : public RefinementObserver {
  public:
   void onStart(const RefinementProblem& problem) override;
   void onSample(int param, bool ik_feasible) override;
-  void onMotion(int op, const StepOutcome& outcome) override;
+  void onMotion(std::size_t op, const StepOutcome& outcome) override;
 
   /// Every rejected value of every refinement, in the order they were rejected.
   const std::vector<RecordedSample>& rejected() const { return rejected_; }

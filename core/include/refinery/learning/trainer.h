@@ -50,7 +50,7 @@ class EpisodeLearner : public RefinementObserver {
 
   void onStart(const RefinementProblem& problem) override;
   void onSample(int param, bool ik_feasible) override;
-  void onMotion(int op, const StepOutcome& outcome) override;
+  void onMotion(std::size_t op, const StepOutcome& outcome) override;
   void onResample(int param) override;
 
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }

@@ -5,6 +5,9 @@
 /// backtracking) only choose which parameter to (re)sample and in what order; everything
 /// geometric — sampling, IK feasibility, motion planning, precondition checks — happens
 /// behind this interface, so the refiners can be tested on hand-made problems.
+///
+/// Indices, everywhere: a parameter is an `int` into parameters() (-1 means none, as in
+/// PlanStepInfo), an operator a `std::size_t` below operatorCount().
 
 #include <cstddef>
 #include <string>
@@ -76,7 +79,7 @@ class RefinementObserver {
   /// A value was drawn for parameter `param` and checked for IK feasibility.
   virtual void onSample(int /*param*/, bool /*ik_feasible*/) {}
   /// Motion planning of operator `op` was attempted (a real call, not a cached result).
-  virtual void onMotion(int /*op*/, const StepOutcome& /*outcome*/) {}
+  virtual void onMotion(std::size_t /*op*/, const StepOutcome& /*outcome*/) {}
   /// A resample of parameter `param` is about to happen (after a failure).
   virtual void onResample(int /*param*/) {}
 };
