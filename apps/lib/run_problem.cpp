@@ -61,7 +61,7 @@ std::string ProblemRun::replayHtml() {
 
 std::string ProblemRun::svg() {
   SvgRenderOptions options =
-      svgOptionsFor(pictureHintsOf(pipeline_.task(*problem_).problem(), *problem_->scene()));
+      svgOptionsFor(pictureHintsOf(problem_->pddlProblem(), *problem_->scene()));
   options.subtitle = subtitle();
   return renderRunSvg(outcome_, *pipeline_.robot(), findArms(*pipeline_.robot()), options);
 }

@@ -78,12 +78,6 @@ std::vector<std::string> basesReaching(const ManipulationProblem& problem, const
 
 namespace {
 
-std::string lowerCase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 /// Every name of the problem's PDDL that comes from the scene or the robot.
 std::vector<std::string> sceneNames(const ManipulationProblem& problem,
                                     const std::vector<ArmInfo>& arms) {
@@ -105,7 +99,7 @@ bool validPddlName(const std::string& name) {
 std::map<std::string, std::string> pddlSpellings(const ManipulationProblem& problem,
                                                  const std::vector<ArmInfo>& arms) {
   std::map<std::string, std::string> spellings;
-  auto add = [&](const std::string& name) { spellings.emplace(lowerCase(name), name); };
+  auto add = [&](const std::string& name) { spellings.emplace(pddl::foldCase(name), name); };
   for (const auto& arm : arms) add(arm.name);
   for (const auto& name : sceneNames(problem, {})) {  // the targets: objects and regions
     add(name);
@@ -121,7 +115,7 @@ std::map<std::string, std::string> pddlSpellings(const ManipulationProblem& prob
 void respell(std::vector<PlanStep>& plan, const std::map<std::string, std::string>& spellings) {
   for (PlanStep& step : plan) {
     for (std::string& argument : step.arguments) {
-      const auto it = spellings.find(lowerCase(argument));
+      const auto it = spellings.find(pddl::foldCase(argument));
       if (it != spellings.end()) argument = it->second;
     }
   }
@@ -136,7 +130,7 @@ void requirePddlNames(const ManipulationProblem& problem, const std::vector<ArmI
                         "' cannot be a PDDL name: it must start with a letter and have only "
                         "letters, digits, '-' and '_'");
     }
-    const auto [it, fresh] = seen.emplace(lowerCase(name), name);
+    const auto [it, fresh] = seen.emplace(pddl::foldCase(name), name);
     if (!fresh && it->second != name) {
       throw ConfigError(where + ": the names '" + it->second + "' and '" + name +
                         "' differ only in case, and PDDL does not tell them apart; rename one");

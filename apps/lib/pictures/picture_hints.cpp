@@ -1,17 +1,11 @@
 #include "pictures/picture_hints.h"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 
 namespace refinery::app {
 
 namespace {
-
-std::string lowerCase(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
 
 void addOnce(std::vector<std::string>& names, const std::string& name) {
   if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
@@ -28,16 +22,16 @@ void goalAtoms(const pddl::Condition& condition, std::vector<const pddl::Atom*>&
 PictureHints pictureHintsOf(const pddl::Problem& problem, const Scene& scene) {
   std::map<std::string, std::string> movable;  // lower case -> as the scene writes it
   for (const auto& body : scene.bodies())
-    if (body.kind == BodyKind::Movable) movable[lowerCase(body.name)] = body.name;
+    if (body.kind == BodyKind::Movable) movable[pddl::foldCase(body.name)] = body.name;
   std::map<std::string, std::string> regions;
-  for (const auto& region : scene.regions()) regions[lowerCase(region.name)] = region.name;
+  for (const auto& region : scene.regions()) regions[pddl::foldCase(region.name)] = region.name;
 
   PictureHints hints;
   std::vector<const pddl::Atom*> atoms;
   goalAtoms(problem.goal, atoms);
   for (const pddl::Atom* atom : atoms) {
     for (const auto& arg : atom->args) {
-      const std::string name = lowerCase(arg);
+      const std::string name = pddl::foldCase(arg);
       if (const auto it = movable.find(name); it != movable.end())
         addOnce(hints.goal_objects, it->second);
       if (const auto it = regions.find(name); it != regions.end())
@@ -45,7 +39,7 @@ PictureHints pictureHintsOf(const pddl::Problem& problem, const Scene& scene) {
     }
   }
   for (const auto& object : problem.objects) {
-    const auto it = regions.find(lowerCase(object.name));
+    const auto it = regions.find(pddl::foldCase(object.name));
     if (it == regions.end()) continue;
     if (std::find(hints.goal_regions.begin(), hints.goal_regions.end(), it->second) ==
         hints.goal_regions.end())

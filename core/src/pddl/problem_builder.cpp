@@ -1,22 +1,11 @@
 #include "refinery/pddl/problem_builder.h"
 
-#include <cctype>
-
 namespace refinery::pddl {
-
-namespace {
-
-std::string lowerCase(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-}  // namespace
 
 ProblemBuilder::ProblemBuilder(const std::string& name, const std::string& domain_name,
                                std::string file) {
-  problem_.name = lowerCase(name);
-  problem_.domain_name = lowerCase(domain_name);
+  problem_.name = foldCase(name);
+  problem_.domain_name = foldCase(domain_name);
   problem_.file = std::move(file);
   problem_.goal.kind = Condition::Kind::And;
 }
@@ -24,8 +13,8 @@ ProblemBuilder::ProblemBuilder(const std::string& name, const std::string& domai
 Atom ProblemBuilder::atom(const std::string& predicate,
                           const std::vector<std::string>& args) const {
   Atom a;
-  a.predicate = lowerCase(predicate);
-  for (const auto& arg : args) a.args.push_back(lowerCase(arg));
+  a.predicate = foldCase(predicate);
+  for (const auto& arg : args) a.args.push_back(foldCase(arg));
   a.location.file = problem_.file;
   return a;
 }
@@ -34,8 +23,8 @@ ProblemBuilder& ProblemBuilder::objects(const std::vector<std::string>& names,
                                         const std::string& type) {
   for (const auto& name : names) {
     TypedName object;
-    object.name = lowerCase(name);
-    object.type = TypeRef{lowerCase(type)};
+    object.name = foldCase(name);
+    object.type = TypeRef{foldCase(type)};
     object.location.file = problem_.file;
     problem_.objects.push_back(std::move(object));
   }

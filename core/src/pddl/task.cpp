@@ -229,16 +229,16 @@ void Task::checkAtom(const Atom& atom, const Location& where) const {
   }
 }
 
+std::string foldCase(std::string name) {
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return name;
+}
+
 void Task::addInitFact(const std::string& predicate, const std::vector<std::string>& args) {
   Atom atom;
-  atom.predicate = predicate;
-  std::transform(atom.predicate.begin(), atom.predicate.end(), atom.predicate.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (std::string a : args) {
-    std::transform(a.begin(), a.end(), a.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    atom.args.push_back(a);
-  }
+  atom.predicate = foldCase(predicate);
+  for (const std::string& a : args) atom.args.push_back(foldCase(a));
   atom.location = Location{"<added fact " + atom.str() + ">", 0, 0};
   checkAtom(atom, atom.location);
   if (!hasInitFact(atom.predicate, atom.args)) problem_.init.push_back(std::move(atom));
@@ -250,9 +250,7 @@ void Task::addInitFact(const std::string& fact) {
 }
 
 void Task::addObject(const std::string& name, const std::string& type) {
-  std::string lower = name;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string lower = foldCase(name);
   const Location where{"<added object " + lower + ">", 0, 0};
   if (lower.empty() || isVariable(lower)) detail::fail(where, "invalid object name");
   if (object_type_.count(lower) != 0) detail::fail(where, "object '" + lower + "' exists already");

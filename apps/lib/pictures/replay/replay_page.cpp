@@ -75,7 +75,7 @@ std::string renderRunReplay(Pipeline& pipeline, const DomainProblem& problem,
   input.robot = pipeline.robot().get();
   input.urdf = pipeline.config().robot;
   input.limits = robotTimingLimits(*pipeline.robot(), pipeline.config().timing);
-  input.hints = pictureHintsOf(pipeline.task(problem).problem(), *problem.scene());
+  input.hints = pictureHintsOf(problem.pddlProblem(), *problem.scene());
   input.title = std::string(toString(outcome.status)) + " \xc2\xb7 " +
                 std::to_string(outcome.plan.size()) + "-step plan \xc2\xb7 " +
                 std::to_string(outcome.final_refinement.mp_calls) + " motion-planner calls";

@@ -136,6 +136,10 @@ struct Problem {
   bool minimize_total_cost = false;
 };
 
+/// `name` as PDDL reads it: names are case-insensitive, and the parser, the problem builder
+/// and the task keep them lower-case.
+std::string foldCase(std::string name);
+
 /// PDDL text of a condition or an effect (one line).
 std::string toPddl(const Condition& condition);
 std::string toPddl(const Effect& effect);
