@@ -42,6 +42,11 @@ int runRun(const RunOptions& options) {
   request.config_label = options.config;
   ProblemRun run(config, loader, request, deadline);
   printRun(std::cout, run.outcome());
+  if (!run.outcome().solved && run.failures().total() > 0) {
+    std::cout << "failed steps (" << run.failures().total()
+              << " failures in all refinements; the most frequent):\n"
+              << failureSummary(run.failures(), 5);
+  }
   if (run.validation()) {
     std::cout << "validated with " << options.validate_with << ": "
               << (run.validation()->validated ? "yes" : "no") << " (" << run.validation()->detail

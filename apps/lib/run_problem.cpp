@@ -12,7 +12,6 @@ namespace refinery::app {
 class ProblemRun::Observers final : public RefinementObserver {
  public:
   explicit Observers(std::vector<RefinementObserver*> each) : each_(std::move(each)) {}
-  bool empty() const { return each_.empty(); }
   void onStart(const RefinementProblem& problem) override {
     for (RefinementObserver* o : each_) o->onStart(problem);
   }
@@ -21,6 +20,9 @@ class ProblemRun::Observers final : public RefinementObserver {
   }
   void onMotion(std::size_t op, const StepOutcome& outcome) override {
     for (RefinementObserver* o : each_) o->onMotion(op, outcome);
+  }
+  void onStep(std::size_t op, const StepOutcome& outcome) override {
+    for (RefinementObserver* o : each_) o->onStep(op, outcome);
   }
   void onResample(int param) override {
     for (RefinementObserver* o : each_) o->onResample(param);
@@ -34,12 +36,13 @@ ProblemRun::ProblemRun(const RunConfig& config, PluginLoader& loader, const RunR
                        const Deadline& deadline)
     : request_(request), pipeline_(config, loader), seed_(request.seed.value_or(config.seed)) {
   problem_ = pipeline_.problem(seed_);
-  std::vector<RefinementObserver*> each;
+  std::vector<RefinementObserver*> each{&failures_};
   if (request.record_samples) each.push_back(&recorder_);
   if (request.observer) each.push_back(request.observer);
   Observers observers(std::move(each));
-  outcome_ = pipeline_.run(*problem_, seed_, deadline, observers.empty() ? nullptr : &observers);
+  outcome_ = pipeline_.run(*problem_, seed_, deadline, &observers);
   json_ = runJson(outcome_, seed_);
+  json_["failures"] = failures_.json();
   if (!request.validate_with.empty()) {
     validation_ = validateRun(pipeline_, *problem_, outcome_, request.validate_with);
     addValidationJson(json_, request.validate_with, *validation_);

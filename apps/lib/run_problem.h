@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "failure_tally.h"
 #include "pictures/replay/sample_recorder.h"
 #include "refinery/deadline.h"
 #include "refinery/pipeline.h"
@@ -46,6 +47,8 @@ class ProblemRun {
   std::uint64_t seed() const { return seed_; }
   /// What `refinery run --json` writes (runJson, with the validation's fields when asked).
   const nlohmann::json& json() const { return json_; }
+  /// Every failed step of every refinement, counted (also the JSON's `failures`).
+  const FailureTally& failures() const { return failures_; }
   /// Set when the request named a plugin to validate with.
   const std::optional<RunValidation>& validation() const { return validation_; }
 
@@ -63,6 +66,7 @@ class ProblemRun {
   std::uint64_t seed_ = 0;
   std::unique_ptr<DomainProblem> problem_;
   SampleRecorder recorder_;
+  FailureTally failures_;
   RunOutcome outcome_;
   std::optional<RunValidation> validation_;
   nlohmann::json json_;

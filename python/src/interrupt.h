@@ -56,6 +56,9 @@ class InterruptObserver final : public RefinementObserver {
     SigintGuard::check();
     if (next_) next_->onMotion(op, outcome);
   }
+  void onStep(std::size_t op, const StepOutcome& outcome) override {
+    if (next_) next_->onStep(op, outcome);
+  }
   void onResample(int param) override {
     SigintGuard::check();
     if (next_) next_->onResample(param);

@@ -5,43 +5,13 @@
 
 #include <vector>
 
+#include "hook_problem.h"
 #include "refinery/error.h"
-#include "refinery/refinement/refinement_problem.h"
 
 namespace refinery {
 namespace {
 
-/// One 1-D parameter in [0, 1] and one operator; what its hooks return is set by the test.
-class HookProblem final : public RefinementProblem {
- public:
-  HookProblem() {
-    PlanParameter p;
-    p.name = "p0";
-    p.type = "t";
-    p.bounds.lower = Eigen::VectorXd::Zero(1);
-    p.bounds.upper = Eigen::VectorXd::Ones(1);
-    params_.push_back(p);
-  }
-  Eigen::VectorXd next_value = Eigen::VectorXd::Constant(1, 0.5);
-  bool is_feasible = true;
-  StepPlanning next_step;
-
-  std::size_t operatorCount() const override { return 1; }
-  std::string operatorName(std::size_t) const override { return "(op0)"; }
-  std::vector<PlanParameter>& parameters() override { return params_; }
-  const std::vector<PlanParameter>& parameters() const override { return params_; }
-  std::vector<int> operatorParameters(std::size_t) const override { return {0}; }
-  bool canEnumerate(int) const override { return false; }
-  std::vector<ParameterValue> enumerate(int) const override { return {}; }
-
- protected:
-  ParameterValue draw(int, Rng&) override { return {next_value}; }
-  bool feasible(int) override { return is_feasible; }
-  StepPlanning planStep(std::size_t) override { return next_step; }
-
- private:
-  std::vector<PlanParameter> params_;
-};
+using test::HookProblem;
 
 /// Records the events, in order, as text.
 class Recorder final : public RefinementObserver {
@@ -52,6 +22,9 @@ class Recorder final : public RefinementObserver {
   }
   void onMotion(std::size_t op, const StepOutcome& outcome) override {
     events.push_back("motion " + std::to_string(op) + (outcome.ok() ? " ok" : " failed"));
+  }
+  void onStep(std::size_t op, const StepOutcome& outcome) override {
+    events.push_back("step " + std::to_string(op) + (outcome.ok() ? " ok" : " failed"));
   }
 };
 
@@ -93,8 +66,10 @@ TEST(RefinementBookkeeping, PlannerCallsAreCountedAndAReusedResultIsNot) {
   EXPECT_EQ(stats.collision_checks, 40u);
   EXPECT_EQ(stats.mp_failures, 1u);
   EXPECT_EQ(stats.precondition_violations, 1u);
-  // Only a real planner call is a motion event for learning.
-  EXPECT_EQ(recorder.events, std::vector<std::string>{"motion 0 failed"});
+  // Only a real planner call is a motion event for learning; every step not reused is a
+  // step event, after its motion event.
+  EXPECT_EQ(recorder.events,
+            (std::vector<std::string>{"motion 0 failed", "step 0 failed", "step 0 failed"}));
 }
 
 TEST(RefinementBookkeeping, AValueOfTheWrongDimensionOrOutsideItsBoundsIsAPluginError) {

@@ -66,7 +66,10 @@ StepOutcome RefinementProblem::motionPlan(std::size_t op) {
   if (planned.outcome.kind == StepOutcome::Kind::MotionFailure) ++stats_.mp_failures;
   if (planned.outcome.kind == StepOutcome::Kind::PreconditionViolation)
     ++stats_.precondition_violations;
-  if (observer_ != nullptr && planned.planner_calls > 0) observer_->onMotion(op, planned.outcome);
+  if (observer_ != nullptr) {
+    if (planned.planner_calls > 0) observer_->onMotion(op, planned.outcome);
+    observer_->onStep(op, planned.outcome);
+  }
   return std::move(planned.outcome);
 }
 

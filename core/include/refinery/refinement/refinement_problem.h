@@ -80,6 +80,9 @@ class RefinementObserver {
   virtual void onSample(int /*param*/, bool /*ik_feasible*/) {}
   /// Motion planning of operator `op` was attempted (a real call, not a cached result).
   virtual void onMotion(std::size_t /*op*/, const StepOutcome& /*outcome*/) {}
+  /// Operator `op` was planned and checked, with or without a planner call (a cached
+  /// result is not told again): after onMotion, when that is told too.
+  virtual void onStep(std::size_t /*op*/, const StepOutcome& /*outcome*/) {}
   /// A resample of parameter `param` is about to happen (after a failure).
   virtual void onResample(int /*param*/) {}
 };
