@@ -73,3 +73,7 @@ refinery_add_fuzzer(fuzz_problem SOURCES fuzz_problem.cpp SEEDS ${problem_seeds}
 # The problem readers live in the domain plugins: link their objects (not the modules).
 target_link_libraries(fuzz_problem PRIVATE stack_objects manipulation_objects)
 target_compile_definitions(fuzz_problem PRIVATE REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+file(GLOB moveit_seeds "${src}/examples/motion/*.yaml")
+refinery_add_fuzzer(fuzz_moveit SOURCES fuzz_moveit.cpp SEEDS ${moveit_seeds})
+target_compile_definitions(fuzz_moveit PRIVATE REFINERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
