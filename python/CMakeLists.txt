@@ -21,7 +21,8 @@ target_link_libraries(refinery_python_support PUBLIC refinery::core pybind11::he
 set_target_properties(refinery_python_support PROPERTIES CXX_VISIBILITY_PRESET hidden)
 refinery_set_warnings(refinery_python_support)
 
-pybind11_add_module(refinery_python MODULE src/module.cpp src/bind_run.cpp src/bind_robot.cpp)
+pybind11_add_module(refinery_python MODULE src/module.cpp src/bind_run.cpp src/bind_robot.cpp
+  src/bind_motion.cpp)
 target_link_libraries(refinery_python PRIVATE refinery_python_support refinery::core refinery_app
   nlohmann_json::nlohmann_json)
 refinery_set_warnings(refinery_python)

@@ -209,6 +209,32 @@ def train(config, out=None, seed=None, time_limit=0.0, progress=None):
                                   seed, float(time_limit), progress))
 
 
+def plan_motion(robot, group=None, scene=None, request=None, start=None, goal=None, srdf=None,
+                planner="ompl", planner_settings=None, collision="bullet",
+                collision_settings=None, validate_with=None, seed=1, time_limit=0.0):
+    """``refinery motion``: one motion of one joint group (docs/motion-queries.md).
+    ``scene`` is a Refinery scene file or a MoveIt PlanningScene YAML, ``request`` a MoveIt
+    MotionPlanRequest YAML; ``group`` overrides its group_name; ``start`` and ``goal`` (the
+    group's values, array-like) override its start and goal. ``planner_settings`` and
+    ``collision_settings`` are the plugins' settings as dicts. Returns a Record: status,
+    solved, group, variables, planning_time_s, states_checked, path_length, path (numpy,
+    one row per waypoint), message, and validated / validation with ``validate_with``."""
+    def path_or_none(p):
+        return None if p is None else _os.fspath(p)
+
+    def values(q):
+        return None if q is None else _np.asarray(q, dtype=float).reshape(-1)
+
+    data = _refinery._plan_motion(_os.fspath(robot), group, path_or_none(scene),
+                                  path_or_none(request), values(start), values(goal),
+                                  path_or_none(srdf), planner, planner_settings, collision,
+                                  collision_settings, validate_with, int(seed),
+                                  float(time_limit))
+    fields = dict(data)
+    fields["path"] = _np.asarray(data["path"], dtype=float).reshape(-1, len(data["variables"]))
+    return Record(fields)
+
+
 def bench(config, out, quick=False, jobs=1, time_limit=0.0):
     """``refinery bench``: the paper's Table I. Writes runs.jsonl, table1.md, table1.csv and
     table1.svg (and the trained weights) into ``out`` and returns the table's rows as

@@ -29,5 +29,6 @@ pybind11::object jsonToPython(const std::string& text);
 void bindErrors(pybind11::module_& module);  // module.cpp
 void bindRun(pybind11::module_& module);     // bind_run.cpp: run, train, bench
 void bindRobot(pybind11::module_& module);   // bind_robot.cpp: RobotModel
+void bindMotion(pybind11::module_& module);  // bind_motion.cpp: _plan_motion
 
 }  // namespace refinery::python

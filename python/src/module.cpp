@@ -220,5 +220,6 @@ PYBIND11_MODULE(_refinery, m) {
   m.def("make_sampler", &makeSampler, py::arg("plugin"), py::arg("settings") = py::none(),
         py::arg("paths") = std::vector<std::string>{});
   bindRun(m);
+  bindMotion(m);
   bindRobot(m);
 }
