@@ -271,7 +271,7 @@ void shorten(const CallContext& call, og::PathGeometric& path, const Seeds& seed
 // motion at `step`) is re-validated.
 std::optional<PlanFailure> searchPath(const CallContext& call, const ob::ProblemDefinitionPtr& pdef,
                                       double step, const Seeds& seeds, og::PathGeometric& path,
-                                      std::string& how) {
+                                      std::string& how, double& simplify_time_s) {
   call.validator.setStep(step);
   struct FineOnExit {
     const CallContext& call;
@@ -285,6 +285,14 @@ std::optional<PlanFailure> searchPath(const CallContext& call, const ob::Problem
     if (auto failure = solve(call, *planner, pdef)) return failure;
     path = *pdef->getSolutionPath()->as<og::PathGeometric>();
   }
+  // Everything from here on is simplification and the re-checks of its result.
+  struct AddTimeOnExit {
+    double& total;
+    std::chrono::steady_clock::time_point since = std::chrono::steady_clock::now();
+    ~AddTimeOnExit() {
+      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+    }
+  } simplifying{simplify_time_s};
   if (!call.settings.simplify) {
     call.validator.setStep(call.settings.resolution);
     return revalidate(call, path, how);
@@ -415,13 +423,14 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     } else {
       const Seeds seeds{planner_seed, simplifier_seed};
       const double coarse = std::max(settings_.resolution, settings_.search_resolution);
-      auto failure = searchPath(call, pdef, coarse, seeds, path, how);
+      auto failure = searchPath(call, pdef, coarse, seeds, path, how, result.simplify_time_s);
       if (failure && failure->revalidation && coarse > settings_.resolution) {
         // The coarse search stepped over an obstacle that the final check found: search
         // again at the final step, which costs more but gives the same answer every run.
         const std::string coarse_failure = failure->message;
         how = settings_.planner;
-        failure = searchPath(call, pdef, settings_.resolution, seeds, path, how);
+        failure =
+            searchPath(call, pdef, settings_.resolution, seeds, path, how, result.simplify_time_s);
         const std::string again = "searched again at resolution after " + coarse_failure;
         if (failure)
           failure->message = again + "; then " + failure->message;

@@ -32,6 +32,9 @@ struct MotionPlanResult {
   /// Waypoints of the group's variables, start first and goal last (when solved).
   std::vector<Eigen::VectorXd> path;
   double planning_time_s = 0.0;
+  /// The part of planning_time_s spent shortening the path found and re-checking it (0 for
+  /// a planner that does not simplify, or a direct motion).
+  double simplify_time_s = 0.0;
   std::size_t states_checked = 0;
   /// What collided at an invalid start or goal (feeds symbolic failure facts).
   CollisionReport collisions;
