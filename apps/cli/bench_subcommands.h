@@ -1,5 +1,5 @@
 #pragma once
-// `refinery bench merge` and `refinery bench compare`: subcommands of `bench`, each in its
+// `refinery bench merge`, `bench compare` and `bench motion`: subcommands of `bench`, each in its
 // own file, added to the bench app by cmd_bench.cpp (which runs whichever was parsed).
 
 #include <ctime>
@@ -11,6 +11,7 @@ namespace refinery::app {
 
 Command addBenchMergeCommand(CLI::App& bench);
 Command addBenchCompareCommand(CLI::App& bench);
+Command addBenchMotionCommand(CLI::App& bench);  // cmd_bench_motion.cpp
 
 /// This machine's name and the time now (UTC), for the headers of OMPL benchmark logs.
 std::string benchHostname();

@@ -3,7 +3,8 @@
 // Sec. VI-A (Table I). Writes DIR/bench.json (which bench and shard), DIR/runs.jsonl (line by
 // line as runs finish, sorted at the end), DIR/table1.md, DIR/table1.csv, DIR/table1.svg (with
 // a `ladder:`, DIR/ladder.csv and DIR/ladder.svg) and the trained weights under DIR/weights/.
-// `bench merge` and `bench compare` are in their own files (bench_subcommands.h). With `--html FILE
+// `bench merge`, `bench compare` and `bench motion` are in their own files (bench_subcommands.h).
+// With `--html FILE
 // --run SYSTEM/SCENARIO/ENV` it benches nothing and writes the browser replay of that one run
 // (bench/bench_replay.h).
 #include <atomic>
@@ -158,7 +159,8 @@ std::vector<std::string> benchNotes(const BenchOptions& options, const std::stri
 
 int runBenchCommand(const BenchOptions& options) {
   if (options.config.empty())
-    throw Error("bench: the bench CONFIG is required (or: bench merge, bench compare)");
+    throw Error(
+        "bench: the bench CONFIG is required (or: bench merge, bench compare, bench motion)");
   if (!options.resume.empty() && !options.out.empty() &&
       fs::path(options.resume) != fs::path(options.out)) {
     throw Error("bench: --resume " + options.resume + " and --out " + options.out +
@@ -323,9 +325,11 @@ const RegisterCommand registration(50, [](CLI::App& root) {
       ->check(CLI::PositiveNumber);
   const Command merge = addBenchMergeCommand(*app);
   const Command compare = addBenchCompareCommand(*app);
-  return Command{app, [options, merge, compare] {
+  const Command motion = addBenchMotionCommand(*app);
+  return Command{app, [options, merge, compare, motion] {
                    if (merge.app->parsed()) return merge.run();
                    if (compare.app->parsed()) return compare.run();
+                   if (motion.app->parsed()) return motion.run();
                    return runBenchCommand(*options);
                  }};
 });

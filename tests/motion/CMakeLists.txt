@@ -7,3 +7,7 @@ add_dependencies(ompl_planner_test ompl_motion bullet_collision fcl_collision)
 refinery_add_test(moveit_yaml_test LABELS sanitize SOURCES moveit_yaml_test.cpp)
 # `refinery motion` on examples/motion (a MoveIt scene and request for the Panda).
 refinery_add_test(cli_motion_test SOURCES cli_motion_test.cpp)
+# `refinery bench motion` on four of MotionBenchMaker's Panda problems (examples/motion/mbm_panda).
+refinery_add_test(cli_bench_motion_test SOURCES cli_bench_motion_test.cpp)
+# The motion bench's summary arithmetic (refinery_app).
+refinery_add_test(motion_bench_summary_test SOURCES motion_bench_summary_test.cpp LINK_LIBRARIES refinery_app)

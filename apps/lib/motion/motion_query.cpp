@@ -115,10 +115,12 @@ void readMotionConfig(const std::filesystem::path& file, PluginChoice& planner,
   root.finish();
 }
 
-ResolvedQuery resolveQuery(const MotionQuery& query) {
+ResolvedQuery resolveQuery(const MotionQuery& query,
+                           std::shared_ptr<const RobotModel> robot_model) {
   RobotLoadOptions options;
   options.srdf = query.srdf;
-  std::shared_ptr<const RobotModel> model = RobotModel::load(query.robot, options);
+  std::shared_ptr<const RobotModel> model =
+      robot_model ? std::move(robot_model) : RobotModel::load(query.robot, options);
   ResolvedQuery out{model, nullptr, "", RobotState(model), {}, query.time_limit};
   const RobotModel& robot = *out.robot;
   out.scene = query.scene.empty() ? SceneBuilder().build() : loadAnyScene(query.scene, robot);
@@ -137,14 +139,19 @@ ResolvedQuery resolveQuery(const MotionQuery& query) {
   const JointGroup& group = robot.group(out.group);
 
   out.scene->applyRobotInit(out.start);
-  const std::string request_file = query.request.string();
-  if (request)
-    setGroupJoints(out.start, group, request->start_joints, request_file + ": start_state");
+  // The request's start state is the whole robot's (a Panda's fingers too); only the
+  // group's values must lie within the limits.
+  if (request) {
+    for (const auto& [name, value] : request->start_joints) out.start.setPosition(name, value);
+  }
   if (query.start) {
     checkSize(*query.start, group, "--start");
     out.start.setGroupPositions(group, *query.start);
   }
-  checkLimits(robot, group, out.start.groupPositions(group), "the start");
+  checkLimits(robot, group, out.start.groupPositions(group),
+              query.start ? "--start"
+              : request   ? query.request.string() + ": start_state: the start"
+                          : "the start");
 
   RobotState goal = out.start;
   if (request) setGroupJoints(goal, group, request->goal_joints, request->goal_location);
@@ -155,7 +162,8 @@ ResolvedQuery resolveQuery(const MotionQuery& query) {
     throw ConfigError("no goal: give --goal or a request with joint goal constraints");
   }
   out.goal = goal.groupPositions(group);
-  checkLimits(robot, group, out.goal, "the goal");
+  checkLimits(robot, group, out.goal,
+              query.goal ? "--goal" : request->goal_location + ": goal_constraints: the goal");
   if (out.time_limit <= 0.0 && request) out.time_limit = request->allowed_planning_time;
   return out;
 }
@@ -225,6 +233,7 @@ nlohmann::json MotionAnswer::json() const {
                       {"group", group},
                       {"variables", variables},
                       {"planning_time_s", result.planning_time_s},
+                      {"simplify_time_s", result.simplify_time_s},
                       {"states_checked", result.states_checked},
                       {"path_length", path_length},
                       {"waypoints", result.path.size()},

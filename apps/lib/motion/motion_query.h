@@ -67,8 +67,10 @@ struct ResolvedQuery {
 
 /// Loads and checks everything a query names. Throws ConfigError/ModelError (bad input:
 /// exit 2) naming the file and key: an unknown group, a start or goal of the wrong size or
-/// outside the joint limits, a joint of the request the group lacks.
-ResolvedQuery resolveQuery(const MotionQuery& query);
+/// outside the joint limits, a joint of the request the group lacks. `robot`, when given,
+/// is the query's robot already loaded (a bench loads it once for all its problems).
+ResolvedQuery resolveQuery(const MotionQuery& query,
+                           std::shared_ptr<const RobotModel> robot = nullptr);
 
 struct MotionValidation {
   bool valid = false;
