@@ -25,6 +25,7 @@ import numpy as _np
 from . import _refinery
 from ._refinery import (  # noqa: F401  (the public API)
     Bounds,
+    CollisionChecker,
     Config,
     ConfigError,
     Error,

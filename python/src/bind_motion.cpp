@@ -1,13 +1,18 @@
 // refinery.plan_motion: the CLI's `motion` without the printing (apps/lib/motion): one
 // query in a Refinery scene or a MoveIt PlanningScene, from a MoveIt MotionPlanRequest or
-// start and goal arrays, with the GIL released while it plans.
+// start and goal arrays, with the GIL released while it plans; and CollisionChecker, the
+// same robot and scene asked about single configurations or (n, dof) arrays of them.
+#include <filesystem>
 #include <optional>
 #include <string>
 
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "bindings.h"
+#include "motion/collision_checker.h"
 #include "motion/motion_query.h"
 #include "refinery/plugin_loader.h"
 #include "yaml_python.h"
@@ -58,9 +63,92 @@ py::object planMotion(const std::string& robot, const std::optional<std::string>
   return jsonToPython(json);
 }
 
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Each row of `q` (n x dof) through `f`, with the GIL released.
+template <class T, class F>
+std::vector<T> eachRow(const Eigen::Ref<const RowMatrix>& q, F&& f) {
+  std::vector<T> out(static_cast<std::size_t>(q.rows()));
+  py::gil_scoped_release release;
+  for (Eigen::Index i = 0; i < q.rows(); ++i)
+    out[static_cast<std::size_t>(i)] = f(Eigen::VectorXd(q.row(i).transpose()));
+  return out;
+}
+
+std::unique_ptr<app::CollisionChecker> makeChecker(
+    const std::filesystem::path& robot, const std::string& group,
+    const std::optional<std::filesystem::path>& scene,
+    const std::optional<std::filesystem::path>& request,
+    const std::optional<std::filesystem::path>& srdf, const std::string& collision,
+    const py::object& collision_settings) {
+  app::MotionQuery query;
+  query.robot = robot;
+  query.group = group;
+  if (srdf) query.srdf = *srdf;
+  if (scene) query.scene = *scene;
+  if (request) query.request = *request;
+  query.collision = choice(collision, collision_settings, "collision_settings");
+  py::gil_scoped_release release;
+  return std::make_unique<app::CollisionChecker>(query);
+}
+
 }  // namespace
 
 void bindMotion(py::module_& m) {
+  py::class_<app::CollisionChecker>(
+      m, "CollisionChecker",
+      "A robot in a scene (Refinery's or a MoveIt PlanningScene), asked about one group's "
+      "values: in_collision, distance, contacts; each takes one configuration (dof,) or many "
+      "(n, dof)")
+      .def(py::init(&makeChecker), py::arg("robot"), py::arg("group"),
+           py::arg("scene") = py::none(), py::arg("request") = py::none(),
+           py::arg("srdf") = py::none(), py::arg("collision") = "fcl",
+           py::arg("collision_settings") = py::none())
+      .def_property_readonly("variables", &app::CollisionChecker::variables,
+                             "the group's variables, in the order q lists them")
+      .def(
+          "in_collision",
+          [](app::CollisionChecker& c, const Eigen::VectorXd& q) {
+            py::gil_scoped_release release;
+            return c.inCollision(q);
+          },
+          py::arg("q"), "whether the robot collides with the group at q (dof,)")
+      .def(
+          "in_collision_many",
+          [](app::CollisionChecker& c, const Eigen::Ref<const RowMatrix>& q) {
+            const auto hits = eachRow<char>(q, [&](const Eigen::VectorXd& row) {
+              return static_cast<char>(c.inCollision(row));
+            });
+            py::array_t<bool> out(static_cast<py::ssize_t>(hits.size()));
+            for (std::size_t i = 0; i < hits.size(); ++i)
+              out.mutable_at(static_cast<py::ssize_t>(i)) = hits[i] != 0;
+            return out;
+          },
+          py::arg("q"), "in_collision of each row of q (n, dof), as a bool array")
+      .def(
+          "distance",
+          [](app::CollisionChecker& c, const Eigen::VectorXd& q) {
+            py::gil_scoped_release release;
+            return c.distance(q);
+          },
+          py::arg("q"), "least distance from a robot link to a scene body at q (negative: overlap)")
+      .def(
+          "distance_many",
+          [](app::CollisionChecker& c, const Eigen::Ref<const RowMatrix>& q) {
+            const auto d =
+                eachRow<double>(q, [&](const Eigen::VectorXd& row) { return c.distance(row); });
+            return Eigen::VectorXd(
+                Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size())));
+          },
+          py::arg("q"), "distance of each row of q (n, dof)")
+      .def(
+          "contacts",
+          [](app::CollisionChecker& c, const Eigen::VectorXd& q) {
+            py::gil_scoped_release release;
+            return c.contacts(q);
+          },
+          py::arg("q"), "the colliding pairs (a, b) at q");
+
   m.def("_plan_motion", &planMotion, py::arg("robot"), py::arg("group") = py::none(),
         py::arg("scene") = py::none(), py::arg("request") = py::none(),
         py::arg("start") = py::none(), py::arg("goal") = py::none(), py::arg("srdf") = py::none(),

@@ -46,3 +46,21 @@ def test_a_goal_in_the_pillar_is_no_solution_and_a_bad_group_a_config_error(exam
     with pytest.raises(refinery.ConfigError, match="has no group 'panda_arm'"):
         refinery.plan_motion(panda(examples),
                              request=examples / "motion/panda_pillar_request.yaml")
+
+
+def test_collision_checker_answers_single_configurations_and_arrays(examples):
+    checker = refinery.CollisionChecker(panda(examples), "arm",
+                                        scene=examples / "motion/panda_pillar_scene.yaml")
+    assert checker.variables == [f"panda_joint{i}" for i in range(1, 8)]
+    into_pillar = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]
+    assert not checker.in_collision(READY_RIGHT)
+    assert checker.in_collision(into_pillar)
+    assert ("panda_hand", "pillar") in checker.contacts(into_pillar)
+    assert checker.distance(into_pillar) < 0.0 < checker.distance(READY_RIGHT)
+    many = np.array([READY_RIGHT, into_pillar, READY_LEFT])
+    np.testing.assert_array_equal(checker.in_collision_many(many), [False, True, False])
+    d = checker.distance_many(many)
+    assert d.shape == (3,)
+    assert d[0] == pytest.approx(checker.distance(READY_RIGHT))
+    with pytest.raises(refinery.ConfigError, match="6 values for group 'arm', which has 7"):
+        checker.in_collision(READY_RIGHT[:6])

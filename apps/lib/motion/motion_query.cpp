@@ -115,8 +115,8 @@ void readMotionConfig(const std::filesystem::path& file, PluginChoice& planner,
   root.finish();
 }
 
-ResolvedQuery resolveQuery(const MotionQuery& query,
-                           std::shared_ptr<const RobotModel> robot_model) {
+ResolvedQuery resolveQuery(const MotionQuery& query, std::shared_ptr<const RobotModel> robot_model,
+                           bool goal_required) {
   RobotLoadOptions options;
   options.srdf = query.srdf;
   std::shared_ptr<const RobotModel> model =
@@ -158,7 +158,7 @@ ResolvedQuery resolveQuery(const MotionQuery& query,
   if (query.goal) {
     checkSize(*query.goal, group, "--goal");
     goal.setGroupPositions(group, *query.goal);
-  } else if (!request) {
+  } else if (!request && goal_required) {
     throw ConfigError("no goal: give --goal or a request with joint goal constraints");
   }
   out.goal = goal.groupPositions(group);

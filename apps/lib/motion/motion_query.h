@@ -69,8 +69,11 @@ struct ResolvedQuery {
 /// exit 2) naming the file and key: an unknown group, a start or goal of the wrong size or
 /// outside the joint limits, a joint of the request the group lacks. `robot`, when given,
 /// is the query's robot already loaded (a bench loads it once for all its problems).
+/// Without `goal_required` (a collision checker), a query with no goal gets the start as
+/// its goal.
 ResolvedQuery resolveQuery(const MotionQuery& query,
-                           std::shared_ptr<const RobotModel> robot = nullptr);
+                           std::shared_ptr<const RobotModel> robot = nullptr,
+                           bool goal_required = true);
 
 struct MotionValidation {
   bool valid = false;
