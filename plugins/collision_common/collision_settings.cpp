@@ -6,7 +6,8 @@ namespace refinery::detail {
 
 CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginContext& context,
                                          const std::string& plugin,
-                                         const std::vector<std::string>& mesh_modes) {
+                                         const std::vector<std::string>& mesh_modes,
+                                         const std::function<void(ConfigReader&)>& more) {
   ConfigReader reader(config, context.config_file, context.key_path);
   reader.allow("plugin");
   CollisionSettings settings;
@@ -19,6 +20,7 @@ CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginC
   settings.hull_max_vertices = static_cast<int>(reader.getInt("hull_max_vertices", 0, 0, 1000000));
   if (settings.hull_max_vertices > 0 && settings.hull_max_vertices < 8)
     reader.failAt("hull_max_vertices", "must be 0 (exact hulls) or at least 8");
+  if (more) more(reader);
   reader.finish();
   if (settings.self_padding > 2.0 * settings.padding)
     reader.failAt("self_padding", "collision plugin '" + plugin +

@@ -16,11 +16,13 @@
 //   hull_max_vertices: 0         # 0: exact hulls; else hulls with more vertices are
 //                                # simplified to about this many (>= 8), faster to collide
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
+#include "refinery/config.h"
 #include "refinery/plugin_context.h"
 
 namespace refinery::detail {
@@ -35,9 +37,12 @@ struct CollisionSettings {
   int hull_max_vertices = 0;  ///< 0: exact hulls
 };
 
-/// `plugin` names the plugin in messages; `mesh_modes` lists the mesh_as values it supports.
+/// `plugin` names the plugin in messages; `mesh_modes` lists the mesh_as values it supports;
+/// `more` reads the plugin's own keys from the same mapping (before unknown keys are
+/// refused).
 CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginContext& context,
                                          const std::string& plugin,
-                                         const std::vector<std::string>& mesh_modes);
+                                         const std::vector<std::string>& mesh_modes,
+                                         const std::function<void(ConfigReader&)>& more = {});
 
 }  // namespace refinery::detail

@@ -148,6 +148,31 @@ TEST(MoveItScene, RefusesWhatItCannotHoldWithItsLocation) {
             std::string::npos);
 }
 
+TEST(MoveItScene, TakesMotionBenchMakersRobotStateAndRefusesAMovedRoot) {
+  // MotionBenchMaker names the fixed virtual joint at the identity and the mimic finger.
+  const MoveItScene s = scene(R"(
+robot_state:
+  joint_state:
+    name: [panda_joint1, panda_finger_joint1, panda_finger_joint2]
+    position: [0.3, 0.04, 0.04]
+  multi_dof_joint_state:
+    transforms: [{translation: [0, 0, 0], rotation: [0, 0, 0, 1]}]
+    joint_names: [virtual_joint]
+    twist: []
+    wrench: []
+)");
+  ASSERT_EQ(s.robot_joints.size(), 2u);  // panda_finger_joint2 follows panda_finger_joint1
+  EXPECT_EQ(s.robot_joints[1].first, "panda_finger_joint1");
+  EXPECT_NE(errorOf([] {
+              scene(
+                  "robot_state:\n  multi_dof_joint_state:\n    joint_names: [virtual_joint]\n"
+                  "    transforms: [{translation: [1, 0, 0], rotation: [0, 0, 0, 1]}]\n");
+            })
+                .find("scene.yaml:4:18: robot_state.multi_dof_joint_state.transforms[0]: multi-DOF "
+                      "joint values other than the identity are not supported"),
+            std::string::npos);
+}
+
 TEST(MoveItRequest, ReadsTheGroupStartAndJointGoal) {
   const MoveItRequest r = request(R"(
 group_name: panda_arm

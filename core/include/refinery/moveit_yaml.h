@@ -15,9 +15,10 @@
 /// (normalised; a zero quaternion is an error). Every other field of those messages is
 /// accepted and ignored when it is empty or says nothing here (headers' stamps, colours,
 /// `is_diff`, workspace bounds, scaling factors); a field that would change the problem but
-/// is not supported (attached objects, planes, octomaps, a cone, position or orientation
-/// goal constraints, path constraints) is a ConfigError naming the file, the line and the
-/// key, as is an unknown key, a malformed value or a frame that names nothing.
+/// is not supported (attached objects, multi-DOF joint values other than the identity, planes,
+/// octomaps, a cone, position or orientation goal constraints, path constraints) is a ConfigError
+/// naming the file, the line and the key, as is an unknown key, a malformed value or a frame that
+/// names nothing.
 ///
 /// Frames: an object's `header.frame_id` is the planning frame when empty, `world`, or the
 /// robot's root link (MoveIt's planning frame is its model frame); a `child_frame_id` of
@@ -38,7 +39,8 @@ namespace refinery {
 
 class RobotModel;
 
-/// Joint values by name, in the order the file lists them.
+/// Joint values by name, in the order the file lists them (a robot's mimic and fixed joints,
+/// which have no value of their own, are left out).
 using JointValues = std::vector<std::pair<std::string, double>>;
 
 struct MoveItScene {

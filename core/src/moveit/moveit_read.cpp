@@ -135,10 +135,20 @@ JointValues readRobotState(const YAML::Node& node, const std::string& file,
   refuseIfSet(state, "attached_collision_objects", "objects attached to the robot");
   JointValues out;
   if (state.has("multi_dof_joint_state")) {
-    ConfigReader multi = message(state.child("multi_dof_joint_state"), file,
-                                 state.qualified("multi_dof_joint_state"),
-                                 {"header", "transforms", "twist", "wrench"});
-    refuseIfSet(multi, "joint_names", "multi-DOF joint values; give them as joint_state");
+    // MotionBenchMaker's files name the fixed virtual joint at the identity: that says
+    // nothing. Any other multi-DOF value would move the robot's root.
+    const std::string key = state.qualified("multi_dof_joint_state");
+    ConfigReader multi = message(state.child("multi_dof_joint_state"), file, key,
+                                 {"header", "joint_names", "twist", "wrench"});
+    const auto transforms = listAt(multi, "transforms");
+    for (std::size_t i = 0; i < transforms.size(); ++i) {
+      const std::string at = multi.qualified("transforms") + "[" + std::to_string(i) + "]";
+      const Pose pose = readTransform(transforms[i], file, at);
+      if (!pose.isApprox(Pose::Identity(), 1e-9)) {
+        throw ConfigError(nodeLocation(file, transforms[i]) + ": " + at +
+                          ": multi-DOF joint values other than the identity are not supported");
+      }
+    }
     multi.finish();
   } else {
     state.allow("multi_dof_joint_state");
@@ -155,6 +165,8 @@ JointValues readRobotState(const YAML::Node& node, const std::string& file,
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (!std::isfinite(positions[i])) joints.failAt("position", "must be finite");
       if (robot != nullptr && robot->variableIndex(names[i]) < 0) {
+        // A mimic joint follows its leader, a fixed one has no value: MoveIt may list them.
+        if (robot->jointIndex(names[i]) >= 0) continue;
         joints.failAt("name", "robot '" + robot->name() + "' has no joint '" + names[i] + "'");
       }
       out.emplace_back(names[i], positions[i]);

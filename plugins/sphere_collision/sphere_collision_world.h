@@ -1,0 +1,104 @@
+#pragma once
+// SphereCollisionWorld: a CollisionWorld for fast robot checks. The robot's links, and the
+// objects it holds, are sphere covers (sphere_cover.h: they contain the exact geometry, so
+// a state this world calls free is free); every other body stays exact: a sphere meets a
+// box, sphere or cylinder in closed form (sphere_simd.h, a SIMD batch of spheres at a
+// time), a mesh object as the box around its convex hull (conservative too). Pairs of free
+// objects are FCL's, in an FclCollisionWorld that holds those objects: they rarely matter
+// to a robot's motion, and FCL has their exact tests.
+//
+// The price of covering: distances measured by spheres are lower bounds, short of the
+// exact ones by up to about 0.42 x max_radius at a box face (less at edges), and a robot
+// may be called in collision within that margin of an obstacle.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "body_table.h"
+#include "collision_settings.h"
+#include "fcl_collision_world.h"
+#include "refinery/collision_world.h"
+#include "sphere_cover.h"
+#include "sphere_simd.h"
+
+namespace refinery::detail {
+
+class SphereCollisionWorld final : public CollisionWorld {
+ public:
+  SphereCollisionWorld(std::shared_ptr<const RobotModel> robot, const CollisionSettings& settings,
+                       double max_radius);
+
+  void setRobotState(const RobotState& state) override;
+  void addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
+                 const Pose& pose) override;
+  void removeObject(const std::string& name) override;
+  bool hasObject(const std::string& name) const override;
+  void setObjectPose(const std::string& name, const Pose& pose) override;
+  Pose objectPose(const std::string& name) const override;
+  void attachObject(const std::string& object, const std::string& link,
+                    const Pose& link_T_object) override;
+  void detachObject(const std::string& object) override;
+  void setCollisionAllowed(const std::string& body_a, const std::string& body_b,
+                           bool allowed) override;
+  bool inCollision(CollisionReport* report = nullptr) override;
+  double distance(const std::string& body_a, const std::string& body_b) override;
+  std::unique_ptr<CollisionWorld> clone() const override;
+
+  /// How many spheres cover the robot's links (for the benchmark's notes).
+  std::size_t robotSphereCount() const;
+
+ private:
+  SphereCollisionWorld(const SphereCollisionWorld& other);
+
+  /// What one body of the table is to the queries.
+  struct BodyGeometry {
+    /// Robot side (links, held objects): the cover in the body frame, and in the world.
+    std::shared_ptr<const std::vector<CoverSphere>> cover;
+    SphereArrays spheres;
+    Eigen::Vector3d bound_local = Eigen::Vector3d::Zero();  ///< the cover's bounding sphere
+    double bound_radius = 0.0;
+    Eigen::Vector3d bound_world = Eigen::Vector3d::Zero();
+    /// Free objects: their exact primitives in the world (meshes as hull boxes), with a
+    /// bounding sphere per primitive.
+    std::vector<Primitive> primitives;
+    std::vector<std::pair<Eigen::Vector3d, double>> primitive_bounds;
+    std::vector<Pose> primitive_locals;  ///< each primitive's frame in the body frame
+  };
+
+  bool robotSide(std::size_t id) const;
+  /// The cover of body `id` as it is now (links: padded; objects: padded while attached).
+  void makeCover(std::size_t id);
+  void syncPose(std::size_t id);
+  /// The least signed distance of a robot-side body to another body where it is below
+  /// `reach` (else `reach` or more); with `first_hit`, only whether it is (reach - 1 if so,
+  /// else reach). `nearest`: the robot-side sphere nearest to a primitive.
+  float pairDistance(std::size_t robot_side, std::size_t other, float reach, bool first_hit,
+                     std::size_t* nearest) const;
+  float threshold(std::size_t a, std::size_t b) const;
+  /// inCollision without a report: the robot side against the free objects and itself.
+  bool robotCollides();
+  /// robot_ids_, object_ids_ and every_part_checked_ for the table as it is.
+  void refreshLayout();
+
+  BodyTable table_;
+  CollisionSettings settings_;
+  double max_radius_;
+  std::vector<BodyGeometry> geometry_;  ///< parallel to table_.bodies()
+  /// Every free (not attached) object, for the object-object pairs.
+  std::unique_ptr<FclCollisionWorld> objects_;
+  std::uint64_t objects_revision_ = 1;    ///< bumped by every change to the free objects
+  std::uint64_t objects_checked_at_ = 0;  ///< the revision objects_collide_ is of
+  bool objects_collide_ = false;
+  // What robotCollides() walks, rebuilt when bodies or checked pairs change.
+  std::pair<std::uint64_t, std::uint64_t> layout_revision_{0, 0};
+  std::vector<std::size_t> robot_ids_, object_ids_;
+  std::vector<bool> every_part_checked_;  ///< by object_ids_: every robot part is checked
+  SphereArrays all_robot_;                ///< every robot-side sphere, in the world
+  // Buffers of pairDistance (a world serves one thread at a time).
+  mutable SphereArrays scratch_a_, scratch_b_;
+};
+
+}  // namespace refinery::detail
