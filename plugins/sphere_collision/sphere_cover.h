@@ -1,11 +1,11 @@
 #pragma once
 // Sphere covers: the robot's links (and the objects it holds) as sets of spheres that
 // contain their collision geometry, so that a test of the spheres never says "free" where
-// the exact geometry collides. Spheres stay spheres; a box is covered by a grid of cells
-// no larger than the cover's `max_radius` allows, each cell by the sphere through its
-// corners; a cylinder likewise (only the cells that reach into it); a mesh as the cells of
-// a grid over its convex hull's box that reach into the hull. A spherized URDF (VAMP's,
-// cuRobo's), whose links are spheres already, is thus used as it is.
+// the exact geometry collides. Spheres stay spheres; a box, a cylinder or a mesh's convex
+// hull is covered by the cells of an octree over its bounding box, each cell by the sphere
+// through its corners: large cells deep inside, cells no larger than `max_radius` allows at
+// the surface. A spherized URDF (VAMP's, cuRobo's), whose links are spheres already, is
+// thus used as it is.
 
 #include <vector>
 
@@ -21,9 +21,9 @@ struct CoverSphere {
 };
 
 /// The spheres covering `shapes` (in their body's frame), every sphere grown by `padding`.
-/// `max_radius` bounds the spheres of a grid (a sphere shape keeps its own radius): the
-/// smaller, the tighter the cover and the more spheres (a cell's sphere reaches at most
-/// (1 - 1/sqrt(3)) max_radius beyond a box face).
+/// `max_radius` bounds the spheres at a shape's surface (a sphere shape keeps its own
+/// radius; spheres inside may be larger): the smaller, the tighter the cover and the more
+/// spheres. No sphere reaches more than about (1 - 1/sqrt(3)) max_radius beyond the shape.
 std::vector<CoverSphere> coverShapes(const std::vector<PlacedShape>& shapes, double max_radius,
                                      double padding);
 

@@ -53,8 +53,21 @@ TEST(SphereCover, EveryPointOfABoxACylinderAndAMeshHullIsInASphere) {
     for (int k = 0; k < 4; ++k) p += w[k] * mesh->vertices[static_cast<std::size_t>(k)];
     ASSERT_TRUE(covered(hull, turned * p));
   }
-  // No sphere of a grid is larger than asked; a padded cover grows every sphere.
-  for (const auto& s : box) EXPECT_LE(s.radius, 0.02 + 1e-12);
+  // No sphere reaches more than (1 - 1/sqrt(3)) max_radius beyond the box's faces, and a
+  // large box is not filled with small spheres (the inside takes large ones).
+  const double slack = (1.0 - 1.0 / std::sqrt(3.0)) * 0.02;
+  for (const auto& s : box) {
+    const Eigen::Vector3d local = turned.inverse() * s.center;
+    EXPECT_LE(std::abs(local.x()) + s.radius, 0.15 + slack + 1e-9);
+    EXPECT_LE(std::abs(local.y()) + s.radius, 0.05 + slack + 1e-9);
+    EXPECT_LE(std::abs(local.z()) + s.radius, 0.025 + slack + 1e-9);
+  }
+  const auto block = coverShapes({{Shape::box(0.6, 0.6, 0.3), Pose::Identity()}}, 0.02, 0.0);
+  double largest = 0.0;
+  for (const auto& s : block) largest = std::max(largest, s.radius);
+  EXPECT_GT(largest, 0.05);
+  EXPECT_LT(block.size(), 8788u);  // a uniform 2 cm grid takes 26 x 26 x 13 = 8788
+  // A padded cover grows every sphere.
   EXPECT_NEAR(coverShapes({{Shape::sphere(0.1), Pose::Identity()}}, 0.02, 0.01)[0].radius, 0.11,
               1e-12);
 }
