@@ -156,17 +156,10 @@ void SphereCollisionWorld::syncPose(std::size_t id) {
   const Body& body = table_.body(id);
   BodyGeometry& g = geometry_[id];
   if (g.cover) {
-    const Eigen::Matrix3d r = body.pose.linear();
-    const Eigen::Vector3d t = body.pose.translation();
-    for (std::size_t i = 0; i < g.cover->size(); ++i) {
-      const CoverSphere& s = (*g.cover)[i];
-      const Eigen::Vector3d c = r * s.center + t;
-      g.spheres.x[i] = static_cast<float>(c.x());
-      g.spheres.y[i] = static_cast<float>(c.y());
-      g.spheres.z[i] = static_cast<float>(c.z());
-      g.spheres.r[i] = static_cast<float>(s.radius);
-    }
+    // Only the bound moves now; the spheres follow when a query needs them (most parts are
+    // far from most things, and their bound says so).
     g.bound_world = body.pose * g.bound_local;
+    g.spheres_stale = true;
     return;
   }
   for (std::size_t k = 0; k < g.primitives.size(); ++k) {
@@ -253,8 +246,28 @@ float SphereCollisionWorld::threshold(std::size_t a, std::size_t b) const {
   return -tolerance + kFloatSlack;
 }
 
+const SphereArrays& SphereCollisionWorld::spheresOf(std::size_t id) {
+  BodyGeometry& g = geometry_[id];
+  if (!g.spheres_stale) return g.spheres;
+  const Pose& pose = table_.body(id).pose;
+  const Eigen::Matrix3d r = pose.linear();
+  const Eigen::Vector3d t = pose.translation();
+  for (std::size_t i = 0; i < g.cover->size(); ++i) {
+    const CoverSphere& s = (*g.cover)[i];
+    const Eigen::Vector3d c = r * s.center + t;
+    g.spheres.x[i] = static_cast<float>(c.x());
+    g.spheres.y[i] = static_cast<float>(c.y());
+    g.spheres.z[i] = static_cast<float>(c.z());
+    g.spheres.r[i] = static_cast<float>(s.radius);
+  }
+  g.spheres_stale = false;
+  return g.spheres;
+}
+
 float SphereCollisionWorld::pairDistance(std::size_t robot_side, std::size_t other, float reach,
-                                         bool first_hit, std::size_t* nearest) const {
+                                         bool first_hit, std::size_t* nearest) {
+  spheresOf(robot_side);
+  if (geometry_[other].cover) spheresOf(other);
   const BodyGeometry& a = geometry_[robot_side];
   const BodyGeometry& b = geometry_[other];
   if (b.cover) {
@@ -346,9 +359,8 @@ void SphereCollisionWorld::refreshLayout() {
   object_ids_.clear();
   for (std::size_t id = 0; id < table_.size(); ++id)
     (robotSide(id) ? robot_ids_ : object_ids_).push_back(id);
-  std::size_t spheres = 0;
-  for (std::size_t r : robot_ids_) spheres += geometry_[r].spheres.count;
-  all_robot_.resize(spheres);
+  part_bounds_.resize(robot_ids_.size());
+  bound_distances_.assign(part_bounds_.padded(), 0.0f);
   every_part_checked_.assign(object_ids_.size(), true);
   for (std::size_t k = 0; k < object_ids_.size(); ++k)
     for (std::size_t r : robot_ids_)
@@ -357,23 +369,28 @@ void SphereCollisionWorld::refreshLayout() {
 
 bool SphereCollisionWorld::robotCollides() {
   refreshLayout();
-  // Every sphere of the robot side in one array: each primitive of an object that every
-  // part of the robot is checked against meets all of them in one SIMD pass.
-  std::size_t at = 0;
-  for (std::size_t r : robot_ids_) {
-    const SphereArrays& s = geometry_[r].spheres;
-    std::copy_n(s.x.begin(), s.count, all_robot_.x.begin() + static_cast<std::ptrdiff_t>(at));
-    std::copy_n(s.y.begin(), s.count, all_robot_.y.begin() + static_cast<std::ptrdiff_t>(at));
-    std::copy_n(s.z.begin(), s.count, all_robot_.z.begin() + static_cast<std::ptrdiff_t>(at));
-    std::copy_n(s.r.begin(), s.count, all_robot_.r.begin() + static_cast<std::ptrdiff_t>(at));
-    at += s.count;
+  // The bounding sphere of every robot part in one array: each primitive of an object that
+  // every part is checked against meets all of them in one SIMD pass, and only the parts
+  // whose bound comes near it have their spheres checked.
+  for (std::size_t i = 0; i < robot_ids_.size(); ++i) {
+    const BodyGeometry& g = geometry_[robot_ids_[i]];
+    part_bounds_.x[i] = static_cast<float>(g.bound_world.x());
+    part_bounds_.y[i] = static_cast<float>(g.bound_world.y());
+    part_bounds_.z[i] = static_cast<float>(g.bound_world.z());
+    part_bounds_.r[i] = static_cast<float>(g.bound_radius);
   }
   const float to_objects = -static_cast<float>(settings_.penetration_tolerance) + kFloatSlack;
   for (std::size_t k = 0; k < object_ids_.size(); ++k) {
     const std::size_t o = object_ids_[k];
     if (every_part_checked_[k]) {
-      for (const Primitive& p : geometry_[o].primitives)
-        if (anyNearer(all_robot_, p, to_objects)) return true;
+      for (const Primitive& p : geometry_[o].primitives) {
+        distancesTo(part_bounds_, p, bound_distances_.data());
+        for (std::size_t i = 0; i < robot_ids_.size(); ++i) {
+          if (bound_distances_[i] < to_objects &&
+              anyNearer(spheresOf(robot_ids_[i]), p, to_objects))
+            return true;
+        }
+      }
       continue;
     }
     for (std::size_t r : robot_ids_)

@@ -57,7 +57,8 @@ class SphereCollisionWorld final : public CollisionWorld {
   struct BodyGeometry {
     /// Robot side (links, held objects): the cover in the body frame, and in the world.
     std::shared_ptr<const std::vector<CoverSphere>> cover;
-    SphereArrays spheres;
+    SphereArrays spheres;       ///< in the world; see spheresOf
+    bool spheres_stale = true;  ///< the body moved since `spheres` were placed
     Eigen::Vector3d bound_local = Eigen::Vector3d::Zero();  ///< the cover's bounding sphere
     double bound_radius = 0.0;
     Eigen::Vector3d bound_world = Eigen::Vector3d::Zero();
@@ -76,7 +77,9 @@ class SphereCollisionWorld final : public CollisionWorld {
   /// `reach` (else `reach` or more); with `first_hit`, only whether it is (reach - 1 if so,
   /// else reach). `nearest`: the robot-side sphere nearest to a primitive.
   float pairDistance(std::size_t robot_side, std::size_t other, float reach, bool first_hit,
-                     std::size_t* nearest) const;
+                     std::size_t* nearest);
+  /// A robot-side body's spheres in the world, placed now if it moved since.
+  const SphereArrays& spheresOf(std::size_t id);
   float threshold(std::size_t a, std::size_t b) const;
   /// inCollision without a report: the robot side against the free objects and itself.
   bool robotCollides();
@@ -96,7 +99,8 @@ class SphereCollisionWorld final : public CollisionWorld {
   std::pair<std::uint64_t, std::uint64_t> layout_revision_{0, 0};
   std::vector<std::size_t> robot_ids_, object_ids_;
   std::vector<bool> every_part_checked_;  ///< by object_ids_: every robot part is checked
-  SphereArrays all_robot_;                ///< every robot-side sphere, in the world
+  SphereArrays part_bounds_;              ///< by robot_ids_: each part's bounding sphere
+  std::vector<float> bound_distances_;    ///< their distances to one primitive
   // Buffers of pairDistance (a world serves one thread at a time).
   mutable SphereArrays scratch_a_, scratch_b_;
 };

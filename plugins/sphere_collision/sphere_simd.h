@@ -95,6 +95,12 @@ inline FloatBatch batchDistance(const SphereArrays& s, std::size_t i, const Sphe
          FloatBatch(o.r[k]);
 }
 
+/// The signed distance of every sphere of `s` to `p`, into `out` (room for s.padded()).
+inline void distancesTo(const SphereArrays& s, const Primitive& p, float* out) {
+  for (std::size_t i = 0; i < s.padded(); i += kLanes)
+    batchDistance(s, i, p).store_unaligned(out + i);
+}
+
 /// Whether any sphere of `s` is nearer to `p` than `threshold` (signed distance below it).
 inline bool anyNearer(const SphereArrays& s, const Primitive& p, float threshold) {
   const FloatBatch limit(threshold);
