@@ -89,13 +89,6 @@ bool SphereCollisionWorld::robotSide(std::size_t id) const {
   return body.isLink() || body.attached_link >= 0;
 }
 
-std::size_t SphereCollisionWorld::robotSphereCount() const {
-  std::size_t n = 0;
-  for (std::size_t id = 0; id < table_.linkBodyCount(); ++id)
-    n += geometry_[id].cover ? geometry_[id].cover->size() : 0;
-  return n;
-}
-
 void SphereCollisionWorld::makeCover(std::size_t id) {
   const Body& body = table_.body(id);
   BodyGeometry& g = geometry_[id];

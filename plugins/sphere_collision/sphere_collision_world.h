@@ -47,9 +47,6 @@ class SphereCollisionWorld final : public CollisionWorld {
   double distance(const std::string& body_a, const std::string& body_b) override;
   std::unique_ptr<CollisionWorld> clone() const override;
 
-  /// How many spheres cover the robot's links (for the benchmark's notes).
-  std::size_t robotSphereCount() const;
-
  private:
   SphereCollisionWorld(const SphereCollisionWorld& other);
 
