@@ -1,11 +1,11 @@
 #include "motion/motion_bench.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <exception>
 #include <map>
 #include <mutex>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -19,16 +19,37 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// "scene0001.yaml" -> ("scene", "0001"); false for any other name. (By hand: GCC 12's
+/// std::regex trips -Wmaybe-uninitialized in the sanitizer build.)
+bool splitProblemFile(const std::string& name, std::string& kind, std::string& number) {
+  static const std::string kSuffix = ".yaml";
+  for (const char* prefix : {"scene", "request"}) {
+    const std::string p(prefix);
+    if (name.size() <= p.size() + kSuffix.size() || name.compare(0, p.size(), p) != 0 ||
+        name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0)
+      continue;
+    const std::string digits = name.substr(p.size(), name.size() - p.size() - kSuffix.size());
+    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) {
+          return std::isdigit(static_cast<unsigned char>(c)) != 0;
+        }))
+      continue;
+    kind = p;
+    number = digits;
+    return true;
+  }
+  return false;
+}
+
 /// The pairs of one folder, by number.
 std::vector<MotionBenchProblem> pairsIn(const fs::path& dir) {
-  static const std::regex kName("(scene|request)([0-9]+)\\.yaml");
   std::map<std::string, std::pair<fs::path, fs::path>> by_number;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file() || !std::regex_match(name, m, kName)) continue;
-    auto& pair = by_number[m[2].str()];
-    (m[1] == "scene" ? pair.first : pair.second) = entry.path();
+    std::string kind, number;
+    if (!entry.is_regular_file() ||
+        !splitProblemFile(entry.path().filename().string(), kind, number))
+      continue;
+    auto& pair = by_number[number];
+    (kind == "scene" ? pair.first : pair.second) = entry.path();
   }
   std::vector<MotionBenchProblem> out;
   const std::string family = dir.filename().string();
