@@ -14,5 +14,6 @@ if(REFINERY_BUILD_BENCHMARKS)
   set_target_properties(refinery-microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
   refinery_set_warnings(refinery-microbench)
   # The collision, motion and sampler benchmarks load these plugins.
-  add_dependencies(refinery-microbench bullet_collision fcl_collision ompl_motion learned_samplers)
+  add_dependencies(refinery-microbench bullet_collision fcl_collision sphere_collision ompl_motion
+                   learned_samplers)
 endif()

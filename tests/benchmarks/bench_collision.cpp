@@ -10,6 +10,11 @@
 // and the base anywhere near the table (mostly in collision, so early exits dominate).
 // "hull24": the PR2's hulls simplified to at most 24 vertices; "trimesh": FCL with the
 // meshes as triangle surfaces (mesh_as: mesh), the alternative to hulls.
+//
+// pandaCage: the Panda's arm uniform in its limits inside MotionBenchMaker's cage
+// (examples/motion/mbm_panda/sample/cage_panda/scene0001.yaml), with forward kinematics
+// timed too (setRobotState of a new arm state, as a motion planner asks): VAMP's
+// spherized Panda in "spheres" and in "fcl", the mesh Panda in "fcl" and "bullet".
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -18,6 +23,7 @@
 #include <vector>
 
 #include "collision/plugin_worlds.h"
+#include "refinery/moveit_yaml.h"
 #include "refinery/robot_state.h"
 #include "refinery/scene.h"
 
@@ -110,5 +116,47 @@ BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_hull24_arm, "fcl", Robot::Pr2, States
                   "{hull_max_vertices: 24}");
 BENCHMARK_CAPTURE(collisionChecks, fcl_pr2_trimesh_arm, "fcl", Robot::Pr2, States::Arm,
                   "{mesh_as: mesh}");
+
+void pandaCage(benchmark::State& bench, const std::string& plugin, const std::string& model_dir) {
+  const std::filesystem::path examples = std::filesystem::path(REFINERY_SOURCE_DIR) / "examples";
+  const bool spherized = model_dir == "panda_spherized";
+  auto model = RobotModel::load(examples / "models" / model_dir /
+                                (spherized ? "panda_spherized.urdf" : "panda.urdf"));
+  const auto scene =
+      loadMoveItScene(examples / "motion/mbm_panda/sample/cage_panda/scene0001.yaml", model.get());
+  auto world = test::makePluginWorld(plugin, model);
+  RobotState state(model);
+  world->setRobotState(state);
+  populateCollisionWorld(SceneState(scene.scene), *world);
+  const JointGroup& arm = model->group(spherized ? "panda_arm" : "arm");
+  Rng rng(12345);
+  std::vector<Eigen::VectorXd> arms(
+      1024, Eigen::VectorXd(static_cast<Eigen::Index>(arm.variables.size())));
+  for (auto& q : arms) {
+    for (std::size_t k = 0; k < arm.variables.size(); ++k) {
+      const auto& l = model->variableLimits()[static_cast<std::size_t>(arm.variables[k])];
+      q[static_cast<Eigen::Index>(k)] = rng.uniform(l.lower, l.upper);
+    }
+  }
+  std::size_t i = 0;
+  std::int64_t colliding = 0;
+  for (auto _ : bench) {
+    state.setGroupPositions(arm, arms[i]);
+    world->setRobotState(state);
+    const bool hit = world->inCollision();
+    benchmark::DoNotOptimize(hit);
+    colliding += hit ? 1 : 0;
+    i = (i + 1) % arms.size();
+  }
+  bench.counters["checks_per_s"] =
+      benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
+  bench.counters["colliding"] =
+      benchmark::Counter(static_cast<double>(colliding) / static_cast<double>(bench.iterations()));
+}
+
+BENCHMARK_CAPTURE(pandaCage, spheres_spherized, "spheres", "panda_spherized");
+BENCHMARK_CAPTURE(pandaCage, fcl_spherized, "fcl", "panda_spherized");
+BENCHMARK_CAPTURE(pandaCage, fcl_meshes, "fcl", "panda");
+BENCHMARK_CAPTURE(pandaCage, bullet_meshes, "bullet", "panda");
 
 }  // namespace
