@@ -44,6 +44,7 @@ void BodyTableWorld::detachObject(const std::string& object) {
 void BodyTableWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,
                                          bool allowed) {
   table_.setAllowed(body_a, body_b, allowed);
+  allowedChanged(body_a, body_b, allowed);
 }
 
 void BodyTableWorld::sortContacts(CollisionReport& report) {

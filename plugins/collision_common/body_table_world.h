@@ -1,8 +1,9 @@
 #pragma once
-// BodyTableWorld: the part of a CollisionWorld the Bullet and FCL plugins share. It keeps the
+// BodyTableWorld: the part of a CollisionWorld the collision plugins share. It keeps the
 // BodyTable (bodies, poses, attachments, allowed pairs) and the settings, and answers every
 // call that only changes or reads the table; a subclass mirrors the bodies into its
-// library's objects through two hooks (syncPose, updatePadding) and does the queries.
+// library's objects through its hooks (syncPose, updatePadding, allowedChanged) and does the
+// queries.
 
 #include <memory>
 #include <string>
@@ -34,6 +35,9 @@ class BodyTableWorld : public CollisionWorld {
   /// After an attach or detach: gives body `id` its padded or its unpadded geometry
   /// (Body::isPadded), when the settings pad.
   virtual void updatePadding(std::size_t id) = 0;
+  /// After setCollisionAllowed changed the table (for a subclass that keeps pairs of its own).
+  virtual void allowedChanged(const std::string& /*body_a*/, const std::string& /*body_b*/,
+                              bool /*allowed*/) {}
   /// A report's contacts in the order both plugins give them: by body pair.
   static void sortContacts(CollisionReport& report);
 

@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
 
-#include "convex_hull_cache.h"
 #include "refinery/error.h"
 #include "refinery/robot_model.h"
 
@@ -61,8 +59,7 @@ const SphereArrays& nearBound(const SphereArrays& s, const Eigen::Vector3d& cent
 
 SphereCollisionWorld::SphereCollisionWorld(std::shared_ptr<const RobotModel> robot,
                                            const CollisionSettings& settings, double max_radius)
-    : table_(std::move(robot)),
-      settings_(settings),
+    : BodyTableWorld(BodyTable(std::move(robot)), settings),
       max_radius_(max_radius),
       geometry_(table_.size()),
       objects_(std::make_unique<FclCollisionWorld>(nullptr, settings)) {
@@ -73,9 +70,7 @@ SphereCollisionWorld::SphereCollisionWorld(std::shared_ptr<const RobotModel> rob
 }
 
 SphereCollisionWorld::SphereCollisionWorld(const SphereCollisionWorld& other)
-    : CollisionWorld(),
-      table_(other.table_),
-      settings_(other.settings_),
+    : BodyTableWorld(other.table_, other.settings_),
       max_radius_(other.max_radius_),
       geometry_(other.geometry_),
       objects_(static_cast<FclCollisionWorld*>(other.objects_->clone().release())) {}
@@ -123,12 +118,7 @@ void SphereCollisionWorld::makeCover(std::size_t id) {
         p.half[2] = static_cast<float>(0.5 * s.length);
         break;
       case Shape::Type::Mesh: {
-        const auto hull = cachedConvexHull(*s.mesh, 0.0, 0.0, 0);
-        Eigen::Vector3d lo = hull->vertices.front(), hi = lo;
-        for (const auto& v : hull->vertices) {
-          lo = lo.cwiseMin(v);
-          hi = hi.cwiseMax(v);
-        }
+        const auto [lo, hi] = hullBox(*s.mesh);
         p.kind = Primitive::Kind::Box;
         for (int k = 0; k < 3; ++k) p.half[k] = static_cast<float>(0.5 * (hi[k] - lo[k]));
         local = local * Eigen::Translation3d(0.5 * (lo + hi));
@@ -160,17 +150,30 @@ void SphereCollisionWorld::syncPose(std::size_t id) {
     g.primitives[k].setPose(world);
     g.primitive_bounds[k].first = world.translation();
   }
+  ++objects_revision_;
+  if (objects_->hasObject(body.name)) objects_->setObjectPose(body.name, body.pose);
 }
 
-void SphereCollisionWorld::setRobotState(const RobotState& state) {
-  table_.setRobotState(state);
-  for (std::size_t id = 0; id < table_.size(); ++id)
-    if (table_.movedInLastState(id)) syncPose(id);
+void SphereCollisionWorld::updatePadding(std::size_t id) {
+  ++objects_revision_;
+  const Body& body = table_.body(id);
+  if (body.attached_link >= 0) {
+    if (objects_->hasObject(body.name)) objects_->removeObject(body.name);
+  } else {
+    objects_->addObject(body.name, body.shapes, body.pose);
+  }
+  makeCover(id);
+}
+
+void SphereCollisionWorld::allowedChanged(const std::string& body_a, const std::string& body_b,
+                                          bool allowed) {
+  ++objects_revision_;
+  // The object world keeps the pair by name too, for whenever both objects are in it.
+  objects_->setCollisionAllowed(body_a, body_b, allowed);
 }
 
 void SphereCollisionWorld::addObject(const std::string& name,
                                      const std::vector<PlacedShape>& shapes, const Pose& pose) {
-  ++objects_revision_;
   const std::size_t id = table_.addObject(name, shapes, pose);
   geometry_.insert(geometry_.begin() + static_cast<std::ptrdiff_t>(id), BodyGeometry{});
   makeCover(id);
@@ -185,58 +188,15 @@ void SphereCollisionWorld::removeObject(const std::string& name) {
   if (objects_->hasObject(name)) objects_->removeObject(name);
 }
 
-bool SphereCollisionWorld::hasObject(const std::string& name) const {
-  const int id = table_.find(name);
-  return id >= 0 && !table_.body(static_cast<std::size_t>(id)).isLink();
-}
-
-void SphereCollisionWorld::setObjectPose(const std::string& name, const Pose& pose) {
-  ++objects_revision_;
-  const std::size_t id = table_.setObjectPose(name, pose);
-  syncPose(id);
-  if (objects_->hasObject(name)) objects_->setObjectPose(name, table_.body(id).pose);
-}
-
-Pose SphereCollisionWorld::objectPose(const std::string& name) const {
-  const std::size_t id = table_.require(name, "objectPose");
-  if (table_.body(id).isLink()) throw Error("objectPose: '" + name + "' is a robot link");
-  return table_.body(id).pose;
-}
-
-void SphereCollisionWorld::attachObject(const std::string& object, const std::string& link,
-                                        const Pose& link_T_object) {
-  ++objects_revision_;
-  const std::size_t id = table_.attach(object, link, link_T_object);
-  if (objects_->hasObject(object)) objects_->removeObject(object);
-  makeCover(id);
-  syncPose(id);
-}
-
-void SphereCollisionWorld::detachObject(const std::string& object) {
-  ++objects_revision_;
-  const std::size_t id = table_.detach(object);
-  makeCover(id);
-  syncPose(id);
-  const Body& body = table_.body(id);
-  objects_->addObject(body.name, body.shapes, body.pose);
-}
-
-void SphereCollisionWorld::setCollisionAllowed(const std::string& body_a, const std::string& body_b,
-                                               bool allowed) {
-  ++objects_revision_;
-  table_.setAllowed(body_a, body_b, allowed);
-  // The object world keeps the pair by name too, for whenever both objects are in it.
-  objects_->setCollisionAllowed(body_a, body_b, allowed);
+float SphereCollisionWorld::objectThreshold() const {
+  return -static_cast<float>(settings_.penetration_tolerance) + kFloatSlack;
 }
 
 float SphereCollisionWorld::threshold(std::size_t a, std::size_t b) const {
-  const float tolerance = static_cast<float>(settings_.penetration_tolerance);
-  if (robotSide(a) && robotSide(b)) {
-    // Both covers are grown by `padding`; two robot parts keep self_padding apart.
-    return static_cast<float>(settings_.self_padding - 2.0 * settings_.padding) - tolerance +
-           kFloatSlack;
-  }
-  return -tolerance + kFloatSlack;
+  // Both covers of two robot parts are grown by `padding`; the parts keep self_padding apart.
+  if (robotSide(a) && robotSide(b))
+    return static_cast<float>(settings_.self_padding - 2.0 * settings_.padding) + objectThreshold();
+  return objectThreshold();
 }
 
 const SphereArrays& SphereCollisionWorld::spheresOf(std::size_t id) {
@@ -277,7 +237,7 @@ float SphereCollisionWorld::pairDistance(std::size_t robot_side, std::size_t oth
   float best = std::numeric_limits<float>::infinity();
   for (std::size_t k = 0; k < b.primitives.size(); ++k) {
     const auto& [center, extent] = b.primitive_bounds[k];
-    if ((center - a.bound_world).norm() - extent - a.bound_radius >= reach) continue;
+    if (boundGap(center, extent, a.bound_world, a.bound_radius) >= reach) continue;
     if (first_hit) {
       if (anyNearer(a.spheres, b.primitives[k], reach)) return reach - 1.0f;
       continue;
@@ -319,7 +279,7 @@ bool SphereCollisionWorld::inCollision(CollisionReport* report) {
       const BodyGeometry& gr = geometry_[r];
       const BodyGeometry& go = geometry_[o];
       if (go.cover &&
-          (gr.bound_world - go.bound_world).norm() - gr.bound_radius - go.bound_radius >= limit)
+          boundGap(gr.bound_world, gr.bound_radius, go.bound_world, go.bound_radius) >= limit)
         continue;
       std::size_t nearest = std::numeric_limits<std::size_t>::max();
       const float d = pairDistance(r, o, limit, /*first_hit=*/false, &nearest);
@@ -334,12 +294,7 @@ bool SphereCollisionWorld::inCollision(CollisionReport* report) {
       report->contacts.push_back(contact);
     }
   }
-  if (report) {
-    std::sort(report->contacts.begin(), report->contacts.end(),
-              [](const Contact& x, const Contact& y) {
-                return std::tie(x.body_a, x.body_b) < std::tie(y.body_a, y.body_b);
-              });
-  }
+  sortContacts(*report);
   return found;
 }
 
@@ -372,7 +327,7 @@ bool SphereCollisionWorld::robotCollides() {
     part_bounds_.z[i] = static_cast<float>(g.bound_world.z());
     part_bounds_.r[i] = static_cast<float>(g.bound_radius);
   }
-  const float to_objects = -static_cast<float>(settings_.penetration_tolerance) + kFloatSlack;
+  const float to_objects = objectThreshold();
   for (std::size_t k = 0; k < object_ids_.size(); ++k) {
     const std::size_t o = object_ids_[k];
     if (every_part_checked_[k]) {
@@ -398,7 +353,7 @@ bool SphereCollisionWorld::robotCollides() {
       const float limit = threshold(a, b);
       const BodyGeometry& ga = geometry_[a];
       const BodyGeometry& gb = geometry_[b];
-      if ((ga.bound_world - gb.bound_world).norm() - ga.bound_radius - gb.bound_radius >= limit)
+      if (boundGap(ga.bound_world, ga.bound_radius, gb.bound_world, gb.bound_radius) >= limit)
         continue;
       if (pairDistance(a, b, limit, true, nullptr) < limit) return true;
     }

@@ -17,32 +17,22 @@
 #include <utility>
 #include <vector>
 
-#include "body_table.h"
+#include "body_table_world.h"
 #include "collision_settings.h"
 #include "fcl_collision_world.h"
-#include "refinery/collision_world.h"
 #include "sphere_cover.h"
 #include "sphere_simd.h"
 
 namespace refinery::detail {
 
-class SphereCollisionWorld final : public CollisionWorld {
+class SphereCollisionWorld final : public BodyTableWorld {
  public:
   SphereCollisionWorld(std::shared_ptr<const RobotModel> robot, const CollisionSettings& settings,
                        double max_radius);
 
-  void setRobotState(const RobotState& state) override;
   void addObject(const std::string& name, const std::vector<PlacedShape>& shapes,
                  const Pose& pose) override;
   void removeObject(const std::string& name) override;
-  bool hasObject(const std::string& name) const override;
-  void setObjectPose(const std::string& name, const Pose& pose) override;
-  Pose objectPose(const std::string& name) const override;
-  void attachObject(const std::string& object, const std::string& link,
-                    const Pose& link_T_object) override;
-  void detachObject(const std::string& object) override;
-  void setCollisionAllowed(const std::string& body_a, const std::string& body_b,
-                           bool allowed) override;
   bool inCollision(CollisionReport* report = nullptr) override;
   double distance(const std::string& body_a, const std::string& body_b) override;
   std::unique_ptr<CollisionWorld> clone() const override;
@@ -67,9 +57,20 @@ class SphereCollisionWorld final : public CollisionWorld {
   };
 
   bool robotSide(std::size_t id) const;
-  /// The cover of body `id` as it is now (links: padded; objects: padded while attached).
+  /// The cover of body `id` as it is now (links: padded; objects: padded while attached),
+  /// or a free object's primitives.
   void makeCover(std::size_t id);
-  void syncPose(std::size_t id);
+  /// Places body `id`'s bound (robot side) or primitives (a free object, also in objects_).
+  void syncPose(std::size_t id) override;
+  /// After an attach or detach: the body's new cover or primitives, and its place in
+  /// objects_ (a held object leaves it, a put down one comes back).
+  void updatePadding(std::size_t id) override;
+  void allowedChanged(const std::string& body_a, const std::string& body_b, bool allowed) override;
+  /// The least distance between two bounding spheres: the bodies' (robot side) or a part's
+  /// and a primitive's.
+  static double boundGap(const Eigen::Vector3d& a, double ra, const Eigen::Vector3d& b, double rb) {
+    return (a - b).norm() - ra - rb;
+  }
   /// The least signed distance of a robot-side body to another body where it is below
   /// `reach` (else `reach` or more); with `first_hit`, only whether it is (reach - 1 if so,
   /// else reach). `nearest`: the robot-side sphere nearest to a primitive.
@@ -78,13 +79,13 @@ class SphereCollisionWorld final : public CollisionWorld {
   /// A robot-side body's spheres in the world, placed now if it moved since.
   const SphereArrays& spheresOf(std::size_t id);
   float threshold(std::size_t a, std::size_t b) const;
+  /// threshold() for a robot-side body and a free object.
+  float objectThreshold() const;
   /// inCollision without a report: the robot side against the free objects and itself.
   bool robotCollides();
   /// robot_ids_, object_ids_ and every_part_checked_ for the table as it is.
   void refreshLayout();
 
-  BodyTable table_;
-  CollisionSettings settings_;
   double max_radius_;
   std::vector<BodyGeometry> geometry_;  ///< parallel to table_.bodies()
   /// Every free (not attached) object, for the object-object pairs.

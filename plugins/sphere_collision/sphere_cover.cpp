@@ -92,11 +92,7 @@ void coverCylinder(const Shape& s, const Pose& frame, double max_radius, double 
 void coverMesh(const Shape& s, const Pose& frame, double max_radius, double padding,
                std::vector<CoverSphere>& out) {
   const auto hull = cachedConvexHull(*s.mesh, 0.0, 0.0, 0);
-  Eigen::Vector3d lo = hull->vertices.front(), hi = lo;
-  for (const auto& v : hull->vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
+  const auto [lo, hi] = hullBox(*s.mesh);
   std::vector<std::pair<Eigen::Vector3d, double>> planes;
   for (const auto& face : hull->faces) {
     if (face.size() < 3) continue;
@@ -124,6 +120,16 @@ void coverMesh(const Shape& s, const Pose& frame, double max_radius, double padd
 }
 
 }  // namespace
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> hullBox(const TriangleMesh& mesh) {
+  const auto hull = cachedConvexHull(mesh, 0.0, 0.0, 0);
+  Eigen::Vector3d lo = hull->vertices.front(), hi = lo;
+  for (const auto& v : hull->vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return {lo, hi};
+}
 
 std::vector<CoverSphere> coverShapes(const std::vector<PlacedShape>& shapes, double max_radius,
                                      double padding) {

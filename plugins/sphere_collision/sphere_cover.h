@@ -7,6 +7,7 @@
 // the surface. A spherized URDF (VAMP's, cuRobo's), whose links are spheres already, is
 // thus used as it is.
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,6 +25,9 @@ struct CoverSphere {
 /// `max_radius` bounds the spheres at a shape's surface (a sphere shape keeps its own
 /// radius; spheres inside may be larger): the smaller, the tighter the cover and the more
 /// spheres. No sphere reaches more than about (1 - 1/sqrt(3)) max_radius beyond the shape.
+/// The corners (lowest, highest) of the box around a mesh's convex hull, in its frame.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> hullBox(const TriangleMesh& mesh);
+
 std::vector<CoverSphere> coverShapes(const std::vector<PlacedShape>& shapes, double max_radius,
                                      double padding);
 
