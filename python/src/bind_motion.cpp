@@ -30,6 +30,21 @@ app::PluginChoice choice(const std::string& plugin, const py::object& settings,
   return out;
 }
 
+/// The robot, scene and request of a query, as both Python entry points take them.
+app::MotionQuery queryOf(const std::filesystem::path& robot,
+                         const std::optional<std::string>& group,
+                         const std::optional<std::filesystem::path>& scene,
+                         const std::optional<std::filesystem::path>& request,
+                         const std::optional<std::filesystem::path>& srdf) {
+  app::MotionQuery query;
+  query.robot = robot;
+  if (group) query.group = *group;
+  if (srdf) query.srdf = *srdf;
+  if (scene) query.scene = *scene;
+  if (request) query.request = *request;
+  return query;
+}
+
 py::object planMotion(const std::string& robot, const std::optional<std::string>& group,
                       const std::optional<std::string>& scene,
                       const std::optional<std::string>& request,
@@ -40,12 +55,7 @@ py::object planMotion(const std::string& robot, const std::optional<std::string>
                       const py::object& collision_settings,
                       const std::optional<std::string>& validate_with, std::uint64_t seed,
                       double time_limit) {
-  app::MotionQuery query;
-  query.robot = robot;
-  if (srdf) query.srdf = *srdf;
-  if (scene) query.scene = *scene;
-  if (request) query.request = *request;
-  if (group) query.group = *group;
+  app::MotionQuery query = queryOf(robot, group, scene, request, srdf);
   query.start = start;
   query.goal = goal;
   query.planner = choice(planner, planner_settings, "planner_settings");
@@ -81,12 +91,7 @@ std::unique_ptr<app::CollisionChecker> makeChecker(
     const std::optional<std::filesystem::path>& request,
     const std::optional<std::filesystem::path>& srdf, const std::string& collision,
     const py::object& collision_settings) {
-  app::MotionQuery query;
-  query.robot = robot;
-  query.group = group;
-  if (srdf) query.srdf = *srdf;
-  if (scene) query.scene = *scene;
-  if (request) query.request = *request;
+  app::MotionQuery query = queryOf(robot, group, scene, request, srdf);
   query.collision = choice(collision, collision_settings, "collision_settings");
   py::gil_scoped_release release;
   return std::make_unique<app::CollisionChecker>(query);

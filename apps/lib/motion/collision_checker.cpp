@@ -2,9 +2,6 @@
 
 #include <limits>
 
-#include "refinery/error.h"
-#include "refinery/scene.h"
-
 namespace refinery::app {
 
 CollisionChecker::CollisionChecker(const MotionQuery& query)
@@ -12,29 +9,15 @@ CollisionChecker::CollisionChecker(const MotionQuery& query)
       resolved_(resolveQuery(query, nullptr, /*goal_required=*/false)),
       state_(resolved_.start) {
   group_ = &resolved_.robot->group(resolved_.group);
-  for (int v : group_->variables)
-    variables_.push_back(resolved_.robot->variableNames()[static_cast<std::size_t>(v)]);
+  variables_ = groupVariables(resolved_);
   for (const RobotLink& link : resolved_.robot->links())
     if (!link.collision.empty()) links_.push_back(link.name);
   for (const SceneBody& body : resolved_.scene->bodies()) bodies_.push_back(body.name);
-  YAML::Node settings = query.collision.settings.IsDefined() && !query.collision.settings.IsNull()
-                            ? YAML::Clone(query.collision.settings)
-                            : YAML::Node(YAML::NodeType::Map);
-  settings["plugin"] = query.collision.plugin;
-  PluginContext context;
-  context.robot = resolved_.robot;
-  context.seed = query.seed;
-  context.key_path = query.collision.key_path;
-  world_ = loader_.create<CollisionWorld>(query.collision.plugin, settings, context);
-  world_->setRobotState(state_);
-  populateCollisionWorld(SceneState(resolved_.scene), *world_);
+  world_ = makeQueryWorld(query.collision, resolved_, query.seed, loader_);
 }
 
 void CollisionChecker::place(const Eigen::VectorXd& q) {
-  if (q.size() != static_cast<Eigen::Index>(variables_.size())) {
-    throw ConfigError(std::to_string(q.size()) + " values for group '" + group_->name +
-                      "', which has " + std::to_string(variables_.size()));
-  }
+  checkGroupSize(q, *group_, "q");
   state_.setGroupPositions(*group_, q);
   world_->setRobotState(state_);
 }

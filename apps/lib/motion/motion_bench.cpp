@@ -105,6 +105,40 @@ std::string ms(const std::optional<double>& seconds) {
   return text.str();
 }
 
+/// One problem planned as `query` says, its scene and request the problem's. Bad input in
+/// its files is the row's status.
+MotionBenchRow runProblem(const MotionBenchProblem& problem, MotionQuery query,
+                          const std::shared_ptr<const RobotModel>& robot, PluginLoader& loader) {
+  MotionBenchRow row;
+  row.problem = problem.id;
+  row.family = problem.family;
+  query.scene = problem.scene;
+  query.request = problem.request;
+  try {
+    const ResolvedQuery resolved = resolveQuery(query, robot);
+    const MotionAnswer answer = planQuery(query, resolved, loader);
+    const MotionPlanResult& r = answer.result;
+    row.status = toString(r.status);
+    row.time_s = r.planning_time_s;
+    row.simplified_time_s = r.simplify_time_s;
+    row.path_length = answer.path_length;
+    row.states_checked = r.states_checked;
+    row.message = r.message;
+    if (answer.validation) {
+      row.validated = answer.validation->valid;
+      if (!answer.validation->valid) row.message = answer.validation->detail;
+    }
+    row.solved = r.solved() && row.validated.value_or(true);
+  } catch (const ConfigError& e) {
+    row.status = "bad_input";
+    row.message = e.what();
+  } catch (const ModelError& e) {
+    row.status = "bad_input";
+    row.message = e.what();
+  }
+  return row;
+}
+
 }  // namespace
 
 std::vector<MotionBenchProblem> findMotionProblems(const fs::path& dir) {
@@ -138,17 +172,7 @@ std::vector<MotionBenchRow> runMotionBench(const std::vector<MotionBenchProblem>
   // What no single problem causes (a plugin that is not there, a bad setting) ends the
   // bench: the first such error stops every worker and is thrown from here.
   std::exception_ptr failure;
-  std::function<void()> workOn;
-  auto work = [&] {
-    try {
-      workOn();
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = problems.size();
-    }
-  };
-  workOn = [&] {
+  auto plan_until_done = [&] {
     PluginLoader::Options loader_options;
     loader_options.paths = options.plugin_paths;
     PluginLoader loader(loader_options);
@@ -159,39 +183,20 @@ std::vector<MotionBenchRow> runMotionBench(const std::vector<MotionBenchProblem>
         if (next == problems.size()) return;
         i = next++;
       }
-      const MotionBenchProblem& problem = problems[i];
-      MotionBenchRow row;
-      row.problem = problem.id;
-      row.family = problem.family;
-      MotionQuery query = options.query;
-      query.scene = problem.scene;
-      query.request = problem.request;
-      try {
-        const ResolvedQuery resolved = resolveQuery(query, robot);
-        const MotionAnswer answer = planQuery(query, resolved, loader);
-        const MotionPlanResult& r = answer.result;
-        row.status = toString(r.status);
-        row.time_s = r.planning_time_s;
-        row.simplified_time_s = r.simplify_time_s;
-        row.path_length = answer.path_length;
-        row.states_checked = r.states_checked;
-        row.message = r.message;
-        if (answer.validation) {
-          row.validated = answer.validation->valid;
-          if (!answer.validation->valid) row.message = answer.validation->detail;
-        }
-        row.solved = r.solved() && row.validated.value_or(true);
-      } catch (const ConfigError& e) {
-        row.status = "bad_input";
-        row.message = e.what();
-      } catch (const ModelError& e) {
-        row.status = "bad_input";
-        row.message = e.what();
-      }
+      MotionBenchRow row = runProblem(problems[i], options.query, robot, loader);
       std::lock_guard<std::mutex> lock(mutex);
-      rows[i] = row;
+      rows[i] = std::move(row);
       ++done;
       if (options.on_row) options.on_row(rows[i], done, static_cast<int>(problems.size()));
+    }
+  };
+  auto work = [&] {
+    try {
+      plan_until_done();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      next = problems.size();
     }
   };
   std::vector<std::thread> workers;

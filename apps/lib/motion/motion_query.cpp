@@ -46,13 +46,6 @@ void setGroupJoints(RobotState& state, const JointGroup& group, const JointValue
   }
 }
 
-void checkSize(const Eigen::VectorXd& values, const JointGroup& group, const std::string& what) {
-  if (values.size() != static_cast<Eigen::Index>(group.variables.size())) {
-    throw ConfigError(what + ": " + std::to_string(values.size()) + " values for group '" +
-                      group.name + "', which has " + std::to_string(group.variables.size()));
-  }
-}
-
 /// A ConfigError naming the first of the group's variables outside its limits.
 void checkLimits(const RobotModel& robot, const JointGroup& group, const Eigen::VectorXd& values,
                  const std::string& what) {
@@ -90,15 +83,6 @@ PluginContext contextFor(const PluginChoice& choice, const ResolvedQuery& resolv
   return context;
 }
 
-PluginPtr<CollisionWorld> makeWorld(const PluginChoice& choice, const ResolvedQuery& resolved,
-                                    std::uint64_t seed, PluginLoader& loader) {
-  auto world = loader.create<CollisionWorld>(choice.plugin, settingsWithPlugin(choice),
-                                             contextFor(choice, resolved, seed));
-  world->setRobotState(resolved.start);
-  populateCollisionWorld(SceneState(resolved.scene), *world);
-  return world;
-}
-
 double jointPathLength(const std::vector<Eigen::VectorXd>& path) {
   double length = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
@@ -106,6 +90,30 @@ double jointPathLength(const std::vector<Eigen::VectorXd>& path) {
 }
 
 }  // namespace
+
+PluginPtr<CollisionWorld> makeQueryWorld(const PluginChoice& choice, const ResolvedQuery& resolved,
+                                         std::uint64_t seed, PluginLoader& loader) {
+  auto world = loader.create<CollisionWorld>(choice.plugin, settingsWithPlugin(choice),
+                                             contextFor(choice, resolved, seed));
+  world->setRobotState(resolved.start);
+  populateCollisionWorld(SceneState(resolved.scene), *world);
+  return world;
+}
+
+void checkGroupSize(const Eigen::VectorXd& values, const JointGroup& group,
+                    const std::string& what) {
+  if (values.size() != static_cast<Eigen::Index>(group.variables.size())) {
+    throw ConfigError(what + ": " + std::to_string(values.size()) + " values for group '" +
+                      group.name + "', which has " + std::to_string(group.variables.size()));
+  }
+}
+
+std::vector<std::string> groupVariables(const ResolvedQuery& resolved) {
+  std::vector<std::string> names;
+  for (int v : resolved.robot->group(resolved.group).variables)
+    names.push_back(resolved.robot->variableNames()[static_cast<std::size_t>(v)]);
+  return names;
+}
 
 void readMotionConfig(const std::filesystem::path& file, PluginChoice& planner,
                       PluginChoice& collision) {
@@ -145,7 +153,7 @@ ResolvedQuery resolveQuery(const MotionQuery& query, std::shared_ptr<const Robot
     for (const auto& [name, value] : request->start_joints) out.start.setPosition(name, value);
   }
   if (query.start) {
-    checkSize(*query.start, group, "--start");
+    checkGroupSize(*query.start, group, "--start");
     out.start.setGroupPositions(group, *query.start);
   }
   checkLimits(robot, group, out.start.groupPositions(group),
@@ -156,7 +164,7 @@ ResolvedQuery resolveQuery(const MotionQuery& query, std::shared_ptr<const Robot
   RobotState goal = out.start;
   if (request) setGroupJoints(goal, group, request->goal_joints, request->goal_location);
   if (query.goal) {
-    checkSize(*query.goal, group, "--goal");
+    checkGroupSize(*query.goal, group, "--goal");
     goal.setGroupPositions(group, *query.goal);
   } else if (!request && goal_required) {
     throw ConfigError("no goal: give --goal or a request with joint goal constraints");
@@ -209,9 +217,8 @@ MotionAnswer planQuery(const MotionQuery& query, const ResolvedQuery& resolved,
   MotionAnswer out;
   out.group = resolved.group;
   const JointGroup& group = resolved.robot->group(resolved.group);
-  for (int v : group.variables)
-    out.variables.push_back(resolved.robot->variableNames()[static_cast<std::size_t>(v)]);
-  auto world = makeWorld(query.collision, resolved, query.seed, loader);
+  out.variables = groupVariables(resolved);
+  auto world = makeQueryWorld(query.collision, resolved, query.seed, loader);
   auto planner =
       loader.create<MotionPlanner>(query.planner.plugin, settingsWithPlugin(query.planner),
                                    contextFor(query.planner, resolved, query.seed));
@@ -221,7 +228,7 @@ MotionAnswer planQuery(const MotionQuery& query, const ResolvedQuery& resolved,
   out.path_length = jointPathLength(out.result.path);
   if (!query.validate_with.empty()) {
     PluginChoice second{query.validate_with, {}, "", "validate_with"};
-    auto check_world = makeWorld(second, resolved, query.seed, loader);
+    auto check_world = makeQueryWorld(second, resolved, query.seed, loader);
     out.validation = checkPathDensely(out.result.path, resolved.start, group, *check_world);
   }
   return out;

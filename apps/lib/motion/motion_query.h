@@ -94,6 +94,16 @@ struct MotionAnswer {
 MotionAnswer planQuery(const MotionQuery& query, const ResolvedQuery& resolved,
                        PluginLoader& loader);
 
+/// A world of plugin `choice` (made by `loader`) holding the query's scene, its robot at the
+/// query's start.
+PluginPtr<CollisionWorld> makeQueryWorld(const PluginChoice& choice, const ResolvedQuery& resolved,
+                                         std::uint64_t seed, PluginLoader& loader);
+/// A ConfigError "what: N values for group 'G', which has M" unless `values` fits `group`.
+void checkGroupSize(const Eigen::VectorXd& values, const JointGroup& group,
+                    const std::string& what);
+/// The names of the query group's variables, in the group's order.
+std::vector<std::string> groupVariables(const ResolvedQuery& resolved);
+
 /// Re-checks a path by interpolating each segment in steps of at most `resolution`
 /// (radians or metres per variable) in `world`, which holds the scene.
 MotionValidation checkPathDensely(const std::vector<Eigen::VectorXd>& path, const RobotState& start,
