@@ -85,6 +85,10 @@ std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader,
     } catch (const Error& e) {
       std::cerr << "note: " << e.what() << "\n";
     }
+    // The reference of a warm start is only made by `train`; its plugin and settings are
+    // checked here all the same.
+    if (config.training.warm_start.enabled)
+      createPlugin(loader, config, config.training.warm_start.sampler);
     // What each parameter type's values mean, as the domain declares it.
     for (const ParameterTypeInfo& t : domain.parameterTypes()) {
       std::string coordinates;

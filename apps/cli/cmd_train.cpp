@@ -71,8 +71,14 @@ int runTrain(const TrainOptions& options) {
             << result.stats.mp_failures << " failed)\n"
             << "  mean episode reward: first quarter " << fixed(result.firstQuarterMeanReward(), 2)
             << ", last quarter " << fixed(result.lastQuarterMeanReward(), 2) << "\n"
-            << "  time:       " << ProgressBar::formatSeconds(result.wall_time_s) << "\n"
-            << "  weights:    " << options.out << "\n";
+            << "  time:       " << ProgressBar::formatSeconds(result.wall_time_s) << "\n";
+  if (t.warm_start.enabled) {
+    std::cout << "  warm start: " << result.warm_start_problems << " problems refined by "
+              << t.warm_start.sampler.plugin << ", " << result.warm_start_examples
+              << " contexts fitted (l2 " << t.warm_start.l2 << ")\n";
+    for (const auto& line : result.warm_start_fits) std::cout << "    " << line << "\n";
+  }
+  std::cout << "  weights:    " << options.out << "\n";
   return kExitOk;
 }
 

@@ -14,7 +14,8 @@ refinery_add_plugin_objects(learned_samplers_objects INCLUDE_DIR "${CMAKE_CURREN
     feature_set.cpp
     learned_sampler.cpp
     learned_settings.cpp
-    metropolis.cpp)
+    metropolis.cpp
+    reference_fit.cpp)
 
 refinery_add_plugin(learned_samplers SOURCES learned_sampler_factory.cpp
   LINK_LIBRARIES learned_samplers_objects)

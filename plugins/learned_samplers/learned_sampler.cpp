@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "metropolis.h"
 #include "refinery/config.h"
@@ -144,6 +145,49 @@ double LearnedSampler::logDensity(const SampleContext& context, const Eigen::Vec
   if (it == theta_.end()) return 0.0;
   checkLength(context.type, it->second, dim);
   return it->second.dot(settings_.features.evaluate(makeFeatureContext(context), x));
+}
+
+void LearnedSampler::addReference(const SampleContext& context,
+                                  const std::vector<Eigen::VectorXd>& values, Rng& rng) {
+  checkBounds(context);
+  if (values.empty()) return;
+  const int dim = context.bounds.dimension();
+  const int length = thetaFor(context.type, dim).size();
+  const FeatureContext features = makeFeatureContext(context);
+  const FeatureSet& f = settings_.features;
+  ReferenceExample example;
+  example.mean = Eigen::VectorXd::Zero(length);
+  Eigen::VectorXd buffer;
+  for (const auto& value : values) {
+    f.evaluateInto(features, value, buffer);
+    example.mean += buffer;
+  }
+  example.mean /= static_cast<double>(values.size());
+  example.uniform.resize(kReferencePoints, length);
+  for (int i = 0; i < kReferencePoints; ++i) {
+    f.evaluateInto(features, uniformIn(context.bounds, rng), buffer);
+    example.uniform.row(i) = buffer.transpose();
+  }
+  references_[context.type].push_back(std::move(example));
+}
+
+std::vector<std::string> LearnedSampler::fitReference(double l2) {
+  std::vector<std::string> lines;
+  for (const auto& [type, examples] : references_) {
+    const ReferenceFitResult fit = learned::fitReference(examples, l2);
+    theta_[type] = fit.theta;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "%s: %zu contexts, %d Newton steps, |gradient| %.1e, %.3f nats per value "
+                  "over uniform, |theta| %.2f",
+                  type.c_str(), examples.size(), fit.iterations, fit.gradient_norm, fit.objective,
+                  fit.theta.norm());
+    lines.emplace_back(text);
+  }
+  references_.clear();
+  episode_.clear();
+  last_type_.clear();
+  return lines;
 }
 
 YAML::Node LearnedSampler::save() const {

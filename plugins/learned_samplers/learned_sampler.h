@@ -1,12 +1,14 @@
 #pragma once
 /// @file
 /// The `learned` sampler: q(s, p, x) ∝ exp(θ_typeᵀ f(s, p, x)) over the parameter's bounds
-/// (Chitnis et al. 2016, Sec. V), one θ per parameter type, θ = 0 (uniform) until trained or loaded.
+/// (Chitnis et al. 2016, Sec. V), one θ per parameter type, θ = 0 (uniform) until trained or
+/// loaded.
 
 #include <map>
 #include <string>
 
 #include "learned_settings.h"
+#include "reference_fit.h"
 #include "refinery/parameter_sampler.h"
 
 namespace refinery::learned {
@@ -25,6 +27,14 @@ class LearnedSampler final : public LearnableSampler {
   double logDensity(const SampleContext& context, const Eigen::VectorXd& x) const override;
   YAML::Node save() const override;
   void load(const YAML::Node& weights, const std::string& source) override;
+  /// Keeps the mean of f over `values` and f at `kReferencePoints` uniform points of the
+  /// bounds, which estimate the normaliser in fitReference().
+  void addReference(const SampleContext& context, const std::vector<Eigen::VectorXd>& values,
+                    Rng& rng) override;
+  /// Newton's method on the mean log-likelihood (reference_fit.h).
+  std::vector<std::string> fitReference(double l2) override;
+
+  static constexpr int kReferencePoints = 512;
 
   const LearnedSettings& settings() const { return settings_; }
   /// θ of a type (null when it has none yet: zero).
@@ -50,6 +60,7 @@ class LearnedSampler final : public LearnableSampler {
   std::string last_type_;
   Eigen::VectorXd last_deviation_;
   std::string source_;  ///< where θ was loaded from ("" when not loaded)
+  std::map<std::string, std::vector<ReferenceExample>> references_;
 };
 
 }  // namespace refinery::learned

@@ -99,6 +99,12 @@ cases:
   - name: config_feature_fixed_not_bool
     args: 'check config/feature_fixed_not_bool.yaml'
     error: 'config/feature_fixed_not_bool\.yaml:8:\d+.*obstruction_distance\.fixed'
+  - name: config_warm_start_no_sampler
+    args: 'check config/warm_start_no_sampler.yaml'
+    error: 'config/warm_start_no_sampler\.yaml:8:\d+.*training\.warm_start.*sampler'
+  - name: config_warm_start_unknown_plugin
+    args: 'check config/warm_start_unknown_plugin.yaml'
+    error: 'config/warm_start_unknown_plugin\.yaml:11:\d+.*training\.warm_start\.sampler.*hand_made'
   - name: config_nan_padding
     args: 'check config/nan_padding.yaml'
     error: 'config/nan_padding\.yaml:5:\d+.*padding'

@@ -7,6 +7,7 @@ refinery_add_test(learned_sampler_test SOURCES
   learned_weights_test.cpp
   learned_config_test.cpp
   learned_features_test.cpp
+  learned_warm_start_test.cpp
   LINK_LIBRARIES learned_samplers_objects)
 
 # Training of learned samplers (core's Trainer, the weights file, the CLI).

@@ -120,6 +120,48 @@ std::string textAfter(const std::string& svg, std::size_t& from) {
 // The one-panel picture of scenario 1's grasp_pose_left used to cut its title and subtitle
 // off at the right edge: the page must be wide enough for both at a common sans-serif's
 // average character width (0.6 em bold, 0.55 em regular).
+bool anyNonZero(const YAML::Node& saved) {
+  for (const auto& entry : saved["theta"])
+    for (const auto& x : entry.second)
+      if (x.as<double>() != 0.0) return true;
+  return false;
+}
+
+TEST(CliLearning, AWarmStartFitsThetaBeforePolicyGradient) {
+  const fs::path dir = test::scratchDir("cli-learning", "warm");
+  const fs::path config = writeConfig(dir);
+  std::string text = test::readTextFile(config);
+  const std::string from = "training: {";
+  text.replace(text.find(from), from.size(),
+               "training: {warm_start: {sampler: {plugin: baseline}, problems: 2}, ");
+  std::ofstream(config) << text;
+  const fs::path weights = dir / "w.yaml";
+  const auto train = test::runCommand(cli() + " train '" + config.string() + "' --out '" +
+                                      weights.string() + "' --seed 5 --quiet");
+  ASSERT_EQ(train.exit_code, 0) << train.output;
+  EXPECT_NE(train.output.find("warm start: 2 problems refined by baseline"), std::string::npos)
+      << train.output;
+  EXPECT_NE(train.output.find("grasp_pose_left: "), std::string::npos) << train.output;
+  const WeightsFile w = WeightsFile::read(weights);
+  EXPECT_TRUE(w.training.warm_start.enabled);
+  EXPECT_EQ(w.training.warm_start.problems, 2);
+  EXPECT_EQ(w.training.warm_start.sampler.plugin, "baseline");
+  // The first snapshot is taken after the warm start: theta is fitted, not zero, before
+  // any policy-gradient step.
+  ASSERT_GE(w.history.size(), 2u);
+  EXPECT_EQ(w.history.front().problems_done, 0);
+  EXPECT_TRUE(anyNonZero(w.history.front().samplers.at("grasp_pose")));
+
+  // Without it, training starts from theta = 0.
+  const fs::path plain = dir / "plain.yaml";
+  const auto cold = test::runCommand(
+      cli() + " train '" + writeConfig(test::scratchDir("cli-learning", "cold")).string() +
+      "' --out '" + plain.string() + "' --seed 5 --quiet");
+  ASSERT_EQ(cold.exit_code, 0) << cold.output;
+  EXPECT_EQ(cold.output.find("warm start"), std::string::npos) << cold.output;
+  EXPECT_FALSE(anyNonZero(WeightsFile::read(plain).history.front().samplers.at("grasp_pose")));
+}
+
 TEST(CliLearning, PlotSamplerPageFitsItsTitleAndSubtitle) {
   const fs::path dir = test::scratchDir("cli-learning", "title");
   const fs::path config = test::sourceDir() / "examples/pick_place/scenario1_learned.yaml";

@@ -88,6 +88,18 @@ class LearnableSampler : public ParameterSampler {
   /// against the configuration and throws ConfigError naming `source` and what differs.
   virtual YAML::Node save() const = 0;
   virtual void load(const YAML::Node& weights, const std::string& source) = 0;
+
+  /// Warm start (not in the paper; training.warm_start in docs/learning.md): remembers one
+  /// context with the values a reference distribution (e.g. the hand-coded sampler) gives
+  /// there, all equally likely, for fitReference(). `rng` serves any sampling the fit needs
+  /// later (its estimate of the normaliser). The default throws PluginError: the sampler
+  /// cannot be warm-started.
+  virtual void addReference(const SampleContext& context,
+                            const std::vector<Eigen::VectorXd>& values, Rng& rng);
+  /// Fits the weights of every type addReference() saw to those values by maximum
+  /// likelihood (with an L2 penalty of `l2` |theta|^2 / 2), replacing the weights it had,
+  /// and forgets the references. Returns one line per type saying what the fit reached.
+  virtual std::vector<std::string> fitReference(double l2);
 };
 
 }  // namespace refinery

@@ -70,6 +70,9 @@ struct RunOptions {
   /// only, by randomized refinement that goes on after a valid refinement (one parameter
   /// forcibly resampled) until this many resamples (L) are spent.
   std::size_t training_resamples = 0;
+  /// Samplers to use instead of the configured ones, by parameter type (the trainer's
+  /// warm start refines with the reference sampler); they must outlive the run.
+  std::map<std::string, ParameterSampler*> sampler_overrides;
 };
 
 /// A symbolic plan bound to its steps, with the world and planner its refinement uses
@@ -112,6 +115,9 @@ class Pipeline {
   /// Creates a collision world of `plugin` (e.g. for validation), or of the configured one.
   PluginPtr<CollisionWorld> makeWorld(const std::string& plugin, const YAML::Node& settings) const;
   PluginPtr<CollisionWorld> makeWorld() const;
+  /// Creates a sampler of `spec` (e.g. the reference of a warm start), seeded as the
+  /// configured ones.
+  PluginPtr<ParameterSampler> makeSampler(const PluginSpec& spec) const;
   /// Creates the configured motion planner, seeded with `seed`.
   PluginPtr<MotionPlanner> makeMotionPlanner(std::uint64_t seed) const;
 

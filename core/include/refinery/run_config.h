@@ -66,6 +66,22 @@ struct RewardSettings {
 
 class ConfigReader;
 
+/// `training.warm_start` (not in the paper): before policy gradient, theta is fitted by
+/// maximum likelihood to a reference sampler's values (docs/learning.md):
+///
+///   warm_start: {sampler: {plugin: baseline}, problems: 5, l2: 0.01, draws: 16}
+///
+/// `problems` training problems (seeds of their own) are refined by the reference sampler,
+/// L resamples each, and every context a value is drawn in becomes one example: the
+/// reference's enumerated values there (or `draws` samples of it when it cannot enumerate).
+struct WarmStartSettings {
+  bool enabled = false;
+  PluginSpec sampler;  ///< the reference distribution
+  int problems = 5;
+  double l2 = 0.01;  ///< the penalty l2 |theta|^2 / 2 that keeps theta finite
+  int draws = 16;
+};
+
 struct TrainingSettings {
   int problems = 20;             ///< N
   int samples_per_problem = 16;  ///< L
@@ -77,6 +93,7 @@ struct TrainingSettings {
   /// a constant reward (e.g. every putdown failing) no longer makes theta a random walk.
   /// The recorded episode rewards stay the raw ones.
   bool reward_baseline = false;
+  WarmStartSettings warm_start;
 
   /// Reads a `training:` mapping (of a run config or a weights file) on top of the defaults.
   static TrainingSettings read(ConfigReader& training);

@@ -44,6 +44,18 @@ std::vector<ParameterValue> BoundPlan::enumerate(int param) const {
 }
 LearnableSampler::~LearnableSampler() = default;
 
+void LearnableSampler::addReference(const SampleContext& context,
+                                    const std::vector<Eigen::VectorXd>& /*values*/, Rng& /*rng*/) {
+  throw PluginError("the sampler for parameter type '" + context.type +
+                    "' cannot be warm-started (its plugin has no addReference)");
+}
+
+std::vector<std::string> LearnableSampler::fitReference(double /*l2*/) {
+  throw PluginError(
+      "a sampler of the config cannot be warm-started (its plugin has no "
+      "fitReference)");
+}
+
 std::vector<ParameterValue> ParameterSampler::enumerate(const SampleContext& context) const {
   throw PluginError("sampler for parameter type '" + context.type +
                     "' cannot enumerate its values (backtracking refinement needs a sampler "

@@ -63,6 +63,20 @@ TrainingSettings TrainingSettings::read(ConfigReader& training) {
       static_cast<int>(training.getInt("episode_length", t.episode_length, 1, 1000000));
   t.step_size = training.getPositive("step_size", t.step_size);
   t.reward_baseline = training.get<bool>("reward_baseline", t.reward_baseline);
+  if (training.has("warm_start")) {
+    ConfigReader warm = training.childReader("warm_start");
+    if (!warm.node().IsMap())
+      training.failAt("warm_start", "expected a mapping such as {sampler: {plugin: baseline}}");
+    auto& w = t.warm_start;
+    w.enabled = true;
+    if (!warm.has("sampler"))
+      warm.fail("missing required key 'sampler' (the reference, e.g. {plugin: baseline})");
+    w.sampler = readPluginSpec(warm, "sampler", PluginInterface::Sampler);
+    w.problems = static_cast<int>(warm.getInt("problems", w.problems, 1, 100000));
+    w.l2 = warm.getPositive("l2", w.l2);
+    w.draws = static_cast<int>(warm.getInt("draws", w.draws, 1, 100000));
+    warm.finish();
+  }
   if (training.has("rewards")) {
     ConfigReader rewards = training.childReader("rewards");
     auto& r = t.rewards;
@@ -273,6 +287,7 @@ RunConfig runConfigFromYaml(const YAML::Node& root, const fs::path& file, bool w
 std::vector<PluginSpec> RunConfig::pluginSpecs() const {
   std::vector<PluginSpec> specs{domain, task_planner, motion_planner, collision_world};
   for (const auto& [type, spec] : samplers) specs.push_back(spec);
+  if (training.warm_start.enabled) specs.push_back(training.warm_start.sampler);
   return specs;
 }
 

@@ -8,6 +8,7 @@
 
 #include "refinery/error.h"
 #include "refinery/pipeline.h"
+#include "warm_start.h"
 
 namespace refinery {
 
@@ -72,7 +73,15 @@ TrainingResult Trainer::train(std::uint64_t seed, Deadline deadline,
   result.weights.seed = seed;
   result.weights.training = settings;
 
-  // Snapshot after these numbers of problems, evenly spread (always 0 and N).
+  if (settings.warm_start.enabled) {
+    WarmStartReport warm = warmStart(pipeline_, seed, deadline);
+    result.warm_start_problems = warm.problems;
+    result.warm_start_examples = warm.examples;
+    result.warm_start_fits = std::move(warm.fits);
+  }
+
+  // Snapshot after these numbers of problems, evenly spread (always 0 and N; 0 is after
+  // the warm start).
   std::set<int> snapshot_at{0, n};
   const int parts = std::max(1, snapshots - 1);
   for (int k = 1; k < parts; ++k)

@@ -74,6 +74,14 @@ YAML::Node trainingNode(const TrainingSettings& t) {
   rewards["motion_failure"] = t.rewards.motion_failure;
   rewards["motion_success"] = t.rewards.motion_success;
   node["rewards"] = rewards;
+  if (t.warm_start.enabled) {
+    YAML::Node warm(YAML::NodeType::Map);
+    warm["sampler"] = YAML::Clone(t.warm_start.sampler.settings);
+    warm["problems"] = t.warm_start.problems;
+    warm["l2"] = t.warm_start.l2;
+    warm["draws"] = t.warm_start.draws;
+    node["warm_start"] = warm;
+  }
   return node;
 }
 

@@ -115,6 +115,11 @@ void Pipeline::loadSamplers() {
   }
 }
 
+PluginPtr<ParameterSampler> Pipeline::makeSampler(const PluginSpec& spec) const {
+  return loader_.create<ParameterSampler>(spec.plugin, spec.settings,
+                                          contextFor(spec.key_path, config_.seed));
+}
+
 PluginPtr<MotionPlanner> Pipeline::makeMotionPlanner(std::uint64_t seed) const {
   return loader_.create<MotionPlanner>(config_.motion_planner.plugin,
                                        config_.motion_planner.settings,
@@ -282,6 +287,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
   context.world = world.get();
   context.motion_planner = motion_planner.get();
   context.samplers = samplers_by_type_;
+  for (const auto& [type, sampler] : options.sampler_overrides) context.samplers[type] = sampler;
   context.deadline = deadline;
   context.world_memo = &world_memo;
 

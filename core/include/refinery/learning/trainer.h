@@ -107,6 +107,11 @@ struct TrainingResult {
   double wall_time_s = 0.0;
   /// The weights, final, and snapshots (problems_done 0, a few in between, N).
   WeightsFile weights;
+  /// training.warm_start: the problems refined with the reference sampler, the contexts
+  /// fitted, and one line per parameter type on the fit (empty without a warm start).
+  int warm_start_problems = 0;
+  std::size_t warm_start_examples = 0;
+  std::vector<std::string> warm_start_fits;
   /// Mean R(xi) of the first and the last quarter of the episodes.
   double firstQuarterMeanReward() const;
   double lastQuarterMeanReward() const;
@@ -121,7 +126,8 @@ class Trainer {
   explicit Trainer(Pipeline& pipeline);
 
   /// Trains the samplers from the weights they have now (those of the config's `weights:`
-  /// file when the pipeline loaded one; `refinery train` starts from theta = 0) on N
+  /// file when the pipeline loaded one; `refinery train` starts from theta = 0), or from
+  /// the fit of training.warm_start when the config has one (warm_start.h), on N
   /// problems (the config's training settings) whose seeds are derived from
   /// `seed` (Rng(seed).fork("training problem").fork(i)). `snapshots`: how many history
   /// snapshots in all (at least the initial and the final weights).

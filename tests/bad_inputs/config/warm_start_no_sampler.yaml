@@ -1,0 +1,8 @@
+robot: ../../../examples/models/pr2_lite/pr2_lite.urdf
+domain: {plugin: pick_place}
+problem: {scenario: paper, number: 1}
+plugins:
+  samplers:
+    grasp_pose: {plugin: learned}
+training:
+  warm_start: {problems: 5}
