@@ -30,6 +30,7 @@
 #include "bench/bench_runs_file.h"
 #include "bench/bench_shard.h"
 #include "bench/bench_table.h"
+#include "bench/bench_training.h"
 #include "bench_subcommands.h"
 #include "command.h"
 #include "progress_bar.h"
@@ -259,6 +260,7 @@ int runBenchCommand(const BenchOptions& options) {
   text.quick = options.quick;
   text.notes = benchNotes(options, out_name, jobs, wall, outcome, kept.size(), shard);
   writeBenchOutputs(out, config, outcome.runs, text);
+  const bool wrote_training = writeBenchTraining(out, config, outcome.trainings);
   if (!options.ompl_log.empty()) {
     BenchOmplLogInfo info{options.config, benchHostname(), benchDateNow(), wall};
     writeBenchOmplLogs(options.ompl_log, config, outcome.runs, info);
@@ -275,7 +277,8 @@ int runBenchCommand(const BenchOptions& options) {
               << "  (" << row.n_envs << " envs)\n";
   }
   std::cout << "  wrote " << (out / "table1.md").string() << ", table1.csv, table1.svg, runs.jsonl"
-            << (config.ladder.scenarios.empty() ? "" : ", ladder.csv, ladder.svg") << "\n";
+            << (config.ladder.scenarios.empty() ? "" : ", ladder.csv, ladder.svg")
+            << (wrote_training ? ", training.csv, training.svg" : "") << "\n";
   if (outcome.stopped) {
     std::cout << "interrupted: " << not_run
               << " runs not run; the tables are from the finished runs\n";
@@ -298,7 +301,7 @@ const RegisterCommand registration(50, [](CLI::App& root) {
                   "Bench config (YAML), e.g. examples/bench/table1.yaml");
   app->add_option("--out", options->out,
                   "Output folder: table1.md, table1.csv, table1.svg, runs.jsonl, bench.json, "
-                  "weights/");
+                  "weights/ (and training.csv, training.svg with learning systems)");
   app->add_flag("--quick", options->quick,
                 "The config's quick numbers (a few environments, short training): a smoke test");
   app->add_option("--jobs", options->jobs, "Worker threads (default: the hardware threads)")

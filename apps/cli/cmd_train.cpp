@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "command.h"
+#include "learning/training_curves.h"
 #include "progress_bar.h"
+#include "refinery/atomic_file.h"
 #include "refinery/learning/trainer.h"
 #include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
@@ -19,6 +21,7 @@ namespace {
 struct TrainOptions {
   std::string config;
   std::string out;
+  std::string plot;
   std::optional<std::uint64_t> seed;
   double time_limit = 0.0;
   bool quiet = false;
@@ -58,6 +61,12 @@ int runTrain(const TrainOptions& options) {
   WeightsFile weights = result.weights;
   weights.config = options.config;
   weights.write(options.out);
+  if (!options.plot.empty()) {
+    writeFileAtomically(
+        options.plot, trainingCurvesSvg("Training " + config.file.filename().string() + " (seed " +
+                                            std::to_string(seed) + ")",
+                                        {""}, {{{"training", trainingCurves(result.episodes)}}}));
+  }
 
   std::cout << "trained " << config.file.string() << " (seed " << seed << ")\n"
             << "  problems:   " << result.problems_done << "/" << t.problems
@@ -79,6 +88,7 @@ int runTrain(const TrainOptions& options) {
     for (const auto& line : result.warm_start_fits) std::cout << "    " << line << "\n";
   }
   std::cout << "  weights:    " << options.out << "\n";
+  if (!options.plot.empty()) std::cout << "  curves:     " << options.plot << "\n";
   return kExitOk;
 }
 
@@ -93,6 +103,9 @@ const RegisterCommand registration(45, [](CLI::App& root) {
   app->add_option("--time-limit", options->time_limit,
                   "Stop training after this many seconds (the weights so far are written)")
       ->check(CLI::NonNegativeNumber);
+  app->add_option("--plot", options->plot,
+                  "Draw the training curves (reward, MP calls and valid refinements per "
+                  "episode) as SVG into this file (atomically)");
   app->add_flag("--quiet", options->quiet, "No progress bar");
   return Command{app, [options] { return runTrain(*options); }};
 });

@@ -81,6 +81,19 @@ TEST(CliBench, QuickWritesEveryFileAndTheSameRunsWithOneOrTwoJobs) {
       EXPECT_TRUE(fs::is_regular_file(dir / "weights" /
                                       ("L_scenario" + std::to_string(scenario) + "_batch0.yaml")));
     }
+    // L's five trainings (one batch per scenario): a row each, and their curves.
+    const auto training = test::splitLines(test::readTextFile(dir / "training.csv"));
+    ASSERT_EQ(training.size(), 1u + 5u);
+    EXPECT_EQ(training[0].rfind("system,scenario,batch,seed,finished,problems_done,problems,", 0),
+              0u);
+    EXPECT_EQ(training[1].rfind("L,scenario 1,0,", 0), 0u) << training[1];
+    EXPECT_NE(training[1].find(",true,3,3,"), std::string::npos) << training[1];  // N = 3
+    const std::string svg = test::readTextFile(dir / "training.svg");
+    std::size_t curves = 0;
+    for (auto at = svg.find("class=\"curve\""); at != std::string::npos;
+         at = svg.find("class=\"curve\"", at + 1))
+      ++curves;
+    EXPECT_EQ(curves, 5u * 3u);  // 5 scenarios x 3 panels, one line (L) each
   }
 
   const auto runs1 = runsWithoutTimes(one);

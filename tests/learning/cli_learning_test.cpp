@@ -136,11 +136,22 @@ TEST(CliLearning, AWarmStartFitsThetaBeforePolicyGradient) {
                "training: {warm_start: {sampler: {plugin: baseline}, problems: 2}, ");
   std::ofstream(config) << text;
   const fs::path weights = dir / "w.yaml";
-  const auto train = test::runCommand(cli() + " train '" + config.string() + "' --out '" +
-                                      weights.string() + "' --seed 5 --quiet");
+  const fs::path curves = dir / "curves.svg";
+  const auto train =
+      test::runCommand(cli() + " train '" + config.string() + "' --out '" + weights.string() +
+                       "' --seed 5 --quiet --plot '" + curves.string() + "'");
   ASSERT_EQ(train.exit_code, 0) << train.output;
   EXPECT_NE(train.output.find("warm start: 2 problems refined by baseline"), std::string::npos)
       << train.output;
+  // --plot: the three curves (reward, MP calls, valid refinements), over every episode.
+  const std::string svg = test::readTextFile(curves);
+  EXPECT_EQ(count(svg, "class=\"curve\""), 3u) << svg.substr(0, 400);
+  EXPECT_NE(train.output.find("curves:     " + curves.string()), std::string::npos);
+  const std::size_t at = train.output.find(" episodes of epsilon");
+  ASSERT_NE(at, std::string::npos) << train.output;
+  const std::size_t start = train.output.rfind(' ', at - 1) + 1;
+  const std::string episodes = train.output.substr(start, at - start);
+  EXPECT_NE(svg.find(">" + episodes + " episodes</text>"), std::string::npos) << episodes;
   EXPECT_NE(train.output.find("grasp_pose_left: "), std::string::npos) << train.output;
   const WeightsFile w = WeightsFile::read(weights);
   EXPECT_TRUE(w.training.warm_start.enabled);

@@ -78,6 +78,10 @@ class Recording : public EpisodeLearner {
     events.push_back({'m', static_cast<int>(op), outcome.ok()});
     EpisodeLearner::onMotion(op, outcome);
   }
+  void onStep(std::size_t op, const StepOutcome& outcome) override {
+    events.push_back({'t', static_cast<int>(op), outcome.ok()});
+    EpisodeLearner::onStep(op, outcome);
+  }
   void onResample(int param) override {
     events.push_back({'r', param, true});
     EpisodeLearner::onResample(param);
@@ -113,13 +117,20 @@ TEST(TrainerBookkeeping, EveryEventEarnsItsRewardAndEpisodesHaveEpsilonResamples
   // The expected rewards of sampler "a", from the recorded events alone.
   std::vector<double> expected;
   std::vector<std::vector<double>> expected_episodes(1);
+  // Per episode: planner calls, and whether the last operator was planned fine (valid).
+  std::vector<std::size_t> expected_calls(1, 0);
+  std::vector<bool> expected_valid(1, false);
   int resamples_in_episode = 0;
   for (const auto& e : learner.events) {
     if (e.kind == 's' && e.index == 0) expected.push_back(e.ok ? 7.0 : -2.0);
     if (e.kind == 'm') expected.push_back(e.ok ? 13.0 : -11.0);  // p0 is in both operators
+    if (e.kind == 'm') ++expected_calls.back();
+    if (e.kind == 't' && e.index == 1 && e.ok) expected_valid.back() = true;
     if (e.kind == 'r') {
       if (resamples_in_episode == settings.episode_length) {
         expected_episodes.emplace_back();
+        expected_calls.push_back(0);
+        expected_valid.push_back(false);
         resamples_in_episode = 0;
       }
       ++resamples_in_episode;
@@ -136,6 +147,11 @@ TEST(TrainerBookkeeping, EveryEventEarnsItsRewardAndEpisodesHaveEpsilonResamples
   EXPECT_EQ(learner.episodes()[1].resamples, 5u);
   EXPECT_EQ(learner.episodes()[2].resamples, 2u);
   EXPECT_EQ(learnable.episodes, expected_episodes);
+  ASSERT_EQ(expected_calls.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(learner.episodes()[i].mp_calls, expected_calls[i]) << "episode " << i;
+    EXPECT_EQ(learner.episodes()[i].valid, expected_valid[i]) << "episode " << i;
+  }
   EXPECT_EQ(learnable.steps, std::vector<double>(3, 0.25));
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& rewards = learnable.episodes[i];
@@ -143,6 +159,45 @@ TEST(TrainerBookkeeping, EveryEventEarnsItsRewardAndEpisodesHaveEpsilonResamples
                      std::accumulate(rewards.begin(), rewards.end(), 0.0));
   }
   EXPECT_DOUBLE_EQ(learner.totalReward(), std::accumulate(expected.begin(), expected.end(), 0.0));
+}
+
+/// Type "b" always at its upper bound, where op1 succeeds.
+class FakeHigh final : public ParameterSampler {
+ public:
+  ParameterValue sample(const SampleContext& context, Rng&) override {
+    return {context.bounds.upper};
+  }
+};
+
+TEST(TrainerBookkeeping, AnEpisodeIsValidWhenItsPlanRefinedCompletely) {
+  test::FakeLearnable learnable;
+  FakeHigh high;
+  const std::map<std::string, ParameterSampler*> samplers{{"a", &learnable}, {"b", &high}};
+  TwoStepProblem problem(samplers);
+  TrainingSettings settings = oddSettings();
+  settings.samples_per_problem = 40;
+  Recording learner(samplers, settings);
+  learner.beginProblem(0);
+  Rng rng(3);
+  trainOnProblem(problem, learner, settings, rng, Deadline::never());
+  // Valid exactly in the episodes where the last operator was planned fine.
+  std::vector<bool> expected(1, false);
+  int in_episode = 0;
+  for (const auto& e : learner.events) {
+    if (e.kind == 't' && e.index == 1 && e.ok) expected.back() = true;
+    if (e.kind == 'r' && in_episode++ == settings.episode_length) {
+      expected.push_back(false);
+      in_episode = 1;
+    }
+  }
+  ASSERT_EQ(learner.episodes().size(), expected.size());
+  std::size_t valid = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(learner.episodes()[i].valid, expected[i]) << "episode " << i;
+    valid += expected[i] ? 1 : 0;
+  }
+  // Training goes on after a valid refinement, so some episodes are and some need not be.
+  EXPECT_GT(valid, 0u);
 }
 
 TEST(TrainerBookkeeping, EvaluationGivesRewardsButNeverUpdates) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bench/bench_scenario.h"
+#include "refinery/learning/trainer.h"
 
 namespace refinery::app {
 
@@ -70,6 +71,8 @@ struct BenchTrainingRecord {
   bool finished = false;  ///< false when interrupted or cut by --time-limit
   double wall_time_s = 0.0;
   std::string weights_file;  ///< where its weights were written ("" when not finished)
+  /// Its episodes (empty when the weights were reused by --resume).
+  std::vector<EpisodeRecord> episodes;
 };
 
 }  // namespace refinery::app

@@ -202,6 +202,7 @@ class BenchScheduler {
     record.finished = !result.timed_out;
     record.wall_time_s = result.wall_time_s;
     record.weights_file = weights_file;
+    record.episodes = result.episodes;
     weights_[task.batch] = weights_file;
     if (result.timed_out) {
       timed_out_ = true;

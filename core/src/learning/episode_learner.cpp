@@ -67,12 +67,21 @@ void EpisodeLearner::onSample(int param, bool ik_feasible) {
 
 void EpisodeLearner::onMotion(std::size_t op, const StepOutcome& outcome) {
   if (problem_ == nullptr) return;
+  ++current_.mp_calls;
+  if (!outcome.ok()) ++current_.mp_failures;
   const double reward =
       outcome.ok() ? settings_.rewards.motion_success : settings_.rewards.motion_failure;
   const auto& params = problem_->parameters();
   for (int p : problem_->operatorParameters(op)) {
     if (p >= 0 && static_cast<std::size_t>(p) < params.size() && !params[p].fixed) give(p, reward);
   }
+}
+
+void EpisodeLearner::onStep(std::size_t op, const StepOutcome& outcome) {
+  // Steps are planned in order and a pass stops at its first failure: the last step
+  // planned and fine means the whole plan is.
+  if (problem_ != nullptr && outcome.ok() && op + 1 == problem_->operatorCount())
+    current_.valid = true;
 }
 
 void EpisodeLearner::onResample(int /*param*/) {

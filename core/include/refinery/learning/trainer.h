@@ -32,6 +32,11 @@ struct EpisodeRecord {
   double reward = 0.0;        ///< R(xi): the sum of every reward given during the episode
   std::size_t rewards = 0;    ///< how many rewards were given
   std::size_t resamples = 0;  ///< resamples in the episode
+  std::size_t mp_calls = 0;   ///< motion-planner calls in the episode
+  std::size_t mp_failures = 0;
+  /// Whether every step of the plan was refined at some point of the episode (the curve
+  /// of `refinery train --plot`'s solve rate).
+  bool valid = false;
 };
 
 /// The bookkeeping of rewards and episodes (testable on hand-made RefinementProblems).
@@ -51,6 +56,7 @@ class EpisodeLearner : public RefinementObserver {
   void onStart(const RefinementProblem& problem) override;
   void onSample(int param, bool ik_feasible) override;
   void onMotion(std::size_t op, const StepOutcome& outcome) override;
+  void onStep(std::size_t op, const StepOutcome& outcome) override;
   void onResample(int param) override;
 
   const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
