@@ -1,11 +1,13 @@
 // `refinery motion --robot URDF [--srdf SRDF] [--scene FILE] [--request FILE] [--group G]
 //  [--start Q] [--goal Q] [--config FILE] [--planner P] [--collision C] [--validate-with C]
-//  [--seed N] [--time-limit S] [--json FILE]`: one motion-planning query, outside a TAMP run.
+//  [--seed N] [--time-limit S] [--json FILE] [--html FILE]`: one motion-planning query, outside a
+//  TAMP run.
 #include <iostream>
 #include <memory>
 
 #include "command.h"
 #include "motion/motion_query.h"
+#include "motion/motion_replay.h"
 #include "motion_options.h"
 #include "refinery/atomic_file.h"
 #include "refinery/plugin_loader.h"
@@ -18,6 +20,7 @@ struct MotionOptions {
   std::string scene, request;
   std::string start, goal;
   std::string json;
+  std::string html;
 };
 
 int runMotion(const MotionOptions& options) {
@@ -48,6 +51,8 @@ int runMotion(const MotionOptions& options) {
               << ")\n";
   }
   if (!options.json.empty()) writeFileAtomically(options.json, answer.json().dump(2) + "\n");
+  if (!options.html.empty())
+    writeFileAtomically(options.html, renderMotionReplay(query, resolved, answer));
   if (answer.validation && !answer.validation->valid) return kExitNoSolution;
   return r.solved() ? kExitOk : kExitNoSolution;
 }
@@ -71,6 +76,9 @@ const RegisterCommand registration(45, [](CLI::App& root) {
   app->add_option("--goal", options->goal,
                   "Goal values of the group's variables, \"a,b,c,...\" (default: the request's)");
   app->add_option("--json", options->json, "Write the result and path as JSON (atomically)");
+  app->add_option("--html", options->html,
+                  "Write a 3-D replay of the path as one self-contained HTML page into this file "
+                  "(atomically; docs/viewer.md)");
   return Command{app, [options] { return runMotion(*options); }};
 });
 

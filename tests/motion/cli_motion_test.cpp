@@ -48,6 +48,36 @@ TEST(CliMotion, PlansTheRequestAroundThePillarAndFclFindsThePathFree) {
   EXPECT_GT(json["path_length"].get<double>(), 1.6);       // at least joint 1's turn
 }
 
+/// The replay's JSON inside a page `--html` wrote (docs/viewer.md).
+nlohmann::json pageData(const std::string& page) {
+  const std::string open = "<script type=\"application/json\" id=\"replay-data\">";
+  const std::size_t start = page.find(open);
+  if (start == std::string::npos) return nullptr;
+  const std::size_t end = page.find("</script>", start);
+  return nlohmann::json::parse(page.substr(start + open.size(), end - start - open.size()));
+}
+
+TEST(CliMotion, HtmlReplaysThePathInTheScene) {
+  test::TempDir dir;
+  const auto html = dir.path() / "motion.html";
+  const auto result = test::runCommand(
+      motionCommand("--request " + request() + " --group arm --html '" + html.string() + "'"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const nlohmann::json data = pageData(test::readTextFile(html));
+  ASSERT_TRUE(data.is_object());
+  EXPECT_EQ(data["solved"], true);
+  EXPECT_EQ(data["plan"], nlohmann::json::array({"(motion arm)"}));
+  ASSERT_EQ(data["steps"].size(), 1u);
+  EXPECT_EQ(data["steps"][0]["action"], "(motion arm)");
+  // The path is timed (at rest at both ends): some seconds of frames, every 0.05 s.
+  const double duration = data["steps"][0]["end"].get<double>();
+  EXPECT_GT(duration, 0.5);
+  EXPECT_GE(data["frames"]["count"].get<double>(), duration / 0.05);
+  bool pillar = false;
+  for (const auto& body : data["scene"]["bodies"]) pillar = pillar || body["name"] == "pillar";
+  EXPECT_TRUE(pillar) << data["scene"].dump().substr(0, 300);
+}
+
 TEST(CliMotion, ARequestGroupTheRobotLacksIsBadInputNamingTheFix) {
   const auto result = test::runCommand(motionCommand("--request " + request()));
   EXPECT_EQ(result.exit_code, 2) << result.output;
