@@ -278,6 +278,24 @@ GeneratorKeys readGeneratorKeys(ConfigReader& reader, const GeneratorRobot& robo
   return keys;
 }
 
+namespace {
+
+/// `number: N`, or `number: [N, ...]`: a mix, of which the seed picks one (training one
+/// sampler on several scenarios; docs/learning.md, "One sampler for several scenarios").
+int paperNumber(ConfigReader& reader, std::uint64_t seed) {
+  if (!reader.has("number") || !reader.node()["number"].IsSequence())
+    return static_cast<int>(reader.getInt("number", 1, 1, 5));
+  const auto numbers = reader.get<std::vector<double>>("number", {});
+  if (numbers.empty()) reader.failAt("number", "the list of scenarios to mix is empty");
+  for (double n : numbers) {
+    if (n != std::round(n) || n < 1 || n > 5)
+      reader.failAt("number", "every scenario of the list must be 1, 2, 3, 4 or 5");
+  }
+  return static_cast<int>(numbers[Rng(seed).fork("scenario mix").index(numbers.size())]);
+}
+
+}  // namespace
+
 ManipulationProblem problemFromConfig(const YAML::Node& node, const std::string& config_file,
                                       const std::string& config_dir, std::uint64_t run_seed,
                                       const GeneratorRobot& robot) {
@@ -296,7 +314,7 @@ ManipulationProblem problemFromConfig(const YAML::Node& node, const std::string&
   ScenarioSpec spec;
   std::string out_of_reach_key;  // the key that asked for scenario 5's start
   if (kind == "paper") {
-    spec = paperScenario(static_cast<int>(reader.getInt("number", 1, 1, 5)), seed);
+    spec = paperScenario(paperNumber(reader, seed), seed);
     out_of_reach_key = "number";
   } else if (kind == "obstructed_pick_place") {
     spec.seed = seed;

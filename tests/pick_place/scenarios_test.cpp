@@ -1,6 +1,8 @@
 // The scenario generators of the paper's Section VI and problemFromConfig.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 #include <string>
 
@@ -196,6 +198,28 @@ TEST(ProblemFromConfig, ReadsScenariosWithTheRunSeedAsDefault) {
       "run.yaml", ".", 9);
   EXPECT_EQ(c.scene->bodyNames(BodyKind::Movable).size(), 3u);
   EXPECT_EQ(c.scene->bodyNames(BodyKind::Fixed).size(), 4u);
+}
+
+TEST(ProblemFromConfig, AListOfNumbersIsAMixTheSeedPicksFrom) {
+  // Scenario 2 has two obstructions, 4 has posts: each seed's scene is one of the two, the
+  // same for the same seed, and both occur.
+  std::set<int> seen;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const std::string scene = describe(
+        *problemFromConfig(YAML::Load("{scenario: paper, number: [2, 4]}"), "run.yaml", ".", seed)
+             .scene);
+    int matched = 0;
+    for (int n : {2, 4}) {
+      if (scene == describe(*generateScenario(paperScenario(n, seed)).scene)) matched = n;
+    }
+    ASSERT_NE(matched, 0) << "seed " << seed;
+    seen.insert(matched);
+  }
+  EXPECT_EQ(seen, (std::set<int>{2, 4}));
+  EXPECT_NE(problemError("{scenario: paper, number: []}").find("number: the list"),
+            std::string::npos);
+  EXPECT_NE(problemError("{scenario: paper, number: [1, 7]}").find("number: every scenario"),
+            std::string::npos);
 }
 
 // `layout: reach`: the arm's reach comes from the model (pr2_lite has the PR2's arm: 0.1 +
