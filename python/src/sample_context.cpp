@@ -41,7 +41,7 @@ void bindSampleTypes(py::module_& m) {
       .def_property_readonly("lower", [](const Bounds& b) { return Eigen::VectorXd(b.lower); })
       .def_property_readonly("upper", [](const Bounds& b) { return Eigen::VectorXd(b.upper); })
       .def_property_readonly("dimension", &Bounds::dimension)
-      .def("contains", &Bounds::contains, py::arg("x"));
+      .def("contains", &Bounds::contains, py::arg("x"), py::arg("tolerance") = 0.0);
 
   py::class_<Rng>(m, "Rng",
                   "The run's seeded random numbers. Draw from this (not numpy's or Python's "

@@ -3,6 +3,8 @@
 // outside its parameter's bounds, whatever problem implements the hooks behind them.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <vector>
 
 #include "hook_problem.h"
@@ -95,6 +97,20 @@ TEST(RefinementBookkeeping, AValueOfTheWrongDimensionOrOutsideItsBoundsIsAPlugin
   EXPECT_FALSE(problem.parameters()[0].assigned);
   problem.next_value = Eigen::VectorXd::Constant(1, 1.0);  // on the bound is inside
   EXPECT_TRUE(problem.sample(0, rng));
+  problem.next_value = Eigen::VectorXd::Constant(1, std::nan(""));
+  EXPECT_THROW(problem.sample(0, rng), PluginError);
+}
+
+TEST(Bounds, FirstOutsideNamesTheCoordinateAndANanIsNeverInside) {
+  Bounds b{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1)};
+  EXPECT_EQ(b.firstOutside(Eigen::Vector3d(0.5, 1.0, 0.0)), -1);
+  EXPECT_EQ(b.firstOutside(Eigen::Vector3d(0.5, 1.5, -2.0)), 1);
+  EXPECT_EQ(b.firstOutside(Eigen::Vector3d(1.0 + 1e-12, 0, 0), 1e-9), -1);
+  EXPECT_EQ(b.firstOutside(Eigen::Vector3d(0, 0, std::nan(""))), 2);
+  EXPECT_TRUE(b.contains(Eigen::Vector3d(0, 0, 1)));
+  EXPECT_FALSE(b.contains(Eigen::Vector2d(0, 0)));  // another dimension
+  EXPECT_FALSE(b.contains(Eigen::Vector3d(0, 0, 1.01)));
+  EXPECT_TRUE(b.contains(Eigen::Vector3d(0, 0, 1.01), 0.02));
 }
 
 }  // namespace

@@ -24,7 +24,11 @@ struct Bounds {
   Eigen::VectorXd lower;
   Eigen::VectorXd upper;
   int dimension() const { return static_cast<int>(lower.size()); }
-  bool contains(const Eigen::VectorXd& x) const;
+  /// Whether x has the box's dimension and lies inside it (a NaN never does).
+  bool contains(const Eigen::VectorXd& x, double tolerance = 0.0) const;
+  /// The first coordinate of x (of the box's dimension) outside the box by more than
+  /// `tolerance`, or a NaN; -1 when there is none.
+  int firstOutside(const Eigen::VectorXd& x, double tolerance = 0.0) const;
 };
 
 /// A sampled value, in the parameter's coordinates (inside its Bounds).

@@ -62,9 +62,15 @@ std::vector<ParameterValue> ParameterSampler::enumerate(const SampleContext& con
                     "whose plugin can: canEnumerate() true)");
 }
 
-bool Bounds::contains(const Eigen::VectorXd& x) const {
-  if (x.size() != lower.size()) return false;
-  return (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all();
+int Bounds::firstOutside(const Eigen::VectorXd& x, double tolerance) const {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (!(x[i] >= lower[i] - tolerance && x[i] <= upper[i] + tolerance)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool Bounds::contains(const Eigen::VectorXd& x, double tolerance) const {
+  return x.size() == lower.size() && firstOutside(x, tolerance) < 0;
 }
 
 bool CollisionReport::involves(const std::string& body) const {

@@ -35,14 +35,12 @@ bool RefinementProblem::keep(int param, ParameterValue value) {
   // A small tolerance: bounds computed in one frame and values in another may differ in
   // the last bits.
   constexpr double kTolerance = 1e-9;
-  for (Eigen::Index i = 0; i < value.values.size(); ++i) {
-    const double v = value.values[i];
-    if (!(v >= p.bounds.lower[i] - kTolerance && v <= p.bounds.upper[i] + kTolerance)) {
-      throw PluginError("sampler for '" + p.type + "' returned a value outside the bounds of " +
-                        p.name + ": component " + std::to_string(i) + " is " + std::to_string(v) +
-                        ", bounds [" + std::to_string(p.bounds.lower[i]) + ", " +
-                        std::to_string(p.bounds.upper[i]) + "]");
-    }
+  if (const int i = p.bounds.firstOutside(value.values, kTolerance); i >= 0) {
+    throw PluginError("sampler for '" + p.type + "' returned a value outside the bounds of " +
+                      p.name + ": component " + std::to_string(i) + " is " +
+                      std::to_string(value.values[i]) + ", bounds [" +
+                      std::to_string(p.bounds.lower[i]) + ", " + std::to_string(p.bounds.upper[i]) +
+                      "]");
   }
   ++stats_.samples;
   p.value = std::move(value);
