@@ -7,12 +7,12 @@
 
 #include <filesystem>
 
-#include "pick_place_fixture.h"
+#include "manipulation/pick_place_fixture.h"
 #include "refinery/config.h"
 #include "refinery/run_config.h"
 #include "refinery/run_config_yaml.h"
 #include "robot/temp_files.h"
-#include "valid_in_both_plugins.h"
+#include "manipulation/valid_in_both_plugins.h"
 
 namespace refinery {
 namespace {

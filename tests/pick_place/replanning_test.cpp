@@ -7,9 +7,9 @@
 #include <algorithm>
 
 #include "manipulation/validation.h"
-#include "pick_place_fixture.h"
+#include "manipulation/pick_place_fixture.h"
 #include "refinery/run_config.h"
-#include "valid_in_both_plugins.h"
+#include "manipulation/valid_in_both_plugins.h"
 
 namespace refinery {
 namespace {

@@ -3,7 +3,7 @@
 // upright in the target square; with `grasps: [side]` the same problem has no refinement.
 #include <gtest/gtest.h>
 
-#include "pick_place_fixture.h"
+#include "manipulation/pick_place_fixture.h"
 #include "refinery/run_config.h"
 
 namespace refinery {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "manipulation/scenarios.h"
-#include "pick_place/pick_place_fixture.h"
+#include "manipulation/pick_place_fixture.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"

@@ -11,7 +11,7 @@
 #include "manipulation/arm_reach.h"
 #include "manipulation/robot_start.h"
 #include "manipulation/scenarios.h"
-#include "pick_place/pick_place_fixture.h"
+#include "pick_place_fixture.h"
 #include "robot/temp_files.h"
 #include "stack/stack_problem.h"
 

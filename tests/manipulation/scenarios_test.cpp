@@ -9,7 +9,7 @@
 #include "manipulation/arm_reach.h"
 #include "manipulation/scenarios.h"
 #include "manipulation/symbols.h"
-#include "pick_place/pick_place_fixture.h"
+#include "pick_place_fixture.h"
 #include "refinery/error.h"
 #include "test_support.h"
 
