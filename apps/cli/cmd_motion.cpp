@@ -43,7 +43,7 @@ int runMotion(const MotionOptions& options) {
             << "\n";
   if (r.solved()) {
     std::cout << "path: " << r.path.size() << " waypoints, length " << answer.path_length
-              << " (joint space)\n";
+              << " (joint space; metres of travel for a planar base)\n";
   }
   if (answer.validation) {
     std::cout << "validated with " << query.validate_with << ": "

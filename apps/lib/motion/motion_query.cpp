@@ -9,6 +9,7 @@
 #include "refinery/deadline.h"
 #include "refinery/error.h"
 #include "refinery/moveit_yaml.h"
+#include "refinery/path_length.h"
 #include "refinery/robot_state.h"
 
 namespace refinery::app {
@@ -81,12 +82,6 @@ PluginContext contextFor(const PluginChoice& choice, const ResolvedQuery& resolv
   if (!choice.config_file.empty())
     context.config_dir = std::filesystem::path(choice.config_file).parent_path();
   return context;
-}
-
-double jointPathLength(const std::vector<Eigen::VectorXd>& path) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  return length;
 }
 
 }  // namespace
@@ -225,7 +220,13 @@ MotionAnswer planQuery(const MotionQuery& query, const ResolvedQuery& resolved,
   MotionRequest request{resolved.group, resolved.start, resolved.goal};
   out.result = planner->plan(request, *world, Deadline::in(resolved.time_limit));
   if (!out.result.solved()) return out;
-  out.path_length = jointPathLength(out.result.path);
+  // Core's measure of every trajectory: joint space, continuous joints the short way round,
+  // metres of travel for a planar base.
+  Trajectory piece;
+  piece.group = resolved.group;
+  piece.joint_names = out.variables;
+  piece.waypoints = out.result.path;
+  out.path_length = pathLength(piece, *resolved.robot).length;
   if (!query.validate_with.empty()) {
     PluginChoice second{query.validate_with, {}, "", "validate_with"};
     auto check_world = makeQueryWorld(second, resolved, query.seed, loader);

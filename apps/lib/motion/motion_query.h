@@ -85,7 +85,9 @@ struct MotionAnswer {
   std::string group;
   std::vector<std::string> variables;  ///< the group's, in the path's order
   MotionPlanResult result;
-  double path_length = 0.0;  ///< joint-space length of the path (0 when unsolved)
+  /// The path's length as core measures trajectories (path_length.h): joint space, metres
+  /// for a planar base (0 when unsolved).
+  double path_length = 0.0;
   std::optional<MotionValidation> validation;
   nlohmann::json json() const;
 };
