@@ -58,8 +58,16 @@ class TwoStepProblem : public RefinementProblem {
     planned.planner_calls = 1;
     const double v = params_[op == 0 ? 0 : 1].value.values[0];
     if (v < 0.6) planned.outcome.kind = StepOutcome::Kind::MotionFailure;
+    // op1 refused before any call, as a straight piece in collision is.
+    if (refuse_op1 && op == 1 && v < 0.6) {
+      planned.planner_calls = 0;
+      planned.outcome.kind = StepOutcome::Kind::PreconditionViolation;
+    }
     return planned;
   }
+
+ public:
+  bool refuse_op1 = false;
 
  private:
   std::map<std::string, ParameterSampler*> samplers_;
@@ -198,6 +206,37 @@ TEST(TrainerBookkeeping, AnEpisodeIsValidWhenItsPlanRefinedCompletely) {
   }
   // Training goes on after a valid refinement, so some episodes are and some need not be.
   EXPECT_GT(valid, 0u);
+}
+
+TEST(TrainerBookkeeping, RewardViolationsGivesTheMotionFailureToAStepRefusedBeforeAnyCall) {
+  for (const bool on : {false, true}) {
+    test::FakeLearnable learnable;
+    test::FakePlain plain;  // p1 = 0.5: op1 always refused
+    const std::map<std::string, ParameterSampler*> samplers{{"a", &learnable}, {"b", &plain}};
+    TwoStepProblem problem(samplers);
+    problem.refuse_op1 = true;
+    TrainingSettings settings = oddSettings();
+    settings.reward_violations = on;
+    Recording learner(samplers, settings);
+    learner.beginProblem(0);
+    Rng rng(42);
+    trainOnProblem(problem, learner, settings, rng, Deadline::never());
+    std::vector<double> expected;
+    int refusals = 0;
+    for (std::size_t i = 0; i < learner.events.size(); ++i) {
+      const auto& e = learner.events[i];
+      if (e.kind == 's' && e.index == 0) expected.push_back(e.ok ? 7.0 : -2.0);
+      if (e.kind == 'm') expected.push_back(e.ok ? 13.0 : -11.0);
+      // A refused op1 is told by onStep alone, no onMotion before it.
+      if (e.kind == 't' && e.index == 1 && !e.ok) {
+        ASSERT_TRUE(i == 0 || learner.events[i - 1].kind != 'm');
+        ++refusals;
+        if (on) expected.push_back(-11.0);
+      }
+    }
+    EXPECT_GT(refusals, 0);
+    EXPECT_EQ(learnable.rewards, expected) << "reward_violations " << on;
+  }
 }
 
 TEST(TrainerBookkeeping, EvaluationGivesRewardsButNeverUpdates) {

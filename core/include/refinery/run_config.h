@@ -93,6 +93,11 @@ struct TrainingSettings {
   /// a constant reward (e.g. every putdown failing) no longer makes theta a random walk.
   /// The recorded episode rewards stay the raw ones.
   bool reward_baseline = false;
+  /// The paper's −3 "upon motion planning failure or action precondition violation" also
+  /// for a step refused before any motion-planner call (a straight piece in collision, an
+  /// object outside its region): without it (the default, as Table I was measured) only
+  /// real calls earn a motion reward, so nothing teaches the samplers to avoid such values.
+  bool reward_violations = false;
   WarmStartSettings warm_start;
 
   /// Reads a `training:` mapping (of a run config or a weights file) on top of the defaults.

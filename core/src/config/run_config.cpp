@@ -63,6 +63,7 @@ TrainingSettings TrainingSettings::read(ConfigReader& training) {
       static_cast<int>(training.getInt("episode_length", t.episode_length, 1, 1000000));
   t.step_size = training.getPositive("step_size", t.step_size);
   t.reward_baseline = training.get<bool>("reward_baseline", t.reward_baseline);
+  t.reward_violations = training.get<bool>("reward_violations", t.reward_violations);
   if (training.has("warm_start")) {
     ConfigReader warm = training.childReader("warm_start");
     if (!warm.node().IsMap())

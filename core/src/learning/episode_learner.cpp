@@ -69,8 +69,12 @@ void EpisodeLearner::onMotion(std::size_t op, const StepOutcome& outcome) {
   if (problem_ == nullptr) return;
   ++current_.mp_calls;
   if (!outcome.ok()) ++current_.mp_failures;
-  const double reward =
-      outcome.ok() ? settings_.rewards.motion_success : settings_.rewards.motion_failure;
+  planner_called_ = true;
+  giveOperator(op,
+               outcome.ok() ? settings_.rewards.motion_success : settings_.rewards.motion_failure);
+}
+
+void EpisodeLearner::giveOperator(std::size_t op, double reward) {
   const auto& params = problem_->parameters();
   for (int p : problem_->operatorParameters(op)) {
     if (p >= 0 && static_cast<std::size_t>(p) < params.size() && !params[p].fixed) give(p, reward);
@@ -82,6 +86,11 @@ void EpisodeLearner::onStep(std::size_t op, const StepOutcome& outcome) {
   // planned and fine means the whole plan is.
   if (problem_ != nullptr && outcome.ok() && op + 1 == problem_->operatorCount())
     current_.valid = true;
+  // A step refused before any planner call earned nothing in onMotion.
+  if (problem_ != nullptr && settings_.reward_violations && !planner_called_ &&
+      outcome.kind == StepOutcome::Kind::PreconditionViolation)
+    giveOperator(op, settings_.rewards.motion_failure);
+  planner_called_ = false;
 }
 
 void EpisodeLearner::onResample(int /*param*/) {

@@ -68,6 +68,7 @@ YAML::Node trainingNode(const TrainingSettings& t) {
   node["episode_length"] = t.episode_length;
   node["step_size"] = t.step_size;
   node["reward_baseline"] = t.reward_baseline;
+  if (t.reward_violations) node["reward_violations"] = true;
   YAML::Node rewards(YAML::NodeType::Map);
   rewards["ik_infeasible"] = t.rewards.ik_infeasible;
   rewards["ik_feasible"] = t.rewards.ik_feasible;

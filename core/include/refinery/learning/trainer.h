@@ -70,6 +70,8 @@ class EpisodeLearner : public RefinementObserver {
 
  private:
   void give(int param, double reward);
+  /// The motion reward to every non-fixed parameter of operator `op`.
+  void giveOperator(std::size_t op, double reward);
 
   struct Baseline {
     double sum = 0.0;
@@ -81,6 +83,7 @@ class EpisodeLearner : public RefinementObserver {
   TrainingSettings settings_;
   bool learn_;
   const RefinementProblem* problem_ = nullptr;
+  bool planner_called_ = false;  ///< onMotion was told for the step onStep tells next
   EpisodeRecord current_;
   std::vector<EpisodeRecord> episodes_;
   std::size_t total_resamples_ = 0;
