@@ -93,6 +93,8 @@ py::dict trainingAnswer(const TrainingResult& result, std::uint64_t seed,
     episode["reward"] = e.reward;
     episode["rewards"] = e.rewards;
     episode["resamples"] = e.resamples;
+    episode["mp_calls"] = e.mp_calls;
+    episode["valid"] = e.valid;  // the plan refined completely at some point of the episode
     episodes.append(episode);
     rewards.append(e.reward);
   }
@@ -101,6 +103,7 @@ py::dict trainingAnswer(const TrainingResult& result, std::uint64_t seed,
   answer["stats"] = jsonToPython(app::statsJson(result.stats).dump());
   answer["updates"] = result.updates;
   answer["wall_time_s"] = result.wall_time_s;
+  answer["warm_start_fits"] = result.warm_start_fits;  // empty without training.warm_start
   answer["first_quarter_mean_reward"] = result.firstQuarterMeanReward();
   answer["last_quarter_mean_reward"] = result.lastQuarterMeanReward();
   py::dict weights;

@@ -19,6 +19,11 @@ def test_a_python_learnable_sampler_learns(examples, tmp_path):
     result = refinery.train(config, out=out, seed=2, progress=reports.append)
     assert result.problems_done == 2 and not result.timed_out
     assert len(result.rewards) == len(result.episodes) >= 2  # the reward trace
+    # The curves' data: MP calls and whether the plan refined, per episode.
+    assert all(isinstance(e["valid"], bool) and e["mp_calls"] >= 0 for e in result.episodes)
+    assert sum(e["mp_calls"] for e in result.episodes) > 0
+    assert any(e["valid"] for e in result.episodes)  # scenario 1 refines within 8 resamples
+    assert result.warm_start_fits == []
     assert result.updates >= 1
     theta = result.weights["grasp_pose"]["theta"]
     assert any(np.any(np.asarray(w) != 0.0) for w in theta.values())  # from theta = 0
