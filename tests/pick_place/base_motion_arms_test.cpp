@@ -8,11 +8,11 @@
 #include <filesystem>
 
 #include "manipulation/pick_place_fixture.h"
+#include "manipulation/valid_in_both_plugins.h"
 #include "refinery/config.h"
 #include "refinery/run_config.h"
 #include "refinery/run_config_yaml.h"
 #include "robot/temp_files.h"
-#include "manipulation/valid_in_both_plugins.h"
 
 namespace refinery {
 namespace {

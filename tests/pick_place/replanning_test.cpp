@@ -6,10 +6,10 @@
 
 #include <algorithm>
 
-#include "manipulation/validation.h"
 #include "manipulation/pick_place_fixture.h"
-#include "refinery/run_config.h"
 #include "manipulation/valid_in_both_plugins.h"
+#include "manipulation/validation.h"
+#include "refinery/run_config.h"
 
 namespace refinery {
 namespace {

@@ -2,8 +2,8 @@
 // goals, scene files with a `tower:`, and a tower built by the Pipeline through the plugin.
 #include <gtest/gtest.h>
 
-#include "manipulation/scenarios.h"
 #include "manipulation/pick_place_fixture.h"
+#include "manipulation/scenarios.h"
 #include "refinery/error.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
