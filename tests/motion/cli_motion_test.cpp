@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "replay_page_data.h"
 #include "robot/temp_files.h"
 #include "run_command.h"
 #include "test_support.h"
@@ -48,22 +49,13 @@ TEST(CliMotion, PlansTheRequestAroundThePillarAndFclFindsThePathFree) {
   EXPECT_GT(json["path_length"].get<double>(), 1.6);       // at least joint 1's turn
 }
 
-/// The replay's JSON inside a page `--html` wrote (docs/viewer.md).
-nlohmann::json pageData(const std::string& page) {
-  const std::string open = "<script type=\"application/json\" id=\"replay-data\">";
-  const std::size_t start = page.find(open);
-  if (start == std::string::npos) return nullptr;
-  const std::size_t end = page.find("</script>", start);
-  return nlohmann::json::parse(page.substr(start + open.size(), end - start - open.size()));
-}
-
 TEST(CliMotion, HtmlReplaysThePathInTheScene) {
   test::TempDir dir;
   const auto html = dir.path() / "motion.html";
   const auto result = test::runCommand(
       motionCommand("--request " + request() + " --group arm --html '" + html.string() + "'"));
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  const nlohmann::json data = pageData(test::readTextFile(html));
+  const nlohmann::json data = test::replayPageData(test::readTextFile(html));
   ASSERT_TRUE(data.is_object());
   EXPECT_EQ(data["solved"], true);
   EXPECT_EQ(data["plan"], nlohmann::json::array({"(motion arm)"}));

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pictures/replay/replay_geometry.h"
+#include "replay_page_data.h"
 #include "run_command.h"
 #include "test_support.h"
 
@@ -42,14 +43,6 @@ std::vector<float> floats(const std::string& base64) {
   std::vector<float> out(bytes.size() / sizeof(float));
   std::memcpy(out.data(), bytes.data(), out.size() * sizeof(float));
   return out;
-}
-
-nlohmann::json pageData(const std::string& page) {
-  const std::string open = "<script type=\"application/json\" id=\"replay-data\">";
-  const std::size_t start = page.find(open);
-  if (start == std::string::npos) return nullptr;
-  const std::size_t end = page.find("</script>", start);
-  return nlohmann::json::parse(page.substr(start + open.size(), end - start - open.size()));
 }
 
 TEST(ReplayGeometry, Base64IsTheStandardOne) {
@@ -79,7 +72,7 @@ TEST(ReplayPage, Scenario1HoldsTheRunAndEverythingItNeeds) {
   EXPECT_EQ(page.find(" src="), std::string::npos);
   EXPECT_EQ(page.find("<link"), std::string::npos);
 
-  const nlohmann::json data = pageData(page);
+  const nlohmann::json data = test::replayPageData(page);
   ASSERT_FALSE(data.is_null());
   std::set<std::string> bodies;
   for (const auto& b : data["scene"]["bodies"]) bodies.insert(b["name"].get<std::string>());
@@ -149,7 +142,7 @@ TEST(ReplayPage, SameConfigAndSeedGiveTheSamePage) {
   EXPECT_FALSE(pages[0].empty());
   EXPECT_TRUE(pages[0] == pages[1]);
   // The learned samplers' density is in it.
-  EXPECT_FALSE(pageData(pages[0])["densities"].empty());
+  EXPECT_FALSE(test::replayPageData(pages[0])["densities"].empty());
 }
 
 // The Panda's links have <visual> meshes: they are drawn from those, each mesh once, with
@@ -161,7 +154,7 @@ TEST(ReplayPage, PandaIsDrawnFromItsVisualMeshes) {
   const auto r = test::runCommand(test::cliPath().string() + " run '" + config.string() +
                                   "' --html '" + html.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json data = pageData(test::readTextFile(html));
+  const nlohmann::json data = test::replayPageData(test::readTextFile(html));
   ASSERT_FALSE(data.is_null());
   std::size_t visual = 0;
   for (const auto& link : data["robot"]["links"]) visual += link["visual"].get<bool>() ? 1 : 0;
@@ -189,7 +182,7 @@ TEST(ReplayPage, BenchReplaysTheChosenRun) {
   const auto r = test::runCommand(bench + " --html '" + html.string() + "' --run B+R/2/1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(fs::exists(dir / "runs.jsonl")) << "benched anyway";
-  const nlohmann::json data = pageData(test::readTextFile(html));
+  const nlohmann::json data = test::replayPageData(test::readTextFile(html));
   ASSERT_FALSE(data.is_null());
   EXPECT_NE(data["subtitle"].get<std::string>().find("system B+R, scenario 2, environment 1"),
             std::string::npos)

@@ -8,17 +8,6 @@
 
 namespace refinery::app {
 
-namespace {
-
-double meanReward(const std::vector<EpisodeRecord>& episodes, std::size_t from, std::size_t to) {
-  if (to <= from) return 0.0;
-  double sum = 0.0;
-  for (std::size_t i = from; i < to; ++i) sum += episodes[i].reward;
-  return sum / static_cast<double>(to - from);
-}
-
-}  // namespace
-
 bool writeBenchTraining(const std::filesystem::path& out, const BenchConfig& config,
                         const std::vector<BenchTrainingRecord>& trainings) {
   if (trainings.empty()) return false;
@@ -29,14 +18,12 @@ bool writeBenchTraining(const std::filesystem::path& out, const BenchConfig& con
   std::map<BenchScenario, std::map<std::size_t, std::vector<TrainingCurves>>> curves;
   for (const BenchTrainingRecord& t : trainings) {
     const auto& e = t.episodes;
-    const std::size_t quarter = std::max<std::size_t>(1, e.size() / 4);
     std::size_t calls = 0;
     for (const auto& episode : e) calls += episode.mp_calls;
     csv << t.system << "," << t.scenario.label() << "," << t.batch << "," << t.seed << ","
         << (t.finished ? "true" : "false") << "," << t.problems_done << "," << t.problems << ","
-        << t.wall_time_s << "," << e.size() << "," << calls << ","
-        << meanReward(e, 0, std::min(quarter, e.size())) << ","
-        << meanReward(e, e.size() - std::min(quarter, e.size()), e.size()) << "\n";
+        << t.wall_time_s << "," << e.size() << "," << calls << "," << firstQuarterMeanReward(e)
+        << "," << lastQuarterMeanReward(e) << "\n";
     if (e.empty()) continue;
     std::size_t system = 0;
     while (system < config.systems.size() && config.systems[system].name != t.system) ++system;

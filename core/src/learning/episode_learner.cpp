@@ -68,7 +68,6 @@ void EpisodeLearner::onSample(int param, bool ik_feasible) {
 void EpisodeLearner::onMotion(std::size_t op, const StepOutcome& outcome) {
   if (problem_ == nullptr) return;
   ++current_.mp_calls;
-  if (!outcome.ok()) ++current_.mp_failures;
   planner_called_ = true;
   giveOperator(op,
                outcome.ok() ? settings_.rewards.motion_success : settings_.rewards.motion_failure);

@@ -25,15 +25,23 @@ constexpr std::size_t kRecentEpisodes = 10;
 
 }  // namespace
 
-double TrainingResult::firstQuarterMeanReward() const {
+double firstQuarterMeanReward(const std::vector<EpisodeRecord>& episodes) {
   const std::size_t quarter = std::max<std::size_t>(1, episodes.size() / 4);
   return meanReward(episodes, 0, std::min(quarter, episodes.size()));
 }
 
-double TrainingResult::lastQuarterMeanReward() const {
+double lastQuarterMeanReward(const std::vector<EpisodeRecord>& episodes) {
   const std::size_t quarter = std::max<std::size_t>(1, episodes.size() / 4);
   return meanReward(episodes, episodes.size() - std::min(quarter, episodes.size()),
                     episodes.size());
+}
+
+double TrainingResult::firstQuarterMeanReward() const {
+  return refinery::firstQuarterMeanReward(episodes);
+}
+
+double TrainingResult::lastQuarterMeanReward() const {
+  return refinery::lastQuarterMeanReward(episodes);
 }
 
 Trainer::Trainer(Pipeline& pipeline) : pipeline_(pipeline) {

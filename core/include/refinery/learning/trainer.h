@@ -33,11 +33,15 @@ struct EpisodeRecord {
   std::size_t rewards = 0;    ///< how many rewards were given
   std::size_t resamples = 0;  ///< resamples in the episode
   std::size_t mp_calls = 0;   ///< motion-planner calls in the episode
-  std::size_t mp_failures = 0;
   /// Whether every step of the plan was refined at some point of the episode (the curve
   /// of `refinery train --plot`'s solve rate).
   bool valid = false;
 };
+
+/// Mean R(xi) of the first and of the last quarter of `episodes` (at least one episode;
+/// 0 when there are none).
+double firstQuarterMeanReward(const std::vector<EpisodeRecord>& episodes);
+double lastQuarterMeanReward(const std::vector<EpisodeRecord>& episodes);
 
 /// The bookkeeping of rewards and episodes (testable on hand-made RefinementProblems).
 class EpisodeLearner : public RefinementObserver {
