@@ -149,13 +149,13 @@ void decideReach(ManipulationProblem& problem, const GeometricState& initial, Co
     // environments whose putdowns are fine).
     reacher.reaches(initial, target, /*collision_free=*/false, &arms);
     const bool from_start = !arms.empty();
-    const bool every_arm = arms.size() == check.arms->size();
     problem.arms_reaching[target.name] = std::move(arms);
-    // With a base, a target that some base pose near it reaches gets one, unless every arm
-    // reaches it from the start already (a base pose of its own would offer nothing more):
-    // whether the base moves there is the task planner's choice. A target some arm reaches
-    // from the start needs no search for one (the start is such a pose).
-    if (has_base && !every_arm && (from_start || reacher.reachableFromSomewhere(target))) {
+    // With a base, a target that some base pose near it reaches gets one, even when every
+    // arm reaches it from the start: reach at a target's centre from the start says little
+    // of its real grasps and putdowns (a tower built on it grows out of the start's reach),
+    // and whether the base moves there is the task planner's choice. A target some arm
+    // reaches from the start needs no search for one (the start is such a pose).
+    if (has_base && (from_start || reacher.reachableFromSomewhere(target))) {
       problem.base_targets.insert(target.name);
       continue;
     }

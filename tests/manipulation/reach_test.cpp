@@ -31,15 +31,17 @@ class Reach : public ::testing::Test {
   }
 };
 
-TEST_F(Reach, WhatEveryArmReachesFromTheStartGetsNoBasePoseOfItsOwn) {
+TEST_F(Reach, WhatEveryArmReachesFromTheStartGetsABasePoseOfItsOwnToo) {
   ManipulationProblem problem = problemWith(0.78, 0.05, 0.80, -0.24);
   decide(problem);
   EXPECT_TRUE(problem.reachedFromStart("can1"));
   EXPECT_TRUE(problem.reachedFromStart("target"));
-  // Both arms reach can1 from the start: a base pose of its own would offer nothing more.
+  // Both arms reach can1 from the start, at its centre; its real grasps (or a tower built
+  // on it) may not be, so the task planner may still drive closer.
   EXPECT_EQ(problem.arms_reaching.at("can1"), (std::set<std::string>{"left", "right"}));
-  EXPECT_FALSE(problem.hasBaseTarget("can1"));
-  EXPECT_EQ(basesReaching(problem, "left", "can1"), (std::vector<std::string>{"bp_start"}));
+  EXPECT_TRUE(problem.hasBaseTarget("can1"));
+  EXPECT_EQ(basesReaching(problem, "left", "can1"),
+            (std::vector<std::string>{"bp_start", "bp_can1"}));
   EXPECT_TRUE(problem.unreachable.empty());
 }
 
