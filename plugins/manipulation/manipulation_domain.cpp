@@ -201,6 +201,8 @@ void ManipulationDomain::readBaseMotionArms(ConfigReader& reader) {
   ConfigReader arms = reader.childReader("base_motion_arms");
   operator_settings_.tuck_states = readArmStates(arms, "free");
   operator_settings_.carry_states = readArmStates(arms, "holding");
+  operator_settings_.tuck_only_when_needed =
+      arms.getChoice("when", "always", {"always", "needed"}) == "needed";
   arms.finish();
 }
 

@@ -58,6 +58,10 @@ struct OperatorSettings {
   /// for one that holds an object. Empty: the arms stay as they are.
   std::map<std::string, std::string> tuck_states;
   std::map<std::string, std::string> carry_states;
+  /// With tuck states: false tucks before every base motion; true (`when: needed`) drives
+  /// with the arms as they are and tucks only when that motion fails, as an arm reaching
+  /// forward runs into the tower the base drives up to.
+  bool tuck_only_when_needed = false;
   /// Top grasps (the domain's `grasps: [side, top]`): a grasp value above the object, not
   /// beside it, grasps it from above, the approach axis pointing down.
   bool top_grasps = false;

@@ -27,10 +27,12 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
     // A base pose is feasible when the robot, as it starts, fits there among the tables
     // and fixed obstacles (movable objects may be cleared by replanning). With arms tucked
     // for base motion it must fit there tucked too: it arrives so, and then unfolds.
+    // Tucking only when needed, either posture will do.
     GeometricState state = initial;
     detail::setBasePose(state.robot, baseFromParameter(values[b_.to]));
-    if (!fitsAmongFixedBodies(state, res, attached)) return false;
-    if (res.settings.tuck_states.empty()) return true;
+    const bool fits_as_is = fitsAmongFixedBodies(state, res, attached);
+    if (res.settings.tuck_states.empty()) return fits_as_is;
+    if (fits_as_is == !res.settings.tuck_only_when_needed) return fits_as_is;
     for (const ArmInfo& arm : res.arms) {
       // Which arm holds what later in the plan is not known here: as at the start.
       setArmState(state.robot, arm, baseMotionState(res, state.scene, arm));
@@ -44,25 +46,37 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
     OperatorResult out{{}, start, {}, 0, 0.0};
     const Eigen::Vector3d goal = baseFromParameter(values[b_.to]);
     detail::syncWorld(*res.world, attached, start, res.arms);
+    const bool tuck = !res.settings.tuck_states.empty();
+    // `when: needed`: first with the arms as they are; a failure then tucks and tries again.
+    if (tuck && res.settings.tuck_only_when_needed && drive(res, goal, start, out)) return out;
     const RobotState arms_before = out.end.robot;
     if (!armsForBaseMotion(res, out)) return out;
+    if (!drive(res, goal, start, out)) return out;
+    untuckArms(res, arms_before, out);
+    return out;
+  }
+
+ private:
+  // The base motion from out.end to `goal`, appended to `out`; false, with the failure in
+  // `out`, when the planner finds none.
+  bool drive(ManipulationResources& res, const Eigen::Vector3d& goal, const GeometricState& start,
+             OperatorResult& out) const {
     const MotionPlanResult motion = planMotion(res, "base", out.end.robot, goal, out);
     if (!motion.solved()) {
       out.outcome.kind = StepOutcome::Kind::MotionFailure;
       out.outcome.detail = std::string("base motion: ") + toString(motion.status) + " (" +
                            describe(motion.collisions) + ")";
       out.outcome.collisions = motion.collisions;
-      return out;
+      return false;
     }
+    out.outcome = StepOutcome{};
     const RobotState before = out.end.robot;
     detail::setBasePose(out.end.robot, motion.path.back());  // the heading may be turns away
     out.trajectories.push_back(
         makeTrajectory(name(), "base", before, start.scene, "base", motion.path));
-    untuckArms(res, arms_before, out);
-    return out;
+    return true;
   }
 
- private:
   // Before the base moves, each arm takes its base-motion pose (OperatorSettings): the
   // free arms tuck first, so that the arm that holds an object has room to fold it in.
   // False, with the failure in `out`, when an arm cannot get there.
@@ -81,7 +95,10 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
 
   // After the base motion, the free arms unfold again to the joint values they had before
   // tucking: the next grasp's transit and IK start from a manipulation posture, as they
-  // would without tucking. The arm that carries stays in its carry pose.
+  // would without tucking. The arm that carries stays in its carry pose. An arm whose old
+  // posture collides at the new base pose (it reached into a tower that now stands where
+  // the arm would be) stays tucked: the next transit starts from there, and the base
+  // motion, which did arrive, is not failed for a posture nothing needs.
   void untuckArms(ManipulationResources& res, const RobotState& before, OperatorResult& out) const {
     if (res.settings.tuck_states.empty()) return;
     // In the reverse order of tucking: tucked arms may fold one over the other.
@@ -89,7 +106,8 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
       const ArmInfo& arm = *it;
       if (holds(out.end.scene, arm)) continue;
       const JointGroup& group = res.robot->group(arm.group);
-      if (!moveArm(res, arm, before.groupPositions(group), "untuck", out)) return;
+      const StepOutcome arrived = out.outcome;
+      if (!moveArm(res, arm, before.groupPositions(group), "untuck", out)) out.outcome = arrived;
     }
   }
 

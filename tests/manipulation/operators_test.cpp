@@ -229,6 +229,55 @@ TEST(PickPlaceOperators, BaseSquareSetsTheBoundsOfBasePoses) {
   }
 }
 
+// `base_motion_arms: {..., when: needed}`: the base drives with the arms as they are, and
+// only when that fails (here a post stands where the untucked left hand arrives) do they
+// tuck; an arm whose old posture collides at the new base pose stays tucked.
+TEST(PickPlaceOperators, ArmsTuckForBaseMotionOnlyWhenNeeded) {
+  const Eigen::Vector3d start(-0.6, 0.0, 0.0);
+  const Eigen::Vector2d can(0.78, 0.05);
+  const Eigen::Vector2d offset(-0.50, 0.0);  // the base pose bp_can1, relative to can1
+  // Where the untucked left palm is, relative to the base, at the start.
+  const ManipulationProblem clear = tableProblem(can.x(), can.y(), nullptr, start);
+  test::OperatorRig probe(clear);
+  const RobotState& at_start = probe.initial().robot;
+  const Eigen::Vector3d palm =
+      at_start.linkPose(at_start.model().linkIndex("l_gripper_palm_link")).translation() - start;
+  const Eigen::Vector3d arrival = Eigen::Vector3d(can.x() + offset.x(), can.y(), 0.0) + palm;
+  const ManipulationProblem posted = tableProblem(
+      can.x(), can.y(),
+      [&](SceneBuilder& b) {
+        b.addMovable("post", Shape::box(0.06, 0.06, 0.06), Pose(Eigen::Translation3d(arrival)));
+      },
+      start);
+  const std::vector<PlanStep> plan{step("move-base", {"bp_start", "bp_can1"})};
+  const auto phasesOf = [&](const ManipulationProblem& problem, bool tuck) {
+    test::OperatorRig rig(problem);
+    ManipulationResources resources = rig.resources();
+    if (tuck) {
+      resources.settings.tuck_states = {{"left_arm", "tucked"}, {"right_arm", "tucked"}};
+      resources.settings.carry_states = {{"left_arm", "carry"}, {"right_arm", "carry"}};
+      resources.settings.tuck_only_when_needed = true;
+    }
+    ManipulationPlan refinement(problem, plan, rig.initial(), resources);
+    EXPECT_TRUE(refinement.assign(parameterNamed(refinement, "bp_can1"), valueOf({-0.50, 0.0})));
+    const StepOutcome outcome = refinement.motionPlan(0);
+    std::vector<std::string> phases;
+    for (const Trajectory& t : refinement.trajectories()) phases.push_back(t.phase);
+    if (!outcome.ok()) phases.push_back("failed: " + outcome.detail);
+    return phases;
+  };
+  using Phases = std::vector<std::string>;
+  // Nothing in the way: one base motion, no tucking.
+  EXPECT_EQ(phasesOf(clear, true), Phases{"base"});
+  // The post where the left hand arrives: without tucking the motion fails naming it...
+  const Phases untucked = phasesOf(posted, false);
+  ASSERT_EQ(untucked.size(), 1u);
+  EXPECT_NE(untucked[0].find("l_gripper_palm_link ~ post"), std::string::npos) << untucked[0];
+  // ...with `when: needed` both arms tuck, the base drives, the right arm unfolds again
+  // and the left one, whose old posture is in the post, stays tucked.
+  EXPECT_EQ(phasesOf(posted, true), (Phases{"tuck", "tuck", "base", "untuck"}));
+}
+
 // Which idle arm a failure names (idle_arms.h): another arm's links, or what its hand
 // holds, against the working arm; never the working arm against itself or the scenery.
 TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
