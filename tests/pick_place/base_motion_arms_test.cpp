@@ -145,6 +145,10 @@ TEST(BaseMotionArms, APerArmMappingMustNameEveryArmAndOnlyArms) {
               "{free: {left_arm: tucked, right_arm: tucked, torso: down}, holding: carry}");
   EXPECT_NE(stranger.find("stranger.yaml:2:"), std::string::npos) << stranger;
   EXPECT_NE(stranger.find("unknown key 'torso'"), std::string::npos) << stranger;
+  const std::string when = errorOf("when.yaml", "{free: tucked, holding: carry, when: sometimes}");
+  EXPECT_NE(when.find("when.yaml:2:"), std::string::npos) << when;
+  EXPECT_NE(when.find("base_motion_arms.when"), std::string::npos) << when;
+  EXPECT_NE(when.find("needed"), std::string::npos) << when;
   const std::string lacking =
       errorOf("lacking.yaml", "{free: {left_arm: tucked, right_arm: hug}, holding: carry}");
   EXPECT_NE(lacking.find("no group_state 'hug' for the group 'right_arm'"), std::string::npos)
