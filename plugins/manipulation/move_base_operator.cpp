@@ -32,7 +32,9 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
     detail::setBasePose(state.robot, baseFromParameter(values[b_.to]));
     const bool fits_as_is = fitsAmongFixedBodies(state, res, attached);
     if (res.settings.tuck_states.empty()) return fits_as_is;
-    if (fits_as_is == !res.settings.tuck_only_when_needed) return fits_as_is;
+    if (res.settings.tuck_only_when_needed && fits_as_is) return true;
+    if (!res.settings.tuck_only_when_needed && !fits_as_is) return false;
+    // Otherwise it is decided by whether the robot fits tucked.
     for (const ArmInfo& arm : res.arms) {
       // Which arm holds what later in the plan is not known here: as at the start.
       setArmState(state.robot, arm, baseMotionState(res, state.scene, arm));
