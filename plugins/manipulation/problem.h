@@ -49,6 +49,9 @@ struct ManipulationProblem {
   /// Where the goal places `object` ("" when it places it nowhere).
   std::string goalRegionOf(const std::string& object) const;
   bool isGoalRegion(const std::string& region) const;
+  /// The regions the PDDL problem names as locations: the goal's, each once, in the goal's
+  /// order, then the stash regions.
+  std::vector<std::string> locations() const;
   /// Whether some arm reaches `target` from the start (arms_reaching).
   bool reachedFromStart(const std::string& target) const;
   /// Whether a base pose bp_<target> is offered (base_targets).

@@ -29,6 +29,16 @@ bool ManipulationProblem::isGoalRegion(const std::string& region) const {
   return false;
 }
 
+std::vector<std::string> ManipulationProblem::locations() const {
+  std::vector<std::string> out;
+  for (const auto& placement : goal) {
+    if (std::find(out.begin(), out.end(), placement.region) == out.end())
+      out.push_back(placement.region);
+  }
+  out.insert(out.end(), stash_regions.begin(), stash_regions.end());
+  return out;
+}
+
 std::string graspSymbol(const std::string& object, const std::string& arm) {
   return "gp_" + object + "_" + arm;
 }
@@ -192,24 +202,29 @@ void addReachFacts(pddl::ProblemBuilder& out, const ManipulationProblem& problem
   for (const auto& target : parts.putdown_targets) reach(target, "putdown-of", putdownSymbol);
 }
 
+std::string locationHolding(const SceneState& state, const std::string& object,
+                            const std::vector<std::string>& locations) {
+  const Scene& scene = state.scene();
+  const Pose pose = state.pose(object);
+  const double bottom = pose.translation().z() - scene.body(object).bottom_offset;
+  for (const auto& location : locations) {
+    const SceneRegion& region = scene.region(location);
+    const Eigen::Vector3d on_surface(pose.translation().x(), pose.translation().y(),
+                                     region.pose.translation().z());
+    // Standing on the region's surface (2 cm forgive a resting pose's rounding).
+    if (std::abs(bottom - on_surface.z()) < 0.02 && region.contains(on_surface, 0.01))
+      return location;
+  }
+  return "";
+}
+
 std::map<std::string, std::string> initialPlacements(const ManipulationProblem& problem,
                                                      const ProblemPddlParts& parts) {
-  const Scene& scene = *problem.scene;
   const SceneState initial(problem.scene);
   std::map<std::string, std::string> placements;
   for (const auto& object : parts.objects) {
-    const Pose pose = initial.pose(object);
-    const double bottom = pose.translation().z() - scene.body(object).bottom_offset;
-    for (const auto& location : parts.locations) {
-      const SceneRegion& region = scene.region(location);
-      const Eigen::Vector3d on_surface(pose.translation().x(), pose.translation().y(),
-                                       region.pose.translation().z());
-      // Standing on the region's surface (2 cm forgive a resting pose's rounding).
-      if (std::abs(bottom - on_surface.z()) < 0.02 && region.contains(on_surface, 0.01)) {
-        placements[object] = location;
-        break;
-      }
-    }
+    std::string location = locationHolding(initial, object, parts.locations);
+    if (!location.empty()) placements[object] = std::move(location);
   }
   return placements;
 }
@@ -227,13 +242,7 @@ pddl::Problem pickPlacePddlProblem(const ManipulationProblem& problem,
                                    const std::vector<ArmInfo>& arms) {
   ProblemPddlParts parts;
   parts.objects = problem.scene->bodyNames(BodyKind::Movable);
-  for (const auto& placement : problem.goal) {
-    if (std::find(parts.locations.begin(), parts.locations.end(), placement.region) ==
-        parts.locations.end())
-      parts.locations.push_back(placement.region);
-  }
-  parts.locations.insert(parts.locations.end(), problem.stash_regions.begin(),
-                         problem.stash_regions.end());
+  parts.locations = problem.locations();
   parts.putdown_targets = parts.locations;
 
   pddl::ProblemBuilder out("pick-place-" + problem.goal.front().object, "pick-place",

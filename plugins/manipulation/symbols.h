@@ -66,8 +66,12 @@ void addProblemObjects(pddl::ProblemBuilder& out, const ManipulationProblem& pro
 void addReachFacts(pddl::ProblemBuilder& out, const ManipulationProblem& problem,
                    const std::vector<ArmInfo>& arms, const ProblemPddlParts& parts);
 
-/// The objects that start standing in one of the locations (on its surface, not on
-/// another object), with that location: object -> location.
+/// The location of `locations` that `object` stands in, in `state` (on its surface, not on
+/// another object), or "".
+std::string locationHolding(const SceneState& state, const std::string& object,
+                            const std::vector<std::string>& locations);
+/// The objects that start standing in one of the locations, with that location:
+/// object -> location.
 std::map<std::string, std::string> initialPlacements(const ManipulationProblem& problem,
                                                      const ProblemPddlParts& parts);
 /// (at OBJECT LOCATION) for each of them: such a location is taken until it leaves.

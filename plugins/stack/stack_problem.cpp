@@ -182,9 +182,7 @@ pddl::Problem stackPddlProblem(const StackProblem& stack, const std::vector<ArmI
   const SceneState initial(problem.scene);
   ProblemPddlParts parts;
   parts.objects = scene.bodyNames(BodyKind::Movable);
-  for (const auto& placement : problem.goal) parts.locations.push_back(placement.region);
-  parts.locations.insert(parts.locations.end(), problem.stash_regions.begin(),
-                         problem.stash_regions.end());
+  parts.locations = problem.locations();
   parts.putdown_targets = parts.objects;
   parts.putdown_targets.insert(parts.putdown_targets.end(), parts.locations.begin(),
                                parts.locations.end());
