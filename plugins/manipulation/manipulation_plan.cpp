@@ -333,8 +333,17 @@ std::vector<std::string> ManipulationPlan::failureFacts(std::size_t op,
     }
   }
   std::vector<std::string> facts;
-  for (const auto& blocker : blockers)
+  const std::vector<std::string> locations = problem_.locations();
+  for (const auto& blocker : blockers) {
     facts.push_back("(obstructs " + blocker + " " + pose + " " + object + ")");
+    // Where the blocker stood in a location, putting it back there puts it in the way
+    // again: without this memory a plan could take it away and put it straight back.
+    const bool started = op == 0 || cache_[op - 1];
+    const std::string at =
+        started ? locationHolding(startStateOf(op).scene, blocker, locations) : "";
+    if (!at.empty())
+      facts.push_back("(obstructs-from " + blocker + " " + at + " " + pose + " " + object + ")");
+  }
   // The arm meets the robot itself (the other arm at its start posture, where clearing it
   // cannot help): that pose is out of this arm's reach from there.
   if (facts.empty() && robot_in_its_own_way) facts.push_back(out_of_reach);

@@ -6,7 +6,9 @@
 ; such as (obstructs can2 gp_can1_left can1) and asks for a new plan: the planner then
 ; has to move can2 away (grasp it and put it down at its stash location) before it can
 ; use that grasp of can1 again. Putting an object down elsewhere clears every obstruction
-; it caused (merely holding it does not: it is still in the way). What an arm reaches from
+; it caused (merely holding it does not: it is still in the way); putting it back in the
+; location it stood in when it was in the way, (obstructs-from can2 L gp_can1_left can1),
+; restores that obstruction. What an arm reaches from
 ; a base pose is stated for where each object starts and for each location: an object the
 ; plan has put down is reached where it then is.
 (define (domain pick-place)
@@ -27,6 +29,7 @@
     (unmoved ?o - obj)                          ; ?o stands where it started
     (may-place ?o - obj ?l - location)          ; ?o may be put down in ?l
     (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
+    (obstructs-from ?blocker - obj ?l - location ?p - pose_ref ?o - obj) ; it did so standing in ?l
     (out-of-reach ?p - pose_ref ?b - base_pose))       ; refinement found no IK solution for ?p from ?b
 
   (:action move-base
@@ -52,4 +55,8 @@
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
-                 (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y))))))
+                 (forall (?p - pose_ref ?y - obj)
+                   (when (not (obstructs-from ?o ?l ?p ?y)) (not (obstructs ?o ?p ?y))))
+                 ; back where it was in the way, it is in the way again
+                 (forall (?p - pose_ref ?y - obj)
+                   (when (obstructs-from ?o ?l ?p ?y) (obstructs ?o ?p ?y))))))

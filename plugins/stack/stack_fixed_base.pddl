@@ -17,6 +17,7 @@
     (clear ?o - obj)
     (fits-on ?o - obj ?below - obj)             ; ?o is no wider than ?below (Hanoi's rule)
     (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
+    (obstructs-from ?blocker - obj ?l - location ?p - pose_ref ?o - obj) ; it did so standing in ?l
     (out-of-reach ?p - pose_ref))       ; refinement found no IK solution for ?p
 
   (:action grasp
@@ -36,7 +37,11 @@
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
-                 (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y)))))
+                 (forall (?p - pose_ref ?y - obj)
+                   (when (not (obstructs-from ?o ?l ?p ?y)) (not (obstructs ?o ?p ?y))))
+                 ; back where it was in the way, it is in the way again
+                 (forall (?p - pose_ref ?y - obj)
+                   (when (obstructs-from ?o ?l ?p ?y) (obstructs ?o ?p ?y)))))
 
   (:action stack
     :parameters (?a - arm ?o - obj ?p - putdown_pose ?below - obj)

@@ -165,6 +165,19 @@ TEST(PickPlaceOperators, FailureFactsNameMovableBlockersOnly) {
   const auto putdown_facts = refinement.failureFacts(1, outcome);
   EXPECT_EQ(putdown_facts, (std::vector<std::string>{"(obstructs can2 pd_target_left can1)",
                                                      "(obstructs can3 pd_target_left can1)"}));
+  // A blocker standing in a location says so too: put back there, it is in the way again.
+  ManipulationProblem stashed = tableProblem(0.78, 0.05, [](SceneBuilder& b) {
+    const Shape can = Shape::cylinder(0.05, 0.25);
+    b.addMovable("can2", can, b.poseOn("table", can, 0.78, 0.20));
+    b.addRegionOn("stash1", "table", 0.78, 0.20, Eigen::Vector2d(0.12, 0.12));
+  });
+  stashed.stash_regions = {"stash1"};
+  test::OperatorRig stash_rig(stashed);
+  ManipulationPlan in_stash(stashed, kPickPlace, stash_rig.initial(), stash_rig.resources());
+  outcome.collisions.contacts = {contact("l_gripper_palm_link", "can2")};
+  EXPECT_EQ(in_stash.failureFacts(0, outcome),
+            (std::vector<std::string>{"(obstructs can2 gp_can1_left can1)",
+                                      "(obstructs-from can2 stash1 gp_can1_left can1)"}));
   // Tables, fixed obstacles, robot links and the handled object itself make no fact.
   outcome.collisions.contacts = {contact("can1", "table"), contact("post", "l_forearm_link"),
                                  contact("l_gripper_palm_link", "can1")};

@@ -108,6 +108,49 @@ TEST_F(ProblemPddl, ObstructedGraspsMakeThePlanMoveTheBlockerFirst) {
   EXPECT_EQ(steps[put1].arguments[3], "target");
 }
 
+// A blocker that was in the way standing in a location is in the way again when it is put
+// back there ((obstructs-from ...)): the plan must put it down somewhere else before it
+// uses the grasp. Without that memory, taking can2 out of a stash and putting it straight
+// back cleared the obstruction symbolically, and refinement failed again.
+TEST_F(ProblemPddl, ABlockerPutBackWhereItWasInTheWayObstructsAgain) {
+  // can1 and can2 on the paper's table, two stash squares beside them.
+  ManipulationProblem problem =
+      test::paperTableProblem(0.78, 0.05, 0.80, -0.24, [](SceneBuilder& b) {
+        const Shape can = Shape::cylinder(0.04, 0.2);
+        b.addMovable("can2", can, b.poseOn("table", can, 0.70, 0.05));
+        b.addRegionOn("stash1", "table", 0.80, 0.25, Eigen::Vector2d(0.12, 0.12));
+        b.addRegionOn("stash2", "table", 0.80, 0.45, Eigen::Vector2d(0.12, 0.12));
+      });
+  problem.stash_regions = {"stash1", "stash2"};
+  const std::string first = "stash1";
+  const auto steps =
+      plan(problem, {"(obstructs can2 gp_can1_left can1)", "(obstructs can2 gp_can1_right can1)",
+                     "(obstructs-from can2 " + first + " gp_can1_left can1)",
+                     "(obstructs-from can2 " + first + " gp_can1_right can1)"});
+  const int grasp1 = find(steps, "grasp", "can1");
+  ASSERT_GE(grasp1, 0);
+  // The last putdown of can2 before can1's grasp is not into the first stash region.
+  int last_put2 = -1;
+  for (int i = 0; i < grasp1; ++i) {
+    if (steps[i].action == "putdown" && steps[i].arguments[1] == "can2") last_put2 = i;
+  }
+  ASSERT_GE(last_put2, 0);
+  EXPECT_NE(steps[last_put2].arguments[3], first);
+  // The same facts with can2 put back into `first` in the plan are invalid: the validator
+  // applies the conditional effect too.
+  pddl::Task task(pddl::Task::parseDomain(domain_, "pick_place.pddl"),
+                  pickPlacePddlProblem(problem, arms_));
+  for (const auto& fact :
+       {"(obstructs can2 gp_can1_left can1)", "(obstructs can2 gp_can1_right can1)"})
+    task.addInitFact(fact);
+  task.addInitFact("(obstructs-from can2 " + first + " gp_can1_left can1)");
+  task.addInitFact("(obstructs-from can2 " + first + " gp_can1_right can1)");
+  std::vector<PlanStep> back = steps;
+  back[last_put2].arguments[2] = "pd_" + first + "_" + back[last_put2].arguments[0];
+  back[last_put2].arguments[3] = first;
+  EXPECT_FALSE(pddl::validatePlan(task, back).valid);
+}
+
 TEST_F(ProblemPddl, OneObstructedArmIsAvoidedWithoutMovingTheBlocker) {
   const auto problem = generateScenario(paperScenario(1, 3));
   const auto steps = plan(problem, {"(obstructs can2 gp_can1_left can1)"});

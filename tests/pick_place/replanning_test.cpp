@@ -42,8 +42,12 @@ TEST_P(BlockedCan, ReplanningMovesTheObstructionFirst) {
       std::find(outcome.facts.begin(), outcome.facts.end(), "(obstructs can2 gp_can1_left can1)"),
       outcome.facts.end());
   for (const auto& fact : outcome.facts) {
-    // Only can2 can be blamed: the posts and the table are not movable.
-    EXPECT_EQ(fact.rfind("(obstructs can2 ", 0), 0u) << fact;
+    // Only can2 can be blamed: the posts and the table are not movable. (Where it was in
+    // the way standing in a location, the stash after it was moved, the fact that says so
+    // names it too.)
+    EXPECT_TRUE(fact.rfind("(obstructs can2 ", 0) == 0 ||
+                fact.rfind("(obstructs-from can2 stash1 ", 0) == 0)
+        << fact;
   }
 
   const auto& plan = outcome.plan;
