@@ -334,13 +334,13 @@ std::vector<std::string> ManipulationPlan::failureFacts(std::size_t op,
   }
   std::vector<std::string> facts;
   const std::vector<std::string> locations = problem_.locations();
+  // Where the step started (unknown for a step not reached yet).
+  const SceneState* step_start = op == 0 || cache_[op - 1] ? &startStateOf(op).scene : nullptr;
   for (const auto& blocker : blockers) {
     facts.push_back("(obstructs " + blocker + " " + pose + " " + object + ")");
     // Where the blocker stood in a location, putting it back there puts it in the way
     // again: without this memory a plan could take it away and put it straight back.
-    const bool started = op == 0 || cache_[op - 1];
-    const std::string at =
-        started ? locationHolding(startStateOf(op).scene, blocker, locations) : "";
+    const std::string at = step_start ? locationHolding(*step_start, blocker, locations) : "";
     if (!at.empty())
       facts.push_back("(obstructs-from " + blocker + " " + at + " " + pose + " " + object + ")");
   }
