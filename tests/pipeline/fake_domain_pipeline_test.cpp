@@ -86,8 +86,10 @@ class DoorsProblem final : public DomainProblem {
 class DoorsPlan final : public BoundPlan {
  public:
   DoorsPlan(const DoorsProblem& problem, const std::vector<PlanStep>& plan,
-            const BindContext& context)
-      : BoundPlan(context.samplers), initial_(problem.initialState()) {
+            const BindContext& context, std::string fact_predicate)
+      : BoundPlan(context.samplers),
+        initial_(problem.initialState()),
+        fact_predicate_(std::move(fact_predicate)) {
     for (const auto& step : plan) {
       PlanParameter p;
       p.name = step.arguments.at(1);
@@ -128,7 +130,7 @@ class DoorsPlan final : public BoundPlan {
   std::vector<Trajectory> trajectories() const override { return {}; }
   const GeometricState& finalState() const override { return initial_; }
   std::vector<std::string> failureFacts(std::size_t op, const StepOutcome&) const override {
-    return {"(blocked " + doors_[op] + ")"};
+    return {"(" + fact_predicate_ + " " + doors_[op] + ")"};
   }
 
  protected:
@@ -145,6 +147,7 @@ class DoorsPlan final : public BoundPlan {
 
  private:
   GeometricState initial_;
+  std::string fact_predicate_;
   std::vector<PlanParameter> params_;
   std::vector<std::string> doors_;
   std::vector<bool> failing_;
@@ -155,9 +158,14 @@ class DoorsPlan final : public BoundPlan {
 class DoorsDomain final : public Domain {
  public:
   /// `knob_role`: the role the domain declares for its knob type (its parameters have none);
-  /// `wall_at_start`: the start state has a wall through the robot's base.
-  DoorsDomain(std::shared_ptr<const RobotModel> robot, std::string knob_role, bool wall_at_start)
-      : robot_(std::move(robot)), knob_role_(std::move(knob_role)), wall_at_start_(wall_at_start) {}
+  /// `wall_at_start`: the start state has a wall through the robot's base;
+  /// `fact_predicate`: the predicate of its failure facts ("blocked", which its PDDL declares).
+  DoorsDomain(std::shared_ptr<const RobotModel> robot, std::string knob_role, bool wall_at_start,
+              std::string fact_predicate)
+      : robot_(std::move(robot)),
+        knob_role_(std::move(knob_role)),
+        wall_at_start_(wall_at_start),
+        fact_predicate_(std::move(fact_predicate)) {}
   std::string pddlDomain() const override { return kDoorsPddl; }
   std::string pddlSource() const override { return "doors.pddl"; }
   std::vector<ParameterTypeInfo> parameterTypes() const override {
@@ -188,7 +196,8 @@ class DoorsDomain final : public Domain {
   }
   std::unique_ptr<BoundPlan> bind(const DomainProblem& problem, const std::vector<PlanStep>& plan,
                                   const BindContext& context) const override {
-    return std::make_unique<DoorsPlan>(dynamic_cast<const DoorsProblem&>(problem), plan, context);
+    return std::make_unique<DoorsPlan>(dynamic_cast<const DoorsProblem&>(problem), plan, context,
+                                       fact_predicate_);
   }
   TrajectoryValidation validate(const DomainProblem&, const std::vector<Trajectory>&,
                                 CollisionWorld&) const override {
@@ -199,6 +208,7 @@ class DoorsDomain final : public Domain {
   std::shared_ptr<const RobotModel> robot_;
   std::string knob_role_;
   bool wall_at_start_ = false;
+  std::string fact_predicate_;
 };
 
 class DoorsFactory final : public DomainFactory {
@@ -206,7 +216,8 @@ class DoorsFactory final : public DomainFactory {
   std::unique_ptr<Domain> create(const std::string&, const YAML::Node& settings,
                                  const PluginContext& context) const override {
     return std::make_unique<DoorsDomain>(context.robot, settings["knob_role"].as<std::string>(""),
-                                         settings["wall_at_start"].as<bool>(false));
+                                         settings["wall_at_start"].as<bool>(false),
+                                         settings["fact"].as<std::string>("blocked"));
   }
 };
 
@@ -287,6 +298,21 @@ TEST_F(FakeDomainPipeline, StopsAfterMaxReplans) {
   EXPECT_EQ(outcome.task_plans, 5);  // the first plan and 4 replans, one of them a reset
   EXPECT_EQ(outcome.fact_resets, 1);
   EXPECT_NE(outcome.message.find("door"), std::string::npos) << outcome.message;
+}
+
+// A fact whose predicate the domain's PDDL does not declare (a domain file older than the
+// fact) is reported but not given to the task planner: the run goes on, refining the same
+// plan again, instead of failing on the planner's unknown predicate.
+TEST_F(FakeDomainPipeline, AFactTheDomainCannotStateIsReportedNotPlannedWith) {
+  const RunOutcome outcome =
+      run("[{name: door1, fails: 9}, {name: door2, fails: 0}]", 3, Deadline::in(30.0),
+          "{knob: {plugin: uniform}}", "{plugin: test_doors, fact: jammed}");
+  EXPECT_FALSE(outcome.solved);
+  EXPECT_EQ(outcome.status, RunStatus::RefinementFailed) << outcome.message;
+  EXPECT_EQ(outcome.task_plans, 4);  // door1's plan, refined again each time
+  EXPECT_EQ(outcome.fact_resets, 0);
+  EXPECT_EQ(outcome.facts, std::vector<std::string>{"(jammed door1)"});
+  EXPECT_EQ(planText(outcome), "(pass door1 k_door1)");
 }
 
 TEST_F(FakeDomainPipeline, AParameterTypeWithoutASamplerIsAConfigErrorNamingIt) {
