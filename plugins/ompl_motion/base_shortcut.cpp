@@ -7,6 +7,8 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include "angles.h"
+
 namespace refinery::detail {
 
 namespace ob = ompl::base;
@@ -22,7 +24,7 @@ const ob::SE2StateSpace::StateType& se2(const ob::State* s) {
 }
 
 double wrap(double a) {
-  return std::remainder(a, 2.0 * kPi);
+  return wrapAngle(a);  // [-pi, pi): the states it makes must satisfy SO2's bounds
 }
 
 double xyDistance(const ob::State* a, const ob::State* b) {

@@ -11,6 +11,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
+#include "angles.h"
 #include "refinery/error.h"
 
 namespace refinery::detail {
@@ -18,15 +19,6 @@ namespace refinery::detail {
 namespace {
 
 namespace ob = ompl::base;
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrapAngle(double a) {
-  // Into [-pi, pi), as ompl::base::SO2StateSpace::enforceBounds does.
-  double v = std::fmod(a + kPi, 2.0 * kPi);
-  if (v < 0.0) v += 2.0 * kPi;
-  return v - kPi;
-}
 
 // OMPL's default samplers, reseeded locally (their rng_ is protected). Seeding each sampler
 // instead of calling the process-global ompl::RNG::setSeed keeps runs reproducible without

@@ -3,6 +3,10 @@
 refinery_add_test(ompl_planner_test SOURCES ompl_planner_test.cpp ompl_settings_test.cpp
   pr2_lite_motion_test.cpp base_shortcut_test.cpp)
 add_dependencies(ompl_planner_test ompl_motion bullet_collision fcl_collision)
+# The ompl plugin's angle wrapping against OMPL's own SO2 bounds.
+refinery_add_test(ompl_angles_test LABELS sanitize SOURCES angles_test.cpp
+  LINK_LIBRARIES refinery::ompl)
+target_include_directories(ompl_angles_test PRIVATE "${PROJECT_SOURCE_DIR}/plugins/ompl_motion")
 # The MoveIt PlanningScene and MotionPlanRequest readers (core), on the shipped Panda.
 refinery_add_test(moveit_yaml_test LABELS sanitize SOURCES moveit_yaml_test.cpp)
 # `refinery motion` on examples/motion (a MoveIt scene and request for the Panda).
