@@ -67,11 +67,10 @@ std::vector<std::string> ManipulationTask::explainNoPlan(
     std::istringstream words(fact.substr(fact.find('(') + 1));
     std::string predicate, blocker, pose, object;
     words >> predicate >> blocker >> pose >> object;
-    if (predicate != "obstructs" && predicate != "obstructs-base") continue;
+    if (predicate != "obstructs") continue;
     const std::string why = whyUnreachable(blocker);
-    const std::string of = predicate == "obstructs" ? pose : "driving to " + pose;
     if (!why.empty())
-      lines.push_back(fact + ": " + blocker + " is in the way of " + of + ", and " + why);
+      lines.push_back(fact + ": " + blocker + " is in the way of " + pose + ", and " + why);
   }
   return lines;
 }

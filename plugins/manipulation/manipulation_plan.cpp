@@ -307,42 +307,8 @@ const GeometricState& ManipulationPlan::finalState() const {
   return cache_.empty() || !cache_.back() ? initial_ : cache_.back()->result.end;
 }
 
-namespace {
-
-/// The movable objects a failure's collision report names, other than `handled` (the
-/// object the step moves) and what the robot holds at the step's start (`start`, or null
-/// when unknown): each is in the way and can be taken away.
-std::set<std::string> movableBlockers(const CollisionReport& collisions, const Scene& scene,
-                                      const std::string& handled, const SceneState* start) {
-  std::set<std::string> blockers;
-  for (const auto& contact : collisions.contacts) {
-    for (const auto* body : {&contact.body_a, &contact.body_b}) {
-      const int index = scene.bodyIndex(*body);
-      if (index < 0 || scene.bodies()[index].kind != BodyKind::Movable || *body == handled)
-        continue;
-      if (start != nullptr && start->attachment(*body) != nullptr) continue;
-      blockers.insert(*body);
-    }
-  }
-  return blockers;
-}
-
-}  // namespace
-
 std::vector<std::string> ManipulationPlan::failureFacts(std::size_t op,
                                                         const StepOutcome& outcome) const {
-  const Scene& scene = *problem_.scene;
-  // Where the step started (unknown for a step not reached yet).
-  const SceneState* step_start = op == 0 || cache_[op - 1] ? &startStateOf(op).scene : nullptr;
-  if (const std::string goal = ops_[op]->baseMotionGoal(params_); !goal.empty()) {
-    // A base motion that ran into movable objects (with an arm out, or its held object):
-    // no base pose it tried there was free of them, so driving there waits until each is
-    // moved. Without a fact the same plan would be refined again and again.
-    std::vector<std::string> facts;
-    for (const auto& blocker : movableBlockers(outcome.collisions, scene, "", step_start))
-      facts.push_back("(obstructs-base " + blocker + " " + goal + ")");
-    return facts;
-  }
   const auto [pose, object] = ops_[op]->obstructionTarget(params_);
   if (pose.empty()) return {};
   const int base = ops_[op]->baseParameter();
@@ -354,14 +320,23 @@ std::vector<std::string> ManipulationPlan::failureFacts(std::size_t op,
     // resamples: the plan must try it with another arm or from another base pose.
     return {out_of_reach};
   }
+  const Scene& scene = *problem_.scene;
+  std::set<std::string> blockers;
   bool robot_in_its_own_way = false;
   for (const auto& contact : outcome.collisions.contacts) {
     robot_in_its_own_way |=
         scene.bodyIndex(contact.body_a) < 0 && scene.bodyIndex(contact.body_b) < 0;
+    for (const auto* body : {&contact.body_a, &contact.body_b}) {
+      const int index = scene.bodyIndex(*body);
+      if (index >= 0 && scene.bodies()[index].kind == BodyKind::Movable && *body != object)
+        blockers.insert(*body);
+    }
   }
   std::vector<std::string> facts;
   const std::vector<std::string> locations = problem_.locations();
-  for (const auto& blocker : movableBlockers(outcome.collisions, scene, object, nullptr)) {
+  // Where the step started (unknown for a step not reached yet).
+  const SceneState* step_start = op == 0 || cache_[op - 1] ? &startStateOf(op).scene : nullptr;
+  for (const auto& blocker : blockers) {
     facts.push_back("(obstructs " + blocker + " " + pose + " " + object + ")");
     // Where the blocker stood in a location, putting it back there puts it in the way
     // again: without this memory a plan could take it away and put it straight back.

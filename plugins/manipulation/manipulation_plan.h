@@ -126,8 +126,7 @@ class ManipulationPlan final : public BoundPlan {
   /// The symbolic facts a failure of operator `op` means, e.g.
   /// "(obstructs can2 gp_can1_left can1)" for every movable object in its collision report
   /// other than the one the operator handles, or "(out-of-reach pd_target_left bp_start)"
-  /// when its pose had no IK solution from its base pose; for a base motion that ran into
-  /// movable objects, "(obstructs-base can2 bp_table)" for each.
+  /// when its pose had no IK solution from its base pose.
   std::vector<std::string> failureFacts(std::size_t op, const StepOutcome& outcome) const override;
 
   class Operator;

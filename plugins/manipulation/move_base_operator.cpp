@@ -42,10 +42,6 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
     return fitsAmongFixedBodies(state, res, attached);
   }
 
-  std::string baseMotionGoal(const std::vector<PlanParameter>& values) const override {
-    return values[b_.to].name;
-  }
-
   OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>& values,
                        ManipulationResources& res,
                        std::map<std::string, std::string>& attached) override {

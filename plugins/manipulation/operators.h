@@ -54,9 +54,6 @@ class ManipulationPlan::Operator {
       const std::vector<PlanParameter>&) const {
     return {};
   }
-  /// The base pose a base motion drives to, for (obstructs-base blocker base_pose) facts;
-  /// empty for the others.
-  virtual std::string baseMotionGoal(const std::vector<PlanParameter>&) const { return {}; }
 
  private:
   std::string name_;

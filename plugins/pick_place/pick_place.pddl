@@ -8,9 +8,7 @@
 ; use that grasp of can1 again. Putting an object down elsewhere clears every obstruction
 ; it caused (merely holding it does not: it is still in the way); putting it back in the
 ; location it stood in when it was in the way, (obstructs-from can2 L gp_can1_left can1),
-; restores that obstruction. A base motion that runs into movable objects, with an arm
-; out or its held object, gives (obstructs-base can2 bp_table): the robot drives to
-; bp_table only after can2 is put down elsewhere. What an arm reaches from
+; restores that obstruction. What an arm reaches from
 ; a base pose is stated for where each object starts and for each location: an object the
 ; plan has put down is reached where it then is.
 (define (domain pick-place)
@@ -32,13 +30,11 @@
     (may-place ?o - obj ?l - location)          ; ?o may be put down in ?l
     (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
     (obstructs-from ?blocker - obj ?l - location ?p - pose_ref ?o - obj) ; it did so standing in ?l
-    (out-of-reach ?p - pose_ref ?b - base_pose)       ; refinement found no IK solution for ?p from ?b
-    (obstructs-base ?blocker - obj ?b - base_pose))   ; driving to ?b ran into ?blocker
+    (out-of-reach ?p - pose_ref ?b - base_pose))       ; refinement found no IK solution for ?p from ?b
 
   (:action move-base
     :parameters (?from ?to - base_pose)
-    :precondition (and (robot-at ?from) (not (= ?from ?to))
-                       (forall (?x - obj) (not (obstructs-base ?x ?to))))
+    :precondition (and (robot-at ?from) (not (= ?from ?to)))
     :effect (and (not (robot-at ?from)) (robot-at ?to)))
 
   (:action grasp
@@ -59,7 +55,6 @@
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
     :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
-                 (forall (?q - base_pose) (not (obstructs-base ?o ?q)))
                  (forall (?p - pose_ref ?y - obj)
                    (when (not (obstructs-from ?o ?l ?p ?y)) (not (obstructs ?o ?p ?y))))
                  ; back where it was in the way, it is in the way again

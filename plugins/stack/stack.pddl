@@ -4,8 +4,8 @@
 ; (pd_<object>_<arm>) are refined like those into a region; an object is clear when
 ; nothing stands on it. The robot carries one object at a time (a grasp needs every hand
 ; empty): a second object held while the first is stacked would hang in the way. Failure
-; facts are the pick-place domain's (obstructs ...) and (obstructs-base ...). A wider object
-; never goes onto a narrower one (fits-on, from the shapes), as in the Tower of Hanoi.
+; facts are the pick-place domain's (obstructs ...). A wider object never goes onto a
+; narrower one (fits-on, from the shapes), as in the Tower of Hanoi.
 (define (domain stack)
   (:requirements :strips :typing :negative-preconditions :equality
                  :universal-preconditions :disjunctive-preconditions
@@ -30,13 +30,11 @@
     (fits-on ?o - obj ?below - obj)             ; ?o is no wider than ?below (Hanoi's rule)
     (obstructs ?blocker - obj ?p - pose_ref ?o - obj)
     (obstructs-from ?blocker - obj ?l - location ?p - pose_ref ?o - obj) ; it did so standing in ?l
-    (out-of-reach ?p - pose_ref ?b - base_pose)       ; refinement found no IK solution for ?p from ?b
-    (obstructs-base ?blocker - obj ?b - base_pose))   ; driving to ?b ran into ?blocker
+    (out-of-reach ?p - pose_ref ?b - base_pose))       ; refinement found no IK solution for ?p from ?b
 
   (:action move-base
     :parameters (?from ?to - base_pose)
-    :precondition (and (robot-at ?from) (not (= ?from ?to))
-                       (forall (?x - obj) (not (obstructs-base ?x ?to))))
+    :precondition (and (robot-at ?from) (not (= ?from ?to)))
     :effect (and (not (robot-at ?from)) (robot-at ?to)))
 
   (:action grasp
@@ -59,9 +57,7 @@
                        (not (out-of-reach ?p ?b))
                        (forall (?x - obj) (not (obstructs ?x ?p ?o)))
                        (forall (?x - obj) (not (at ?x ?l))))
-    :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l)
-                 (above ?o ?l)
-                 (forall (?q - base_pose) (not (obstructs-base ?o ?q)))
+    :effect (and (not (holding ?a ?o)) (empty ?a) (at ?o ?l) (above ?o ?l)
                  (forall (?p - pose_ref ?y - obj)
                    (when (not (obstructs-from ?o ?l ?p ?y)) (not (obstructs ?o ?p ?y))))
                  ; back where it was in the way, it is in the way again
@@ -79,5 +75,4 @@
     :effect (and (not (holding ?a ?o)) (empty ?a) (on ?o ?below) (not (clear ?below))
                  (forall (?x - object) (when (above ?below ?x) (above ?o ?x)))
                  (when (unmoved ?below) (above ?o ?below))
-                 (forall (?q - base_pose) (not (obstructs-base ?o ?q)))
                  (forall (?p - pose_ref ?y - obj) (not (obstructs ?o ?p ?y))))))

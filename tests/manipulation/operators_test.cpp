@@ -244,8 +244,7 @@ TEST(PickPlaceOperators, BaseSquareSetsTheBoundsOfBasePoses) {
 
 // `base_motion_arms: {..., when: needed}`: the base drives with the arms as they are, and
 // only when that fails (here a post stands where the untucked left hand arrives) do they
-// tuck; an arm whose old posture collides at the new base pose stays tucked. Without
-// tucking, the failure is an (obstructs-base ...) fact.
+// tuck; an arm whose old posture collides at the new base pose stays tucked.
 TEST(PickPlaceOperators, ArmsTuckForBaseMotionOnlyWhenNeeded) {
   const Eigen::Vector3d start(-0.6, 0.0, 0.0);
   const Eigen::Vector2d can(0.78, 0.05);
@@ -278,9 +277,6 @@ TEST(PickPlaceOperators, ArmsTuckForBaseMotionOnlyWhenNeeded) {
     std::vector<std::string> phases;
     for (const Trajectory& t : refinement.trajectories()) phases.push_back(t.phase);
     if (!outcome.ok()) phases.push_back("failed: " + outcome.detail);
-    if (!outcome.ok()) {
-      for (const auto& fact : refinement.failureFacts(0, outcome)) phases.push_back(fact);
-    }
     return phases;
   };
   using Phases = std::vector<std::string>;
@@ -288,10 +284,8 @@ TEST(PickPlaceOperators, ArmsTuckForBaseMotionOnlyWhenNeeded) {
   EXPECT_EQ(phasesOf(clear, true), Phases{"base"});
   // The post where the left hand arrives: without tucking the motion fails naming it...
   const Phases untucked = phasesOf(posted, false);
-  ASSERT_EQ(untucked.size(), 2u);
+  ASSERT_EQ(untucked.size(), 1u);
   EXPECT_NE(untucked[0].find("l_gripper_palm_link ~ post"), std::string::npos) << untucked[0];
-  // ...and tells the task planner: the robot drives to bp_can1 once the post is moved.
-  EXPECT_EQ(untucked[1], "(obstructs-base post bp_can1)");
   // ...with `when: needed` both arms tuck, the base drives, the right arm unfolds again
   // and the left one, whose old posture is in the post, stays tucked.
   EXPECT_EQ(phasesOf(posted, true), (Phases{"tuck", "tuck", "base", "untuck"}));

@@ -185,32 +185,6 @@ TEST_F(ProblemPddl, BaseMotionProblemsMoveTheBase) {
   EXPECT_EQ(steps[grasp1].arguments[3], baseSymbol("can1"));
 }
 
-// A base motion that ran into can2 ((obstructs-base can2 bp_can1), from a failed drive with
-// an arm out): the robot drives to bp_can1 only after can2 is put down somewhere.
-TEST_F(ProblemPddl, ABaseMotionIntoABlockerWaitsUntilItIsMoved) {
-  auto problem = generateScenario(paperScenario(5, 2));
-  for (const auto& name : problem.scene->bodyNames(BodyKind::Movable)) {
-    problem.arms_reaching[name] = {};
-    problem.base_targets.insert(name);
-  }
-  for (const auto& region : problem.scene->regions()) {
-    problem.arms_reaching[region.name] = {};
-    problem.base_targets.insert(region.name);
-  }
-  ASSERT_NE(problem.scene->bodyIndex("can2"), -1);
-  const std::string to = baseSymbol("can1");
-  const auto steps = plan(problem, {"(obstructs-base can2 " + to + ")"});
-  const int put2 = find(steps, "putdown", "can2");
-  ASSERT_GE(put2, 0);
-  int drives_there = 0;
-  for (int i = 0; i < static_cast<int>(steps.size()); ++i) {
-    if (steps[i].action != "move-base" || steps[i].arguments[1] != to) continue;
-    ++drives_there;
-    EXPECT_GT(i, put2) << "drives to " << to << " before can2 is put down";
-  }
-  EXPECT_GT(drives_there, 0);  // can1 is reached from there only
-}
-
 // An object only the left arm reaches from the start, a goal only the right arm reaches:
 // no arm does both from there, so the plan drives (to the object's or the goal's base
 // pose), where every arm may try. Before base poses were facts for every target, reach
