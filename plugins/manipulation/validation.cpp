@@ -1,6 +1,8 @@
 #include "manipulation/validation.h"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "manipulation/operator_support.h"
 #include "manipulation/world_sync.h"
@@ -40,8 +42,15 @@ TrajectoryValidation validateTrajectories(const std::vector<Trajectory>& traject
         if (world.inCollision(&report)) {
           out.valid = false;
           out.first_failure = t.action + " " + t.phase + " segment " + std::to_string(i) + ":";
-          for (const auto& c : report.contacts)
+          for (const auto& c : report.contacts) {
             out.first_failure += " " + c.body_a + " ~ " + c.body_b;
+            // How deep tells a graze between two backends' geometry from a real collision.
+            if (c.depth > 0.0) {
+              std::ostringstream mm;
+              mm << std::fixed << std::setprecision(2) << c.depth * 1e3;
+              out.first_failure += " (" + mm.str() + " mm deep)";
+            }
+          }
           break;
         }
       }

@@ -111,6 +111,9 @@ TEST(PickPlaceValidation, FindsACollisionThatWasNotPlannedAround) {
   const TrajectoryValidation validation = session.domain().validate(*problem, skipped, *world);
   EXPECT_FALSE(validation.valid);
   EXPECT_NE(validation.first_failure.find("can2"), std::string::npos) << validation.first_failure;
+  // With how deep, in mm: a graze between two backends' geometry reads differently.
+  EXPECT_NE(validation.first_failure.find(" mm deep)"), std::string::npos)
+      << validation.first_failure;
 }
 
 }  // namespace
