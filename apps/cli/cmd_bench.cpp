@@ -276,6 +276,16 @@ int runBenchCommand(const BenchOptions& options) {
               << "  avg MP calls " << (row.avg_mp_calls ? fixed(*row.avg_mp_calls, 2) : "-")
               << "  (" << row.n_envs << " envs)\n";
   }
+  if (!config.validate_with.empty()) {
+    std::size_t solved = 0, passed = 0;
+    for (const BenchRunRecord& run : outcome.runs) {
+      if (!run.validated) continue;
+      ++solved;
+      passed += *run.validated ? 1 : 0;
+    }
+    std::cout << "  re-checked in " << config.validate_with << ": " << passed << " of " << solved
+              << " solved runs collision-free (runs.jsonl: validated, validation)\n";
+  }
   std::cout << "  wrote " << (out / "table1.md").string() << ", table1.csv, table1.svg, runs.jsonl"
             << (config.ladder.scenarios.empty() ? "" : ", ladder.csv, ladder.svg")
             << (wrote_training ? ", training.csv, training.svg" : "") << "\n";

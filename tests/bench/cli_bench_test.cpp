@@ -155,6 +155,44 @@ TEST(CliBench, ABadConfigExitsWithTwoAndALocatedMessage) {
   EXPECT_FALSE(fs::exists(dir / "out" / "table1.csv"));
 }
 
+// `validate_with: fcl` re-checks every solved run's final trajectories densely in FCL (the
+// runs plan in Bullet) and records the verdict in runs.jsonl; the summary counts them.
+TEST(CliBench, ValidateWithReChecksEverySolvedRunInTheOtherPlugin) {
+  const fs::path dir = test::scratchDir("cli-bench", "validate-with");
+  const fs::path config = dir / "validated.yaml";
+  std::ofstream(config) << "scenarios: [1]\nenvironments: 3\nvalidate_with: fcl\nsystems:\n"
+                        << "  - {name: B, config: \""
+                        << (test::sourceDir() / "examples/pick_place/scenario{N}.yaml").string()
+                        << "\"}\n";
+  const auto result = test::runCommand(cli() + " bench " + config.string() + " --out " +
+                                       (dir / "out").string() + " --quiet");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("re-checked in fcl: 3 of 3 solved runs collision-free"),
+            std::string::npos)
+      << result.output;
+  const auto runs = test::splitLines(test::readTextFile(dir / "out" / "runs.jsonl"));
+  ASSERT_EQ(runs.size(), 3u);
+  for (const std::string& line : runs) {
+    const nlohmann::json run = nlohmann::json::parse(line);
+    ASSERT_TRUE(run["solved"].get<bool>()) << line;
+    EXPECT_EQ(run["validated"], true) << line;
+    EXPECT_EQ(run["validation"], "") << line;
+  }
+  // A plugin that is not there is an error at the key before any run.
+  std::ofstream(config) << "scenarios: [1]\nenvironments: 3\nvalidate_with: nosuch\nsystems:\n"
+                        << "  - {name: B, config: \""
+                        << (test::sourceDir() / "examples/pick_place/scenario{N}.yaml").string()
+                        << "\"}\n";
+  const auto bad = test::runCommand(cli() + " bench " + config.string() + " --out " +
+                                    (dir / "bad").string() + " --quiet");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("validated.yaml:3:"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("validate_with: no collision_world plugin named 'nosuch'"),
+            std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "bad" / "runs.jsonl"));
+}
+
 /// B and B+R on scenarios 1 and 4: B's scenario 1 runs are done in well under a second,
 /// the rest takes over a minute on 2 cores (B+R fails scenario 4 slowly), so an early stop
 /// always finds some runs finished and many not.

@@ -6,6 +6,7 @@
 #include "bench/bench_ladder.h"
 #include "refinery/config.h"
 #include "refinery/error.h"
+#include "refinery/plugin_loader.h"
 #include "refinery/run_config_yaml.h"
 
 namespace refinery::app {
@@ -215,6 +216,7 @@ BenchConfig BenchConfig::load(const fs::path& file) {
         quick.getInt("samples_per_problem", config.quick.samples_per_problem, 1, 100000));
     quick.finish();
   }
+  config.validate_with = top.get<std::string>("validate_with", "");
   if (top.has("ladder")) {
     ConfigReader ladder = top.childReader("ladder");
     config.ladder = readBenchLadder(ladder, config.scenarios);
@@ -247,6 +249,18 @@ BenchConfig BenchConfig::load(const fs::path& file) {
                           "].config: " + path.string() +
                           " fixes problem.seed, so every test environment would be the same");
       }
+    }
+  }
+  if (!config.validate_with.empty()) {
+    // The plugin must be there now, not when the first run (or training) has finished.
+    PluginLoader::Options loader_options;
+    loader_options.paths =
+        config.systemConfig(config.systems.front(), config.scenarios.front()).plugin_paths;
+    PluginLoader loader(loader_options);
+    if (!loader.has(PluginInterface::CollisionWorld, config.validate_with)) {
+      throw ConfigError(nodeLocation(name, root["validate_with"]) +
+                        ": validate_with: no collision_world plugin named '" +
+                        config.validate_with + "' (e.g. fcl, bullet)");
     }
   }
   return config;

@@ -79,6 +79,9 @@ struct BenchConfig {
   std::vector<BenchSystem> systems;
   BenchQuick quick;
   BenchLadder ladder;
+  /// `validate_with`: re-check every solved run's final trajectories densely in this
+  /// collision plugin (e.g. fcl; "": not re-checked).
+  std::string validate_with;
 
   /// Reads and checks the file, and every system's run config for every scenario (so a
   /// bad one fails before any work). Throws ConfigError naming file:line:key.

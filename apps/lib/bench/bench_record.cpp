@@ -39,7 +39,11 @@ std::string BenchRunRecord::jsonLine() const {
     path_list.push_back(std::move(path));
   }
   json["paths"] = std::move(path_list);
-  json["plan_length"] = plan_length.value_or(0);  // last: the keys before it are as they were
+  json["plan_length"] = plan_length.value_or(0);  // the keys before it are as they were
+  if (validated) {
+    json["validated"] = *validated;
+    json["validation"] = validation;
+  }
   return json.dump();
 }
 
@@ -83,6 +87,11 @@ BenchRunRecord BenchRunRecord::fromJson(const std::string& line) {
     }
     key = "plan_length";
     if (json.contains("plan_length")) run.plan_length = json.at("plan_length").get<std::size_t>();
+    key = "validated";
+    if (json.contains("validated")) {
+      run.validated = json.at("validated").get<bool>();
+      read("validation", run.validation);
+    }
     return run;
   } catch (const nlohmann::json::exception&) {
     throw Error("key '" + key + "' is missing or has the wrong type");

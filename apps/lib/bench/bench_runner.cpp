@@ -16,6 +16,7 @@
 #include "refinery/path_length.h"
 #include "refinery/pipeline.h"
 #include "refinery/plugin_loader.h"
+#include "run_output.h"
 
 namespace refinery::app {
 
@@ -226,6 +227,9 @@ class BenchScheduler {
     const std::unique_ptr<DomainProblem> problem = pipeline.problem(record.env_seed);
     const RunOutcome outcome = pipeline.run(*problem, record.env_seed, options_.deadline);
     const bool cut = !outcome.solved && options_.deadline.expired();
+    std::optional<RunValidation> validation;
+    if (outcome.solved && !config_.validate_with.empty())
+      validation = validateRun(pipeline, *problem, outcome, config_.validate_with);
 
     std::lock_guard<std::mutex> lock(mutex_);
     if (cut) {
@@ -245,6 +249,10 @@ class BenchScheduler {
       if (!t.start) continue;
       const PathLength p = pathLength(t, t.start->robot.model());
       record.paths.push_back({t.phase, t.group, p.length, p.straight});
+    }
+    if (validation) {
+      record.validated = validation->validated;
+      record.validation = validation->validated ? "" : validation->detail;
     }
     runs_[task.batch][task.slot] = record;
     if (callbacks_.on_run) callbacks_.on_run(record);
