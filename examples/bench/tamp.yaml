@@ -16,6 +16,7 @@ scenarios: [hanoi_3, hanoi_4, blocks_03, blocks_05, blocks_08, clutter, nonmono,
 environments: 20
 batch_size: 20    # L trains once per scenario (5: four trainings per scenario, as Table I)
 compare: [B, L]   # averages over environments both B and L solve, as the paper
+validate_with: fcl  # every solved run's trajectories re-checked in FCL (runs.jsonl: validated)
 systems:
   - {name: B, config: "../tamp/{N}.yaml"}   # hand-coded + randomized, as the config is
   - name: U                                 # uniform + randomized
