@@ -141,6 +141,10 @@ TEST(PddlParser, AddsInitFactsAndObjectsProgrammatically) {
   task.addInitFact("at", {"can3", "table"});
   EXPECT_THROW(task.addInitFact("obstructs", {"can2", "gp_can1"}), PddlError);
   EXPECT_THROW(task.addInitFact("(nothing can1)"), PddlError);
+  // Which facts the domain could be told, before adding them (case as PDDL folds it).
+  EXPECT_TRUE(task.declaresPredicateOf("(Obstructs can2 gp_can1 can1)"));
+  EXPECT_FALSE(task.declaresPredicateOf("(nothing can1)"));
+  EXPECT_THROW(task.declaresPredicateOf("obstructs can2"), PddlError);
   EXPECT_THROW(task.addInitFact("at", {"can9", "table"}), PddlError);
   EXPECT_THROW(task.addObject("can3", "obj"), PddlError);
   EXPECT_THROW(task.addObject("can4", "nothing"), PddlError);

@@ -259,6 +259,10 @@ void Task::addObject(const std::string& name, const std::string& type) {
   index();
 }
 
+bool Task::declaresPredicateOf(const std::string& fact) const {
+  return domain_.findPredicate(detail::parseAtomText(fact, "<fact>").predicate) != nullptr;
+}
+
 bool Task::hasInitFact(const std::string& predicate, const std::vector<std::string>& args) const {
   return std::any_of(problem_.init.begin(), problem_.init.end(),
                      [&](const Atom& a) { return a.predicate == predicate && a.args == args; });

@@ -17,13 +17,6 @@ namespace refinery {
 
 namespace {
 
-/// The predicate of a fact written "(predicate args...)".
-std::string predicateOf(const std::string& fact) {
-  const std::size_t begin = fact.find_first_not_of("( ");
-  if (begin == std::string::npos) return "";
-  return fact.substr(begin, fact.find_first_of(" )", begin) - begin);
-}
-
 /// "a <-> b, c <-> d" of the contacts that involve the robot (contacts between two scene
 /// bodies, such as walls that meet, are the scene's own and never a start collision).
 std::string robotContacts(const CollisionReport& report, const Scene& scene) {
@@ -377,8 +370,8 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
            bound->failureFacts(result.last_failure->op, result.last_failure->outcome)) {
         // A domain file that predates a kind of fact (a `pddl:` variant) cannot be told it;
         // the fact is still reported.
-        const bool stated = base_task.domain().findPredicate(predicateOf(fact)) != nullptr;
-        if (stated && std::find(facts.begin(), facts.end(), fact) == facts.end())
+        if (base_task.declaresPredicateOf(fact) &&
+            std::find(facts.begin(), facts.end(), fact) == facts.end())
           facts.push_back(fact);
         if (std::find(outcome.facts.begin(), outcome.facts.end(), fact) == outcome.facts.end())
           outcome.facts.push_back(fact);

@@ -46,6 +46,9 @@ class Task {
   /// unknown).
   void addObject(const std::string& name, const std::string& type = "object");
   bool hasInitFact(const std::string& predicate, const std::vector<std::string>& args) const;
+  /// Whether the domain declares the predicate of `fact` (written as for addInitFact).
+  /// Throws PddlError when the text is not one atom.
+  bool declaresPredicateOf(const std::string& fact) const;
 
   /// Every object and constant, in declaration order (constants first).
   const std::vector<std::string>& objects() const { return all_objects_; }
