@@ -23,15 +23,11 @@ const ob::SE2StateSpace::StateType& se2(const ob::State* s) {
   return *s->as<ob::SE2StateSpace::StateType>();
 }
 
-double wrap(double a) {
-  return wrapAngle(a);  // [-pi, pi): the states it makes must satisfy SO2's bounds
-}
-
 double xyDistance(const ob::State* a, const ob::State* b) {
   return std::hypot(se2(b).getX() - se2(a).getX(), se2(b).getY() - se2(a).getY());
 }
 double turn(const ob::State* a, const ob::State* b) {
-  return std::abs(wrap(se2(b).getYaw() - se2(a).getYaw()));
+  return std::abs(wrapAngle(se2(b).getYaw() - se2(a).getYaw()));
 }
 double stepCost(const ob::State* a, const ob::State* b) {
   return xyDistance(a, b) + kTurnWeight * turn(a, b);
@@ -52,7 +48,7 @@ std::optional<og::PathGeometric> through(const ob::SpaceInformationPtr& si, cons
   ob::State* via = si->allocState();
   for (const auto& p : poses) {
     via->as<ob::SE2StateSpace::StateType>()->setXY(p[0], p[1]);
-    via->as<ob::SE2StateSpace::StateType>()->setYaw(wrap(p[2]));
+    via->as<ob::SE2StateSpace::StateType>()->setYaw(wrapAngle(p[2]));
     path.append(via);
   }
   si->freeState(via);
@@ -83,7 +79,7 @@ std::optional<og::PathGeometric> connectBase(const ob::SpaceInformationPtr& si, 
                                              const ob::State* b, double max_cost) {
   const double ax = se2(a).getX(), ay = se2(a).getY(), ayaw = se2(a).getYaw();
   const double bx = se2(b).getX(), by = se2(b).getY(), byaw = se2(b).getYaw();
-  const bool turns = std::abs(wrap(byaw - ayaw)) > 1e-9;
+  const bool turns = std::abs(wrapAngle(byaw - ayaw)) > 1e-9;
   const bool drives = std::hypot(bx - ax, by - ay) > 1e-9;
   // The first three cost the same: they drive the same line and turn the same angle.
   if (stepCost(a, b) >= max_cost) return std::nullopt;
@@ -93,9 +89,11 @@ std::optional<og::PathGeometric> connectBase(const ob::SpaceInformationPtr& si, 
   if (auto p = through(si, a, b, {{ax, ay, byaw}})) return p;  // turn, then drive
   // Face the drive, forwards or backwards: a turn the short way to either heading.
   const double forward = std::atan2(by - ay, bx - ax);
-  const double heading = std::abs(wrap(forward - ayaw)) <= kPi / 2 ? forward : wrap(forward + kPi);
-  const double cost = std::hypot(bx - ax, by - ay) + kTurnWeight * (std::abs(wrap(heading - ayaw)) +
-                                                                    std::abs(wrap(byaw - heading)));
+  const double heading =
+      std::abs(wrapAngle(forward - ayaw)) <= kPi / 2 ? forward : wrapAngle(forward + kPi);
+  const double cost =
+      std::hypot(bx - ax, by - ay) +
+      kTurnWeight * (std::abs(wrapAngle(heading - ayaw)) + std::abs(wrapAngle(byaw - heading)));
   if (cost >= max_cost) return std::nullopt;
   return through(si, a, b, {{ax, ay, heading}, {bx, by, heading}});
 }
