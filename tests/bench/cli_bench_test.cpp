@@ -160,10 +160,14 @@ TEST(CliBench, ABadConfigExitsWithTwoAndALocatedMessage) {
 TEST(CliBench, ValidateWithReChecksEverySolvedRunInTheOtherPlugin) {
   const fs::path dir = test::scratchDir("cli-bench", "validate-with");
   const fs::path config = dir / "validated.yaml";
-  std::ofstream(config) << "scenarios: [1]\nenvironments: 3\nvalidate_with: fcl\nsystems:\n"
-                        << "  - {name: B, config: \""
-                        << (test::sourceDir() / "examples/pick_place/scenario{N}.yaml").string()
-                        << "\"}\n";
+  // Scenario 1's B on 3 environments, re-checked in `plugin`.
+  const auto writeConfig = [&](const std::string& plugin) {
+    std::ofstream(config) << "scenarios: [1]\nenvironments: 3\nvalidate_with: " << plugin
+                          << "\nsystems:\n  - {name: B, config: \""
+                          << (test::sourceDir() / "examples/pick_place/scenario{N}.yaml").string()
+                          << "\"}\n";
+  };
+  writeConfig("fcl");
   const auto result = test::runCommand(cli() + " bench " + config.string() + " --out " +
                                        (dir / "out").string() + " --quiet");
   ASSERT_EQ(result.exit_code, 0) << result.output;
@@ -179,10 +183,7 @@ TEST(CliBench, ValidateWithReChecksEverySolvedRunInTheOtherPlugin) {
     EXPECT_EQ(run["validation"], "") << line;
   }
   // A plugin that is not there is an error at the key before any run.
-  std::ofstream(config) << "scenarios: [1]\nenvironments: 3\nvalidate_with: nosuch\nsystems:\n"
-                        << "  - {name: B, config: \""
-                        << (test::sourceDir() / "examples/pick_place/scenario{N}.yaml").string()
-                        << "\"}\n";
+  writeConfig("nosuch");
   const auto bad = test::runCommand(cli() + " bench " + config.string() + " --out " +
                                     (dir / "bad").string() + " --quiet");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
