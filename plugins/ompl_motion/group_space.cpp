@@ -282,7 +282,7 @@ std::vector<Eigen::VectorXd> GroupSpace::unwrap(const std::vector<Eigen::VectorX
     for (std::size_t i = 0; i < names_.size(); ++i) {
       if (!angular_[i]) continue;
       const auto e = static_cast<Eigen::Index>(i);
-      q[e] = out.back()[e] + wrapAngle(wrapped[w][e] - wrapped[w - 1][e]);
+      q[e] = out.back()[e] + so2Step(wrapped[w - 1][e], wrapped[w][e]);
     }
     out.push_back(q);
   }
