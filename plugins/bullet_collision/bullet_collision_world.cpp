@@ -123,6 +123,7 @@ BulletCollisionWorld::BulletCollisionWorld(const BulletCollisionWorld& other, in
     objects_.back().unpadded = other.objects_[i].unpadded;
     objects_.back().padded = other.objects_[i].padded;
     objects_.back().self_padded = other.objects_[i].self_padded;
+    objects_.back().bare = other.objects_[i].bare;
   }
 }
 
@@ -325,12 +326,14 @@ double BulletCollisionWorld::distance(const std::string& body_a, const std::stri
                         toBt(table_.body(b).pose));
 }
 
-const BulletCollisionWorld::Geometry& BulletCollisionWorld::selfGeometry(std::size_t id) {
+const BulletCollisionWorld::Geometry& BulletCollisionWorld::selfGeometry(std::size_t id,
+                                                                         bool clearance) {
   BodyObject& o = objects_[id];
-  if (!o.self_padded)
-    o.self_padded = makeGeometry(table_.body(id).shapes, 0.5 * settings_.self_padding,
-                                 settings_.hull_max_vertices);
-  return *o.self_padded;
+  std::shared_ptr<const Geometry>& g = clearance ? o.self_padded : o.bare;
+  if (!g)
+    g = makeGeometry(table_.body(id).shapes, clearance ? 0.5 * settings_.self_padding : 0.0,
+                     settings_.hull_max_vertices);
+  return *g;
 }
 
 double BulletCollisionWorld::deepestContact(const Geometry& ga, const Pose& pa, const Geometry& gb,
@@ -364,8 +367,9 @@ double BulletCollisionWorld::deepestContact(const Geometry& ga, const Pose& pa, 
 }
 
 bool BulletCollisionWorld::selfClearanceViolated(std::size_t a, std::size_t b, double* depth) {
-  *depth =
-      deepestContact(selfGeometry(a), table_.body(a).pose, selfGeometry(b), table_.body(b).pose);
+  const bool clearance = self_scope_.applies(table_.body(a), table_.body(b));
+  *depth = deepestContact(selfGeometry(a, clearance), table_.body(a).pose,
+                          selfGeometry(b, clearance), table_.body(b).pose);
   return *depth > settings_.penetration_tolerance;
 }
 

@@ -44,8 +44,8 @@ class BulletCollisionWorld final : public BodyTableWorld {
     /// Objects with padding > 0: each variant once built, so that attaching and detaching
     /// again only swaps (shared with clones).
     std::shared_ptr<const Geometry> unpadded, padded;
-    std::shared_ptr<const Geometry> self_padded;  ///< robot parts: see selfGeometry
-    std::unique_ptr<btCollisionObject> object;    // null for a body without shapes
+    std::shared_ptr<const Geometry> self_padded, bare;  ///< robot parts: see selfGeometry
+    std::unique_ptr<btCollisionObject> object;          // null for a body without shapes
   };
 
   BulletCollisionWorld(const BulletCollisionWorld& other, int /*clone tag*/);
@@ -55,10 +55,12 @@ class BulletCollisionWorld final : public BodyTableWorld {
   void syncPose(std::size_t id) override;
   /// Gives the body's tight box to the broadphase.
   void updateBox(std::size_t id);
-  /// The body's shapes padded by self_padding / 2 (built once, then shared with clones).
-  const Geometry& selfGeometry(std::size_t id);
+  /// The body's shapes padded by self_padding / 2, or bare (`clearance` false); each built
+  /// once, then shared with clones.
+  const Geometry& selfGeometry(std::size_t id, bool clearance);
   /// For two robot parts whose padded shapes touch: whether their self geometries
-  /// collide (the bare shapes are closer than self_padding), and how deep.
+  /// collide (the bare shapes are closer than self_padding, or, for a pair outside
+  /// self_padding_groups, overlap), and how deep.
   bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
   /// The deepest contact between two geometries, by the narrowphase inCollision uses.
   double deepestContact(const Geometry& ga, const Pose& pa, const Geometry& gb, const Pose& pb);

@@ -7,7 +7,8 @@ add_library(refinery_collision_common STATIC
   body_table_world.cpp
   collision_settings.cpp
   convex_hull.cpp
-  convex_hull_cache.cpp)
+  convex_hull_cache.cpp
+  self_clearance_scope.cpp)
 target_include_directories(refinery_collision_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(refinery_collision_common PUBLIC refinery::core PRIVATE refinery::bullet)
 set_target_properties(refinery_collision_common PROPERTIES

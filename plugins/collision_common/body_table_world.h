@@ -11,6 +11,7 @@
 #include "body_table.h"
 #include "collision_settings.h"
 #include "refinery/collision_world.h"
+#include "self_clearance_scope.h"
 
 namespace refinery::detail {
 
@@ -28,7 +29,9 @@ class BodyTableWorld : public CollisionWorld {
 
  protected:
   BodyTableWorld(BodyTable table, const CollisionSettings& settings)
-      : table_(std::move(table)), settings_(settings) {}
+      : table_(std::move(table)),
+        settings_(settings),
+        self_scope_(table_.robot().get(), settings_.self_padding_groups) {}
 
   /// Puts body `id`'s objects where the table has it now.
   virtual void syncPose(std::size_t id) = 0;
@@ -43,6 +46,7 @@ class BodyTableWorld : public CollisionWorld {
 
   BodyTable table_;
   CollisionSettings settings_;
+  SelfClearanceScope self_scope_;  ///< which robot pairs keep self_padding (the rest: bare)
 };
 
 }  // namespace refinery::detail

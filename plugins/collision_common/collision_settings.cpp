@@ -1,6 +1,7 @@
 #include "collision_settings.h"
 
 #include "refinery/config.h"
+#include "refinery/robot_model.h"
 
 namespace refinery::detail {
 
@@ -13,6 +14,21 @@ CollisionSettings parseCollisionSettings(const YAML::Node& config, const PluginC
   CollisionSettings settings;
   settings.padding = reader.getPositive("padding", settings.padding, true);
   settings.self_padding = reader.getPositive("self_padding", settings.self_padding, true);
+  settings.self_padding_groups =
+      reader.get<std::vector<std::string>>("self_padding_groups", settings.self_padding_groups);
+  for (const std::string& group : settings.self_padding_groups) {
+    if (context.robot && context.robot->hasGroup(group)) continue;
+    std::string known;
+    if (context.robot)
+      for (const JointGroup& g : context.robot->groups())
+        known += (known.empty() ? "" : ", ") + g.name;
+    reader.failAt("self_padding_groups",
+                  "collision plugin '" + plugin + "': the robot has no group '" + group +
+                      "' (its groups: " + (known.empty() ? "none" : known) + ")");
+  }
+  if (!settings.self_padding_groups.empty() && settings.self_padding <= 0.0)
+    reader.failAt("self_padding_groups", "collision plugin '" + plugin +
+                                             "': needs self_padding > 0 (the clearance to keep)");
   settings.penetration_tolerance =
       reader.getPositive("penetration_tolerance", settings.penetration_tolerance, true);
   const std::string mesh_as = reader.getChoice("mesh_as", "convex_hull", mesh_modes);

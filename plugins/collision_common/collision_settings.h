@@ -9,6 +9,10 @@
 //                                # and held objects), from 0 to 2 x padding: padding
 //                                # guards against the world, and a robot whose tucked
 //                                # arms sit millimetres apart must not collide with itself
+//   self_padding_groups: []      # the SRDF groups between which self_padding applies (e.g.
+//                                # [left_arm, right_arm]: the arms and what they hold keep
+//                                # it from each other, other robot pairs are judged bare);
+//                                # empty: between every two robot parts
 //   penetration_tolerance: 1e-5  # contacts shallower than this (metres) do not count, so
 //                                # objects resting on a surface are not "in collision"
 //   mesh_as: convex_hull         # how meshes collide; "convex_hull" (both plugins) or
@@ -32,6 +36,7 @@ enum class MeshMode { ConvexHull, Mesh };
 struct CollisionSettings {
   double padding = 0.0;
   double self_padding = 0.0;
+  std::vector<std::string> self_padding_groups;  ///< empty: every pair (self_clearance_scope.h)
   double penetration_tolerance = 1e-5;
   MeshMode mesh_as = MeshMode::ConvexHull;
   int hull_max_vertices = 0;  ///< 0: exact hulls

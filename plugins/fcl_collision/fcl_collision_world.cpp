@@ -326,13 +326,18 @@ double FclCollisionWorld::distance(const std::string& body_a, const std::string&
 }
 
 bool FclCollisionWorld::selfClearanceViolated(std::size_t a, std::size_t b, double* depth) {
-  for (const std::size_t id : {a, b})
-    if (!objects_[id].self_padded)
-      objects_[id].self_padded =
-          makeGeometry(table_.body(id).shapes, 0.5 * settings_.self_padding, settings_);
+  const bool clearance = self_scope_.applies(table_.body(a), table_.body(b));
+  for (const std::size_t id : {a, b}) {
+    std::shared_ptr<const Geometry>& g = clearance ? objects_[id].self_padded : objects_[id].bare;
+    if (!g)
+      g = makeGeometry(table_.body(id).shapes, clearance ? 0.5 * settings_.self_padding : 0.0,
+                       settings_);
+  }
+  const Geometry& ga = *(clearance ? objects_[a].self_padded : objects_[a].bare);
+  const Geometry& gb = *(clearance ? objects_[b].self_padded : objects_[b].bare);
   *depth = 0.0;
-  for (const Part& part_a : *objects_[a].self_padded) {
-    for (const Part& part_b : *objects_[b].self_padded) {
+  for (const Part& part_a : ga) {
+    for (const Part& part_b : gb) {
       result_.clear();
       fcl::collide(part_a.geometry.get(), table_.body(a).pose * part_a.origin,
                    part_b.geometry.get(), table_.body(b).pose * part_b.origin, request_, result_);
@@ -346,12 +351,14 @@ bool FclCollisionWorld::selfClearanceViolated(std::size_t a, std::size_t b, doub
 std::unique_ptr<CollisionWorld> FclCollisionWorld::clone() const {
   auto copy = std::unique_ptr<FclCollisionWorld>(new FclCollisionWorld(nullptr, settings_));
   copy->table_ = table_;
+  copy->self_scope_ = self_scope_;
   copy->objects_.clear();
   for (std::size_t i = 0; i < table_.size(); ++i) {
     copy->objects_.push_back(copy->makeObjects(i, objects_[i].geometry));
     copy->objects_.back().unpadded = objects_[i].unpadded;
     copy->objects_.back().padded = objects_[i].padded;
     copy->objects_.back().self_padded = objects_[i].self_padded;
+    copy->objects_.back().bare = objects_[i].bare;
   }
   return copy;
 }

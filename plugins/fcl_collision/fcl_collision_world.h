@@ -69,6 +69,7 @@ class FclCollisionWorld final : public BodyTableWorld {
     /// again only swaps (shared with clones).
     std::shared_ptr<const Geometry> unpadded, padded;
     std::shared_ptr<const Geometry> self_padded;  ///< robot parts: padded by self_padding / 2
+    std::shared_ptr<const Geometry> bare;         ///< robot parts outside self_padding_groups
     std::vector<std::unique_ptr<ShapeObject>> shapes;
   };
 
@@ -79,7 +80,8 @@ class FclCollisionWorld final : public BodyTableWorld {
   /// else only the moved shapes' leaves and their ancestors.
   void updateTree();
   /// For two robot parts whose padded shapes touch: whether their shapes padded by
-  /// self_padding / 2 collide (the bare shapes are closer than self_padding), how deep.
+  /// self_padding / 2 collide (the bare shapes are closer than self_padding; for a pair
+  /// outside self_padding_groups, whether the bare shapes overlap), how deep.
   bool selfClearanceViolated(std::size_t a, std::size_t b, double* depth);
   /// One pair of shapes whose boxes overlap; true when the query can stop.
   bool onPair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2);

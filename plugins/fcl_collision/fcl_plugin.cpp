@@ -2,6 +2,8 @@
 //   padding: 0.0                 metres added around every robot link shape and every
 //                                object while it is attached to a link
 //   self_padding: 0.0            clearance kept between two robot parts (<= 2 x padding)
+//   self_padding_groups: []      only between parts of different ones of these SRDF groups
+//                                (e.g. [left_arm, right_arm]); other robot pairs: bare shapes
 //   penetration_tolerance: 1e-5  contacts shallower than this do not count
 //   mesh_as: convex_hull         meshes collide as their convex hull (as in "bullet"), or
 //                                "mesh": as triangle surfaces (BVHModel<OBBRSS>; no padding)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,9 +22,11 @@ using testing::single;
 
 class CollisionSettings : public ::testing::TestWithParam<std::string> {};
 
-std::string errorOf(const std::string& plugin, const std::string& yaml) {
+std::string errorOf(const std::string& plugin, const std::string& yaml,
+                    std::shared_ptr<const RobotModel> robot = nullptr) {
   PluginLoader loader;
   PluginContext context;
+  context.robot = std::move(robot);
   context.config_file = "run.yaml";
   context.key_path = "plugins.collision_world";
   YAML::Node config = YAML::Load("plugin: " + plugin + "\n" + yaml);
@@ -157,6 +160,59 @@ TEST_P(CollisionSettings, SelfPaddingIsSeparateFromPadding) {
   }
   const std::string m = errorOf(GetParam(), "padding: 0.004\nself_padding: 0.01\n");
   EXPECT_NE(m.find("self_padding must be at most 2 x padding"), std::string::npos) << m;
+}
+
+// self_padding_groups: the clearance only between parts of different named groups. Boxes
+// held 1 mm apart, one in each hand, collide with a self_padding of 2 mm; a box fixed to the
+// torso (in no named group) 1 mm from the left hand's does not, as it does when every pair
+// keeps the clearance. Clones keep the scope.
+TEST_P(CollisionSettings, SelfPaddingGroupsKeepTheClearanceBetweenTheNamedGroupsOnly) {
+  const auto urdf = test::pr2LiteUrdf();
+  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
+  auto robot = RobotModel::load(urdf);
+  const RobotState state(robot);
+  const auto hold = [&](CollisionWorld& w, const std::string& name, const std::string& link,
+                        double y) {
+    const Pose where = at(3.0, y, 1.0);  // far from the robot: only the boxes meet
+    w.addObject(name, single(Shape::box(0.1, 0.1, 0.1)), where);
+    w.attachObject(name, link, state.linkPose(robot->linkIndex(link)).inverse() * where);
+  };
+  for (const bool scoped : {true, false}) {
+    auto w =
+        test::makePluginWorld(GetParam(), robot,
+                              std::string("{padding: 0.004, self_padding: 0.002") +
+                                  (scoped ? ", self_padding_groups: [left_arm, right_arm]}" : "}"));
+    w->setRobotState(state);
+    hold(*w, "left_box", "l_gripper_palm_link", 0.0);
+    hold(*w, "right_box", "r_gripper_palm_link", 0.101);
+    hold(*w, "torso_box", "torso_lift_link", -0.101);
+    CollisionReport report;
+    ASSERT_TRUE(w->inCollision(&report)) << "scoped " << scoped;
+    EXPECT_TRUE(report.involves("right_box")) << "scoped " << scoped;
+    EXPECT_EQ(report.involves("torso_box"), !scoped) << "scoped " << scoped;
+    w->removeObject("right_box");
+    EXPECT_EQ(w->inCollision(), !scoped) << "scoped " << scoped << ", right box gone";
+    EXPECT_EQ(w->clone()->inCollision(), !scoped) << "scoped " << scoped << ", a clone";
+  }
+  std::string m = errorOf(GetParam(),
+                          "padding: 0.004\nself_padding: 0.002\n"
+                          "self_padding_groups: [left_arm, tentacle]\n",
+                          robot);
+  EXPECT_NE(m.find("self_padding_groups"), std::string::npos) << m;
+  EXPECT_NE(m.find("no group 'tentacle'"), std::string::npos) << m;
+  EXPECT_NE(m.find("right_arm"), std::string::npos) << m;  // the groups it has
+  m = errorOf(GetParam(), "padding: 0.004\nself_padding_groups: [left_arm]\n", robot);
+  EXPECT_NE(m.find("needs self_padding > 0"), std::string::npos) << m;
+}
+
+TEST(CollisionSettingsSpheres, SelfPaddingGroupsAreRefused) {
+  const auto urdf = test::pr2LiteUrdf();
+  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
+  const std::string m =
+      errorOf("spheres", "padding: 0.004\nself_padding: 0.002\nself_padding_groups: [left_arm]\n",
+              RobotModel::load(urdf));
+  EXPECT_NE(m.find("run.yaml:4"), std::string::npos) << m;
+  EXPECT_NE(m.find("self_padding_groups"), std::string::npos) << m;
 }
 
 TEST_P(CollisionSettings, PenetrationToleranceIgnoresShallowContacts) {
