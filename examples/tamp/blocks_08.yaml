@@ -10,6 +10,8 @@ seed: 1
 plugins:
   task_planner: {plugin: ff, time_limit: 3}
   motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 20000, time_limit: 2.0}
+  # No clearance between the arms, unlike the other problems: the tucked arms it drives
+  # with sit less than 1 mm apart (l_upper_arm_link ~ r_wrist_flex_link).
   collision_world: {plugin: bullet, padding: 0.004}
   samplers:
     grasp_pose: {plugin: baseline}

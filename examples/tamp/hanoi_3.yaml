@@ -8,7 +8,10 @@ seed: 1
 plugins:
   task_planner: {plugin: ff, time_limit: 3}
   motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 20000, time_limit: 2.0}
-  collision_world: {plugin: bullet, padding: 0.004}
+  # The arms, and what they hold, keep 2 mm from each other (docs/collision.md): without it
+  # two arms passing close between two checked states grazed in FCL's re-check.
+  collision_world: {plugin: bullet, padding: 0.004, self_padding: 0.002,
+                    self_padding_groups: [left_arm, right_arm]}
   samplers:
     grasp_pose: {plugin: baseline}
     putdown_pose: {plugin: baseline}
