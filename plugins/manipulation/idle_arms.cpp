@@ -67,6 +67,17 @@ std::vector<const ArmInfo*> idleArmsInTheWay(const CollisionReport& report, cons
   return idle;
 }
 
+std::vector<const ArmInfo*> armsToClear(std::vector<const ArmInfo*> idle, const ArmInfo* next,
+                                        const GeometricState& state) {
+  idle.erase(std::remove_if(idle.begin(), idle.end(),
+                            [&](const ArmInfo* arm) {
+                              return next != nullptr && arm->name == next->name &&
+                                     !state.scene.heldBy(arm->tip_link).empty();
+                            }),
+             idle.end());
+  return idle;
+}
+
 OperatorResult applyClearingIdleArms(ManipulationPlan::Operator& op, const ArmInfo* working,
                                      const ArmInfo* next, const GeometricState& start,
                                      const GeometricState& home,
@@ -77,11 +88,7 @@ OperatorResult applyClearingIdleArms(ManipulationPlan::Operator& op, const ArmIn
   if (first.outcome.ok()) return first;
   std::vector<const ArmInfo*> idle =
       idleArmsInTheWay(first.outcome.collisions, working, start, res.arms);
-  // The arm the step after a base motion uses is not idle: it stays as it is (it carries
-  // its object on to where the plan puts it down).
-  idle.erase(std::remove_if(idle.begin(), idle.end(),
-                            [&](const ArmInfo* arm) { return next && arm->name == next->name; }),
-             idle.end());
+  idle = armsToClear(std::move(idle), next, start);
   if (idle.empty()) return first;
   // The arms go home one after the other, each carrying what it holds.
   OperatorResult cleared{{}, start, {}, 0, 0.0};

@@ -1,9 +1,9 @@
 #pragma once
 // The idle arm in the way: when a grasp or putdown of a two-armed robot fails because the
 // working arm (or what it holds) meets another arm (or what that one holds), or a base
-// motion fails because an arm the next step does not use (or what it holds) meets
-// something, that arm moves back to its posture at the start and the operator is tried
-// again from there. Private to the pick-place operators.
+// motion fails because an arm (or what it holds) meets something, unless the next step
+// uses that arm while it holds its object, that arm moves back to its posture at the start and the
+// operator is tried again from there. Private to the pick-place operators.
 
 #include <map>
 #include <string>
@@ -20,10 +20,17 @@ std::vector<const ArmInfo*> idleArmsInTheWay(const CollisionReport& report, cons
                                              const GeometricState& state,
                                              const std::vector<ArmInfo>& arms);
 
+/// Of `idle`, the arms that go home before a base motion is tried again: all but `next`
+/// (the arm the step after the base motion uses) while it holds something in `state`, as
+/// it carries that object on to where the plan puts it down. Empty, `next` goes home too:
+/// its next grasp starts with a transit anyway.
+std::vector<const ArmInfo*> armsToClear(std::vector<const ArmInfo*> idle, const ArmInfo* next,
+                                        const GeometricState& state);
+
 /// Runs `op` from `start`; when it fails with an idle arm in the way, moves each such arm
 /// to where it is in `home` (its posture at the problem's start) and runs `op` again from
 /// there. `working` is the arm `op` moves (null: a base motion); `next` the arm of the step
-/// after a base motion, which is not idle (null: none). The result counts the work of
+/// after a base motion (null: none; see armsToClear). The result counts the work of
 /// every attempt and starts with the arms' motions (phase "clear"). An arm already at home
 /// is not moved: then the first failure stands.
 OperatorResult applyClearingIdleArms(ManipulationPlan::Operator& op, const ArmInfo* working,

@@ -324,6 +324,29 @@ TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
   EXPECT_EQ(in_the_way[0]->name, "left");
 }
 
+// Before a base motion is tried again, the arms in the way go home, except the next step's
+// arm while it holds its object (it carries it on); empty, it goes home too.
+TEST(PickPlaceOperators, TheNextStepsArmStaysOnlyWhileItHoldsSomething) {
+  const ManipulationProblem problem = tableProblem(0.78, 0.05);
+  test::OperatorRig rig(problem);
+  GeometricState state = rig.initial();
+  const ArmInfo* left = armOfGroup(rig.arms(), "left_arm");
+  const ArmInfo* right = armOfGroup(rig.arms(), "right_arm");
+  ASSERT_NE(left, nullptr);
+  ASSERT_NE(right, nullptr);
+  const std::vector<const ArmInfo*> both = {left, right};
+  auto names = [](const std::vector<const ArmInfo*>& arms) {
+    std::string out;
+    for (const ArmInfo* arm : arms) out += arm->name + " ";
+    return out;
+  };
+  EXPECT_EQ(names(detail::armsToClear(both, left, state)), "left right ");  // left holds nothing
+  EXPECT_EQ(names(detail::armsToClear(both, nullptr, state)), "left right ");
+  state.scene.attach("can1", left->tip_link, Pose::Identity());
+  EXPECT_EQ(names(detail::armsToClear(both, left, state)), "right ");
+  EXPECT_EQ(names(detail::armsToClear(both, right, state)), "left right ");
+}
+
 TEST(PickPlaceOperators, UnknownActionsAndArmsAreErrors) {
   const ManipulationProblem problem = tableProblem(0.78, 0.05);
   test::OperatorRig rig(problem);
