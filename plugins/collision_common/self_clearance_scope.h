@@ -3,9 +3,8 @@
 // (collision_settings.h). With no `self_padding_groups`, every pair. With groups named
 // (`[left_arm, right_arm]`), only two parts moved by different ones of them: an arm's links,
 // and what its hand holds, against the other arm's. A robot's own close fits (pr2_lite's
-// shoulder beside its torso, its tucked arms against its base) then stay judged by their
-// bare shapes, while the two arms, which plan one after the other, keep a margin the final
-// check's step cannot eat.
+// shoulder beside its torso) then stay judged by their bare shapes, while the two arms, which plan
+// one after the other, keep a margin the final check's step cannot eat.
 
 #include <string>
 #include <vector>

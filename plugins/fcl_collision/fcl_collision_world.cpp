@@ -325,16 +325,18 @@ double FclCollisionWorld::distance(const std::string& body_a, const std::string&
                         table_.body(b).pose);
 }
 
+const FclCollisionWorld::Geometry& FclCollisionWorld::selfGeometry(std::size_t id, bool clearance) {
+  std::shared_ptr<const Geometry>& g = clearance ? objects_[id].self_padded : objects_[id].bare;
+  if (!g)
+    g = makeGeometry(table_.body(id).shapes, clearance ? 0.5 * settings_.self_padding : 0.0,
+                     settings_);
+  return *g;
+}
+
 bool FclCollisionWorld::selfClearanceViolated(std::size_t a, std::size_t b, double* depth) {
   const bool clearance = self_scope_.applies(table_.body(a), table_.body(b));
-  for (const std::size_t id : {a, b}) {
-    std::shared_ptr<const Geometry>& g = clearance ? objects_[id].self_padded : objects_[id].bare;
-    if (!g)
-      g = makeGeometry(table_.body(id).shapes, clearance ? 0.5 * settings_.self_padding : 0.0,
-                       settings_);
-  }
-  const Geometry& ga = *(clearance ? objects_[a].self_padded : objects_[a].bare);
-  const Geometry& gb = *(clearance ? objects_[b].self_padded : objects_[b].bare);
+  const Geometry& ga = selfGeometry(a, clearance);
+  const Geometry& gb = selfGeometry(b, clearance);
   *depth = 0.0;
   for (const Part& part_a : ga) {
     for (const Part& part_b : gb) {

@@ -79,6 +79,9 @@ class FclCollisionWorld final : public BodyTableWorld {
   /// The tree's boxes after bodies moved: FCL's update() after objects were registered,
   /// else only the moved shapes' leaves and their ancestors.
   void updateTree();
+  /// The body's shapes padded by self_padding / 2, or bare (`clearance` false); each built
+  /// once, then shared with clones.
+  const Geometry& selfGeometry(std::size_t id, bool clearance);
   /// For two robot parts whose padded shapes touch: whether their shapes padded by
   /// self_padding / 2 collide (the bare shapes are closer than self_padding; for a pair
   /// outside self_padding_groups, whether the bare shapes overlap), how deep.

@@ -1,9 +1,9 @@
 #pragma once
 // The idle arm in the way: when a grasp or putdown of a two-armed robot fails because the
 // working arm (or what it holds) meets another arm (or what that one holds), or a base
-// motion fails because an arm (or what it holds) meets something, unless the next step
-// uses that arm while it holds its object, that arm moves back to its posture at the start and the
-// operator is tried again from there. Private to the pick-place operators.
+// motion fails because an arm (or what it holds) meets something (unless the next step
+// uses that arm while it holds its object), that arm moves back to its posture at the
+// start and the operator is tried again from there. Private to the pick-place operators.
 
 #include <map>
 #include <string>

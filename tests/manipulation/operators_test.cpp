@@ -291,14 +291,23 @@ TEST(PickPlaceOperators, ArmsTuckForBaseMotionOnlyWhenNeeded) {
   EXPECT_EQ(phasesOf(posted, true), (Phases{"tuck", "tuck", "base", "untuck"}));
 }
 
-// Which idle arm a failure names (idle_arms.h): another arm's links, or what its hand
-// holds, against the working arm; never the working arm against itself or the scenery.
-TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
-  const ManipulationProblem problem = tableProblem(0.78, 0.05);
-  test::OperatorRig rig(problem);
+// pr2_lite at tableProblem's table, for the idle-arm tests: its start state and both arms.
+struct TwoArmTable {
+  ManipulationProblem problem = tableProblem(0.78, 0.05);
+  test::OperatorRig rig{problem};
   GeometricState state = rig.initial();
   const ArmInfo* left = armOfGroup(rig.arms(), "left_arm");
   const ArmInfo* right = armOfGroup(rig.arms(), "right_arm");
+};
+
+// Which idle arm a failure names (idle_arms.h): another arm's links, or what its hand
+// holds, against the working arm; never the working arm against itself or the scenery.
+TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
+  TwoArmTable t;
+  const ArmInfo* left = t.left;
+  const ArmInfo* right = t.right;
+  GeometricState& state = t.state;
+  test::OperatorRig& rig = t.rig;
   ASSERT_NE(left, nullptr);
   ASSERT_NE(right, nullptr);
   state.scene.attach("can1", left->tip_link, Pose::Identity());
@@ -327,11 +336,10 @@ TEST(PickPlaceOperators, TheIdleArmInTheWayIsTheOneItsLinksOrItsObjectName) {
 // Before a base motion is tried again, the arms in the way go home, except the next step's
 // arm while it holds its object (it carries it on); empty, it goes home too.
 TEST(PickPlaceOperators, TheNextStepsArmStaysOnlyWhileItHoldsSomething) {
-  const ManipulationProblem problem = tableProblem(0.78, 0.05);
-  test::OperatorRig rig(problem);
-  GeometricState state = rig.initial();
-  const ArmInfo* left = armOfGroup(rig.arms(), "left_arm");
-  const ArmInfo* right = armOfGroup(rig.arms(), "right_arm");
+  TwoArmTable t;
+  const ArmInfo* left = t.left;
+  const ArmInfo* right = t.right;
+  GeometricState& state = t.state;
   ASSERT_NE(left, nullptr);
   ASSERT_NE(right, nullptr);
   const std::vector<const ArmInfo*> both = {left, right};
