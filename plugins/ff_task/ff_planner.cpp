@@ -34,6 +34,8 @@ class FfPlanner final : public TaskPlanner {
 ///   ehc_relaxation: layered|add  EHC's relaxed plans: FF's layered graph or h_add best
 ///                                supporters (default layered)
 ///   fallback_relaxation: layered|add  the same for the best-first search (default add)
+///   negated_atoms: true|false    h_FF sees negative preconditions (e.g. "nothing obstructs
+///                                this grasp") through complement atoms (default true)
 ///   shorten_plan: true|false     rid the plan found of its detours: cycles, stretches one
 ///                                action does, removable actions (default true)
 class FfPlannerFactory final : public TaskPlannerFactory {
@@ -59,6 +61,7 @@ class FfPlannerFactory final : public TaskPlannerFactory {
         reader.getChoice("fallback_relaxation", "add", {"layered", "add"}) == "add"
             ? pddl::FfOptions::Relaxation::Add
             : pddl::FfOptions::Relaxation::Layered;
+    options.negated_atoms = reader.get<bool>("negated_atoms", options.negated_atoms);
     options.shorten_plan = reader.get<bool>("shorten_plan", options.shorten_plan);
     reader.finish();
     if (!options.ehc && !options.fallback)

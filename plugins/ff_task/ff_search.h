@@ -34,6 +34,8 @@ struct FfOptions {
   /// plateaus are too wide).
   enum class Relaxation { Layered, Add };
   Relaxation fallback_heuristic = Relaxation::Add;
+  /// The relaxation sees negative preconditions through complement atoms (relaxed_plan.h).
+  bool negated_atoms = true;
   /// The plan found loses its detours (plan_elimination.h) before it is returned.
   bool shorten_plan = true;
 };

@@ -14,33 +14,64 @@ constexpr long kLongInfinity = std::numeric_limits<long>::max();
 
 }  // namespace
 
-RelaxedPlanGraph::RelaxedPlanGraph(const GroundTask& task) : task_(task) {
+RelaxedPlanGraph::RelaxedPlanGraph(const GroundTask& task, bool negated_atoms) : task_(task) {
   const std::size_t n = task.atoms.size();
-  pre_of_.resize(n);
-  achievers_.resize(n);
+  complement_.assign(n, kNoComplement);
+  if (negated_atoms) {
+    auto note = [&](const GroundCondition& c) {
+      for (AtomId a : c.negative)
+        if (complement_[a] == kNoComplement) {
+          complement_[a] = static_cast<AtomId>(n + negated_.size());
+          negated_.push_back(a);
+        }
+    };
+    for (const GroundOperator& op : task.operators) {
+      note(op.precondition);
+      for (const auto& e : op.effects) note(e.condition);
+    }
+    note(task.goal);
+  }
+  const std::size_t total = n + negated_.size();
+  pre_of_.resize(total);
+  achievers_.resize(total);
+  // A condition's relaxed atoms: its positive atoms, and the complement of each negative
+  // one (none when negations are not compiled: the relaxation then drops them).
+  auto relaxed = [&](std::vector<AtomId> atoms, const GroundCondition& c) {
+    for (AtomId a : c.negative)
+      if (complement_[a] != kNoComplement) atoms.push_back(complement_[a]);
+    return atoms;
+  };
   for (std::size_t o = 0; o < task.operators.size(); ++o) {
     const GroundOperator& op = task.operators[o];
+    const std::vector<AtomId> op_pre = relaxed(op.precondition.positive, op.precondition);
     std::vector<AtomId> base_add;
     for (const auto& e : op.effects) {
-      if (e.condition.positive.empty()) {
-        base_add.insert(base_add.end(), e.add.begin(), e.add.end());
-      } else if (!e.add.empty()) {
-        std::vector<AtomId> pre = op.precondition.positive;
+      // Deleting an atom makes its complement true.
+      std::vector<AtomId> add = e.add;
+      for (AtomId d : e.del)
+        if (complement_[d] != kNoComplement) add.push_back(complement_[d]);
+      const bool conditional =
+          !e.condition.positive.empty() || (negated_atoms && !e.condition.negative.empty());
+      if (!conditional) {
+        base_add.insert(base_add.end(), add.begin(), add.end());
+      } else if (!add.empty()) {
+        std::vector<AtomId> pre = relaxed(op_pre, e.condition);
         pre.insert(pre.end(), e.condition.positive.begin(), e.condition.positive.end());
-        addAction(o, std::move(pre), e.add);
+        addAction(o, std::move(pre), std::move(add));
       }
     }
-    if (!base_add.empty()) addAction(o, op.precondition.positive, std::move(base_add));
+    if (!base_add.empty()) addAction(o, op_pre, std::move(base_add));
   }
-  level_.assign(n, kInfinity);
-  marked_.assign(n, 0);
-  cost_.assign(n, 0);
-  supporter_.assign(n, 0);
-  is_goal_.assign(n, 0);
-  for (AtomId g : task.goal.positive) is_goal_[g] = 1;
+  goal_ = relaxed(task.goal.positive, task.goal);
+  level_.assign(total, kInfinity);
+  marked_.assign(total, 0);
+  cost_.assign(total, 0);
+  supporter_.assign(total, 0);
+  is_goal_.assign(total, 0);
+  for (AtomId g : goal_) is_goal_[g] = 1;
   pre_sum_.resize(actions_.size());
-  true_stamp_.assign(n, 0);
-  true_layer_.assign(n, 0);
+  true_stamp_.assign(total, 0);
+  true_layer_.assign(total, 0);
   counter_.resize(actions_.size());
   pre_count_.resize(actions_.size());
   for (std::size_t r = 0; r < actions_.size(); ++r)
@@ -70,6 +101,11 @@ int RelaxedPlanGraph::evaluateAdd(const State& state, std::vector<std::size_t>* 
       cost_[a] = 0;
       heap.emplace(0, a);
     }
+  for (AtomId a : negated_)
+    if (!testBit(state, a)) {
+      cost_[complement_[a]] = 0;
+      heap.emplace(0, complement_[a]);
+    }
   auto fire = [&](std::size_t r) {
     const long c = pre_sum_[r] + 1;
     for (AtomId a : actions_[r].add)
@@ -80,7 +116,7 @@ int RelaxedPlanGraph::evaluateAdd(const State& state, std::vector<std::size_t>* 
       }
   };
   for (std::size_t r : no_pre_) fire(r);
-  std::size_t goals_open = task_.goal.positive.size();
+  std::size_t goals_open = goal_.size();
   ++stamp_;
   while (!heap.empty() && goals_open > 0) {
     const auto [c, a] = heap.top();
@@ -98,7 +134,7 @@ int RelaxedPlanGraph::evaluateAdd(const State& state, std::vector<std::size_t>* 
   used_ops_.clear();
   if (helpful != nullptr) helpful->clear();
   stack_.clear();
-  for (AtomId g : task_.goal.positive) stack_.push_back(g);
+  for (AtomId g : goal_) stack_.push_back(g);
   while (!stack_.empty()) {
     const AtomId g = stack_.back();
     stack_.pop_back();
@@ -132,8 +168,13 @@ int RelaxedPlanGraph::evaluate(const State& state, std::vector<std::size_t>* hel
       frontier_.push_back(a);
     }
   }
+  for (AtomId a : negated_)
+    if (!testBit(state, a)) {
+      level_[complement_[a]] = 0;
+      frontier_.push_back(complement_[a]);
+    }
   std::size_t goals_open = 0;
-  for (AtomId g : task_.goal.positive)
+  for (AtomId g : goal_)
     if (level_[g] == kInfinity) ++goals_open;
   int layer = 0;
   bool first = true;
@@ -165,7 +206,7 @@ int RelaxedPlanGraph::evaluate(const State& state, std::vector<std::size_t>* hel
 
 int RelaxedPlanGraph::extract(std::vector<std::size_t>* helpful) {
   int max_level = 0;
-  for (AtomId g : task_.goal.positive) max_level = std::max(max_level, level_[g]);
+  for (AtomId g : goal_) max_level = std::max(max_level, level_[g]);
   layers_.assign(static_cast<std::size_t>(max_level) + 1, {});
   ++stamp_;
   // FF's marks: an atom added by an action chosen while processing layer i counts as
@@ -178,7 +219,7 @@ int RelaxedPlanGraph::extract(std::vector<std::size_t>* helpful) {
     marked_[a] = stamp_;
     layers_[level_[a]].push_back(a);
   };
-  for (AtomId g : task_.goal.positive) subgoal(g);
+  for (AtomId g : goal_) subgoal(g);
   used_ops_.clear();
   for (int i = max_level; i >= 1; --i) {
     // Index loop: subgoals of lower layers are appended while this one is processed.

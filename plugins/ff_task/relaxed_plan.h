@@ -16,12 +16,19 @@ namespace refinery::pddl::ff_detail {
 inline constexpr int kInfinity = std::numeric_limits<int>::max();
 
 /// The delete relaxation: one relaxed action per operator (its unconditional adds) and
-/// one per conditional effect (precondition plus effect condition; negative literals are
-/// dropped, which keeps it a relaxation).
+/// one per conditional effect (precondition plus effect condition).
+///
+/// Negative literals: with `negated_atoms`, each atom a condition or the goal tests
+/// negatively gets a complement atom "not a", true where a is false and added by every
+/// effect that deletes a (as Fast Downward's translator does). Without it they are
+/// dropped. Both keep it a relaxation; the complements let h_FF see what a negative
+/// precondition costs: in pick_place, `(forall (?x) (not (obstructs ?x ?g ?o)))` costs
+/// nothing without them, so the heuristic is blind to every obstruction a failure added,
+/// and the search wanders 100 000 states where it should follow the moves that clear them.
 class RelaxedPlanGraph {
  public:
   /// `task` must outlive this.
-  explicit RelaxedPlanGraph(const GroundTask& task);
+  RelaxedPlanGraph(const GroundTask& task, bool negated_atoms);
 
   /// h_FF with h_add best supporters (as in Fast Downward's FF heuristic): the relaxed
   /// plan is the union of best supporters back from the goals; helpful actions are its
@@ -46,7 +53,12 @@ class RelaxedPlanGraph {
   /// The helpful actions of extract(): layer-0 actions that add a layer-1 subgoal.
   void collectHelpful(std::vector<std::size_t>& helpful);
 
+  static constexpr AtomId kNoComplement = std::numeric_limits<AtomId>::max();
+
   const GroundTask& task_;
+  std::vector<AtomId> complement_;  ///< per task atom: its complement's id, or kNoComplement
+  std::vector<AtomId> negated_;     ///< the task atoms that have a complement, in id order
+  std::vector<AtomId> goal_;        ///< the relaxed goal: positive atoms and complements
   std::vector<RelaxedAction> actions_;
   std::vector<std::vector<std::size_t>> pre_of_;
   std::vector<std::vector<std::size_t>> achievers_;

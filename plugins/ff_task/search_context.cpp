@@ -16,7 +16,7 @@ SearchContext::SearchContext(const GroundTask& ground_task, const FfOptions& ff_
       result(out),
       registry(ground_task.words()),
       deadline_(deadline),
-      rpg_(ground_task) {
+      rpg_(ground_task, ff_options.negated_atoms) {
   // Successor generation: each operator is listed under its first positive
   // precondition, so only the operators of atoms that are true get tested.
   by_atom_.resize(task.atoms.size());
@@ -35,7 +35,8 @@ int SearchContext::evaluate(const State& s, std::vector<std::size_t>* helpful) {
   const bool add =
       fallback ? options.fallback_heuristic == FfOptions::Relaxation::Add : options.add_supporters;
   int h = add ? rpg_.evaluateAdd(s, helpful) : rpg_.evaluate(s, helpful);
-  // Negative goals are invisible to the relaxation; a non-goal state is never 0.
+  // Without complement atoms negative goals are invisible to the relaxation; a non-goal
+  // state is never 0.
   if (h == 0 && !holds(task.goal, s)) h = 1;
   return h;
 }

@@ -30,13 +30,14 @@ const std::vector<std::string>& domains() {
 }
 
 /// Problems not in the suite: FF needs more than a couple of seconds (or does not solve
-/// them within 10 s).
+/// them within 10 s). snake/p01 is in: h_FF solves it in 0.2 s once it sees negative
+/// preconditions (FfOptions::negated_atoms), and not within 10 s without.
 const std::set<std::string>& slow() {
   static const std::set<std::string> names{
       "floortile/p03", "floortile/p04", "floortile/p05", "floortile/p06", "floortile/p07",
       "floortile/p08", "visitall/p03",  "visitall/p04",  "visitall/p05",  "visitall/p06",
-      "visitall/p07",  "visitall/p08",  "snake/p01",     "snake/p02",     "snake/p03",
-      "snake/p04",     "snake/p05",     "snake/p06"};
+      "visitall/p07",  "visitall/p08",  "snake/p02",     "snake/p03",     "snake/p04",
+      "snake/p05",     "snake/p06"};
   return names;
 }
 
