@@ -3,8 +3,9 @@
 /// Grounding: a Task's actions instantiated over its objects, keeping only what relaxed
 /// reachability from the initial state allows. Static predicates, equality and
 /// quantifiers are compiled away; disjunctions become several operators (DNF) with the
-/// same name and arguments; negative literals stay as such (the search tests them,
-/// the relaxation ignores them); conditional effects stay conditional.
+/// same name and arguments; negative literals stay as such (the search tests them;
+/// h_FF sees them through complement atoms, relaxed_plan.h); conditional effects stay
+/// conditional.
 
 #include <cstddef>
 #include <cstdint>
