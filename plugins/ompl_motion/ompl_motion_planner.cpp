@@ -379,21 +379,25 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
 
     auto sampler_seeds = std::make_shared<Rng>(call_rng.fork(1));
     GroupSpace group_space(model, group, start, goal, settings_, sampler_seeds);
+    // A planar base is checked at its own step when one is set (base_resolution).
+    OmplSettings settings = settings_;
+    if (group_space.isPlanarBase() && settings_.base_resolution)
+      settings.resolution = *settings_.base_resolution;
     auto si = std::make_shared<ob::SpaceInformation>(group_space.space());
     auto checker = std::make_shared<WorldValidityChecker>(si, group_space, group,
                                                           request.start_state, world, checked);
     si->setStateValidityChecker(checker);
-    auto validator = std::make_shared<StepMotionValidator>(si, group_space, settings_.resolution);
+    auto validator = std::make_shared<StepMotionValidator>(si, group_space, settings.resolution);
     si->setMotionValidator(validator);
     // What OMPL itself still steps by (PathGeometric::interpolate() without a count, which
     // the plugin does not call): about the same step on the longest component.
     const double extent = group_space.space()->getMaximumExtent();
-    si->setStateValidityCheckingResolution(std::min(1.0, settings_.resolution / extent));
+    si->setStateValidityCheckingResolution(std::min(1.0, settings.resolution / extent));
     si->setup();
 
-    const bool base_shortcuts = settings_.base_shortcuts && group_space.isPlanarBase();
+    const bool base_shortcuts = settings.base_shortcuts && group_space.isPlanarBase();
     const CallContext call{
-        settings_, si, *validator, base_shortcuts, checked, deadline, "group '" + group.name + "'"};
+        settings, si, *validator, base_shortcuts, checked, deadline, "group '" + group.name + "'"};
     if (auto failure = checkEndpoints(call, group_space, *checker, start, goal, result.collisions))
       return fail(*failure);
 
@@ -406,12 +410,12 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     const std::uint_fast32_t planner_seed = seed32(call_rng);
     const std::uint_fast32_t simplifier_seed = seed32(call_rng);
     og::PathGeometric path(si);
-    std::string how = settings_.planner;
+    std::string how = settings.planner;
     std::optional<og::PathGeometric> direct;
-    if (settings_.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
+    if (settings.direct_first && si->checkMotion(start_state.get(), goal_state.get())) {
       direct = og::PathGeometric(si, start_state.get(), goal_state.get());
       how = "direct motion";
-    } else if (settings_.direct_first && call.base_shortcuts) {
+    } else if (settings.direct_first && call.base_shortcuts) {
       // A base that cannot turn while it drives may still turn before or after.
       direct = connectBase(si, start_state.get(), goal_state.get());
       if (direct) how = "direct base motion (drive and turn)";
@@ -422,15 +426,15 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
       if (auto failure = revalidate(call, path, how)) return fail(*failure);
     } else {
       const Seeds seeds{planner_seed, simplifier_seed};
-      const double coarse = std::max(settings_.resolution, settings_.search_resolution);
+      const double coarse = std::max(settings.resolution, settings.search_resolution);
       auto failure = searchPath(call, pdef, coarse, seeds, path, how, result.simplify_time_s);
-      if (failure && failure->revalidation && coarse > settings_.resolution) {
+      if (failure && failure->revalidation && coarse > settings.resolution) {
         // The coarse search stepped over an obstacle that the final check found: search
         // again at the final step, which costs more but gives the same answer every run.
         const std::string coarse_failure = failure->message;
-        how = settings_.planner;
+        how = settings.planner;
         failure =
-            searchPath(call, pdef, settings_.resolution, seeds, path, how, result.simplify_time_s);
+            searchPath(call, pdef, settings.resolution, seeds, path, how, result.simplify_time_s);
         const std::string again = "searched again at resolution after " + coarse_failure;
         if (failure)
           failure->message = again + "; then " + failure->message;

@@ -18,6 +18,10 @@
 //                          as metres at 1 m from its axis), metres for prismatic joints (a
 //                          base's x and y). The returned path is re-checked at this step
 //                          before it counts as solved.
+//   base_resolution: -     the same for a planar base group (default: `resolution`); a
+//                          padding keeps a path clear between its checked states only while
+//                          a step moves no point of the robot more than about twice the
+//                          padding, e.g. 0.008 with a 4 mm padding.
 //   search_resolution: 0.1 the same step while searching and shortening (coarser is
 //                          cheaper); the path found is then re-checked at `resolution`, and
 //                          if it fails, shortened again and, failing that, searched for

@@ -87,6 +87,8 @@ OmplSettings parseOmplSettings(const YAML::Node& config, const PluginContext& co
   s.max_checks = static_cast<std::size_t>(reader.getInt("max_checks", 0, 0, 1000000000000LL));
   s.resolution = reader.getPositive("resolution", s.resolution);
   s.search_resolution = reader.getPositive("search_resolution", s.search_resolution);
+  if (reader.has("base_resolution"))
+    s.base_resolution = reader.getPositive("base_resolution", s.resolution);
   s.direct_first = reader.get<bool>("direct_first", s.direct_first);
   s.simplify = reader.get<bool>("simplify", s.simplify);
   s.base_shortcuts = reader.get<bool>("base_shortcuts", s.base_shortcuts);

@@ -27,6 +27,11 @@ struct OmplSettings {
   /// Longest step between checked states of the final path (and of a direct motion): a
   /// Euclidean length over the group's variables (GroupSpace::stepDistance).
   double resolution = 0.02;
+  /// For a planar base group, `resolution` in its place (unset: `resolution`). A base's
+  /// step is mostly metres of travel, and a padding only keeps a path clear of what the
+  /// checks between its states could miss while no point of the robot moves more than
+  /// about twice the padding in one step: 0.008 with a 4 mm padding.
+  std::optional<double> base_resolution;
   /// Longest step while searching and shortening; the path found is then re-checked at
   /// `resolution` (if it fails: shortened again at `resolution`, then the planner's own
   /// path, then a search at `resolution`). Below `resolution` it counts as `resolution`.

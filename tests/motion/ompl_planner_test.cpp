@@ -96,6 +96,38 @@ TEST_P(ArmAroundPost, BaseDrivesAroundAWallInSE2) {
   EXPECT_TRUE(went_around);
 }
 
+// A straight base drive that cuts a low block's corner by 1.3 mm. With the 4 mm padding the
+// colliding stretch is 15 mm long and falls between two states checked 2 cm apart, so at
+// the default step the direct motion counts as free; `base_resolution: 0.008` (no step
+// longer than twice the padding) finds it, and the planner goes around.
+TEST_P(ArmAroundPost, ABaseStepOfTwiceThePaddingFindsACutCorner) {
+  // Planned with the TAMP configs' 4 mm padding, not the fixture's 1 cm.
+  plan_world_ = makePluginWorld(GetParam().plan_with, robot_.model(), "{padding: 0.004}");
+  check_world_->removeObject("post");
+  for (auto* world : {plan_world_.get(), check_world_.get()})
+    world->addObject("block", boxShape(0.2, 0.2, 0.15), at(0.0, 0.0, 0.075));
+  // The mover's 0.4 m base box against the 0.2 m block: in collision where |x|, |y| < 0.3.
+  // The drive runs along x + y = 0.6 - s, crossing the corner (0.3, 0.3) 1.3 mm deep.
+  const double s = 0.0026;
+  const RobotState start = robot_.state(0.9, -0.3 - s, 0.0, 0.0, 2.5, 0.0);
+  const Eigen::Vector3d from(0.9, -0.3 - s, 0.0);
+  const Eigen::Vector3d goal(-0.3, 0.9 - s, 0.0);
+  ASSERT_NE(firstCollision(*check_world_, start, "base", {from, goal}, 0.0005), "");
+
+  const std::string bounds = "base_bounds: [-3, 3, -3, 3], time_limit: 5";
+  const MotionPlanResult coarse =
+      makeOmpl("{" + bounds + "}")->plan({"base", start, goal}, *plan_world_, Deadline::never());
+  ASSERT_EQ(coarse.status, MotionStatus::Solved) << coarse.message;
+  EXPECT_EQ(coarse.path.size(), 2u) << coarse.message;  // the direct motion
+  EXPECT_NE(firstCollision(*check_world_, start, "base", coarse.path, 0.0005), "");
+
+  const MotionPlanResult fine = makeOmpl("{" + bounds + ", base_resolution: 0.008}")
+                                    ->plan({"base", start, goal}, *plan_world_, Deadline::never());
+  ASSERT_EQ(fine.status, MotionStatus::Solved) << fine.message;
+  EXPECT_GT(fine.path.size(), 2u) << fine.message;
+  EXPECT_EQ(firstCollision(*check_world_, start, "base", fine.path, 0.0005), "");
+}
+
 INSTANTIATE_TEST_SUITE_P(OtherPlugin, ArmAroundPost,
                          ::testing::Values(PluginPair{"bullet", "fcl"},
                                            PluginPair{"fcl", "bullet"}),

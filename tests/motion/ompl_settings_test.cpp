@@ -45,6 +45,7 @@ TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(configError("{time_limit: -1}").find("time_limit"), std::string::npos);
   EXPECT_NE(configError("{resolution: 0}").find("resolution"), std::string::npos);
   EXPECT_NE(configError("{search_resolution: -0.1}").find("search_resolution"), std::string::npos);
+  EXPECT_NE(configError("{base_resolution: 0}").find("base_resolution"), std::string::npos);
   EXPECT_NE(configError("{base_shortcuts: 3}").find("base_shortcuts"), std::string::npos);
   EXPECT_NE(configError("{simplify_time: -0.5}").find("simplify_time"), std::string::npos);
   EXPECT_NE(configError("{simplify: maybe}").find("simplify"), std::string::npos);
@@ -59,7 +60,8 @@ TEST(OmplSettings, BadValuesAreRefusedNamingTheKey) {
                         " simplify_time: 0.2, smooth: true, direct_first: false, interpolate: "
                         "true, max_waypoints: 50,"
                         " base_bounds: [-1, 1, -2, 2], base_margin: 0.5, seed: 4, log_level: error,"
-                        " max_checks: 20000, search_resolution: 0.05, base_shortcuts: false,"
+                        " max_checks: 20000, search_resolution: 0.05, base_resolution: 0.008,"
+                        " base_shortcuts: false,"
                         " planner_params: {range: 0.3}}"),
             "");
 }
