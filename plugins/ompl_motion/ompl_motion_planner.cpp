@@ -344,7 +344,9 @@ std::vector<Eigen::VectorXd> groupPath(const GroupSpace& group_space, const og::
 }  // namespace
 
 OmplMotionPlanner::OmplMotionPlanner(OmplSettings settings)
-    : settings_(std::move(settings)), call_seeds_(settings_.seed) {}
+    : settings_(std::move(settings)), base_settings_(settings_), call_seeds_(settings_.seed) {
+  if (settings_.base_resolution) base_settings_.resolution = *settings_.base_resolution;
+}
 
 MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, CollisionWorld& world,
                                          Deadline deadline) {
@@ -380,9 +382,7 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     auto sampler_seeds = std::make_shared<Rng>(call_rng.fork(1));
     GroupSpace group_space(model, group, start, goal, settings_, sampler_seeds);
     // A planar base is checked at its own step when one is set (base_resolution).
-    OmplSettings settings = settings_;
-    if (group_space.isPlanarBase() && settings_.base_resolution)
-      settings.resolution = *settings_.base_resolution;
+    const OmplSettings& settings = group_space.isPlanarBase() ? base_settings_ : settings_;
     auto si = std::make_shared<ob::SpaceInformation>(group_space.space());
     auto checker = std::make_shared<WorldValidityChecker>(si, group_space, group,
                                                           request.start_state, world, checked);

@@ -22,6 +22,8 @@ class OmplMotionPlanner final : public MotionPlanner {
 
  private:
   OmplSettings settings_;
+  /// settings_ with base_resolution as the resolution: what a planar base group plans with.
+  OmplSettings base_settings_;
   Rng call_seeds_;
 };
 
