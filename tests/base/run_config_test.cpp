@@ -47,7 +47,8 @@ TEST_F(RunConfigTest, ReadsEverySectionAndResolvesPathsAgainstTheFile) {
       "  samplers:\n"
       "    grasp_pose: {plugin: uniform}\n"
       "    base_pose: {plugin: baseline, extra: 1}\n"
-      "refinement: {algorithm: backtracking, max_iterations: 7, max_replans: 2}\n"
+      "refinement: {algorithm: backtracking, max_iterations: 7, max_replans: 2,"
+      " return_after_repeats: 12, raise: most_frequent}\n"
       "training: {problems: 3, samples_per_problem: 9, episode_length: 2, step_size: 0.5}\n"));
   EXPECT_EQ(config.robot, (dir_ / "models" / "robot.urdf").lexically_normal());
   EXPECT_EQ(config.seed, 42U);
@@ -63,6 +64,8 @@ TEST_F(RunConfigTest, ReadsEverySectionAndResolvesPathsAgainstTheFile) {
   EXPECT_EQ(config.samplers.at("base_pose").settings["extra"].as<int>(), 1);
   EXPECT_EQ(config.refinement.algorithm, "backtracking");
   EXPECT_EQ(config.refinement.max_iterations, 7);
+  EXPECT_EQ(config.refinement.return_after_repeats, 12);
+  EXPECT_EQ(config.refinement.raise, "most_frequent");
   EXPECT_EQ(config.training.samples_per_problem, 9);
   EXPECT_EQ(config.pluginSpecs().size(), 6U);  // domain, three planners and worlds, two samplers
   EXPECT_EQ(config.contextFor(config.task_planner).config_dir, dir_ / "configs");
@@ -123,6 +126,10 @@ TEST_F(RunConfigTest, BadValues) {
             std::string::npos);
   EXPECT_NE(errorOf("training: {step_size: 0}\n").find("must be a finite number > 0"),
             std::string::npos);
+  EXPECT_NE(errorOf("refinement: {raise: first}\n").find("unknown value 'first'"),
+            std::string::npos);
+  const std::string repeats = errorOf("refinement: {return_after_repeats: -1}\n");
+  EXPECT_NE(repeats.find("refinement.return_after_repeats"), std::string::npos) << repeats;
   EXPECT_NE(errorOf("seed: -3\n").find("seed: expected a non-negative integer"), std::string::npos);
 }
 

@@ -239,8 +239,8 @@ class FakeDomainPipeline : public ::testing::Test {
                         << "  task_planner: {plugin: ff}\n"
                         << "  collision_world: {plugin: bullet}\n"
                         << "  samplers: " << samplers << "\n"
-                        << "refinement: {algorithm: randomized, max_iterations: 3, max_replans: "
-                        << max_replans << ", time_limit: 30}\n";
+                        << "refinement: {algorithm: randomized, " << refinement_
+                        << ", max_replans: " << max_replans << ", time_limit: 30}\n";
     PluginLoader loader(test::buildTreePlugins());
     loader.addFactory(PluginInterface::Domain, "test_doors", std::make_shared<DoorsFactory>(),
                       "fake_domain_pipeline_test");
@@ -257,6 +257,7 @@ class FakeDomainPipeline : public ::testing::Test {
   }
 
   test::TempDir dir_;
+  std::string refinement_ = "max_iterations: 3";  // the refinement's other keys
 };
 
 TEST_F(FakeDomainPipeline, SolvesAtOnceWhenNothingFails) {
@@ -278,6 +279,17 @@ TEST_F(FakeDomainPipeline, ReplansAroundTheFactOfAFailure) {
   // Three iterations on door1 (each a failed motion plan), one on door2.
   EXPECT_EQ(outcome.all_refinements.mp_calls, 4);
   EXPECT_EQ(outcome.final_refinement.mp_calls, 1);
+}
+
+TEST_F(FakeDomainPipeline, ReturnsToTheTaskPlannerWhenTheSameFactRepeats) {
+  refinement_ = "max_iterations: 50, return_after_repeats: 2";
+  const RunOutcome outcome = run("[{name: door1, fails: 9}, {name: door2, fails: 0}]");
+  ASSERT_TRUE(outcome.solved) << outcome.message;
+  EXPECT_EQ(outcome.facts, std::vector<std::string>{"(blocked door1)"});
+  // Two failures on door1 that both say (blocked door1), then door2: not 50 + 1.
+  EXPECT_EQ(outcome.all_refinements.mp_calls, 3);
+  refinement_ = "max_iterations: 50";
+  EXPECT_EQ(run("[{name: door1, fails: 9}, {name: door2, fails: 0}]").all_refinements.mp_calls, 51);
 }
 
 TEST_F(FakeDomainPipeline, ForgetsTheFactsWhenTogetherTheyLeaveNoPlan) {

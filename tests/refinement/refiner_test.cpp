@@ -2,7 +2,10 @@
 // [0, 1], feasibility and operator success are simple predicates of their values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
+#include <map>
+#include <tuple>
 
 #include "refinery/refinement/refiner.h"
 
@@ -201,6 +204,99 @@ TEST(Randomized, GivesUpAtTheIterationLimitWithTheLastFailure) {
   EXPECT_EQ(result.last_failure->op, 1U);
   EXPECT_EQ(problem.stats().iterations, 25U);
   EXPECT_EQ(problem.stats().resamples, 25U);
+}
+
+// The return rule (return_after_repeats): op1 fails either way, its news "a" when p1 < 0.5
+// and "b" otherwise; the first piece of news to come K times ends the refinement.
+TEST(Randomized, ReturnsToTheTaskPlannerWhenTheSameNewsComesKTimes) {
+  FakeProblem problem(2);
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return true; }));
+  problem.ops.push_back(makeOp({1}, [](const auto&) { return false; }));
+  RandomizedRefinementSettings settings;
+  settings.max_iterations = 1000;
+  settings.return_after_repeats = 4;
+  std::map<std::string, int> seen;
+  settings.news = [&](const RefinementFailure& failure) {
+    EXPECT_EQ(failure.op, 1U);
+    const std::string news = problem.current()[1] < 0.5 ? "a" : "b";
+    ++seen[news];
+    return news;
+  };
+  Rng rng(9);
+  const RefinementResult result = refineRandomized(problem, settings, rng, Deadline::never());
+  EXPECT_FALSE(result.solved);
+  EXPECT_EQ(result.status, RefinementResult::Status::IterationLimit);
+  ASSERT_TRUE(result.last_failure.has_value());
+  EXPECT_EQ(result.last_failure->op, 1U);
+  // Stopped at the fourth "a" or the fourth "b", whichever came first, the other fewer.
+  EXPECT_EQ(std::max(seen["a"], seen["b"]), 4);
+  EXPECT_LT(std::min(seen["a"], seen["b"]), 4);
+  EXPECT_EQ(problem.stats().iterations, static_cast<std::size_t>(seen["a"] + seen["b"]));
+  // The last failure is the repeated one: its news is what the last call returned.
+  const std::string last = problem.current()[1] < 0.5 ? "a" : "b";
+  EXPECT_EQ(seen[last], 4);
+}
+
+TEST(Randomized, NoNewsNeverEndsARefinementEarly) {
+  FakeProblem problem(1);
+  problem.ops.push_back(makeOp({0}, [](const auto&) { return false; }));
+  RandomizedRefinementSettings settings;
+  settings.max_iterations = 30;
+  settings.return_after_repeats = 2;
+  settings.news = [](const RefinementFailure&) { return std::string(); };
+  Rng rng(1);
+  const RefinementResult result = refineRandomized(problem, settings, rng, Deadline::never());
+  EXPECT_EQ(result.status, RefinementResult::Status::IterationLimit);
+  EXPECT_EQ(problem.stats().iterations, 30U);
+}
+
+TEST(Randomized, TheReturnRuleSwitchedOffGivesAlgorithmOnesRunExactly) {
+  auto run = [](std::size_t repeats) {
+    FakeProblem problem(2);
+    problem.ops.push_back(makeOp({0, 1}, [](const auto& v) { return v[0] + v[1] > 1.8; }));
+    RandomizedRefinementSettings settings;
+    settings.max_iterations = 5000;
+    settings.return_after_repeats = repeats;
+    settings.news = [](const RefinementFailure&) { return std::string("always the same"); };
+    Rng rng(13);
+    const RefinementResult result = refineRandomized(problem, settings, rng, Deadline::never());
+    return std::make_tuple(result.solved, problem.current(), problem.stats().iterations);
+  };
+  FakeProblem plain(2);
+  plain.ops.push_back(makeOp({0, 1}, [](const auto& v) { return v[0] + v[1] > 1.8; }));
+  Rng rng(13);
+  const bool solved = refineRandomized(plain, {5000, 50}, rng, Deadline::never()).solved;
+  EXPECT_EQ(run(0), std::make_tuple(solved, plain.current(), plain.stats().iterations));
+  EXPECT_TRUE(std::get<0>(run(0)));
+  // Switched on, the same news ends it after three failures.
+  EXPECT_EQ(std::get<2>(run(3)), 3U);
+  EXPECT_FALSE(std::get<0>(run(3)));
+}
+
+TEST(Randomized, NamesTheNewsThatCameMostOftenWhenAskedTo) {
+  auto run = [](bool most_frequent) {
+    FakeProblem problem(1);
+    problem.ops.push_back(makeOp({0}, [](const auto&) { return false; }));
+    RandomizedRefinementSettings settings;
+    settings.max_iterations = 200;
+    settings.raise_most_frequent = most_frequent;
+    std::map<std::string, int> seen;
+    // "often" for 80% of the values, "rarely" for the rest, nothing for none.
+    settings.news = [&](const RefinementFailure&) {
+      const std::string news = problem.current()[0] < 0.8 ? "often" : "rarely";
+      ++seen[news];
+      return news;
+    };
+    Rng rng(21);
+    const RefinementResult result = refineRandomized(problem, settings, rng, Deadline::never());
+    EXPECT_EQ(result.status, RefinementResult::Status::IterationLimit);
+    EXPECT_EQ(problem.stats().iterations, 200U);  // the limit is unchanged
+    return std::make_pair(result.most_frequent_news, seen);
+  };
+  const auto [named, seen] = run(true);
+  EXPECT_GT(seen.at("often"), seen.at("rarely"));
+  EXPECT_EQ(named, "often");
+  EXPECT_EQ(run(false).first, "");  // Algorithm 1: the last failure alone
 }
 
 TEST(Randomized, FixedParametersAreNeverResampled) {

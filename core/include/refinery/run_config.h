@@ -53,7 +53,13 @@ struct RefinementSettings {
   std::string algorithm = "randomized";  ///< randomized | backtracking
   int max_iterations = 100;              ///< Algorithm 1's N (resamples per refinement)
   int max_replans = 5;                   ///< task plans tried after the first
-  double time_limit_s = 60.0;            ///< whole run
+  /// Return to the task planner once the same new failure facts came this often in one
+  /// refinement (randomized only; 0: Algorithm 1's fixed max_iterations alone).
+  int return_after_repeats = 0;
+  /// Which failure a refinement that gives up raises as facts: `last` (Algorithm 1) or
+  /// `most_frequent` (the new facts its failures named most often; randomized only).
+  std::string raise = "last";
+  double time_limit_s = 60.0;  ///< whole run
 };
 
 /// The rewards of Chitnis et al. 2016, Sec. V-A (`training: {rewards: {...}}`).

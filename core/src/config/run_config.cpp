@@ -267,6 +267,9 @@ RunConfig runConfigFromYaml(const YAML::Node& root, const fs::path& file, bool w
     r.max_iterations =
         static_cast<int>(refinement.getInt("max_iterations", r.max_iterations, 1, 1000000));
     r.max_replans = static_cast<int>(refinement.getInt("max_replans", r.max_replans, 0, 10000));
+    r.return_after_repeats = static_cast<int>(
+        refinement.getInt("return_after_repeats", r.return_after_repeats, 0, 1000000));
+    r.raise = refinement.getChoice("raise", r.raise, {"last", "most_frequent"});
     r.time_limit_s = refinement.getPositive("time_limit", r.time_limit_s);
     refinement.finish();
   }

@@ -337,6 +337,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     bound->setObserver(observer);
     Rng refine_rng = rng.fork("refine").fork(static_cast<std::uint64_t>(attempt));
     RefinementResult result;
+    std::map<std::string, std::vector<std::string>> facts_of_news;  // what each news said
     if (training) {
       RandomizedRefinementSettings settings;
       settings.continue_after_success = true;
@@ -351,6 +352,23 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     } else {
       RandomizedRefinementSettings settings;
       settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
+      settings.return_after_repeats =
+          static_cast<std::size_t>(config_.refinement.return_after_repeats);
+      settings.raise_most_frequent = config_.refinement.raise == "most_frequent";
+      // News is what a failure would add to the facts the task planner already has.
+      settings.news = [&](const RefinementFailure& failure) {
+        std::string news;
+        std::vector<std::string> fresh;
+        for (auto& fact : bound->failureFacts(failure.op, failure.outcome)) {
+          if (!base_task.declaresPredicateOf(fact) ||
+              std::find(facts.begin(), facts.end(), fact) != facts.end())
+            continue;
+          news += fact;
+          fresh.push_back(std::move(fact));
+        }
+        if (!news.empty()) facts_of_news[news] = std::move(fresh);
+        return news;
+      };
       result = refineRandomized(*bound, settings, refine_rng, deadline);
     }
     outcome.final_refinement = bound->stats();
@@ -366,8 +384,11 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     if (result.status == RefinementResult::Status::Timeout)
       return finish(RunStatus::Timeout, result.message);
     if (result.last_failure) {
-      for (const auto& fact :
-           bound->failureFacts(result.last_failure->op, result.last_failure->outcome)) {
+      const std::vector<std::string> raised =
+          result.most_frequent_news.empty()
+              ? bound->failureFacts(result.last_failure->op, result.last_failure->outcome)
+              : facts_of_news.at(result.most_frequent_news);
+      for (const auto& fact : raised) {
         // A domain file that predates a kind of fact (a `pddl:` variant) cannot be told it;
         // the fact is still reported.
         if (base_task.declaresPredicateOf(fact) &&

@@ -1,5 +1,6 @@
 // Randomized refinement, Chitnis et al. 2016, Algorithm 1.
 #include <algorithm>
+#include <map>
 
 #include "refinery/refinement/refiner.h"
 
@@ -68,6 +69,11 @@ RefinementResult refineRandomized(RefinementProblem& problem,
   }
 
   const std::size_t n = problem.operatorCount();
+  // How often each piece of news came in this refinement (return_after_repeats).
+  std::map<std::string, std::size_t> news_count;
+  const bool counts_news =
+      (settings.return_after_repeats > 0 || settings.raise_most_frequent) && settings.news;
+  std::size_t most_count = 0;
   for (std::size_t iteration = 0; iteration < settings.max_iterations; ++iteration) {
     if (deadline.expired()) {
       result.status = RefinementResult::Status::Timeout;
@@ -94,6 +100,22 @@ RefinementResult refineRandomized(RefinementProblem& problem,
     } else {
       result.solved = false;
       result.last_failure = failure;
+      if (counts_news) {
+        const std::string news = settings.news(*failure);
+        const std::size_t count = news.empty() ? 0 : ++news_count[news];
+        if (settings.raise_most_frequent && count > 0 && count >= most_count) {
+          most_count = count;
+          result.most_frequent_news = news;
+        }
+        if (count > 0 && settings.return_after_repeats > 0 &&
+            count >= settings.return_after_repeats) {
+          result.status = RefinementResult::Status::IterationLimit;
+          result.message = "the same failure came " +
+                           std::to_string(settings.return_after_repeats) +
+                           " times: returned to the task planner";
+          return result;
+        }
+      }
       candidates = resampleCandidates(problem, *failure);
       if (candidates.empty()) {
         result.status = RefinementResult::Status::Infeasible;

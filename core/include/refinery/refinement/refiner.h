@@ -4,6 +4,7 @@
 /// refinement (TRYREFINE of Srivastava et al. 2014).
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,9 @@ struct RefinementResult {
   bool solved = false;
   enum class Status { Solved, IterationLimit, Timeout, Infeasible } status = Status::Infeasible;
   std::optional<RefinementFailure> last_failure;  ///< raised to the task planner as facts
+  /// With raise_most_frequent: the news that came most often in this refinement (what to
+  /// raise instead of last_failure's), or "" when none came.
+  std::string most_frequent_news;
   std::string message;
 };
 
@@ -34,12 +38,23 @@ struct RandomizedRefinementSettings {
   /// random and go on until the resample budget is spent (never stops at success).
   bool continue_after_success = false;
   std::size_t max_resamples = 0;  ///< with continue_after_success: L; 0 = unbounded
+  /// Returns to the task planner before max_iterations (not in the paper, whose limit is
+  /// fixed): when `news` has named the same thing for `return_after_repeats` failures of
+  /// this refinement, that failure is the one raised. 0 (or no `news`): Algorithm 1's
+  /// fixed limit only. `news` says what a failure would tell the task planner that it does
+  /// not know yet (e.g. its new failure facts, joined), or "" when nothing.
+  std::size_t return_after_repeats = 0;
+  /// At the iteration limit, name the news that came most often (most_frequent_news; ties:
+  /// the one that reached that count last), not only the last failure.
+  bool raise_most_frequent = false;
+  std::function<std::string(const RefinementFailure&)> news = nullptr;
 };
 
 /// Algorithm 1. Initialises every parameter with an IK-feasible value; motion plans the
 /// operators in order; on a motion-planning failure resamples a random parameter of the
 /// failing operator, on a precondition violation a random parameter of the violated
-/// predicate; stops at success or after max_iterations.
+/// predicate; stops at success, after max_iterations, or when the same news repeats
+/// (return_after_repeats).
 RefinementResult refineRandomized(RefinementProblem& problem,
                                   const RandomizedRefinementSettings& settings, Rng& rng,
                                   Deadline deadline);
