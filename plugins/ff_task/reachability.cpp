@@ -3,7 +3,16 @@
 
 namespace refinery::pddl::ff_detail {
 
-Reachability::Reachability(const LiftedTask& lifted) : lifted_(lifted) {
+namespace {
+std::vector<std::size_t> aritiesOf(const LiftedTask& lifted) {
+  std::vector<std::size_t> arities;
+  for (const Predicate* p : lifted.preds) arities.push_back(p->parameters.size());
+  return arities;
+}
+}  // namespace
+
+Reachability::Reachability(const LiftedTask& lifted)
+    : lifted_(lifted), reached_(lifted.object_names.size(), aritiesOf(lifted)) {
   const std::size_t num_preds = lifted.preds.size();
   tuples_.assign(num_preds, {});
   tuple_count_.assign(num_preds, 0);
@@ -25,7 +34,7 @@ void Reachability::run() {
 }
 
 bool Reachability::addReached(const Key& key) {
-  if (!reached_.insert(key).second) return false;
+  if (!reached_.insert(key[0], key.data() + 1)) return false;
   auto& flat = tuples_[key[0]];
   flat.insert(flat.end(), key.begin() + 1, key.end());
   const auto index = static_cast<std::uint32_t>(tuple_count_[key[0]]++);
@@ -36,11 +45,10 @@ bool Reachability::addReached(const Key& key) {
 
 bool Reachability::isReached(int pred, const std::vector<int>& terms,
                              const std::vector<int>& binding) {
-  scratch_.resize(terms.size() + 1);
-  scratch_[0] = pred;
+  scratch_.resize(terms.size());
   for (std::size_t i = 0; i < terms.size(); ++i)
-    scratch_[i + 1] = terms[i] >= 0 ? terms[i] : binding[-terms[i] - 1];
-  return reached_.count(scratch_) != 0;
+    scratch_[i] = terms[i] >= 0 ? terms[i] : binding[-terms[i] - 1];
+  return reached_.contains(pred, scratch_.data());
 }
 
 bool Reachability::relaxedHolds(const CCond& c, std::vector<int>& b, bool positive) {

@@ -10,6 +10,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "ff_task/atom_set.h"
 #include "ff_task/lifted_task.h"
 
 namespace refinery::pddl::ff_detail {
@@ -41,7 +42,7 @@ class Reachability {
   void join(std::size_t schema_index, std::vector<int>& b, std::size_t k);
 
   const LiftedTask& lifted_;
-  std::unordered_set<Key, KeyHash> reached_;
+  AtomSet reached_;
   std::vector<std::vector<int>> tuples_;
   std::vector<std::size_t> tuple_count_;
   /// [predicate][argument position][object]: indices of the reached tuples with that value.
