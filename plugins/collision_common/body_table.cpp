@@ -1,6 +1,9 @@
 #include "body_table.h"
 
 #include <cmath>
+#include <optional>
+#include <unordered_map>
+#include <utility>
 
 #include "refinery/error.h"
 #include "refinery/robot_model.h"
@@ -216,20 +219,38 @@ bool BodyTable::robotIgnores(int link_a, int link_b) const {
 void BodyTable::rebuildChecked() {
   const std::size_t n = bodies_.size();
   checked_.assign(n * n, 0);
+  auto mark = [&](std::size_t i, std::size_t j, bool check) {
+    checked_[i * n + j] = checked_[j * n + i] = check ? 1 : 0;
+  };
+  // Every pair is checked but two links the robot ignores (adjacent, SRDF) and a held
+  // object with its link; then the few pairs set by name override that. (Looking every
+  // pair up by name instead, two strings built per pair, took 5-10% of a TAMP run.)
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       const Body& a = bodies_[i];
       const Body& c = bodies_[j];
-      bool check = true;
-      const auto key = orderedPair(a.name, c.name);
-      if (a.isLink() && c.isLink() && robotIgnores(a.link, c.link))
-        check = disallowed_.count(key) > 0;
-      if (allowed_.count(key) > 0) check = false;
-      if ((a.attached_link >= 0 && a.attached_link == c.link) ||
-          (c.attached_link >= 0 && c.attached_link == a.link))
-        check = false;
-      checked_[i * n + j] = checked_[j * n + i] = check ? 1 : 0;
+      const bool held = (a.attached_link >= 0 && a.attached_link == c.link) ||
+                        (c.attached_link >= 0 && c.attached_link == a.link);
+      mark(i, j, !held && !(a.isLink() && c.isLink() && robotIgnores(a.link, c.link)));
     }
+  }
+  std::unordered_map<std::string, std::size_t> id;
+  for (std::size_t i = 0; i < n; ++i) id.emplace(bodies_[i].name, i);
+  auto ids = [&](const std::pair<std::string, std::string>& key) {
+    const auto a = id.find(key.first);
+    const auto b = id.find(key.second);
+    return a == id.end() || b == id.end() || a->second == b->second
+               ? std::optional<std::pair<std::size_t, std::size_t>>()
+               : std::make_pair(a->second, b->second);
+  };
+  for (const auto& key : disallowed_) {  // back on: pairs the robot itself ignores
+    const auto pair = ids(key);
+    if (pair && bodies_[pair->first].isLink() && bodies_[pair->second].isLink() &&
+        robotIgnores(bodies_[pair->first].link, bodies_[pair->second].link))
+      mark(pair->first, pair->second, true);
+  }
+  for (const auto& key : allowed_) {
+    if (const auto pair = ids(key)) mark(pair->first, pair->second, false);
   }
   ++revision_;
 }
