@@ -43,6 +43,33 @@ std::string noPlanMessage(const DomainProblem& problem, const TaskPlanResult& pl
   return message;
 }
 
+/// Algorithm 1's settings from the config, with the give-up rules' news (refiner.h): what a
+/// failure of `bound` would add to `facts`, the task planner's, each piece's facts kept in
+/// `facts_of_news` for raising.
+RandomizedRefinementSettings randomizedSettings(
+    const RefinementSettings& config, const BoundPlan& bound, const pddl::Task& task,
+    const std::vector<std::string>& facts,
+    std::map<std::string, std::vector<std::string>>& facts_of_news) {
+  RandomizedRefinementSettings settings;
+  settings.max_iterations = static_cast<std::size_t>(config.max_iterations);
+  settings.return_after_repeats = static_cast<std::size_t>(config.return_after_repeats);
+  settings.raise_most_frequent = config.raise == "most_frequent";
+  settings.news = [&bound, &task, &facts, &facts_of_news](const RefinementFailure& failure) {
+    std::string news;
+    std::vector<std::string> fresh;
+    for (auto& fact : bound.failureFacts(failure.op, failure.outcome)) {
+      if (!task.declaresPredicateOf(fact) ||
+          std::find(facts.begin(), facts.end(), fact) != facts.end())
+        continue;
+      news += fact;
+      fresh.push_back(std::move(fact));
+    }
+    if (!news.empty()) facts_of_news[news] = std::move(fresh);
+    return news;
+  };
+  return settings;
+}
+
 }  // namespace
 
 Pipeline::Pipeline(const RunConfig& config, PluginLoader& loader)
@@ -350,25 +377,8 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
       settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
       result = refineBacktracking(*bound, settings, deadline);
     } else {
-      RandomizedRefinementSettings settings;
-      settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
-      settings.return_after_repeats =
-          static_cast<std::size_t>(config_.refinement.return_after_repeats);
-      settings.raise_most_frequent = config_.refinement.raise == "most_frequent";
-      // News is what a failure would add to the facts the task planner already has.
-      settings.news = [&](const RefinementFailure& failure) {
-        std::string news;
-        std::vector<std::string> fresh;
-        for (auto& fact : bound->failureFacts(failure.op, failure.outcome)) {
-          if (!base_task.declaresPredicateOf(fact) ||
-              std::find(facts.begin(), facts.end(), fact) != facts.end())
-            continue;
-          news += fact;
-          fresh.push_back(std::move(fact));
-        }
-        if (!news.empty()) facts_of_news[news] = std::move(fresh);
-        return news;
-      };
+      const RandomizedRefinementSettings settings =
+          randomizedSettings(config_.refinement, *bound, base_task, facts, facts_of_news);
       result = refineRandomized(*bound, settings, refine_rng, deadline);
     }
     outcome.final_refinement = bound->stats();
