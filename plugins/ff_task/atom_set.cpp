@@ -5,13 +5,17 @@
 namespace refinery::pddl::ff_detail {
 
 namespace {
-constexpr std::uint64_t kMaxDenseBits = std::uint64_t{1} << 27;
+// Bits per predicate (2 MiB) and for all predicates together (16 MiB): the tables are
+// allocated and zeroed for every grounding, i.e. for every plan of a TAMP run.
+constexpr std::uint64_t kMaxDenseBits = std::uint64_t{1} << 24;
+constexpr std::uint64_t kDenseBudgetBits = std::uint64_t{1} << 27;
 }  // namespace
 
 AtomSet::AtomSet(std::size_t num_objects, const std::vector<std::size_t>& arities)
     : num_objects_(std::max<std::uint64_t>(1, num_objects)), bits_per_object_(1) {
   while ((std::uint64_t{1} << bits_per_object_) < num_objects_) ++bits_per_object_;
   tables_.resize(arities.size());
+  std::uint64_t budget = kDenseBudgetBits;
   for (std::size_t p = 0; p < arities.size(); ++p) {
     Table& table = tables_[p];
     table.arity = arities[p];
@@ -21,7 +25,8 @@ AtomSet::AtomSet(std::size_t num_objects, const std::vector<std::size_t>& aritie
       dense = atoms <= kMaxDenseBits / num_objects_;
       atoms *= num_objects_;
     }
-    if (dense) {
+    if (dense && atoms <= budget) {
+      budget -= atoms;
       table.kind = Kind::Dense;
       table.bits.assign((atoms + 63) / 64, 0);
     } else {

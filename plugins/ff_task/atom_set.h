@@ -3,7 +3,8 @@
 /// Private to the grounder: the set of reached atoms that relaxed reachability asks about
 /// most (a forall over `(obstructs ?x ?g ?o)` asks once per object, pose and binding).
 /// Each predicate keeps its atoms as a bit per possible argument list when there are few
-/// enough of those (objects^arity up to 2^27 bits, 16 MiB), else as a hash set of the
+/// enough of those (objects^arity up to 2^24 bits, 2 MiB, and 16 MiB for all predicates
+/// together, in their order), else as a hash set of the
 /// arguments packed into 64 bits, else (many objects, high arity) as a hash set of the
 /// argument lists. The first two need no allocation or comparison of lists per query,
 /// which took half of a TAMP problem's planning time as an unordered_set of vectors.
