@@ -33,6 +33,24 @@ nlohmann::json pathLengthJson(const PathLength& p) {
   return out;
 }
 
+nlohmann::json historyJson(const std::vector<TaskPlanRecord>& history) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const TaskPlanRecord& r : history) {
+    nlohmann::json entry = {{"plan_length", r.plan_length},
+                            {"facts_given", r.facts_given},
+                            {"reused", r.reused},
+                            {"fact_reset", r.fact_reset}};
+    if (!r.fact_reset) entry["refinement"] = statsJson(r.refinement);
+    if (!r.failed_step.empty()) {
+      entry["failed_step"] = r.failed_step;
+      entry["failure"] = r.failure;
+      entry["raised"] = r.raised;
+    }
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
 nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
   nlohmann::json plan = nlohmann::json::array();
   for (const auto& step : outcome.plan) plan.push_back(step.toString());
@@ -70,6 +88,7 @@ nlohmann::json runJson(const RunOutcome& outcome, std::uint64_t seed) {
           {"final_refinement", statsJson(outcome.final_refinement)},
           {"all_refinements", statsJson(outcome.all_refinements)},
           {"parameters", parameters},
+          {"history", historyJson(outcome.history)},
           {"trajectories", trajectories}};
 }
 

@@ -149,8 +149,8 @@ class Record:
 class RunResult(Record):
     """What ``refinery.run`` returns: the fields of ``refinery run --json`` (solved, status,
     message, seed, plan, task_plans, wall_time_s, facts, final_refinement,
-    all_refinements, parameters, trajectories), with numpy arrays for the vectors. The
-    original data is in ``json``."""
+    all_refinements, parameters, history, trajectories), with numpy arrays for the vectors.
+    The original data is in ``json``."""
 
 
 def _run_result(data):

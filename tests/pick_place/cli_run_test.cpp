@@ -103,6 +103,19 @@ TEST(CliRun, ScenarioFourWithCardinalPutdownsIsNotSolved) {
   EXPECT_EQ(json["status"], "refinement_failed");
   EXPECT_GE(json["task_plans"].get<int>(), 2);  // it replanned before giving up
   EXPECT_TRUE(json["trajectories"].empty());
+  // The history: a record per symbolic plan, each failure named with what it raised.
+  const auto& history = json["history"];
+  ASSERT_TRUE(history.is_array());
+  ASSERT_EQ(history.size(), json["task_plans"].get<std::size_t>());
+  for (const auto& record : history) {
+    for (const char* key : {"plan_length", "facts_given", "reused", "fact_reset"})
+      EXPECT_TRUE(record.contains(key)) << key << " in " << record;
+    if (record["fact_reset"] == false) {
+      EXPECT_GE(record["plan_length"].get<int>(), 2) << record;
+      EXPECT_TRUE(record.contains("failed_step")) << record;  // it never solved
+    }
+  }
+  EXPECT_EQ(history[0]["facts_given"], 0);
 }
 
 TEST(CliRun, UnknownConfigKeyExitsTwoNamingTheLine) {

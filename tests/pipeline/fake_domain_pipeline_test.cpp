@@ -303,6 +303,27 @@ TEST_F(FakeDomainPipeline, ForgetsTheFactsWhenTogetherTheyLeaveNoPlan) {
   EXPECT_EQ(outcome.facts, (std::vector<std::string>{"(blocked door1)", "(blocked door2)"}));
 }
 
+TEST_F(FakeDomainPipeline, KeepsAHistoryOfEveryPlanAndWhatItsFailureRaised) {
+  const RunOutcome outcome = run("[{name: door1, fails: 1}, {name: door2, fails: 1}]");
+  ASSERT_TRUE(outcome.solved) << outcome.message;
+  ASSERT_EQ(outcome.history.size(), static_cast<std::size_t>(outcome.task_plans));
+  // door1 (fails, raises its fact), door2 (the same), no plan (reset), door1 again.
+  const auto& h = outcome.history;
+  EXPECT_EQ(h[0].facts_given, 0U);
+  EXPECT_EQ(h[0].raised, std::vector<std::string>{"(blocked door1)"});
+  EXPECT_NE(h[0].failed_step.find("door1"), std::string::npos) << h[0].failed_step;
+  EXPECT_EQ(h[1].facts_given, 1U);
+  EXPECT_EQ(h[1].raised, std::vector<std::string>{"(blocked door2)"});
+  EXPECT_TRUE(h[2].fact_reset);
+  EXPECT_EQ(h[2].facts_given, 2U);
+  EXPECT_TRUE(h[3].reused);  // the plan made without facts, refined again
+  EXPECT_TRUE(h[3].failed_step.empty());
+  EXPECT_EQ(h[3].plan_length, outcome.plan.size());
+  std::size_t mp_calls = 0;
+  for (const auto& record : h) mp_calls += record.refinement.mp_calls;
+  EXPECT_EQ(mp_calls, outcome.all_refinements.mp_calls);
+}
+
 TEST_F(FakeDomainPipeline, StopsAfterMaxReplans) {
   const RunOutcome outcome = run("[{name: door1, fails: 99}, {name: door2, fails: 99}]", 4);
   EXPECT_FALSE(outcome.solved);

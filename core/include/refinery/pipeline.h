@@ -43,6 +43,19 @@ enum class RunStatus {
 const char* toString(RunStatus status);
 std::ostream& operator<<(std::ostream& out, RunStatus status);
 
+/// One symbolic plan of a run and what its refinement made of it (`refinery run --json`'s
+/// "history": where a run that replans a hundred times spent its time, and why).
+struct TaskPlanRecord {
+  std::size_t plan_length = 0;
+  std::size_t facts_given = 0;      ///< failure facts the task planner was given for it
+  bool reused = false;              ///< the plan of the same facts, refined again
+  bool fact_reset = false;          ///< no plan for the facts: they were forgotten instead
+  RefinementStats refinement;       ///< of its refinement (zero when fact_reset)
+  std::string failed_step;          ///< the step that failed last ("" when solved or reset)
+  std::string failure;              ///< how it failed
+  std::vector<std::string> raised;  ///< the facts its failure added
+};
+
 /// What one run produced.
 struct RunOutcome {
   bool solved = false;
@@ -57,6 +70,7 @@ struct RunOutcome {
   RefinementStats final_refinement;       ///< of the last plan's refinement (Table I's numbers)
   RefinementStats all_refinements;        ///< summed over every plan
   std::vector<std::string> facts;         ///< failure facts learned, in order
+  std::vector<TaskPlanRecord> history;    ///< every symbolic plan, in order
   std::vector<PlanParameter> parameters;  ///< the last refinement's values
   std::vector<Trajectory> trajectories;   ///< valid when solved; timed (Trajectory::times)
   std::shared_ptr<const Scene> scene;

@@ -329,8 +329,11 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
   for (int attempt = 0; attempt <= max_replans; ++attempt) {
     if (deadline.expired()) return finish(RunStatus::Timeout, "the time limit passed");
     TaskPlanResult plan;
+    TaskPlanRecord& record = outcome.history.emplace_back();
+    record.facts_given = facts.size();
     if (const auto known = plans_by_facts.find(facts); known != plans_by_facts.end()) {
       plan = known->second;
+      record.reused = true;
     } else {
       pddl::Task with_facts = base_task;  // no PDDL text is written or parsed again
       for (const auto& fact : facts) with_facts.addInitFact(fact);
@@ -347,6 +350,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
       const bool planner_gave_up = plan.status == TaskPlanStatus::Unsolvable ||
                                    (plan.status == TaskPlanStatus::Timeout && !deadline.expired());
       if (planner_gave_up && !facts.empty()) {
+        record.fact_reset = true;
         facts.clear();
         ++outcome.fact_resets;
         continue;
@@ -358,6 +362,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     }
     problem.restoreNames(plan.plan);
     outcome.plan = plan.plan;
+    record.plan_length = plan.plan.size();
 
     context.rng = rng.fork("ik").fork(static_cast<std::uint64_t>(attempt));
     const std::unique_ptr<BoundPlan> bound = bind(problem, plan.plan, context);
@@ -383,6 +388,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     }
     outcome.final_refinement = bound->stats();
     outcome.all_refinements.add(bound->stats());
+    record.refinement = bound->stats();
     outcome.parameters = bound->parameters();
     if (result.solved) {
       outcome.solved = true;
@@ -407,6 +413,9 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
         if (std::find(outcome.facts.begin(), outcome.facts.end(), fact) == outcome.facts.end())
           outcome.facts.push_back(fact);
       }
+      record.failed_step = bound->operatorName(result.last_failure->op);
+      record.failure = result.last_failure->outcome.detail;
+      record.raised = raised;
       outcome.message = "last failure: " + bound->operatorName(result.last_failure->op) + ": " +
                         result.last_failure->outcome.detail;
     } else {
