@@ -4,7 +4,7 @@
 robot: ../models/pr2_lite/pr2_lite.urdf
 # The arm that reached the last block drives with the base as it is unless it would run
 # into the tower the base drives up to: then both arms tuck first (docs/domains.md).
-domain: {plugin: stack, base_motion_arms: {free: tucked, holding: carry, when: needed}}
+domain: {plugin: stack, posture_retries: 5, base_motion_arms: {free: tucked, holding: carry, when: needed}}
 problem: {scene: scenes/blocks_08.yaml, tower: [block_h, block_g, block_f, block_e, block_d, block_c, block_b, block_a]}  # top first
 seed: 1
 plugins:

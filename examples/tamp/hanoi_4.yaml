@@ -1,7 +1,7 @@
 # Tower of Hanoi, 4 discs (scenes/hanoi_4.yaml): 15 moves at the least.
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: stack}
+domain: {plugin: stack, posture_retries: 5}
 problem: {scene: scenes/hanoi_4.yaml, tower: [d1, d2, d3, d4], region: peg3}  # top first
 seed: 1
 plugins:

@@ -121,6 +121,8 @@ ManipulationDomain::ManipulationDomain(const YAML::Node& settings, const PluginC
   readGrasps(reader);
   operator_settings_.base_square =
       reader.getPositive("base_square", operator_settings_.base_square);
+  operator_settings_.posture_retries = static_cast<int>(
+      reader.getInt("posture_retries", operator_settings_.posture_retries, 0, 100));
   reader.finish();
   for (const auto& arm : arms_) {
     IkOptions arm_options = feasibilityIkOptions(arm);

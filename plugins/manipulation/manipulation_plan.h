@@ -69,6 +69,10 @@ struct OperatorSettings {
   /// the paper's 1 m suits pr2_lite's table edge; a robot whose base must stay farther
   /// from the table to reach over it (the real PR2: about 0.8 m) needs a wider one.
   double base_square = 1.0;
+  /// When a grasp's approach or a putdown's place collides with the arm's own links (not
+  /// its hand: postureCollision in operators.cpp), IK solutions from this many random
+  /// seeds are tried before the step fails (the domain's `posture_retries`).
+  int posture_retries = 0;
 };
 
 /// The operator a plan's action binds to. A domain names its PDDL's actions and says which

@@ -1,6 +1,8 @@
 #include "manipulation/operator_support.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "manipulation/world_sync.h"
 
@@ -51,6 +53,28 @@ Trajectory makeTrajectory(const std::string& action, const std::string& phase,
   if (!arm_group.empty()) t.notes[kNoteArmGroup] = arm_group;
   t.start = std::make_shared<const GeometricState>(GeometricState{robot, scene});
   return t;
+}
+
+bool postureCollision(const CollisionReport& report, const RobotModel& robot, const ArmInfo& arm) {
+  const auto posture_link = [&](const std::string& body) {
+    return robot.linkIndex(body) >= 0 &&
+           std::find(arm.hand_links.begin(), arm.hand_links.end(), body) == arm.hand_links.end();
+  };
+  for (const Contact& c : report.contacts)
+    if (posture_link(c.body_a) || posture_link(c.body_b)) return true;
+  return false;
+}
+
+RobotState randomArmSeed(RobotState state, const JointGroup& group, Rng& rng) {
+  const auto& limits = state.model().variableLimits();
+  Eigen::VectorXd q = state.groupPositions(group);
+  for (std::size_t i = 0; i < group.variables.size(); ++i) {
+    const VariableLimits& l = limits[static_cast<std::size_t>(group.variables[i])];
+    if (std::isfinite(l.lower) && std::isfinite(l.upper))
+      q[static_cast<Eigen::Index>(i)] = rng.uniform(l.lower, l.upper);
+  }
+  state.setGroupPositions(group, q);
+  return state;
 }
 
 }  // namespace refinery::detail

@@ -25,6 +25,16 @@ inline constexpr const char* kNoteObject = "object";
 inline constexpr const char* kNoteArmGroup = "arm_group";
 inline constexpr const char* kNoteSupport = "support";
 
+/// True when a straight piece's collision involves the robot beyond the arm's hand (its
+/// elbow, forearm, shoulder, the other arm, the torso): where those are is the IK
+/// solution's choice, not the pose's, and another solution may pass free. A hand or a held
+/// object in the way is the pose's fault, which no other solution mends.
+bool postureCollision(const CollisionReport& report, const RobotModel& robot, const ArmInfo& arm);
+
+/// `state` with the arm's variables drawn uniformly within their limits: the seed of an IK
+/// solution other than the one nearest where the arm is (OperatorSettings::posture_retries).
+RobotState randomArmSeed(RobotState state, const JointGroup& group, Rng& rng);
+
 /// A trajectory of `group` through `waypoints`, starting from `robot` among `scene` (whose
 /// attachments it records).
 Trajectory makeTrajectory(const std::string& action, const std::string& phase,

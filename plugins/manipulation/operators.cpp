@@ -21,6 +21,8 @@ using detail::downwardToolPose;
 using detail::horizontalToolPose;
 using detail::makeTrajectory;
 using detail::planMotion;
+using detail::postureCollision;
+using detail::randomArmSeed;
 
 StepOutcome violation(std::string predicate, std::vector<int> params, std::string detail_text,
                       CollisionReport report = {}) {
@@ -251,29 +253,36 @@ class GraspOperator final : public ManipulationPlan::Operator {
                               "the pre-grasp lies inside the object");
       return out;
     }
+    const JointGroup& arm = start.robot.model().group(b_.arm.group);
     RobotState pre = start.robot;
     RobotState grasp = start.robot;
     RobotState lift = start.robot;
-    if (!solveInto(res, pre, b_.arm, poses->pre) ||
-        !(grasp = pre, solveInto(res, grasp, b_.arm, poses->grasp)) ||
-        !(lift = grasp, solveInto(res, lift, b_.arm, poses->lift))) {
-      out.outcome = violation("(ik-feasible " + values[gp].name + ")", {gp, b_.base},
-                              "no IK solution for the grasp from this base pose");
-      return out;
-    }
-    const JointGroup& arm = start.robot.model().group(b_.arm.group);
     // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
-    {
+    std::optional<CollisionReport> approach_hit;
+    for (int attempt = 0; attempt <= res.settings.posture_retries; ++attempt) {
+      // The IK solution nearest where the arm is first; after an approach the arm's own
+      // links block (postureCollision), solutions from random seeds.
+      pre = attempt == 0 ? start.robot : randomArmSeed(start.robot, arm, res.rng);
+      if (!solveInto(res, pre, b_.arm, poses->pre) ||
+          !(grasp = pre, solveInto(res, grasp, b_.arm, poses->grasp)) ||
+          !(lift = grasp, solveInto(res, lift, b_.arm, poses->lift))) {
+        if (attempt > 0) continue;
+        out.outcome = violation("(ik-feasible " + values[gp].name + ")", {gp, b_.base},
+                                "no IK solution for the grasp from this base pose");
+        return out;
+      }
       // The fingers close around it: allowed for the approach only (once attached, the
       // world sync allows the holding hand).
       const detail::HandContactScope touching(*res.world, b_.arm, b_.object);
-      if (auto hit =
-              checkPiece(res, out, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm))) {
-        out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
-                                "the approach collides: " + describe(*hit), *hit);
-        return out;
-      }
+      approach_hit =
+          checkPiece(res, out, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm));
+      if (!approach_hit || !postureCollision(*approach_hit, start.robot.model(), b_.arm)) break;
+    }
+    if (approach_hit) {
+      out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
+                              "the approach collides: " + describe(*approach_hit), *approach_hit);
+      return out;
     }
     // Grasp: the object now moves with the tool frame.
     const Pose tip = grasp.linkPose(grasp.model().linkIndex(b_.arm.tip_link));
@@ -364,48 +373,54 @@ class PutdownOperator final : public ManipulationPlan::Operator {
     const Eigen::Vector3d rest_point = restPointIn(start.scene);
     const PlacePoses poses =
         placePoses(values[pd].value.values, rest_point, held->link_T_object, b_.arm, res.settings);
+    const JointGroup& arm = start.robot.model().group(b_.arm.group);
     RobotState pre = start.robot;
     RobotState place = start.robot;
-    if (!solveInto(res, pre, b_.arm, poses.pre) ||
-        !(place = pre, solveInto(res, place, b_.arm, poses.place))) {
-      std::vector<int> ik_blame = blame;
-      ik_blame.push_back(b_.base);
-      out.outcome = violation("(ik-feasible " + values[pd].name + ")", ik_blame,
-                              "no IK solution for the putdown from this base pose");
-      return out;
-    }
-    const JointGroup& arm = start.robot.model().group(b_.arm.group);
     // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
-    // Release: the object comes to rest on the surface below where it was let go.
-    Pose rest = place.linkPose(place.model().linkIndex(b_.arm.tip_link)) * held->link_T_object;
     {
       // It comes down onto the surface (or the object below): contact allowed for the place
       // only (once it rests there, the world sync allows it).
       const detail::SupportContactScope arriving(*res.world, start.scene.scene(), b_.object,
                                                  b_.support);
-      if (auto hit =
-              checkPiece(res, out, pre, arm, pre.groupPositions(arm), place.groupPositions(arm))) {
+      std::optional<CollisionReport> place_hit;
+      for (int attempt = 0; attempt <= res.settings.posture_retries; ++attempt) {
+        // As the grasp's approach: other IK solutions when the arm's own links block.
+        pre = attempt == 0 ? start.robot : randomArmSeed(start.robot, arm, res.rng);
+        if (!solveInto(res, pre, b_.arm, poses.pre) ||
+            !(place = pre, solveInto(res, place, b_.arm, poses.place))) {
+          if (attempt > 0) continue;
+          std::vector<int> ik_blame = blame;
+          ik_blame.push_back(b_.base);
+          out.outcome = violation("(ik-feasible " + values[pd].name + ")", ik_blame,
+                                  "no IK solution for the putdown from this base pose");
+          return out;
+        }
+        place_hit =
+            checkPiece(res, out, pre, arm, pre.groupPositions(arm), place.groupPositions(arm));
+        if (!place_hit || !postureCollision(*place_hit, start.robot.model(), b_.arm)) break;
+      }
+      if (place_hit) {
         out.outcome = violation("(collision-free place " + values[pd].name + ")", blame,
-                                "the placing motion collides: " + describe(*hit), *hit);
+                                "the placing motion collides: " + describe(*place_hit), *place_hit);
         return out;
       }
-      rest.translation().z() = rest_point.z();
-      if (rest.linear()(2, 2) > 0.9) {
-        // Set down upright, it settles flat on the surface: the IK's orientation tolerance
-        // does not tilt where it rests.
-        const double yaw = std::atan2(rest.linear()(1, 0), rest.linear()(0, 0));
-        rest.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      }
-      if (!restsWhereWanted(start.scene, rest.translation(), rest_point)) {
-        const std::string where = b_.support.empty() ? b_.region : b_.support;
-        out.outcome = violation(
-            std::string(b_.support.empty() ? "(in-region " : "(on ") + b_.object + " " + where +
-                ")",
-            {pd},
-            b_.object + " would not rest " + (b_.support.empty() ? "inside " : "on ") + where);
-        return out;
-      }
+    }
+    // Release: the object comes to rest on the surface below where it was let go.
+    Pose rest = place.linkPose(place.model().linkIndex(b_.arm.tip_link)) * held->link_T_object;
+    rest.translation().z() = rest_point.z();
+    if (rest.linear()(2, 2) > 0.9) {
+      // Set down upright, it settles flat on the surface: the IK's orientation tolerance
+      // does not tilt where it rests.
+      const double yaw = std::atan2(rest.linear()(1, 0), rest.linear()(0, 0));
+      rest.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    }
+    if (!restsWhereWanted(start.scene, rest.translation(), rest_point)) {
+      const std::string where = b_.support.empty() ? b_.region : b_.support;
+      out.outcome = violation(
+          std::string(b_.support.empty() ? "(in-region " : "(on ") + b_.object + " " + where + ")",
+          {pd}, b_.object + " would not rest " + (b_.support.empty() ? "inside " : "on ") + where);
+      return out;
     }
     out.end.scene.detach(b_.object, rest);
     out.end.robot = place;

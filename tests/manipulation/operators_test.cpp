@@ -355,6 +355,42 @@ TEST(PickPlaceOperators, TheNextStepsArmStaysOnlyWhileItHoldsSomething) {
   EXPECT_EQ(names(detail::armsToClear(both, right, state)), "left right ");
 }
 
+// The IK solution nearest where the arm is puts pr2_lite's left elbow at about (0.43, 0.32,
+// 1.08) for this grasp of can1 from the robot's side; a fixed box there blocks the elbow,
+// not the hand. Without posture retries the approach fails on it; with them another IK
+// solution (the elbow swung elsewhere about the shoulder-wrist axis) passes free.
+TEST(PickPlaceOperators, PostureRetriesFindAnotherIkSolutionWhenTheElbowIsInTheWay) {
+  const ManipulationProblem problem = tableProblem(0.78, 0.05, [](SceneBuilder& b) {
+    Pose where = Pose::Identity();
+    where.translation() = Eigen::Vector3d(0.43, 0.32, 1.08);
+    b.addFixed("beam", Shape::box(0.10, 0.10, 0.10), where);
+  });
+  const std::vector<PlanStep> grasp{step("grasp", {"left", "can1", "gp_can1_left", "bp_start"})};
+  for (const int retries : {0, 5}) {
+    test::OperatorRig rig(problem);
+    ManipulationResources resources = rig.resources();
+    resources.settings.posture_retries = retries;
+    ManipulationPlan refinement(problem, grasp, rig.initial(), resources);
+    const int gp = parameterNamed(refinement, "gp_can1_left");
+    ASSERT_TRUE(refinement.assign(gp, valueOf({-0.1, 0.0, 0.05})));
+    const StepOutcome outcome = refinement.motionPlan(0);
+    if (retries == 0) {
+      ASSERT_FALSE(outcome.ok());
+      EXPECT_NE(outcome.detail.find("the approach collides"), std::string::npos) << outcome.detail;
+      EXPECT_NE(outcome.detail.find("beam"), std::string::npos) << outcome.detail;
+      EXPECT_EQ(outcome.detail.find("gripper"), std::string::npos) << outcome.detail;
+      continue;
+    }
+    ASSERT_TRUE(outcome.ok()) << outcome.detail;
+    // The elbow went elsewhere, and the hand still holds can1.
+    const RobotState& robot = refinement.finalState().robot;
+    const Eigen::Vector3d elbow =
+        robot.linkPose(robot.model().linkIndex("l_elbow_flex_link")).translation();
+    EXPECT_GT((elbow - Eigen::Vector3d(0.43, 0.32, 1.08)).norm(), 0.05) << elbow.transpose();
+    EXPECT_NE(refinement.finalState().scene.attachment("can1"), nullptr);
+  }
+}
+
 TEST(PickPlaceOperators, UnknownActionsAndArmsAreErrors) {
   const ManipulationProblem problem = tableProblem(0.78, 0.05);
   test::OperatorRig rig(problem);
