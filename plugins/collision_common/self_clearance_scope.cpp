@@ -47,7 +47,12 @@ bool SelfClearanceScope::applies(const Body& a, const Body& b) const {
   if (everywhere_) return true;
   const int ga = groupOfLink(a.isLink() ? a.link : a.attached_link);
   const int gb = groupOfLink(b.isLink() ? b.link : b.attached_link);
-  return ga >= 0 && gb >= 0 && ga != gb;
+  if (ga < 0 || gb < 0) return false;
+  // A held object keeps the clearance from its own arm too: it swings with the hand past
+  // that arm's elbow and shoulder as the other arm's parts do (clutter: a held stick grazed
+  // its own shoulder between two checked states). The hand that holds it touches it by
+  // design; the world allows those pairs while it is held.
+  return ga != gb || a.attached_link >= 0 || b.attached_link >= 0;
 }
 
 }  // namespace refinery::detail

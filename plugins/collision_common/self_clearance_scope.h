@@ -2,7 +2,8 @@
 // SelfClearanceScope: which pairs of robot parts must keep `self_padding` apart
 // (collision_settings.h). With no `self_padding_groups`, every pair. With groups named
 // (`[left_arm, right_arm]`), only two parts moved by different ones of them: an arm's links,
-// and what its hand holds, against the other arm's. A robot's own close fits (pr2_lite's
+// and what its hand holds, against the other arm's; and what a hand holds against its own
+// arm's links. A robot's own close fits (pr2_lite's
 // shoulder beside its torso) then stay judged by their bare shapes, while the two arms, which plan
 // one after the other, keep a margin the final check's step cannot eat.
 

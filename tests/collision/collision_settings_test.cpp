@@ -205,6 +205,51 @@ TEST_P(CollisionSettings, SelfPaddingGroupsKeepTheClearanceBetweenTheNamedGroups
   EXPECT_NE(m.find("needs self_padding > 0"), std::string::npos) << m;
 }
 
+// What a hand holds keeps self_padding from its own arm's links too, not only from the
+// other arm's: a box the left hand holds, 1 mm above the left forearm (bare shapes), is in
+// collision with a self_padding of 2 mm between [left_arm, right_arm]; 5 mm above, it is not.
+TEST_P(CollisionSettings, AHeldObjectKeepsTheClearanceFromItsOwnArm) {
+  const auto urdf = test::pr2LiteUrdf();
+  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
+  auto robot = RobotModel::load(urdf);
+  const RobotState state(robot);
+  const Pose forearm = state.linkPose(robot->linkIndex("l_forearm_link"));
+  const Eigen::Vector3d along = forearm * Eigen::Vector3d(0.15, 0.0, 0.0);  // mid forearm
+  const Pose palm = state.linkPose(robot->linkIndex("l_gripper_palm_link"));
+  const auto hold_at = [&](CollisionWorld& w, double height) {
+    if (w.hasObject("box")) w.removeObject("box");
+    const Pose where = at(along.x(), along.y(), along.z() + height);
+    w.addObject("box", single(Shape::box(0.02, 0.02, 0.02)), where);
+    w.attachObject("box", "l_gripper_palm_link", palm.inverse() * where);
+  };
+  // The heights at which the bare box is 1 mm and 5 mm from the forearm.
+  auto bare = test::makePluginWorld(GetParam(), robot, "{padding: 0.0}");
+  bare->setRobotState(state);
+  const auto height_at = [&](double gap) {
+    double low = 0.0, high = 0.3;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (low + high);
+      hold_at(*bare, mid);
+      (bare->distance("box", "l_forearm_link") > gap ? high : low) = mid;
+    }
+    return high;
+  };
+  const double near = height_at(0.001), clear = height_at(0.005);
+  hold_at(*bare, near);
+  ASSERT_NEAR(bare->distance("box", "l_forearm_link"), 0.001, 2e-4);
+  auto w = test::makePluginWorld(
+      GetParam(), robot,
+      "{padding: 0.004, self_padding: 0.002, self_padding_groups: [left_arm, right_arm]}");
+  w->setRobotState(state);
+  hold_at(*w, near);
+  CollisionReport report;
+  ASSERT_TRUE(w->inCollision(&report)) << "1 mm from its own forearm";
+  EXPECT_TRUE(report.involves("box"));
+  EXPECT_TRUE(report.involves("l_forearm_link"));
+  hold_at(*w, clear);
+  EXPECT_FALSE(w->inCollision(&report)) << "5 mm from its own forearm";
+}
+
 TEST(CollisionSettingsSpheres, SelfPaddingGroupsAreRefused) {
   const auto urdf = test::pr2LiteUrdf();
   if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no " << urdf;
