@@ -9,10 +9,7 @@ problem: {scene: scenes/blocks_08.yaml, tower: [block_h, block_g, block_f, block
 seed: 1
 plugins:
   task_planner: {plugin: ff, time_limit: 3}
-  # Arm motions checked every 0.01 rad, not 0.02: with no margin between the arms (below),
-  # two passing close grazed between checked states (docs/RESULTS.md).
-  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 20000, time_limit: 2.0,
-                   resolution: 0.01}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 20000, time_limit: 2.0}
   # No clearance between the arms, unlike the other problems: the tucked arms it drives
   # with sit less than 1 mm apart (l_upper_arm_link ~ r_wrist_flex_link).
   collision_world: {plugin: bullet, padding: 0.004}
