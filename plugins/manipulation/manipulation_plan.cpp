@@ -145,8 +145,6 @@ void ManipulationPlan::bindGrasp(const PlanStep& step, BindingMemo& memo, PlanSt
   b.arm = armNamed(resources_.arms, step.arguments[0]);
   b.object = step.arguments[1];
   const SceneBody& body = problem_.scene->body(b.object);
-  const auto planned = memo.planned_rest.find(b.object);
-  b.position = planned != memo.planned_rest.end() ? planned->second : body.pose.translation();
   b.grasp = parameterIndex(step.arguments[2], parameterTypeOf(step.arguments[2], resources_.arms),
                            std::string(roles::kGrasp), b.object, cube(3, kPoseCubeHalf),
                            translation(body.pose.translation()));

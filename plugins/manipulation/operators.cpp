@@ -216,12 +216,8 @@ class GraspOperator final : public ManipulationPlan::Operator {
                 std::map<std::string, std::string>& /*attached*/) override {
     if (param != b_.grasp) return true;
     const SceneBody& body = initial.scene.scene().body(b_.object);
-    // Where the plan has the object by then: a stick the other arm fetches back from its
-    // stash is grasped there, not where it started.
-    Pose object = initial.scene.pose(b_.object);
-    object.translation() = b_.position;
-    const auto poses =
-        graspPoses(values[b_.grasp].value.values, object, body, b_.arm, res.settings);
+    const auto poses = graspPoses(values[b_.grasp].value.values, initial.scene.pose(b_.object),
+                                  body, b_.arm, res.settings);
     if (!poses) return false;
     RobotState state = nominalState(initial, values, b_.base);
     return solveInto(res, state, b_.arm, poses->pre) && solveInto(res, state, b_.arm, poses->grasp);

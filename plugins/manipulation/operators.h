@@ -63,9 +63,6 @@ class ManipulationPlan::Operator {
 struct GraspBinding {
   ArmInfo arm;
   std::string object;
-  /// Where the object's frame stands when the step comes, as the plan has it (where it
-  /// starts, or where an earlier step of the plan put it): the feasibility check uses it.
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
   int grasp = -1;  // parameter indices
   int base = -1;
 };

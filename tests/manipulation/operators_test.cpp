@@ -391,24 +391,6 @@ TEST(PickPlaceOperators, PostureRetriesFindAnotherIkSolutionWhenTheElbowIsInTheW
   }
 }
 
-// A grasp's feasibility check sees the object where the plan has it by then: the right
-// arm's grasp of can1 after the left arm put it on a target 1.6 m ahead, out of reach from
-// the start, is infeasible for a value that reaches can1 where it starts.
-TEST(PickPlaceOperators, AGraspIsCheckedWhereThePlanHasTheObject) {
-  const ManipulationProblem problem = test::paperTableProblem(0.78, 0.05, 1.6, 0.05);
-  const PlanStep right_grasp = step("grasp", {"right", "can1", "gp_can1_right", "bp_start"});
-  std::vector<PlanStep> after_the_putdown = kPickPlace;
-  after_the_putdown.push_back(right_grasp);
-  test::OperatorRig rig(problem);
-  ManipulationPlan at_the_start(problem, {right_grasp}, rig.initial(), rig.resources());
-  ManipulationPlan at_the_target(problem, after_the_putdown, rig.initial(), rig.resources());
-  const ParameterValue from_the_robots_side = valueOf({-0.1, 0.0, 0.05});
-  EXPECT_TRUE(
-      at_the_start.assign(parameterNamed(at_the_start, "gp_can1_right"), from_the_robots_side));
-  EXPECT_FALSE(
-      at_the_target.assign(parameterNamed(at_the_target, "gp_can1_right"), from_the_robots_side));
-}
-
 TEST(PickPlaceOperators, UnknownActionsAndArmsAreErrors) {
   const ManipulationProblem problem = tableProblem(0.78, 0.05);
   test::OperatorRig rig(problem);
