@@ -2,6 +2,7 @@
 // Helpers the pick-place operators share across their files (operators.cpp,
 // move_base_operator.cpp); private to this folder.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,34 @@ bool postureCollision(const CollisionReport& report, const RobotModel& robot, co
 /// `state` with the arm's variables drawn uniformly within their limits: the seed of an IK
 /// solution other than the one nearest where the arm is (OperatorSettings::posture_retries).
 RobotState randomArmSeed(RobotState state, const JointGroup& group, Rng& rng);
+
+/// How a step's IK and its first straight piece came out (solveWithPostureRetries).
+struct PieceResult {
+  bool ik_solved = false;              ///< false: no IK solution nearest where the arm is
+  std::optional<CollisionReport> hit;  ///< the piece's collision at the last solution tried
+};
+
+/// Solves a grasp's or a putdown's IK (`solve(seed)` sets the step's states from `seed`,
+/// false when IK fails) and checks its first straight piece (`check()`), at the solution
+/// nearest where the arm is and then, while the piece's collision is the arm's posture
+/// (postureCollision), at solutions from up to OperatorSettings::posture_retries random
+/// seeds. A random seed without a solution is skipped.
+template <class Solve, class Check>
+PieceResult solveWithPostureRetries(ManipulationResources& res, const RobotState& start,
+                                    const ArmInfo& arm, Solve&& solve, Check&& check) {
+  const JointGroup& group = start.model().group(arm.group);
+  PieceResult result;
+  for (int attempt = 0; attempt <= res.settings.posture_retries; ++attempt) {
+    if (!solve(attempt == 0 ? start : randomArmSeed(start, group, res.rng))) {
+      if (attempt == 0) return result;
+      continue;
+    }
+    result.ik_solved = true;
+    result.hit = check();
+    if (!result.hit || !postureCollision(*result.hit, start.model(), arm)) break;
+  }
+  return result;
+}
 
 /// A trajectory of `group` through `waypoints`, starting from `robot` among `scene` (whose
 /// attachments it records).

@@ -20,9 +20,9 @@ using detail::describe;
 using detail::downwardToolPose;
 using detail::horizontalToolPose;
 using detail::makeTrajectory;
+using detail::PieceResult;
 using detail::planMotion;
-using detail::postureCollision;
-using detail::randomArmSeed;
+using detail::solveWithPostureRetries;
 
 StepOutcome violation(std::string predicate, std::vector<int> params, std::string detail_text,
                       CollisionReport report = {}) {
@@ -259,29 +259,28 @@ class GraspOperator final : public ManipulationPlan::Operator {
     RobotState lift = start.robot;
     // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
-    std::optional<CollisionReport> approach_hit;
-    for (int attempt = 0; attempt <= res.settings.posture_retries; ++attempt) {
-      // The IK solution nearest where the arm is first; after an approach the arm's own
-      // links block (postureCollision), solutions from random seeds.
-      pre = attempt == 0 ? start.robot : randomArmSeed(start.robot, arm, res.rng);
-      if (!solveInto(res, pre, b_.arm, poses->pre) ||
-          !(grasp = pre, solveInto(res, grasp, b_.arm, poses->grasp)) ||
-          !(lift = grasp, solveInto(res, lift, b_.arm, poses->lift))) {
-        if (attempt > 0) continue;
-        out.outcome = violation("(ik-feasible " + values[gp].name + ")", {gp, b_.base},
-                                "no IK solution for the grasp from this base pose");
-        return out;
-      }
-      // The fingers close around it: allowed for the approach only (once attached, the
-      // world sync allows the holding hand).
-      const detail::HandContactScope touching(*res.world, b_.arm, b_.object);
-      approach_hit =
-          checkPiece(res, out, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm));
-      if (!approach_hit || !postureCollision(*approach_hit, start.robot.model(), b_.arm)) break;
+    const PieceResult approach = solveWithPostureRetries(
+        res, start.robot, b_.arm,
+        [&](const RobotState& seed) {
+          pre = seed;
+          return solveInto(res, pre, b_.arm, poses->pre) &&
+                 (grasp = pre, solveInto(res, grasp, b_.arm, poses->grasp)) &&
+                 (lift = grasp, solveInto(res, lift, b_.arm, poses->lift));
+        },
+        [&] {
+          // The fingers close around it: allowed for the approach only (once attached, the
+          // world sync allows the holding hand).
+          const detail::HandContactScope touching(*res.world, b_.arm, b_.object);
+          return checkPiece(res, out, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm));
+        });
+    if (!approach.ik_solved) {
+      out.outcome = violation("(ik-feasible " + values[gp].name + ")", {gp, b_.base},
+                              "no IK solution for the grasp from this base pose");
+      return out;
     }
-    if (approach_hit) {
+    if (approach.hit) {
       out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
-                              "the approach collides: " + describe(*approach_hit), *approach_hit);
+                              "the approach collides: " + describe(*approach.hit), *approach.hit);
       return out;
     }
     // Grasp: the object now moves with the tool frame.
@@ -383,26 +382,28 @@ class PutdownOperator final : public ManipulationPlan::Operator {
       // only (once it rests there, the world sync allows it).
       const detail::SupportContactScope arriving(*res.world, start.scene.scene(), b_.object,
                                                  b_.support);
-      std::optional<CollisionReport> place_hit;
-      for (int attempt = 0; attempt <= res.settings.posture_retries; ++attempt) {
-        // As the grasp's approach: other IK solutions when the arm's own links block.
-        pre = attempt == 0 ? start.robot : randomArmSeed(start.robot, arm, res.rng);
-        if (!solveInto(res, pre, b_.arm, poses.pre) ||
-            !(place = pre, solveInto(res, place, b_.arm, poses.place))) {
-          if (attempt > 0) continue;
-          std::vector<int> ik_blame = blame;
-          ik_blame.push_back(b_.base);
-          out.outcome = violation("(ik-feasible " + values[pd].name + ")", ik_blame,
-                                  "no IK solution for the putdown from this base pose");
-          return out;
-        }
-        place_hit =
-            checkPiece(res, out, pre, arm, pre.groupPositions(arm), place.groupPositions(arm));
-        if (!place_hit || !postureCollision(*place_hit, start.robot.model(), b_.arm)) break;
+      const PieceResult placing = solveWithPostureRetries(
+          res, start.robot, b_.arm,
+          [&](const RobotState& seed) {
+            pre = seed;
+            return solveInto(res, pre, b_.arm, poses.pre) &&
+                   (place = pre, solveInto(res, place, b_.arm, poses.place));
+          },
+          [&] {
+            return checkPiece(res, out, pre, arm, pre.groupPositions(arm),
+                              place.groupPositions(arm));
+          });
+      if (!placing.ik_solved) {
+        std::vector<int> ik_blame = blame;
+        ik_blame.push_back(b_.base);
+        out.outcome = violation("(ik-feasible " + values[pd].name + ")", ik_blame,
+                                "no IK solution for the putdown from this base pose");
+        return out;
       }
-      if (place_hit) {
-        out.outcome = violation("(collision-free place " + values[pd].name + ")", blame,
-                                "the placing motion collides: " + describe(*place_hit), *place_hit);
+      if (placing.hit) {
+        out.outcome =
+            violation("(collision-free place " + values[pd].name + ")", blame,
+                      "the placing motion collides: " + describe(*placing.hit), *placing.hit);
         return out;
       }
     }

@@ -416,8 +416,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
       record.failed_step = bound->operatorName(result.last_failure->op);
       record.failure = result.last_failure->outcome.detail;
       record.raised = raised;
-      outcome.message = "last failure: " + bound->operatorName(result.last_failure->op) + ": " +
-                        result.last_failure->outcome.detail;
+      outcome.message = "last failure: " + record.failed_step + ": " + record.failure;
     } else {
       outcome.message = result.message;
     }
