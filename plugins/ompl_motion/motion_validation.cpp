@@ -12,8 +12,16 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 StepMotionValidator::StepMotionValidator(const ob::SpaceInformationPtr& si, const GroupSpace& space,
-                                         double step)
-    : ob::MotionValidator(si), space_(space), step_(step) {}
+                                         double step, FirstInvalidState first_invalid)
+    : ob::MotionValidator(si),
+      space_(space),
+      step_(step),
+      first_invalid_(std::move(first_invalid)),
+      probe_(si->allocState()) {}
+
+StepMotionValidator::~StepMotionValidator() {
+  si_->freeState(probe_);
+}
 
 unsigned int StepMotionValidator::segments(const ob::State* a, const ob::State* b,
                                            double step) const {
@@ -26,45 +34,58 @@ bool StepMotionValidator::counted(bool ok) const {
   return ok;
 }
 
-bool StepMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-  if (!si_->isValid(s2)) return counted(false);
-  const unsigned int n = segments(s1, s2, step_);
-  bool ok = true;
-  if (n >= 2) {
-    ob::State* probe = si_->allocState();
-    std::queue<std::pair<unsigned int, unsigned int>> ranges;  // interior indices, inclusive
-    ranges.emplace(1, n - 1);
-    while (ok && !ranges.empty()) {
-      const auto [lo, hi] = ranges.front();
-      ranges.pop();
-      const unsigned int mid = (lo + hi) / 2;
-      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(mid) / n, probe);
-      if (!si_->isValid(probe)) ok = false;
-      if (lo < mid) ranges.emplace(lo, mid - 1);
-      if (mid < hi) ranges.emplace(mid + 1, hi);
-    }
-    si_->freeState(probe);
+long StepMotionValidator::firstInvalid(const ob::State* a, const ob::State* b,
+                                       const Probes& probes) const {
+  const auto& space = si_->getStateSpace();
+  const std::size_t count = probes.fractions.size() + (probes.end_first ? 1 : 0);
+  columns_.resize(static_cast<Eigen::Index>(space_.dimension()), static_cast<Eigen::Index>(count));
+  Eigen::Index column = 0;
+  if (probes.end_first) {
+    space_.fromState(b, values_);
+    columns_.col(column++) = values_;
   }
-  return counted(ok);
+  for (const double fraction : probes.fractions) {
+    space->interpolate(a, b, fraction, probe_);
+    if (probes.enforce_bounds) space->enforceBounds(probe_);
+    space_.fromState(probe_, values_);
+    columns_.col(column++) = values_;
+  }
+  return first_invalid_(columns_);
+}
+
+bool StepMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+  const unsigned int n = segments(s1, s2, step_);
+  // s2, then the interior (indices 1 .. n-1 of n) in breadth-first bisection order.
+  probes_.end_first = true;
+  probes_.enforce_bounds = false;
+  probes_.fractions.clear();
+  std::queue<std::pair<unsigned int, unsigned int>> ranges;  // inclusive
+  if (n >= 2) ranges.emplace(1, n - 1);
+  while (!ranges.empty()) {
+    const auto [lo, hi] = ranges.front();
+    ranges.pop();
+    const unsigned int mid = (lo + hi) / 2;
+    probes_.fractions.push_back(static_cast<double>(mid) / n);
+    if (lo < mid) ranges.emplace(lo, mid - 1);
+    if (mid < hi) ranges.emplace(mid + 1, hi);
+  }
+  return counted(firstInvalid(s1, s2, probes_) < 0);
 }
 
 bool StepMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                       std::pair<ob::State*, double>& lastValid) const {
   const unsigned int n = segments(s1, s2, step_);
-  ob::State* probe = si_->allocState();
-  bool ok = true;
-  for (unsigned int j = 1; j <= n; ++j) {
-    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(j) / n, probe);
-    if (!si_->isValid(probe)) {
-      const double fraction = static_cast<double>(j - 1) / n;
-      lastValid.second = fraction;
-      if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, fraction, lastValid.first);
-      ok = false;
-      break;
-    }
+  probes_.end_first = false;
+  probes_.enforce_bounds = false;
+  probes_.fractions.clear();
+  for (unsigned int j = 1; j <= n; ++j) probes_.fractions.push_back(static_cast<double>(j) / n);
+  const long bad = firstInvalid(s1, s2, probes_);
+  if (bad >= 0) {
+    const double fraction = static_cast<double>(bad) / n;
+    lastValid.second = fraction;
+    if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, fraction, lastValid.first);
   }
-  si_->freeState(probe);
-  return counted(ok);
+  return counted(bad < 0);
 }
 
 // The re-validation after simplification and interpolation: it catches whatever those did
@@ -98,20 +119,18 @@ long firstInvalidSegment(const ob::SpaceInformationPtr& si, const StepMotionVali
     if (!in_bounds(path.getState(k))) bad = static_cast<long>(k == 0 ? 0 : k - 1);
   }
   if (bad < 0 && count > 0 && !si->isValid(path.getState(0))) bad = 0;
+  si->freeState(probe);
+  StepMotionValidator::Probes probes;
+  probes.enforce_bounds = true;
   for (std::size_t k = 0; bad < 0 && k + 1 < count; ++k) {
     const ob::State* a = path.getState(k);
     const ob::State* b = path.getState(k + 1);
     const unsigned int steps = validator.segments(a, b, step);
-    for (unsigned int j = 1; j <= steps; ++j) {
-      space->interpolate(a, b, static_cast<double>(j) / static_cast<double>(steps), probe);
-      space->enforceBounds(probe);
-      if (!si->isValid(probe)) {
-        bad = static_cast<long>(k);
-        break;
-      }
-    }
+    probes.fractions.clear();
+    for (unsigned int j = 1; j <= steps; ++j)
+      probes.fractions.push_back(static_cast<double>(j) / static_cast<double>(steps));
+    if (validator.firstInvalid(a, b, probes) >= 0) bad = static_cast<long>(k);
   }
-  si->freeState(probe);
   return bad;
 }
 

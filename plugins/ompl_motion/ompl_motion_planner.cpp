@@ -68,6 +68,16 @@ class WorldValidityChecker final : public ob::StateValidityChecker {
     return !world_.inCollision(report);
   }
 
+  /// The first of the group states (the columns) in collision, or -1. Counts the states a
+  /// one-at-a-time check would have visited, whatever the world checked to decide.
+  long firstInvalid(const Eigen::MatrixXd& columns) const {
+    const long bad = world_.firstCollidingState(state_, group_.variables, columns);
+    checked_.fetch_add(
+        bad < 0 ? static_cast<std::size_t>(columns.cols()) : static_cast<std::size_t>(bad) + 1,
+        std::memory_order_relaxed);
+    return bad;
+  }
+
  private:
   const GroupSpace& space_;
   const JointGroup& group_;
@@ -387,7 +397,12 @@ MotionPlanResult OmplMotionPlanner::plan(const MotionRequest& request, Collision
     auto checker = std::make_shared<WorldValidityChecker>(si, group_space, group,
                                                           request.start_state, world, checked);
     si->setStateValidityChecker(checker);
-    auto validator = std::make_shared<StepMotionValidator>(si, group_space, settings.resolution);
+    // The validator lives in `si`, as the checker does.
+    auto validator = std::make_shared<StepMotionValidator>(
+        si, group_space, settings.resolution,
+        [raw = checker.get()](const Eigen::MatrixXd& columns) {
+          return raw->firstInvalid(columns);
+        });
     si->setMotionValidator(validator);
     // What OMPL itself still steps by (PathGeometric::interpolate() without a count, which
     // the plugin does not call): about the same step on the longest component.

@@ -66,6 +66,16 @@ class CollisionWorld {
   /// pair is listed (needed for symbolic "obstructs" facts); without, it may stop early.
   virtual bool inCollision(CollisionReport* report = nullptr) = 0;
 
+  /// Many states of the robot at once, e.g. those along one motion: `state` with its
+  /// `variables` set to each column of `values` (one row per variable) in turn. Returns the
+  /// index of the first column at which any pair that is not allowed is in contact, or -1
+  /// when none is. Afterwards `state` holds some column's values (or its own) and the
+  /// robot stands somewhere in the batch: set it again before other queries. The default
+  /// places each column and asks inCollision() until one collides; a world may check
+  /// several states at once (the "spheres" plugin does, a SIMD lane per state).
+  virtual long firstCollidingState(RobotState& state, const std::vector<int>& variables,
+                                   const Eigen::MatrixXd& values);
+
   /// Distance between two bodies; 0 or negative (penetration depth) when touching.
   virtual double distance(const std::string& body_a, const std::string& body_b) = 0;
 

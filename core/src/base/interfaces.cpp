@@ -7,6 +7,7 @@
 #include "refinery/error.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
+#include "refinery/robot_state.h"
 #include "refinery/task_planner.h"
 
 namespace refinery {
@@ -14,6 +15,20 @@ namespace refinery {
 TaskPlanner::~TaskPlanner() = default;
 MotionPlanner::~MotionPlanner() = default;
 CollisionWorld::~CollisionWorld() = default;
+
+long CollisionWorld::firstCollidingState(RobotState& state, const std::vector<int>& variables,
+                                         const Eigen::MatrixXd& values) {
+  if (values.rows() != static_cast<Eigen::Index>(variables.size()))
+    throw Error("firstCollidingState: " + std::to_string(values.rows()) + " rows for " +
+                std::to_string(variables.size()) + " variables");
+  for (Eigen::Index column = 0; column < values.cols(); ++column) {
+    for (std::size_t i = 0; i < variables.size(); ++i)
+      state.setPosition(variables[i], values(static_cast<Eigen::Index>(i), column));
+    setRobotState(state);
+    if (inCollision()) return static_cast<long>(column);
+  }
+  return -1;
+}
 ParameterSampler::~ParameterSampler() = default;
 Domain::~Domain() = default;
 DomainProblem::~DomainProblem() = default;

@@ -23,7 +23,8 @@
 /// allowed pairs are skipped; setObjectPose moves, removeObject removes; attached objects
 /// move with their link and ignore that link; detach keeps the world pose; clones are
 /// independent; robot links follow setRobotState; self-collision honours the robot's
-/// disabled pairs (adjacent links, SRDF) and setCollisionAllowed.
+/// disabled pairs (adjacent links, SRDF) and setCollisionAllowed; firstCollidingState
+/// answers as the states checked one at a time do.
 
 #include <gtest/gtest.h>
 
@@ -418,6 +419,52 @@ TEST_P(CollisionWorldConformance, CloneWithRobotIsIndependent) {
   w->setRobotState(state);
   EXPECT_TRUE(w->objectPose("cube").isApprox(
       state.linkPose(robot->linkIndex("hand")) * at(0.08, 0, 0), 1e-9));
+}
+
+TEST_P(CollisionWorldConformance, ABatchOfStatesAnswersAsEachStateAlone) {
+  auto robot = loadConformanceArm(false);
+  auto w = world(robot);
+  RobotState state(robot);
+  w->setRobotState(state);
+  // A held cube, a post the arm sweeps through and a wall it cannot reach, then states
+  // of both joints on a grid: some free, some hitting the post (with the forearm, the
+  // hand or the cube), some folded into the base.
+  w->addObject("cube", single(Shape::box(0.1, 0.1, 0.1)), at(0, 0, 5));
+  w->attachObject("cube", "hand", at(0.08, 0, 0));
+  w->addObject("post", single(Shape::box(0.1, 0.1, 1.0)), at(0, 0.8, 0.5));
+  w->addObject("wall", single(Shape::box(0.1, 4.0, 1.0)), at(-3.0, 0, 0.5));
+  const std::vector<int> variables = {robot->variableIndex("shoulder"),
+                                      robot->variableIndex("elbow")};
+  Eigen::MatrixXd grid(2, 17 * 9);
+  for (int i = 0; i < 17; ++i)
+    for (int j = 0; j < 9; ++j) grid.col(9 * i + j) << -M_PI + i * M_PI / 8, -2.9 + j * 0.725;
+  std::vector<bool> alone(static_cast<std::size_t>(grid.cols()));
+  for (Eigen::Index c = 0; c < grid.cols(); ++c) {
+    state.setPosition(variables[0], grid(0, c));
+    state.setPosition(variables[1], grid(1, c));
+    w->setRobotState(state);
+    alone[static_cast<std::size_t>(c)] = w->inCollision();
+  }
+  ASSERT_NE(std::count(alone.begin(), alone.end(), true), 0);
+  ASSERT_NE(std::count(alone.begin(), alone.end(), false), 0);
+  // Every run of states from each start: the first colliding one, whatever the batch size.
+  for (Eigen::Index from = 0; from < grid.cols(); ++from) {
+    for (const Eigen::Index length : {Eigen::Index{1}, Eigen::Index{3}, Eigen::Index{11}}) {
+      const Eigen::Index n = std::min(length, grid.cols() - from);
+      long expected = -1;
+      for (Eigen::Index k = 0; k < n && expected < 0; ++k)
+        if (alone[static_cast<std::size_t>(from + k)]) expected = static_cast<long>(k);
+      EXPECT_EQ(w->firstCollidingState(state, variables, grid.middleCols(from, n)), expected)
+          << "columns " << from << " .. " << from + n - 1;
+    }
+  }
+  EXPECT_EQ(w->firstCollidingState(state, variables, Eigen::MatrixXd(2, 0)), -1);
+  EXPECT_THROW(w->firstCollidingState(state, variables, Eigen::MatrixXd::Zero(3, 1)), Error);
+  // The robot is placed again before other queries, as the interface asks.
+  state.setPosition(variables[0], 0.0);
+  state.setPosition(variables[1], 0.0);
+  w->setRobotState(state);
+  EXPECT_FALSE(w->inCollision());
 }
 
 TEST_P(CollisionWorldConformance, RobotStateWithoutARobotIsAnError) {
