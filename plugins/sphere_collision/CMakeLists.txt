@@ -6,7 +6,7 @@ if(NOT REFINERY_XSIMD_INCLUDE_DIR)
   message(FATAL_ERROR "xsimd not found: install libxsimd-dev (cmake/debian-packages.txt)")
 endif()
 refinery_add_plugin_objects(sphere_world_objects
-  SOURCES sphere_cover.cpp sphere_collision_world.cpp
+  SOURCES sphere_cover.cpp sphere_collision_world.cpp sphere_batch.cpp batch_kinematics.cpp
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}"
   LINK_LIBRARIES fcl_world_objects refinery_collision_common fcl)
 target_include_directories(sphere_world_objects SYSTEM PUBLIC "${REFINERY_XSIMD_INCLUDE_DIR}")

@@ -252,21 +252,22 @@ float SphereCollisionWorld::pairDistance(std::size_t robot_side, std::size_t oth
   return first_hit ? reach : std::min(best, reach);
 }
 
-bool SphereCollisionWorld::inCollision(CollisionReport* report) {
-  if (report) report->contacts.clear();
-  bool found = false;
-  // Free objects move only when told to: their verdict is kept until one does.
-  if (report || objects_checked_at_ != objects_revision_) {
-    CollisionReport between_objects;
-    objects_collide_ = objects_->inCollision(report ? &between_objects : nullptr);
+bool SphereCollisionWorld::objectsCollide() {
+  if (objects_checked_at_ != objects_revision_) {
+    objects_collide_ = objects_->inCollision(nullptr);
     objects_checked_at_ = objects_revision_;
-    if (report) report->contacts = std::move(between_objects.contacts);
   }
-  if (objects_collide_) {
-    found = true;
-    if (!report) return true;
-  }
-  if (!report) return robotCollides();
+  return objects_collide_;
+}
+
+bool SphereCollisionWorld::inCollision(CollisionReport* report) {
+  if (!report) return objectsCollide() || robotCollides();
+  report->contacts.clear();
+  CollisionReport between_objects;
+  objects_collide_ = objects_->inCollision(&between_objects);
+  objects_checked_at_ = objects_revision_;
+  report->contacts = std::move(between_objects.contacts);
+  bool found = objects_collide_;
   const std::size_t n = table_.size();
   for (std::size_t a = 0; a < n; ++a) {
     const bool a_robot = robotSide(a);

@@ -7,6 +7,11 @@
 // objects are FCL's, in an FclCollisionWorld that holds those objects: they rarely matter
 // to a robot's motion, and FCL has their exact tests.
 //
+// Many states at once (firstCollidingState, sphere_batch.cpp): the links the varied
+// variables move are placed in SIMD lanes, one state per lane (batch_kinematics.h), and
+// their spheres meet the primitives and the robot's other parts in those lanes; what the
+// variables do not move is checked once for the batch.
+//
 // The price of covering: distances measured by spheres are lower bounds, short of the
 // exact ones by up to about 0.42 x max_radius at a box face (less at edges), and a robot
 // may be called in collision within that margin of an obstacle.
@@ -17,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "batch_kinematics.h"
 #include "body_table_world.h"
 #include "collision_settings.h"
 #include "fcl_collision_world.h"
@@ -35,6 +41,8 @@ class SphereCollisionWorld final : public BodyTableWorld {
   void removeObject(const std::string& name) override;
   bool inCollision(CollisionReport* report = nullptr) override;
   double distance(const std::string& body_a, const std::string& body_b) override;
+  long firstCollidingState(RobotState& state, const std::vector<int>& variables,
+                           const Eigen::MatrixXd& values) override;
   std::unique_ptr<CollisionWorld> clone() const override;
 
  private:
@@ -86,6 +94,21 @@ class SphereCollisionWorld final : public BodyTableWorld {
   /// robot_ids_, object_ids_ and every_part_checked_ for the table as it is.
   void refreshLayout();
 
+  /// What firstCollidingState walks for one set of varied variables (sphere_batch.cpp).
+  struct BatchLayout;
+  /// The layout for `variables` as the table is now (rebuilt when either changed).
+  const BatchLayout& batchLayout(const std::vector<int>& variables);
+  /// Whether the free objects collide with each other (free objects move only when told
+  /// to: their verdict is kept until one does).
+  bool objectsCollide();
+  /// Whether the bodies the layout does not move collide (robot parts with objects and
+  /// with each other, objects with each other).
+  bool fixedPartCollides(const BatchLayout& layout);
+  /// The lanes of one batch that collide: the moved bodies placed at `poses`.
+  xsimd::batch_bool<float> collidingLanes(const BatchLayout& layout,
+                                          const std::vector<LanePose>& poses,
+                                          xsimd::batch_bool<float> valid);
+
   double max_radius_;
   std::vector<BodyGeometry> geometry_;  ///< parallel to table_.bodies()
   /// Every free (not attached) object, for the object-object pairs.
@@ -101,6 +124,21 @@ class SphereCollisionWorld final : public BodyTableWorld {
   std::vector<float> bound_distances_;    ///< their distances to one primitive
   // Buffers of pairDistance (a world serves one thread at a time).
   mutable SphereArrays scratch_a_, scratch_b_;
+  // Of firstCollidingState: the layout (not copied by clone: rebuilt when first needed),
+  // the lanes' values, link poses and moved spheres.
+  std::shared_ptr<BatchLayout> batch_layout_;
+  std::vector<FloatBatch> lane_values_;
+  std::vector<LanePose> lane_poses_;
+  std::vector<FloatBatch> lane_x_, lane_y_, lane_z_;
+  std::vector<std::size_t> near_;  ///< a moved body's spheres near the other of a pair
+  /// A free object's primitive and its bounding sphere, in float for the lanes.
+  struct PrimitiveRef {
+    float x, y, z, extent;
+    const Primitive* primitive;
+  };
+  std::vector<PrimitiveRef> primitives_;  ///< every free object's, BatchLayout::objects' order
+  std::vector<std::uint8_t> near_primitive_;
+  std::vector<std::uint8_t> placed_;  ///< by moved body: its spheres are in the lanes
 };
 
 }  // namespace refinery::detail

@@ -52,12 +52,12 @@ struct Primitive {
   }
 };
 
-/// Signed distances of one batch of spheres (from index i) to `p`.
-inline FloatBatch batchDistance(const SphereArrays& s, std::size_t i, const Primitive& p) {
-  const FloatBatch dx = FloatBatch::load_unaligned(&s.x[i]) - FloatBatch(p.t[0]);
-  const FloatBatch dy = FloatBatch::load_unaligned(&s.y[i]) - FloatBatch(p.t[1]);
-  const FloatBatch dz = FloatBatch::load_unaligned(&s.z[i]) - FloatBatch(p.t[2]);
-  const FloatBatch r = FloatBatch::load_unaligned(&s.r[i]);
+/// Signed distances of a batch of spheres (centres x, y, z and radii r, world frame) to `p`.
+inline FloatBatch signedDistance(const FloatBatch& x, const FloatBatch& y, const FloatBatch& z,
+                                 const FloatBatch& r, const Primitive& p) {
+  const FloatBatch dx = x - FloatBatch(p.t[0]);
+  const FloatBatch dy = y - FloatBatch(p.t[1]);
+  const FloatBatch dz = z - FloatBatch(p.t[2]);
   if (p.kind == Primitive::Kind::Sphere)
     return xsimd::sqrt(dx * dx + dy * dy + dz * dz) - r - FloatBatch(p.half[0]);
   // Into the primitive's frame.
@@ -83,6 +83,62 @@ inline FloatBatch batchDistance(const SphereArrays& s, std::size_t i, const Prim
   const FloatBatch axial = xsimd::abs(lz) - FloatBatch(p.half[2]);
   const FloatBatch orad = xsimd::max(radial, zero), oax = xsimd::max(axial, zero);
   return xsimd::min(xsimd::max(radial, axial), zero) + xsimd::sqrt(orad * orad + oax * oax) - r;
+}
+
+/// Signed distances of one batch of spheres (from index i) to `p`.
+inline FloatBatch batchDistance(const SphereArrays& s, std::size_t i, const Primitive& p) {
+  return signedDistance(FloatBatch::load_unaligned(&s.x[i]), FloatBatch::load_unaligned(&s.y[i]),
+                        FloatBatch::load_unaligned(&s.z[i]), FloatBatch::load_unaligned(&s.r[i]),
+                        p);
+}
+
+/// A box or sphere primitive broadcast to every lane once, for testing many batches of
+/// spheres against it on squared distances, without a square root: a sphere of reach
+/// r + limit > 0 is nearer than `limit` to it where its centre lies within r + limit.
+struct PrimitiveLanes {
+  explicit PrimitiveLanes(const Primitive& p) : box(p.kind == Primitive::Kind::Box) {
+    for (int i = 0; i < 9; ++i) rt[i] = FloatBatch(p.rt[i]);
+    for (int i = 0; i < 3; ++i) t[i] = FloatBatch(p.t[i]);
+    for (int i = 0; i < 3; ++i) half[i] = FloatBatch(p.half[i]);
+  }
+  /// Centres within `reach_sq` = (r + limit + the sphere primitive's radius)^2 for a
+  /// sphere primitive, (r + limit)^2 for a box.
+  xsimd::batch_bool<float> within(const FloatBatch& x, const FloatBatch& y, const FloatBatch& z,
+                                  const FloatBatch& reach_sq) const {
+    const FloatBatch dx = x - t[0], dy = y - t[1], dz = z - t[2];
+    if (!box) return dx * dx + dy * dy + dz * dz < reach_sq;
+    const FloatBatch zero(0.0f);
+    // The centre's distance outside the box along each of its axes (0 inside).
+    const FloatBatch ox =
+        xsimd::max(xsimd::abs(rt[0] * dx + rt[1] * dy + rt[2] * dz) - half[0], zero);
+    const FloatBatch oy =
+        xsimd::max(xsimd::abs(rt[3] * dx + rt[4] * dy + rt[5] * dz) - half[1], zero);
+    const FloatBatch oz =
+        xsimd::max(xsimd::abs(rt[6] * dx + rt[7] * dy + rt[8] * dz) - half[2], zero);
+    return ox * ox + oy * oy + oz * oz < reach_sq;
+  }
+  bool box;
+  FloatBatch rt[9], t[3], half[3];
+};
+
+/// Whether the centres of a batch of spheres lie nearer than `reach` to the point (px, py,
+/// pz); `reach` <= 0: none does.
+inline xsimd::batch_bool<float> withinReach(const FloatBatch& x, const FloatBatch& y,
+                                            const FloatBatch& z, float px, float py, float pz,
+                                            float reach) {
+  if (reach <= 0.0f) return xsimd::batch_bool<float>(false);
+  const FloatBatch dx = x - FloatBatch(px), dy = y - FloatBatch(py), dz = z - FloatBatch(pz);
+  return dx * dx + dy * dy + dz * dz < FloatBatch(reach * reach);
+}
+
+/// The same for two batches of centres, lane by lane.
+inline xsimd::batch_bool<float> withinReach(const FloatBatch& x, const FloatBatch& y,
+                                            const FloatBatch& z, const FloatBatch& px,
+                                            const FloatBatch& py, const FloatBatch& pz,
+                                            float reach) {
+  if (reach <= 0.0f) return xsimd::batch_bool<float>(false);
+  const FloatBatch dx = x - px, dy = y - py, dz = z - pz;
+  return dx * dx + dy * dy + dz * dz < FloatBatch(reach * reach);
 }
 
 /// Signed distances of one batch of spheres of `s` (from i) to sphere k of `o`.

@@ -15,6 +15,12 @@
 // (examples/motion/mbm_panda/sample/cage_panda/scene0001.yaml), with forward kinematics
 // timed too (setRobotState of a new arm state, as a motion planner asks): VAMP's
 // spherized Panda in "spheres" and in "fcl", the mesh Panda in "fcl" and "bullet".
+//
+// pandaBatch: the same states, and the same in MotionBenchMaker's tall bookshelf, checked
+// `batch` at a time with firstCollidingState (what the motion validator asks for the
+// states of one motion): a check is a state whose verdict a call decided (the states up to
+// and including the first colliding one), forward kinematics included. "free": only the
+// states that collide with nothing, so that every state of every batch is checked.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -153,6 +159,57 @@ void pandaCage(benchmark::State& bench, const std::string& plugin, const std::st
   bench.counters["colliding"] =
       benchmark::Counter(static_cast<double>(colliding) / static_cast<double>(bench.iterations()));
 }
+
+void pandaBatch(benchmark::State& bench, const std::string& plugin, const std::string& scene_dir,
+                long batch, bool free_only) {
+  const std::filesystem::path examples = std::filesystem::path(REFINERY_SOURCE_DIR) / "examples";
+  auto model = RobotModel::load(examples / "models/panda_spherized/panda_spherized.urdf");
+  const auto scene = loadMoveItScene(
+      examples / "motion/mbm_panda/sample" / scene_dir / "scene0001.yaml", model.get());
+  auto world = test::makePluginWorld(plugin, model);
+  RobotState state(model);
+  world->setRobotState(state);
+  populateCollisionWorld(SceneState(scene.scene), *world);
+  const JointGroup& arm = model->group("panda_arm");
+  const auto dof = static_cast<Eigen::Index>(arm.variables.size());
+  Rng rng(12345);
+  std::vector<Eigen::VectorXd> arms;
+  while (arms.size() < 1024) {
+    Eigen::VectorXd q(dof);
+    for (Eigen::Index k = 0; k < dof; ++k) {
+      const auto& l = model->variableLimits()[static_cast<std::size_t>(arm.variables[k])];
+      q[k] = rng.uniform(l.lower, l.upper);
+    }
+    state.setGroupPositions(arm, q);
+    world->setRobotState(state);
+    if (!free_only || !world->inCollision()) arms.push_back(q);
+  }
+  std::vector<Eigen::MatrixXd> batches;
+  for (std::size_t first = 0; first + static_cast<std::size_t>(batch) <= arms.size();
+       first += static_cast<std::size_t>(batch)) {
+    Eigen::MatrixXd columns(dof, batch);
+    for (long c = 0; c < batch; ++c) columns.col(c) = arms[first + static_cast<std::size_t>(c)];
+    batches.push_back(columns);
+  }
+  std::size_t i = 0;
+  std::int64_t decided = 0;
+  for (auto _ : bench) {
+    const long hit = world->firstCollidingState(state, arm.variables, batches[i]);
+    benchmark::DoNotOptimize(hit);
+    decided += hit < 0 ? batch : hit + 1;
+    i = (i + 1) % batches.size();
+  }
+  bench.counters["checks_per_s"] =
+      benchmark::Counter(static_cast<double>(decided), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(pandaBatch, spheres_cage_8, "spheres", "cage_panda", 8, false);
+BENCHMARK_CAPTURE(pandaBatch, spheres_cage_free_16, "spheres", "cage_panda", 16, true);
+BENCHMARK_CAPTURE(pandaBatch, spheres_bookshelf_8, "spheres", "bookshelf_tall_panda", 8, false);
+BENCHMARK_CAPTURE(pandaBatch, spheres_bookshelf_free_16, "spheres", "bookshelf_tall_panda", 16,
+                  true);
+BENCHMARK_CAPTURE(pandaBatch, fcl_bookshelf_8, "fcl", "bookshelf_tall_panda", 8, false);
+BENCHMARK_CAPTURE(pandaBatch, fcl_bookshelf_free_16, "fcl", "bookshelf_tall_panda", 16, true);
 
 BENCHMARK_CAPTURE(pandaCage, spheres_spherized, "spheres", "panda_spherized");
 BENCHMARK_CAPTURE(pandaCage, fcl_spherized, "fcl", "panda_spherized");

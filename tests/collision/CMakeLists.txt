@@ -15,3 +15,7 @@ refinery_add_test(convex_hull_test SOURCES convex_hull_test.cpp
 refinery_add_test(sphere_cover_test SOURCES sphere_cover_test.cpp
   LINK_LIBRARIES sphere_world_objects fcl_world_objects refinery_collision_common fcl)
 add_dependencies(sphere_cover_test ${refinery_collision_plugins})
+# Its many-states-at-once check: lane kinematics, and batches against one state at a time.
+refinery_add_test(sphere_batch_test SOURCES sphere_batch_test.cpp
+  LINK_LIBRARIES sphere_world_objects fcl_world_objects refinery_collision_common fcl)
+add_dependencies(sphere_batch_test ${refinery_collision_plugins})
