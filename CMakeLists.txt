@@ -17,6 +17,15 @@ option(REFINERY_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
 option(REFINERY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REFINERY_BUILD_APPS "Build the applications (apps/): the `refinery` executable and its library" ON)
 option(REFINERY_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only) instead of the tests" OFF)
+# The instruction set everything is compiled for: empty, the compiler's portable default
+# (SSE2 on x86-64); "native" or e.g. "x86-64-v3" (AVX2, FMA) widens the spheres world's
+# SIMD lanes (4 floats with SSE2, 8 with AVX2, 16 with AVX-512: docs/collision.md), and the
+# binaries then run only on CPUs that have those instructions. One flag for every target:
+# Eigen's alignment and xsimd's batch types must agree across the libraries and plugins.
+set(REFINERY_MARCH "" CACHE STRING "-march= for every target (empty: the compiler's default)")
+if(REFINERY_MARCH)
+  add_compile_options(-march=${REFINERY_MARCH})
+endif()
 # The Python module (python/). Off by default in sanitizer and fuzz builds: an extension
 # built with ASan cannot be imported by an interpreter that was not.
 if(REFINERY_SANITIZE OR REFINERY_BUILD_FUZZERS)
@@ -33,7 +42,7 @@ option(REFINERY_BUILD_PYTHON "Build the Python module `refinery` (pybind11) into
 include(GNUInstallDirs)
 # Bumped whenever an interface, a value type passed across the plugin boundary, or the
 # registration scheme changes (core/version.h and RefineryConfig.cmake carry it).
-set(REFINERY_PLUGIN_ABI_VERSION 6)
+set(REFINERY_PLUGIN_ABI_VERSION 7)
 set(REFINERY_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/refinery/plugins")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

@@ -9,6 +9,11 @@ target_include_directories(refinery_sdk INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(refinery_sdk INTERFACE refinery::core)
+# A plugin is compiled for the instruction set core was (REFINERY_MARCH): Eigen's
+# alignment of the value types they pass each other depends on it.
+if(REFINERY_MARCH)
+  target_compile_options(refinery_sdk INTERFACE -march=${REFINERY_MARCH})
+endif()
 
 # The CMake package: find_package(Refinery) gives refinery::core, refinery::sdk and
 # refinery_add_plugin(). Every path in it is relative to the installed config file, so the
