@@ -60,6 +60,7 @@ struct SphereCollisionWorld::BatchLayout {
   std::vector<std::size_t> fixed_robot;  ///< robot-side bodies that do not move
   std::vector<std::size_t> objects;      ///< free objects
   std::size_t spheres = 0;               ///< of all moved bodies
+  std::vector<bool> varied;              ///< by robot variable: one of `variables`
   BatchLayout(const RobotModel& model, std::vector<int> vars)
       : variables(std::move(vars)), kinematics(model, variables) {}
 };
@@ -71,6 +72,8 @@ const SphereCollisionWorld::BatchLayout& SphereCollisionWorld::batchLayout(
     return *batch_layout_;
   auto layout = std::make_shared<BatchLayout>(*table_.robot(), variables);
   layout->revision = table_.checkedRevision();
+  layout->varied.assign(static_cast<std::size_t>(table_.robot()->variableCount()), false);
+  for (int v : variables) layout->varied[static_cast<std::size_t>(v)] = true;
   layout->bodies = table_.size();
   const BatchKinematics& kin = layout->kinematics;
   for (std::size_t id = 0; id < table_.size(); ++id) {
@@ -276,6 +279,18 @@ LaneMask SphereCollisionWorld::collidingLanes(const BatchLayout& layout,
   return hit & valid;
 }
 
+bool SphereCollisionWorld::fixedPartUnchanged(const BatchLayout& layout,
+                                              const Eigen::VectorXd& positions) const {
+  const FixedPart& fixed = fixed_part_;
+  if (fixed.layout.get() != &layout || fixed.positions.size() != positions.size()) return false;
+  if (fixed.stamp != std::make_tuple(table_.now(), table_.checkedRevision(), objects_revision_))
+    return false;
+  for (Eigen::Index v = 0; v < positions.size(); ++v)
+    if (!layout.varied[static_cast<std::size_t>(v)] && positions[v] != fixed.positions[v])
+      return false;
+  return true;
+}
+
 long SphereCollisionWorld::firstCollidingState(RobotState& state, const std::vector<int>& variables,
                                                const Eigen::MatrixXd& values) {
   if (values.rows() != static_cast<Eigen::Index>(variables.size()))
@@ -289,9 +304,18 @@ long SphereCollisionWorld::firstCollidingState(RobotState& state, const std::vec
   // The robot at the first state: what does not move is where it stays for all of them.
   for (std::size_t i = 0; i < variables.size(); ++i)
     state.setPosition(variables[i], values(static_cast<Eigen::Index>(i), 0));
-  setRobotState(state);
-  if (fixedPartCollides(layout)) return 0;
-  const std::vector<Pose>& poses = state.linkPoses();
+  if (!fixedPartUnchanged(layout, state.positions())) {
+    setRobotState(state);
+    FixedPart& fixed = fixed_part_;
+    fixed.collides = fixedPartCollides(layout);
+    fixed.link_poses = state.linkPoses();
+    fixed.positions = state.positions();
+    fixed.layout = batch_layout_;
+    fixed.stamp = {table_.now(), table_.checkedRevision(), objects_revision_};
+  }
+  if (fixed_part_.collides) return 0;
+  const std::vector<Pose>& poses = fixed_part_.link_poses;
+  const Eigen::VectorXd& positions = fixed_part_.positions;
   lane_values_.resize(variables.size());
   alignas(64) float column[kLanes];
   const auto count = static_cast<std::size_t>(values.cols());
@@ -305,7 +329,7 @@ long SphereCollisionWorld::firstCollidingState(RobotState& state, const std::vec
       }
       lane_values_[i] = FloatBatch::load_aligned(column);
     }
-    layout.kinematics.compute(lane_values_, poses, state.positions(), lane_poses_);
+    layout.kinematics.compute(lane_values_, poses, positions, lane_poses_);
     alignas(64) float index[kLanes];
     for (std::size_t l = 0; l < kLanes; ++l) index[l] = static_cast<float>(l);
     const LaneMask valid = FloatBatch::load_aligned(index) < FloatBatch(static_cast<float>(used));

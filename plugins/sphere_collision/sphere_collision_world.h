@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -104,6 +105,19 @@ class SphereCollisionWorld final : public BodyTableWorld {
   /// Whether the bodies the layout does not move collide (robot parts with objects and
   /// with each other, objects with each other).
   bool fixedPartCollides(const BatchLayout& layout);
+  /// What firstCollidingState placed and checked of the robot's fixed part at its last
+  /// call: kept while nothing in the world changed since (the table's clock, its checked
+  /// pairs, the free objects) and the variables the batch does not vary are the same, so
+  /// that motion after motion of one group places the robot (forward kinematics of every
+  /// link) and checks what the group does not move only once.
+  struct FixedPart {
+    std::shared_ptr<const BatchLayout> layout;  ///< held, so that its address is not reused
+    std::tuple<std::uint64_t, std::uint64_t, std::uint64_t> stamp{0, 0, 0};
+    Eigen::VectorXd positions;
+    std::vector<Pose> link_poses;
+    bool collides = false;
+  };
+  bool fixedPartUnchanged(const BatchLayout& layout, const Eigen::VectorXd& positions) const;
   /// The lanes of one batch that collide: the moved bodies placed at `poses`.
   xsimd::batch_bool<float> collidingLanes(const BatchLayout& layout,
                                           const std::vector<LanePose>& poses,
@@ -127,6 +141,7 @@ class SphereCollisionWorld final : public BodyTableWorld {
   // Of firstCollidingState: the layout (not copied by clone: rebuilt when first needed),
   // the lanes' values, link poses and moved spheres.
   std::shared_ptr<BatchLayout> batch_layout_;
+  FixedPart fixed_part_;
   std::vector<FloatBatch> lane_values_;
   std::vector<LanePose> lane_poses_;
   std::vector<FloatBatch> lane_x_, lane_y_, lane_z_;

@@ -169,3 +169,42 @@ TEST(SphereBatch, APlanarBaseFallsBackToOneStateAtATime) {
 
 }  // namespace
 }  // namespace refinery
+
+namespace refinery {
+namespace {
+
+// Motion after motion of one group, what the group does not move is placed and checked
+// once; an object that moves, or another variable of the state, is seen at the next call.
+TEST(SphereBatch, WhatTheGroupDoesNotMoveIsPlacedAgainWhenItChanges) {
+  auto robot = RobotModel::load(test::pr2LiteUrdf());
+  auto spheres = test::makePluginWorld("spheres", robot);
+  RobotState state(robot);
+  spheres->setRobotState(state);
+  const std::vector<int>& right = robot->group("right_arm").variables;
+  const std::vector<int>& left = robot->group("left_arm").variables;
+  const int left_gripper = robot->linkIndex("l_gripper_palm_link");
+  ASSERT_GE(left_gripper, 0);
+  // A box around the left gripper (an arm the batch does not vary).
+  PlacedShape box;
+  box.shape = Shape::box(0.05, 0.05, 0.05);
+  spheres->addObject("box", {box},
+                     Pose(Eigen::Translation3d(state.linkPose(left_gripper).translation())));
+  const Eigen::MatrixXd columns = state.groupPositions(robot->group("right_arm")).replicate(1, 3);
+  EXPECT_EQ(spheres->firstCollidingState(state, right, columns), 0);
+  EXPECT_EQ(spheres->firstCollidingState(state, right, columns), 0);  // the kept verdict
+  // The box moves away: free.
+  spheres->setObjectPose("box", Pose(Eigen::Translation3d(5.0, 5.0, 5.0)));
+  EXPECT_EQ(spheres->firstCollidingState(state, right, columns), -1);
+  // Back, then the left arm turns away from it in the state given (no setRobotState).
+  spheres->setObjectPose("box",
+                         Pose(Eigen::Translation3d(state.linkPose(left_gripper).translation())));
+  EXPECT_EQ(spheres->firstCollidingState(state, right, columns), 0);
+  const int shoulder_pan = left.front();
+  state.setPosition(shoulder_pan, state.position(shoulder_pan) + 0.6);  // outwards
+  EXPECT_EQ(spheres->firstCollidingState(state, right, columns), -1);
+  spheres->setRobotState(state);  // and that state alone is free
+  EXPECT_FALSE(spheres->inCollision());
+}
+
+}  // namespace
+}  // namespace refinery
