@@ -210,6 +210,7 @@ GroupSpace::GroupSpace(const RobotModel& model, const JointGroup& group,
   description_ = text.str();
   if (angles.empty()) {
     space_ = vector_space;
+    real_vector_ = true;
     return;
   }
   auto compound = std::make_shared<ob::CompoundStateSpace>();
@@ -233,15 +234,30 @@ void GroupSpace::toState(const Eigen::VectorXd& values, ob::State* state) const 
   space_->copyFromReals(state, reals);
 }
 
+// The planner's inner loop reads states through these two: their scratch is kept per thread
+// (a std::vector per call was about 5% of a MotionBenchMaker query in malloc and free).
 void GroupSpace::fromState(const ob::State* state, Eigen::VectorXd& values) const {
-  std::vector<double> reals;
-  space_->copyToReals(reals, state);
   values.resize(static_cast<Eigen::Index>(names_.size()));
+  if (real_vector_) {  // an arm without continuous joints: the values as they are stored
+    const double* reals = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (std::size_t k = 0; k < real_to_group_.size(); ++k) values[real_to_group_[k]] = reals[k];
+    return;
+  }
+  thread_local std::vector<double> reals;
+  space_->copyToReals(reals, state);
   for (std::size_t k = 0; k < reals.size(); ++k) values[real_to_group_[k]] = reals[k];
 }
 
 double GroupSpace::stepDistance(const ob::State* a, const ob::State* b) const {
-  std::vector<double> ra, rb;
+  if (real_vector_) {
+    const double* ra = a->as<ob::RealVectorStateSpace::StateType>()->values;
+    const double* rb = b->as<ob::RealVectorStateSpace::StateType>()->values;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < real_to_group_.size(); ++k)
+      sum += (rb[k] - ra[k]) * (rb[k] - ra[k]);
+    return std::sqrt(sum);
+  }
+  thread_local std::vector<double> ra, rb;
   space_->copyToReals(ra, a);
   space_->copyToReals(rb, b);
   double sum = 0.0;

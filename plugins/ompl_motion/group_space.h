@@ -63,6 +63,7 @@ class GroupSpace {
  private:
   ompl::base::StateSpacePtr space_;
   bool planar_base_ = false;
+  bool real_vector_ = false;  ///< space_ is one RealVectorStateSpace (no angles, no base)
   std::string description_;
   std::vector<std::string> names_;     // per group variable
   std::vector<bool> angular_;          // per group variable: an SO2 component
