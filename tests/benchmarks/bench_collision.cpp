@@ -208,6 +208,10 @@ BENCHMARK_CAPTURE(pandaBatch, spheres_cage_free_16, "spheres", "cage_panda", 16,
 BENCHMARK_CAPTURE(pandaBatch, spheres_bookshelf_8, "spheres", "bookshelf_tall_panda", 8, false);
 BENCHMARK_CAPTURE(pandaBatch, spheres_bookshelf_free_16, "spheres", "bookshelf_tall_panda", 16,
                   true);
+// 64 free states at once: what the final re-check of a free path segment asks (a segment
+// of 0.64 rad at the planner's 0.01).
+BENCHMARK_CAPTURE(pandaBatch, spheres_bookshelf_free_64, "spheres", "bookshelf_tall_panda", 64,
+                  true);
 BENCHMARK_CAPTURE(pandaBatch, fcl_bookshelf_8, "fcl", "bookshelf_tall_panda", 8, false);
 BENCHMARK_CAPTURE(pandaBatch, fcl_bookshelf_free_16, "fcl", "bookshelf_tall_panda", 16, true);
 
