@@ -13,3 +13,7 @@ target_include_directories(sphere_world_objects SYSTEM PUBLIC "${REFINERY_XSIMD_
 refinery_add_plugin(sphere_collision
   SOURCES sphere_plugin.cpp
   LINK_LIBRARIES sphere_world_objects fcl_world_objects refinery_collision_common fcl)
+# xsimd's sincos keeps a scalar fallback for huge angles (xsimd_rem_pio2.hpp) that GCC 12,
+# inlining it into the lane kinematics at -O2 with the sanitizers, reports as "may be used
+# uninitialized" from inside the library's own header.
+set_source_files_properties(batch_kinematics.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
