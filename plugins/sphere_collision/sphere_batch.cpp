@@ -23,6 +23,13 @@ using LaneMask = xsimd::batch_bool<float>;
 /// motion checked in lanes stays on the safe side of the same states checked one by one.
 constexpr float kLaneSlack = 1e-5f;
 
+/// Each lane's index, 0 .. kLanes - 1.
+FloatBatch laneIndex() {
+  alignas(64) float index[kLanes];
+  for (std::size_t l = 0; l < kLanes; ++l) index[l] = static_cast<float>(l);
+  return FloatBatch::load_aligned(index);
+}
+
 /// The index of the lowest set lane, or -1.
 int lowestLane(const LaneMask& mask) {
   alignas(64) bool lanes[kLanes];
@@ -102,7 +109,7 @@ const SphereCollisionWorld::BatchLayout& SphereCollisionWorld::batchLayout(
     for (int k = 0; k < 3; ++k) m.bound[k] = static_cast<float>(b[k]);
     m.bound_radius = static_cast<float>(geometry_[id].bound_radius);
     m.first_sphere = layout->spheres;
-    m.robot_limit = threshold(id, id) + kLaneSlack;  // every robot pair keeps one clearance
+    m.robot_limit = robotThreshold() + kLaneSlack;
     for (float r : m.r)
       m.reaches_objects = m.reaches_objects && r + objectThreshold() + kLaneSlack > 0.0f;
     layout->spheres += m.x.size();
@@ -128,22 +135,12 @@ const SphereCollisionWorld::BatchLayout& SphereCollisionWorld::batchLayout(
 
 bool SphereCollisionWorld::fixedPartCollides(const BatchLayout& layout) {
   if (objectsCollide()) return true;
-  const float to_objects = objectThreshold();
   for (std::size_t i = 0; i < layout.fixed_robot.size(); ++i) {
     const std::size_t a = layout.fixed_robot[i];
     for (std::size_t o : layout.objects)
-      if (table_.checked(a, o) && pairDistance(a, o, to_objects, true, nullptr) < to_objects)
-        return true;
-    for (std::size_t j = i + 1; j < layout.fixed_robot.size(); ++j) {
-      const std::size_t b = layout.fixed_robot[j];
-      if (!table_.checked(a, b)) continue;
-      const float limit = threshold(a, b);
-      const BodyGeometry& ga = geometry_[a];
-      const BodyGeometry& gb = geometry_[b];
-      if (boundGap(ga.bound_world, ga.bound_radius, gb.bound_world, gb.bound_radius) >= limit)
-        continue;
-      if (pairDistance(a, b, limit, true, nullptr) < limit) return true;
-    }
+      if (pairCollides(a, o)) return true;
+    for (std::size_t j = i + 1; j < layout.fixed_robot.size(); ++j)
+      if (pairCollides(a, layout.fixed_robot[j])) return true;
   }
   return false;
 }
@@ -173,23 +170,10 @@ LaneMask SphereCollisionWorld::collidingLanes(const BatchLayout& layout,
     }
   };
   LaneMask hit(false);
-  alignas(64) float index[kLanes];
-  for (std::size_t l = 0; l < kLanes; ++l) index[l] = static_cast<float>(l);
-  const LaneMask first_lane = FloatBatch::load_aligned(index) == FloatBatch(0.0f);
+  const LaneMask first_lane = laneIndex() == FloatBatch(0.0f);
   // Done once the first lane collides (no earlier state is left to decide) or every lane does.
   const auto decided = [&] { return xsimd::any(hit & first_lane) || xsimd::all(hit | !valid); };
   const float to_objects = objectThreshold() + kLaneSlack;
-  // The free objects' primitives and their bounds, in float, once for the batch.
-  primitives_.clear();
-  for (std::size_t o : layout.objects) {
-    const BodyGeometry& g = geometry_[o];
-    for (std::size_t p = 0; p < g.primitives.size(); ++p) {
-      const auto& [center, extent] = g.primitive_bounds[p];
-      primitives_.push_back({static_cast<float>(center.x()), static_cast<float>(center.y()),
-                             static_cast<float>(center.z()), static_cast<float>(extent),
-                             &g.primitives[p]});
-    }
-  }
   const auto open = [&](const LaneMask& near) { return xsimd::any(near & valid & !hit); };
   for (std::size_t i = 0; i < layout.moved.size(); ++i) {
     const MovedBody& m = layout.moved[i];
@@ -312,6 +296,18 @@ long SphereCollisionWorld::firstCollidingState(RobotState& state, const std::vec
     fixed.positions = state.positions();
     fixed.layout = batch_layout_;
     fixed.stamp = {table_.now(), table_.checkedRevision(), objects_revision_};
+    // The free objects' primitives and their bounds in float: they stay where they are
+    // while the stamp does.
+    primitives_.clear();
+    for (std::size_t o : layout.objects) {
+      const BodyGeometry& g = geometry_[o];
+      for (std::size_t p = 0; p < g.primitives.size(); ++p) {
+        const auto& [center, extent] = g.primitive_bounds[p];
+        primitives_.push_back({static_cast<float>(center.x()), static_cast<float>(center.y()),
+                               static_cast<float>(center.z()), static_cast<float>(extent),
+                               &g.primitives[p]});
+      }
+    }
   }
   if (fixed_part_.collides) return 0;
   const std::vector<Pose>& poses = fixed_part_.link_poses;
@@ -330,9 +326,7 @@ long SphereCollisionWorld::firstCollidingState(RobotState& state, const std::vec
       lane_values_[i] = FloatBatch::load_aligned(column);
     }
     layout.kinematics.compute(lane_values_, poses, positions, lane_poses_);
-    alignas(64) float index[kLanes];
-    for (std::size_t l = 0; l < kLanes; ++l) index[l] = static_cast<float>(l);
-    const LaneMask valid = FloatBatch::load_aligned(index) < FloatBatch(static_cast<float>(used));
+    const LaneMask valid = laneIndex() < FloatBatch(static_cast<float>(used));
     const int lane = lowestLane(collidingLanes(layout, lane_poses_, valid));
     if (lane >= 0) return static_cast<long>(first) + lane;
   }

@@ -192,11 +192,13 @@ float SphereCollisionWorld::objectThreshold() const {
   return -static_cast<float>(settings_.penetration_tolerance) + kFloatSlack;
 }
 
-float SphereCollisionWorld::threshold(std::size_t a, std::size_t b) const {
+float SphereCollisionWorld::robotThreshold() const {
   // Both covers of two robot parts are grown by `padding`; the parts keep self_padding apart.
-  if (robotSide(a) && robotSide(b))
-    return static_cast<float>(settings_.self_padding - 2.0 * settings_.padding) + objectThreshold();
-  return objectThreshold();
+  return static_cast<float>(settings_.self_padding - 2.0 * settings_.padding) + objectThreshold();
+}
+
+float SphereCollisionWorld::threshold(std::size_t a, std::size_t b) const {
+  return robotSide(a) && robotSide(b) ? robotThreshold() : objectThreshold();
 }
 
 const SphereArrays& SphereCollisionWorld::spheresOf(std::size_t id) {
@@ -316,6 +318,16 @@ void SphereCollisionWorld::refreshLayout() {
       if (!table_.checked(r, object_ids_[k])) every_part_checked_[k] = false;
 }
 
+bool SphereCollisionWorld::pairCollides(std::size_t robot_side, std::size_t other) {
+  if (!table_.checked(robot_side, other)) return false;
+  const float limit = threshold(robot_side, other);
+  const BodyGeometry& a = geometry_[robot_side];
+  const BodyGeometry& b = geometry_[other];
+  if (b.cover && boundGap(a.bound_world, a.bound_radius, b.bound_world, b.bound_radius) >= limit)
+    return false;
+  return pairDistance(robot_side, other, limit, /*first_hit=*/true, nullptr) < limit;
+}
+
 bool SphereCollisionWorld::robotCollides() {
   refreshLayout();
   // The bounding sphere of every robot part in one array: each primitive of an object that
@@ -343,22 +355,12 @@ bool SphereCollisionWorld::robotCollides() {
       continue;
     }
     for (std::size_t r : robot_ids_)
-      if (table_.checked(r, o) && pairDistance(r, o, to_objects, true, nullptr) < to_objects)
-        return true;
+      if (pairCollides(r, o)) return true;
   }
   // The robot's parts against each other.
-  for (std::size_t i = 0; i < robot_ids_.size(); ++i) {
-    for (std::size_t j = i + 1; j < robot_ids_.size(); ++j) {
-      const std::size_t a = robot_ids_[i], b = robot_ids_[j];
-      if (!table_.checked(a, b)) continue;
-      const float limit = threshold(a, b);
-      const BodyGeometry& ga = geometry_[a];
-      const BodyGeometry& gb = geometry_[b];
-      if (boundGap(ga.bound_world, ga.bound_radius, gb.bound_world, gb.bound_radius) >= limit)
-        continue;
-      if (pairDistance(a, b, limit, true, nullptr) < limit) return true;
-    }
-  }
+  for (std::size_t i = 0; i < robot_ids_.size(); ++i)
+    for (std::size_t j = i + 1; j < robot_ids_.size(); ++j)
+      if (pairCollides(robot_ids_[i], robot_ids_[j])) return true;
   return false;
 }
 

@@ -90,6 +90,11 @@ class SphereCollisionWorld final : public BodyTableWorld {
   float threshold(std::size_t a, std::size_t b) const;
   /// threshold() for a robot-side body and a free object.
   float objectThreshold() const;
+  /// threshold() for two robot-side bodies.
+  float robotThreshold() const;
+  /// Whether a robot-side body and another body, a pair that is checked, are nearer than
+  /// their threshold (bounding spheres first).
+  bool pairCollides(std::size_t robot_side, std::size_t other);
   /// inCollision without a report: the robot side against the free objects and itself.
   bool robotCollides();
   /// robot_ids_, object_ids_ and every_part_checked_ for the table as it is.
@@ -151,7 +156,8 @@ class SphereCollisionWorld final : public BodyTableWorld {
     float x, y, z, extent;
     const Primitive* primitive;
   };
-  std::vector<PrimitiveRef> primitives_;  ///< every free object's, BatchLayout::objects' order
+  /// Every free object's, BatchLayout::objects' order; placed with fixed_part_.
+  std::vector<PrimitiveRef> primitives_;
   std::vector<std::uint8_t> near_primitive_;
   std::vector<std::uint8_t> placed_;  ///< by moved body: its spheres are in the lanes
 };
