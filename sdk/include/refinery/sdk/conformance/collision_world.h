@@ -401,14 +401,20 @@ TEST_P(CollisionWorldConformance, DetachKeepsTheWorldPose) {
   EXPECT_THROW(w->detachObject("cube"), Error);
 }
 
+/// The conformance arm (at its zero state) holds a cube in its hand, 8 cm beyond it, and a
+/// post stands where the arm swung to +y (shoulder at pi/2) passes through it.
+inline void holdCubeBesidePost(CollisionWorld& w) {
+  w.addObject("cube", single(Shape::box(0.1, 0.1, 0.1)), at(0, 0, 5));
+  w.attachObject("cube", "hand", at(0.08, 0, 0));
+  w.addObject("post", single(Shape::box(0.1, 0.1, 1.0)), at(0, 0.8, 0.5));
+}
+
 TEST_P(CollisionWorldConformance, CloneWithRobotIsIndependent) {
   auto robot = loadConformanceArm(false);
   auto w = world(robot);
   RobotState state(robot);
   w->setRobotState(state);
-  w->addObject("cube", single(Shape::box(0.1, 0.1, 0.1)), at(0, 0, 5));
-  w->attachObject("cube", "hand", at(0.08, 0, 0));
-  w->addObject("post", single(Shape::box(0.1, 0.1, 1.0)), at(0, 0.8, 0.5));
+  holdCubeBesidePost(*w);
   auto copy = w->clone();
   state.setPosition("shoulder", M_PI / 2);
   copy->setRobotState(state);
@@ -429,9 +435,7 @@ TEST_P(CollisionWorldConformance, ABatchOfStatesAnswersAsEachStateAlone) {
   // A held cube, a post the arm sweeps through and a wall it cannot reach, then states
   // of both joints on a grid: some free, some hitting the post (with the forearm, the
   // hand or the cube), some folded into the base.
-  w->addObject("cube", single(Shape::box(0.1, 0.1, 0.1)), at(0, 0, 5));
-  w->attachObject("cube", "hand", at(0.08, 0, 0));
-  w->addObject("post", single(Shape::box(0.1, 0.1, 1.0)), at(0, 0.8, 0.5));
+  holdCubeBesidePost(*w);
   w->addObject("wall", single(Shape::box(0.1, 4.0, 1.0)), at(-3.0, 0, 0.5));
   const std::vector<int> variables = {robot->variableIndex("shoulder"),
                                       robot->variableIndex("elbow")};
