@@ -283,6 +283,13 @@ StepPlanning ManipulationPlan::planStep(std::size_t op) {
                 step.arm() == nullptr && op + 1 < ops_.size() ? ops_[op + 1]->arm() : nullptr,
                 startStateOf(op), initial_, params_, resources_, attached)
           : step.apply(startStateOf(op), params_, resources_, attached);
+  if (result.start_invalid && op > 0 && result.outcome.kind == StepOutcome::Kind::MotionFailure) {
+    // Resampling this step's own parameters would never mend its start: blame the
+    // parameters of the step that ended there (Algorithm 1 resamples those of a violation).
+    result.outcome.kind = StepOutcome::Kind::PreconditionViolation;
+    result.outcome.predicate = "(collision-free start)";
+    result.outcome.violated_parameters = ops_[op - 1]->params();
+  }
   cached = std::make_unique<Cached>(
       Cached{std::move(inputs), start_serial, ++next_serial, std::move(result)});
   const OperatorResult& fresh = cached->result;

@@ -25,6 +25,8 @@ MotionPlanResult planMotion(ManipulationResources& res, const std::string& group
   out.planner_time_s +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.collision_checks += result.states_checked;
+  if (result.status == MotionStatus::InvalidStart && out.trajectories.empty())
+    out.start_invalid = true;
   if (!result.solved() && result.collisions.contacts.empty()) {
     const JointGroup& g = start.model().group(group);
     if (auto report = checkSegment(*res.world, start, g, start.groupPositions(g), goal,

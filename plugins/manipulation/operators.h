@@ -21,6 +21,9 @@ struct OperatorResult {
   /// calls together (MotionPlanResult::states_checked).
   int straight_checks = 0;
   std::size_t collision_checks = 0;
+  /// The step's first motion found its start in collision (MotionStatus::InvalidStart):
+  /// the step before left the robot there, so no value of this step's parameters helps.
+  bool start_invalid = false;
 };
 
 class ManipulationPlan::Operator {
