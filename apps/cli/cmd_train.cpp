@@ -87,6 +87,11 @@ int runTrain(const TrainOptions& options) {
               << " contexts fitted (l2 " << t.warm_start.l2 << ")\n";
     for (const auto& line : result.warm_start_fits) std::cout << "    " << line << "\n";
   }
+  if (!result.weights.rules.empty()) {
+    std::cout << "  rules:      fitted from " << result.weights.rules.refinements
+              << " refinements of " << result.rule_problems_done << " problems\n";
+    for (const auto& line : result.weights.rules.summary()) std::cout << "    " << line << "\n";
+  }
   std::cout << "  weights:    " << options.out << "\n";
   if (!options.plot.empty()) std::cout << "  curves:     " << options.plot << "\n";
   return kExitOk;

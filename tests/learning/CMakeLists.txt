@@ -18,3 +18,5 @@ refinery_add_test(cli_learning_test SOURCES cli_learning_test.cpp)
 refinery_add_test(training_improves_test SOURCES training_improves_test.cpp)
 # The CLI's progress bar (in refinery_app).
 refinery_add_test(progress_bar_test SOURCES progress_bar_test.cpp LINK_LIBRARIES refinery_app)
+# The learned refinement rules through the CLI: fitted after the samplers, switched off.
+refinery_add_test(cli_rules_test SOURCES cli_rules_test.cpp)

@@ -17,6 +17,7 @@
 
 #include "refinery/collision_world.h"
 #include "refinery/domain.h"
+#include "refinery/learning/rule_fit.h"
 #include "refinery/motion_planner.h"
 #include "refinery/parameter_sampler.h"
 #include "refinery/pddl/task.h"
@@ -87,6 +88,11 @@ struct RunOptions {
   /// Samplers to use instead of the configured ones, by parameter type (the trainer's
   /// warm start refines with the reference sampler); they must outlive the run.
   std::map<std::string, ParameterSampler*> sampler_overrides;
+  /// Refine with Algorithm 1's fixed rules even where the config has learned ones (the
+  /// data the rules are fitted from).
+  bool fixed_rules = false;
+  /// When set, every randomized refinement of the run is appended, iteration by iteration.
+  std::vector<RefinementTrace>* traces = nullptr;
 };
 
 /// A symbolic plan bound to its steps, with the world and planner its refinement uses
@@ -132,11 +138,15 @@ class Pipeline {
   /// Creates a sampler of `spec` (e.g. the reference of a warm start), seeded as the
   /// configured ones.
   PluginPtr<ParameterSampler> makeSampler(const PluginSpec& spec) const;
+  /// The learned refinement rules of the config's weights file (empty when it has none).
+  const RefinementRules& refinementRules() const { return rules_; }
   /// Creates the configured motion planner, seeded with `seed`.
   PluginPtr<MotionPlanner> makeMotionPlanner(std::uint64_t seed) const;
 
  private:
   PluginContext contextFor(const std::string& key_path, std::uint64_t seed) const;
+  /// "refinement.return_rule", "refinement.resample_rule" or both: the learned ones.
+  std::string learnedRuleKeys() const;
   void loadSamplers();
   /// Each bound parameter has its type's declared role and dimensions (Error otherwise).
   void checkDeclaredSemantics(const BoundPlan& bound) const;
@@ -158,6 +168,7 @@ class Pipeline {
   std::map<std::string, ParameterSampler*> samplers_by_key_;
   std::map<std::string, ParameterTypeInfo> type_info_;  ///< the domain's, by type
   pddl::Domain pddl_domain_;                            ///< domain_->pddlDomain(), parsed
+  RefinementRules rules_;                               ///< of the weights file
 };
 
 }  // namespace refinery

@@ -59,6 +59,15 @@ struct RefinementSettings {
   /// Which failure a refinement that gives up raises as facts: `last` (Algorithm 1) or
   /// `most_frequent` (the new facts its failures named most often; randomized only).
   std::string raise = "last";
+  /// When to return to the task planner: `fixed` (Algorithm 1's max_iterations) or
+  /// `learned` (refinement_rules.h: once progress stalls for the fitted patience; never on
+  /// the last plan max_replans allows). Randomized only; `learned` needs a weights file
+  /// with refinement_rules, which training writes when either rule is learned.
+  std::string return_rule = "fixed";
+  /// Which parameter of a failure to resample: `uniform` (Algorithm 1) or `learned`
+  /// (by the fitted resolve rates of refinement_rules.h).
+  std::string resample_rule = "uniform";
+  bool learnedRules() const { return return_rule == "learned" || resample_rule == "learned"; }
   double time_limit_s = 60.0;  ///< whole run
 };
 
@@ -105,6 +114,10 @@ struct TrainingSettings {
   /// real calls earn a motion reward, so nothing teaches the samplers to avoid such values.
   bool reward_violations = false;
   WarmStartSettings warm_start;
+  /// With a learned refinement rule (RefinementSettings::learnedRules): problems run with
+  /// the fixed rules after the samplers' training, whose refinements the rules are
+  /// fitted from (learning/rule_fit.h).
+  int rule_problems = 40;
 
   /// Reads a `training:` mapping (of a run config or a weights file) on top of the defaults.
   static TrainingSettings read(ConfigReader& training);

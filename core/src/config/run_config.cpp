@@ -64,6 +64,7 @@ TrainingSettings TrainingSettings::read(ConfigReader& training) {
   t.step_size = training.getPositive("step_size", t.step_size);
   t.reward_baseline = training.get<bool>("reward_baseline", t.reward_baseline);
   t.reward_violations = training.get<bool>("reward_violations", t.reward_violations);
+  t.rule_problems = static_cast<int>(training.getInt("rule_problems", t.rule_problems, 1, 100000));
   if (training.has("warm_start")) {
     ConfigReader warm = training.childReader("warm_start");
     if (!warm.node().IsMap())
@@ -270,6 +271,9 @@ RunConfig runConfigFromYaml(const YAML::Node& root, const fs::path& file, bool w
     r.return_after_repeats = static_cast<int>(
         refinement.getInt("return_after_repeats", r.return_after_repeats, 0, 1000000));
     r.raise = refinement.getChoice("raise", r.raise, {"last", "most_frequent"});
+    r.return_rule = refinement.getChoice("return_rule", r.return_rule, {"fixed", "learned"});
+    r.resample_rule =
+        refinement.getChoice("resample_rule", r.resample_rule, {"uniform", "learned"});
     r.time_limit_s = refinement.getPositive("time_limit", r.time_limit_s);
     refinement.finish();
   }

@@ -139,10 +139,40 @@ TrainingResult Trainer::train(std::uint64_t seed, Deadline deadline,
                         meanReward(episodes, episodes_at_snapshot, episodes.size()), saveAll()});
   }
   result.weights.samplers = saveAll();
+  if (pipeline_.config().refinement.learnedRules() && !result.timed_out)
+    fitRules(seed, deadline, result);
   result.episodes = learner.episodes();
   result.updates = learner.updates();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+std::uint64_t Trainer::ruleProblemSeed(std::uint64_t seed, int index) {
+  return Rng(seed).fork("rule problem").fork(static_cast<std::uint64_t>(index)).next();
+}
+
+void Trainer::fitRules(std::uint64_t seed, Deadline deadline, TrainingResult& result) {
+  // Whole runs with the trained samplers and the fixed rules: every refinement of them,
+  // the failed ones before a replan too, is a trace. The samplers' state is restored
+  // afterwards, as after evaluate().
+  const std::map<std::string, YAML::Node> saved = saveAll();
+  std::vector<RefinementTrace> traces;
+  RunOptions options;
+  options.fixed_rules = true;
+  options.traces = &traces;
+  const int n = pipeline_.config().training.rule_problems;
+  for (int i = 0; i < n; ++i) {
+    if (deadline.expired()) {
+      result.timed_out = true;
+      break;
+    }
+    const std::uint64_t problem_seed = ruleProblemSeed(seed, i);
+    const std::unique_ptr<DomainProblem> problem = pipeline_.problem(problem_seed);
+    pipeline_.run(*problem, problem_seed, deadline, nullptr, options);
+    result.rule_problems_done = i + 1;
+  }
+  for (const auto& [key, sampler] : by_key_) sampler->load(saved.at(key), "the trained weights");
+  result.weights.rules = fitRefinementRules(traces);
 }
 
 double Trainer::evaluate(std::uint64_t seed, int problems, Deadline deadline) {

@@ -61,7 +61,8 @@ std::map<std::string, YAML::Node> readSamplers(ConfigReader& parent, const std::
   return samplers;
 }
 
-YAML::Node trainingNode(const TrainingSettings& t) {
+/// `with_rules`: the rules were fitted, so how many problems they came from is said too.
+YAML::Node trainingNode(const TrainingSettings& t, bool with_rules) {
   YAML::Node node(YAML::NodeType::Map);
   node["problems"] = t.problems;
   node["samples_per_problem"] = t.samples_per_problem;
@@ -69,6 +70,7 @@ YAML::Node trainingNode(const TrainingSettings& t) {
   node["step_size"] = t.step_size;
   node["reward_baseline"] = t.reward_baseline;
   if (t.reward_violations) node["reward_violations"] = true;
+  if (with_rules) node["rule_problems"] = t.rule_problems;
   YAML::Node rewards(YAML::NodeType::Map);
   rewards["ik_infeasible"] = t.rewards.ik_infeasible;
   rewards["ik_feasible"] = t.rewards.ik_feasible;
@@ -119,6 +121,8 @@ WeightsFile WeightsFile::read(const std::filesystem::path& path) {
     weights.training = TrainingSettings::read(training);
   }
   weights.samplers = readSamplers(top, "samplers");
+  if (top.has("refinement_rules"))
+    weights.rules = RefinementRules::fromYaml(top.child("refinement_rules"), file);
   const YAML::Node history = top.child("history");
   if (history.IsDefined() && !history.IsNull()) {
     if (!history.IsSequence()) {
@@ -148,8 +152,10 @@ std::string WeightsFile::toYaml() const {
   out << YAML::Key << "version" << YAML::Value << kVersion;
   out << YAML::Key << "config" << YAML::Value << config;
   out << YAML::Key << "seed" << YAML::Value << seed;
-  out << YAML::Key << "training" << YAML::Value << YAML::Flow << trainingNode(training);
+  out << YAML::Key << "training" << YAML::Value << YAML::Flow
+      << trainingNode(training, !rules.empty());
   out << YAML::Key << "samplers" << YAML::Value << samplersNode(samplers);
+  if (!rules.empty()) out << YAML::Key << "refinement_rules" << YAML::Value << rules.toYaml();
   out << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
   for (const auto& snapshot : history) {
     out << YAML::BeginMap;

@@ -93,11 +93,27 @@ Pipeline::Pipeline(const RunConfig& config, PluginLoader& loader)
   motion_planner_ = makeMotionPlanner(config_.seed);
   loadSamplers();
   if (!config_.weights.empty()) {
-    loadWeights(WeightsFile::read(config_.weights), config_.weights.string(), samplers_by_key_);
+    const WeightsFile weights = WeightsFile::read(config_.weights);
+    loadWeights(weights, config_.weights.string(), samplers_by_key_);
+    rules_ = weights.rules;
+    if (config_.refinement.learnedRules() && rules_.empty()) {
+      throw ConfigError(config_.weights.string() + ": no refinement_rules, but " +
+                        config_.file.string() + " has " + learnedRuleKeys() +
+                        ": learned; train with this config to fit them");
+    }
   }
 }
 
 Pipeline::~Pipeline() = default;
+
+std::string Pipeline::learnedRuleKeys() const {
+  const RefinementSettings& r = config_.refinement;
+  std::string keys;
+  if (r.return_rule == "learned") keys = "refinement.return_rule";
+  if (r.resample_rule == "learned")
+    keys += (keys.empty() ? "" : ", ") + std::string("refinement.resample_rule");
+  return keys;
+}
 
 PluginContext Pipeline::contextFor(const std::string& key_path, std::uint64_t seed) const {
   PluginContext ctx;
@@ -382,9 +398,33 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
       settings.max_iterations = static_cast<std::size_t>(config_.refinement.max_iterations);
       result = refineBacktracking(*bound, settings, deadline);
     } else {
-      const RandomizedRefinementSettings settings =
+      RandomizedRefinementSettings settings =
           randomizedSettings(config_.refinement, *bound, base_task, facts, facts_of_news);
+      if (!options.fixed_rules && config_.refinement.learnedRules()) {
+        if (rules_.empty()) {
+          throw ConfigError(config_.file.string() + ": " + learnedRuleKeys() +
+                            ": learned needs a weights file with refinement_rules (weights:); "
+                            "train with this config to fit them");
+        }
+        // The last two plans max_replans allows are refined to the fixed limit: returning
+        // from the last would end the run, and from the one before it would leave a single
+        // plan for the facts it raised (or none, when they leave no plan and are reset).
+        if (config_.refinement.return_rule == "learned" && attempt + 1 < max_replans)
+          settings.return_after_stall = rules_.stall_patience;
+        if (config_.refinement.resample_rule == "learned") settings.resample_rules = &rules_;
+      }
+      RefinementTrace trace;
+      if (options.traces != nullptr) {
+        trace.operators = bound->operatorCount();
+        settings.on_iteration = [&trace](const RefinementIteration& it) {
+          trace.iterations.push_back(it);
+        };
+      }
       result = refineRandomized(*bound, settings, refine_rng, deadline);
+      if (options.traces != nullptr) {
+        trace.solved = result.solved;
+        options.traces->push_back(std::move(trace));
+      }
     }
     outcome.final_refinement = bound->stats();
     outcome.all_refinements.add(bound->stats());

@@ -74,6 +74,17 @@ RefinementResult refineRandomized(RefinementProblem& problem,
   const bool counts_news =
       (settings.return_after_repeats > 0 || settings.raise_most_frequent) && settings.news;
   std::size_t most_count = 0;
+  // Progress for the return rule: the furthest step any iteration reached, and since when.
+  std::size_t furthest = 0;
+  std::size_t stalled = 0;
+  RefinementIteration record;
+  auto tell = [&](int resampled, const std::optional<RefinementFailure>& failure) {
+    if (!settings.on_iteration) return;
+    record.resampled = resampled;
+    record.resample_class =
+        resampled >= 0 && failure ? resampleClass(problem, *failure, resampled) : std::string();
+    settings.on_iteration(record);
+  };
   for (std::size_t iteration = 0; iteration < settings.max_iterations; ++iteration) {
     if (deadline.expired()) {
       result.status = RefinementResult::Status::Timeout;
@@ -86,12 +97,25 @@ RefinementResult refineRandomized(RefinementProblem& problem,
       StepOutcome outcome = problem.motionPlan(op);
       if (!outcome.ok()) failure = RefinementFailure{op, std::move(outcome)};
     }
+    const std::size_t reached = failure ? failure->op : n;
+    if (iteration == 0 || reached > furthest) {
+      furthest = reached;
+      stalled = 0;
+    } else {
+      ++stalled;
+    }
+    record.failed_op = reached;
+    record.stalled = stalled;
+    record.mp_calls = stats.mp_calls;
 
     std::vector<int> candidates;
     if (!failure) {
       result.solved = true;
       result.status = RefinementResult::Status::Solved;
-      if (!settings.continue_after_success) return result;
+      if (!settings.continue_after_success) {
+        tell(-1, failure);
+        return result;
+      }
       // Training: forcibly resample one parameter at random and go on (Section V-B).
       for (std::size_t p = 0; p < params.size(); ++p) {
         if (!params[p].fixed) candidates.push_back(static_cast<int>(p));
@@ -113,23 +137,39 @@ RefinementResult refineRandomized(RefinementProblem& problem,
           result.message = "the same failure came " +
                            std::to_string(settings.return_after_repeats) +
                            " times: returned to the task planner";
+          tell(-1, failure);
           return result;
         }
+      }
+      if (settings.return_after_stall > 0 && stalled >= settings.return_after_stall &&
+          furthest < n) {
+        result.status = RefinementResult::Status::IterationLimit;
+        result.stalled = true;
+        result.message = "no iteration got past " + problem.operatorName(furthest) + " in " +
+                         std::to_string(stalled) + " iterations: returned to the task planner";
+        tell(-1, failure);
+        return result;
       }
       candidates = resampleCandidates(problem, *failure);
       if (candidates.empty()) {
         result.status = RefinementResult::Status::Infeasible;
         result.message = "operator " + problem.operatorName(failure->op) +
                          " failed and has no parameter to resample: " + failure->outcome.detail;
+        tell(-1, failure);
         return result;
       }
     }
 
     if (settings.continue_after_success && settings.max_resamples > 0 &&
         stats.resamples >= settings.max_resamples) {
+      tell(-1, failure);
       break;
     }
-    const int chosen = candidates[rng.index(candidates.size())];
+    const int chosen =
+        settings.resample_rules != nullptr && failure
+            ? chooseResample(*settings.resample_rules, problem, *failure, candidates, rng)
+            : candidates[rng.index(candidates.size())];
+    tell(chosen, failure);
     if (problem.observer() != nullptr) problem.observer()->onResample(chosen);
     ++stats.resamples;
     sampleUntilFeasible(problem, chosen, settings.max_feasibility_tries, rng, deadline);

@@ -125,6 +125,8 @@ struct TrainingResult {
   int warm_start_problems = 0;
   std::size_t warm_start_examples = 0;
   std::vector<std::string> warm_start_fits;
+  /// With learned refinement rules: the problems run to fit them (weights.rules).
+  int rule_problems_done = 0;
   /// Mean R(xi) of the first and the last quarter of the episodes.
   double firstQuarterMeanReward() const;
   double lastQuarterMeanReward() const;
@@ -143,7 +145,8 @@ class Trainer {
   /// the fit of training.warm_start when the config has one (warm_start.h), on N
   /// problems (the config's training settings) whose seeds are derived from
   /// `seed` (Rng(seed).fork("training problem").fork(i)). `snapshots`: how many history
-  /// snapshots in all (at least the initial and the final weights).
+  /// snapshots in all (at least the initial and the final weights). With a learned
+  /// refinement rule in the config, the rules are fitted afterwards (fitRules).
   TrainingResult train(std::uint64_t seed, Deadline deadline,
                        const ProgressCallback& progress = nullptr, int snapshots = 5);
 
@@ -155,8 +158,14 @@ class Trainer {
 
   /// The seed of training problem `index` for training seed `seed`.
   static std::uint64_t problemSeed(std::uint64_t seed, int index);
+  /// The seed of the rules' fitting problem `index` (Rng(seed).fork("rule problem")...).
+  static std::uint64_t ruleProblemSeed(std::uint64_t seed, int index);
 
  private:
+  /// With a learned refinement rule in the config: training.rule_problems runs with the
+  /// fixed rules, their refinements fitted (rule_fit.h) into result.weights.rules.
+  void fitRules(std::uint64_t seed, Deadline deadline, TrainingResult& result);
+
   std::map<std::string, YAML::Node> saveAll() const;
 
   Pipeline& pipeline_;

@@ -12,6 +12,7 @@
 ///   training: {problems: 20, samples_per_problem: 16, episode_length: 4, step_size: 0.05}
 ///   samplers:
 ///     grasp_pose: {features: [target_distance, ...], theta: {grasp_pose_left: [0.1, ...]}}
+///   refinement_rules: {stall_patience: 8, ...}   # only when rules were fitted
 ///   history:
 ///     - {problems_done: 0, mean_reward: 0, samplers: {grasp_pose: {...}}}
 
@@ -24,6 +25,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "refinery/parameter_sampler.h"
+#include "refinery/refinement/refinement_rules.h"
 #include "refinery/run_config.h"
 
 namespace refinery {
@@ -44,6 +46,9 @@ struct WeightsFile {
   TrainingSettings training;
   std::map<std::string, YAML::Node> samplers;  ///< config sampler key -> save(), final
   std::vector<WeightsSnapshot> history;        ///< in training order
+  /// The learned refinement rules (empty: none were fitted; the file's optional
+  /// `refinement_rules:`).
+  RefinementRules rules;
 
   /// Reads and checks a file: format and version, well-formed YAML, every required key,
   /// finite theta values. Throws ConfigError naming the file (and line where known).

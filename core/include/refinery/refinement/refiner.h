@@ -10,6 +10,7 @@
 
 #include "refinery/deadline.h"
 #include "refinery/refinement/refinement_problem.h"
+#include "refinery/refinement/refinement_rules.h"
 #include "refinery/rng.h"
 
 namespace refinery {
@@ -19,6 +20,15 @@ struct RefinementFailure {
   StepOutcome outcome;  ///< how it failed
 };
 
+/// One iteration of randomized refinement as the rules' fit sees it (learning/rule_fit.h).
+struct RefinementIteration {
+  std::size_t failed_op = 0;   ///< the first failing step; operatorCount() when none failed
+  std::size_t stalled = 0;     ///< iterations since the furthest step reached last grew
+  std::size_t mp_calls = 0;    ///< the refinement's MP calls after this iteration's planning
+  int resampled = -1;          ///< the parameter resampled after it (-1: none)
+  std::string resample_class;  ///< resampleClass() of `resampled` ("" when none)
+};
+
 struct RefinementResult {
   bool solved = false;
   enum class Status { Solved, IterationLimit, Timeout, Infeasible } status = Status::Infeasible;
@@ -26,6 +36,8 @@ struct RefinementResult {
   /// With raise_most_frequent: the news that came most often in this refinement (what to
   /// raise instead of last_failure's), or "" when none came.
   std::string most_frequent_news;
+  /// Returned by the learned return rule (return_after_stall), not at the fixed limit.
+  bool stalled = false;
   std::string message;
 };
 
@@ -48,13 +60,22 @@ struct RandomizedRefinementSettings {
   /// the one that reached that count last), not only the last failure.
   bool raise_most_frequent = false;
   std::function<std::string(const RefinementFailure&)> news = nullptr;
+  /// The learned return rule (refinement_rules.h): return to the task planner once the
+  /// furthest step reached has not grown for this many iterations; 0: off.
+  std::size_t return_after_stall = 0;
+  /// The learned resample rule: with rules, a failure's parameter to resample is drawn by
+  /// chooseResample(); null: uniformly, as Algorithm 1.
+  const RefinementRules* resample_rules = nullptr;
+  /// Told every iteration (fitting the rules); null: nothing is recorded.
+  std::function<void(const RefinementIteration&)> on_iteration = nullptr;
 };
 
 /// Algorithm 1. Initialises every parameter with an IK-feasible value; motion plans the
 /// operators in order; on a motion-planning failure resamples a random parameter of the
 /// failing operator, on a precondition violation a random parameter of the violated
-/// predicate; stops at success, after max_iterations, or when the same news repeats
-/// (return_after_repeats).
+/// predicate (or one chosen by resample_rules); stops at success, after max_iterations,
+/// when the same news repeats (return_after_repeats), or when progress stalls
+/// (return_after_stall).
 RefinementResult refineRandomized(RefinementProblem& problem,
                                   const RandomizedRefinementSettings& settings, Rng& rng,
                                   Deadline deadline);
