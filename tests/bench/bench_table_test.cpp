@@ -34,6 +34,7 @@ BenchRunRecord run(const std::string& system, int env, bool solved, std::size_t 
   record.straight_checks = 2 * calls;  // distinct from the MP calls, to tell the columns apart
   record.collision_checks = 100 * calls;
   record.plan_length = calls + 1;
+  record.total_mp_calls = 3 * calls;  // as if two failed refinements came before
   return record;
 }
 
@@ -63,6 +64,9 @@ TEST(BenchTable, AveragesOverEnvironmentsBothCompareSystemsSolve) {
   EXPECT_DOUBLE_EQ(*b.avg_collision_checks, 300.0);
   // The plan length is over B's own successes {0, 1, 3}: plans of 3, 5 and 7 steps.
   EXPECT_DOUBLE_EQ(*b.avg_plan_length, 5.0);
+  // All refinements' calls, over the same set: {6, 12}.
+  EXPECT_DOUBLE_EQ(*b.avg_total_mp_calls, 9.0);
+  EXPECT_NEAR(*b.ci95_total_mp_calls, 12.706 * std::sqrt(18.0) / std::sqrt(2.0), 1e-9);
 
   EXPECT_EQ(l.n_envs, 3);
   EXPECT_EQ(l.not_run, 1);
@@ -78,15 +82,19 @@ TEST(BenchTable, CsvHasTheExactHeaderAndEmptyFieldsForNoAverage) {
   const std::string csv = benchTableCsv(benchTable(config, runs));
   EXPECT_EQ(csv,
             "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-            "avg_straight_checks,avg_collision_checks,avg_plan_length\n"
-            "B,1,0.00,,,1.0000,1,,,\n"
-            "L,1,100.00,,,2.0000,1,,,6.00\n");
+            "avg_straight_checks,avg_collision_checks,avg_plan_length,avg_total_mp_calls\n"
+            "B,1,0.00,,,1.0000,1,,,,\n"
+            "L,1,100.00,,,2.0000,1,,,6.00,\n");
   config.compare.clear();  // L's own success is averaged: 5 calls, 10 pieces, 500 checks
   EXPECT_EQ(benchTableCsv(benchTable(config, runs)),
             "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-            "avg_straight_checks,avg_collision_checks,avg_plan_length\n"
-            "B,1,0.00,,,1.0000,1,,,\n"
-            "L,1,100.00,0.5000,5.000,2.0000,1,10.00,500.0,6.00\n");
+            "avg_straight_checks,avg_collision_checks,avg_plan_length,avg_total_mp_calls\n"
+            "B,1,0.00,,,1.0000,1,,,,\n"
+            "L,1,100.00,0.5000,5.000,2.0000,1,10.00,500.0,6.00,15.000\n");
+  // A run read from a runs.jsonl of before the total was recorded: no total average.
+  std::vector<BenchRunRecord> old = runs;
+  old[1].total_mp_calls.reset();
+  EXPECT_FALSE(benchTable(config, old)[1].avg_total_mp_calls.has_value());
 }
 
 TEST(BenchTable, WithoutCompareSystemsEachRowAveragesItsOwnSuccesses) {

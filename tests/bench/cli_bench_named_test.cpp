@@ -77,12 +77,12 @@ TEST(CliBenchNamed, NamedRowsTheNewColumnAndTheLadder) {
   ASSERT_EQ(csv.size(), 1u + 2u * 2u);
   EXPECT_EQ(csv[0],
             "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-            "avg_straight_checks,avg_collision_checks,avg_plan_length");
+            "avg_straight_checks,avg_collision_checks,avg_plan_length,avg_total_mp_calls");
   const std::vector<std::string> keys = {"B,one_obstruction", "B,blocked_can", "U,one_obstruction",
                                          "U,blocked_can"};
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const auto row = fields(csv[i + 1]);
-    ASSERT_EQ(row.size(), 10u) << csv[i + 1];
+    ASSERT_EQ(row.size(), 11u) << csv[i + 1];
     EXPECT_EQ(row[0] + "," + row[1], keys[i]);
     EXPECT_EQ(row[6], "2");  // both environments ran
     // A solved pick and place is a grasp and a putdown at the least; blocked_can grasps

@@ -70,7 +70,7 @@ TEST(CliBench, QuickWritesEveryFileAndTheSameRunsWithOneOrTwoJobs) {
     ASSERT_EQ(csv.size(), 1u + 4u * 5u);
     EXPECT_EQ(csv[0],
               "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-              "avg_straight_checks,avg_collision_checks,avg_plan_length");
+              "avg_straight_checks,avg_collision_checks,avg_plan_length,avg_total_mp_calls");
     EXPECT_EQ(csv[1].rfind("B,1,", 0), 0u);
     const std::string md = test::readTextFile(dir / "table1.md");
     EXPECT_NE(md.find("| System | Scenario | % Solved | Avg MP Time (s) | Avg # MP Calls |"),

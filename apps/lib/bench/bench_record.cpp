@@ -40,6 +40,7 @@ std::string BenchRunRecord::jsonLine() const {
   }
   json["paths"] = std::move(path_list);
   json["plan_length"] = plan_length.value_or(0);  // the keys before it are as they were
+  json["total_mp_calls"] = total_mp_calls.value_or(0);
   if (validated) {
     json["validated"] = *validated;
     json["validation"] = validation;
@@ -87,6 +88,9 @@ BenchRunRecord BenchRunRecord::fromJson(const std::string& line) {
     }
     key = "plan_length";
     if (json.contains("plan_length")) run.plan_length = json.at("plan_length").get<std::size_t>();
+    key = "total_mp_calls";
+    if (json.contains("total_mp_calls"))
+      run.total_mp_calls = json.at("total_mp_calls").get<std::size_t>();
     key = "validated";
     if (json.contains("validated")) {
       run.validated = json.at("validated").get<bool>();

@@ -44,6 +44,9 @@ struct BenchRunRecord {
   /// checked before a transit, and collision checks of the pieces and MP calls.
   std::size_t straight_checks = 0;
   std::size_t collision_checks = 0;
+  /// MP calls of every refinement of the run (RunOutcome::all_refinements), the failed
+  /// ones before a replan too. Empty when read from a runs.jsonl written before it was.
+  std::optional<std::size_t> total_mp_calls;
   std::vector<BenchPathRecord> paths;  ///< of the final trajectories, in plan order
   /// With the bench's `validate_with`: whether a solved run's final trajectories pass the
   /// dense re-check in that collision plugin (unset: not checked, or not solved), and
@@ -55,7 +58,8 @@ struct BenchRunRecord {
   /// One line of JSON (no newline): system, scenario, env, env_seed, batch, status, solved,
   /// mp_calls, mp_time_s, wall_time_s, task_plans, straight_checks, collision_checks,
   /// paths ([{phase, group, length, straight_line}], rounded to 0.1 mm / 0.1 mrad so that
-  /// the line is stable), plan_length (0 for a run not run), and validated and validation
+  /// the line is stable), plan_length (0 for a run not run), total_mp_calls, and validated
+  /// and validation
   /// where the run was re-checked
   std::string jsonLine() const;
   /// The record of a jsonLine() (system_index is not in the line: the caller sets it).

@@ -239,6 +239,7 @@ class BenchScheduler {
     record.status = toString(outcome.status);
     record.solved = outcome.solved;
     record.mp_calls = outcome.final_refinement.mp_calls;
+    record.total_mp_calls = outcome.all_refinements.mp_calls;
     record.mp_time_s = outcome.final_refinement.mp_time_s;
     record.wall_time_s = outcome.wall_time_s;
     record.task_plans = outcome.task_plans;

@@ -25,6 +25,17 @@ double mean(const std::vector<double>& values) {
   return sum / static_cast<double>(values.size());
 }
 
+/// Half width of the 95% CI of the mean of `values` (Student's t; empty below 2 values).
+std::optional<double> ci95(const std::vector<double>& values) {
+  if (values.size() < 2) return std::nullopt;
+  const double n = static_cast<double>(values.size());
+  const double m = mean(values);
+  double squares = 0.0;
+  for (double v : values) squares += (v - m) * (v - m);
+  return tQuantile95(static_cast<int>(values.size()) - 1) * std::sqrt(squares / (n - 1.0)) /
+         std::sqrt(n);
+}
+
 std::string fixed(const std::optional<double>& value, int precision) {
   if (!value) return "";
   std::ostringstream text;
@@ -68,7 +79,8 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
       BenchTableRow row;
       row.system = system.name;
       row.scenario = scenario;
-      std::vector<double> walls, calls, times, straights, checks, plan_lengths;
+      std::vector<double> walls, calls, times, straights, checks, plan_lengths, totals;
+      bool every_total = true;
       double own_calls = 0.0;
       for (const BenchRunRecord& run : runs) {
         if (run.system != system.name || run.scenario != scenario) continue;
@@ -87,20 +99,23 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
         times.push_back(run.mp_time_s);
         straights.push_back(static_cast<double>(run.straight_checks));
         checks.push_back(static_cast<double>(run.collision_checks));
+        if (run.total_mp_calls) {
+          totals.push_back(static_cast<double>(*run.total_mp_calls));
+        } else {
+          every_total = false;
+        }
       }
       row.solved_pct = row.n_envs == 0 ? 0.0 : 100.0 * row.solved / row.n_envs;
       row.n_averaged = static_cast<int>(calls.size());
       if (!calls.empty()) {
-        const double n = static_cast<double>(calls.size());
         row.avg_mp_calls = mean(calls);
         row.avg_mp_time_s = mean(times);
         row.avg_straight_checks = mean(straights);
         row.avg_collision_checks = mean(checks);
-        if (calls.size() >= 2) {
-          double squares = 0.0;
-          for (double c : calls) squares += (c - *row.avg_mp_calls) * (c - *row.avg_mp_calls);
-          const double sd = std::sqrt(squares / (n - 1.0));
-          row.ci95_mp_calls = tQuantile95(static_cast<int>(calls.size()) - 1) * sd / std::sqrt(n);
+        row.ci95_mp_calls = ci95(calls);
+        if (every_total) {
+          row.avg_total_mp_calls = mean(totals);
+          row.ci95_total_mp_calls = ci95(totals);
         }
       }
       if (!walls.empty()) row.median_wall_s = median(walls);
@@ -115,13 +130,13 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
 std::string benchTableCsv(const std::vector<BenchTableRow>& rows) {
   std::ostringstream csv;
   csv << "system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,n_envs,"
-         "avg_straight_checks,avg_collision_checks,avg_plan_length\n";
+         "avg_straight_checks,avg_collision_checks,avg_plan_length,avg_total_mp_calls\n";
   for (const BenchTableRow& row : rows) {
     csv << row.system << ',' << row.scenario << ',' << fixed(row.solved_pct, 2) << ','
         << fixed(row.avg_mp_time_s, 4) << ',' << fixed(row.avg_mp_calls, 3) << ','
         << fixed(row.median_wall_s, 4) << ',' << row.n_envs << ','
         << fixed(row.avg_straight_checks, 2) << ',' << fixed(row.avg_collision_checks, 1) << ','
-        << fixed(row.avg_plan_length, 2) << '\n';
+        << fixed(row.avg_plan_length, 2) << ',' << fixed(row.avg_total_mp_calls, 3) << '\n';
   }
   return csv.str();
 }
@@ -131,8 +146,9 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
   std::ostringstream md;
   md << "| System | Scenario | % Solved | Avg MP Time (s) | Avg # MP Calls | 95% CI MP calls | "
         "averaged over | Median wall (s) | envs run | Avg # MP calls, all own successes | "
-        "Avg # straight checks | Avg # collision checks | Avg plan length (steps) |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "Avg # straight checks | Avg # collision checks | Avg plan length (steps) | "
+        "Avg # MP calls, all refinements |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto dash = [](const std::string& text) { return text.empty() ? std::string("–") : text; };
   for (const BenchScenario& scenario : config.scenarios) {
     for (const BenchTableRow& row : rows) {
@@ -146,7 +162,9 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
          << (row.not_run > 0 ? " (" + std::to_string(row.not_run) + " not run)" : "") << " | "
          << dash(fixed(row.own_mp_calls, 2)) << " | " << dash(fixed(row.avg_straight_checks, 2))
          << " | " << dash(fixed(row.avg_collision_checks, 0)) << " | "
-         << dash(fixed(row.avg_plan_length, 2)) << " |\n";
+         << dash(fixed(row.avg_plan_length, 2)) << " | " << dash(fixed(row.avg_total_mp_calls, 2))
+         << (row.ci95_total_mp_calls ? " ± " + fixed(row.ci95_total_mp_calls, 2) : std::string())
+         << " |\n";
     }
   }
   md << "\n";
@@ -163,7 +181,10 @@ std::string benchTableMarkdown(const BenchConfig& config, const std::vector<Benc
         "calls: the straight pieces (approach, lift, place, retreat) checked before a transit, "
         "and the collision checks of those pieces and of the MP calls together. The plan length is "
         "the "
-        "mean number of symbolic steps of the row's own solutions.\n";
+        "mean number of symbolic steps of the row's own solutions. \"All refinements\" counts the "
+        "MP "
+        "calls of every refinement of a run, the failed ones before a replan too, over the same "
+        "environments.\n";
   for (const std::string& note : notes) md << "\n" << note << "\n";
   return md.str();
 }

@@ -38,6 +38,11 @@ struct BenchTableRow {
   /// Mean symbolic steps of the plan over the row's own successes (a failed run's last plan
   /// is no solution): how long the plans are, which the MP calls of a longer plan grow with.
   std::optional<double> avg_plan_length;
+  /// Mean MP calls of all refinements of a run (the failed ones before replans too), over
+  /// the same environments as avg_mp_calls, with its 95% CI; empty when a run of them has
+  /// no total (a runs.jsonl from before it was recorded).
+  std::optional<double> avg_total_mp_calls;
+  std::optional<double> ci95_total_mp_calls;
 };
 
 /// Two-sided 95% quantile of Student's t with `df` degrees of freedom (0 for df <= 0).
@@ -49,7 +54,8 @@ std::vector<BenchTableRow> benchTable(const BenchConfig& config,
                                       const std::vector<BenchRunRecord>& runs);
 
 /// table1.csv: exactly `system,scenario,solved_pct,avg_mp_time_s,avg_mp_calls,median_wall_s,
-/// n_envs,avg_straight_checks,avg_collision_checks,avg_plan_length` (an average with no
+/// n_envs,avg_straight_checks,avg_collision_checks,avg_plan_length,avg_total_mp_calls` (an
+/// average with no
 /// environment to average over is an empty field).
 std::string benchTableCsv(const std::vector<BenchTableRow>& rows);
 
