@@ -2,6 +2,7 @@
 # learned refinement rules of docs/learning.md beside Algorithm 1's fixed ones, all on L's
 # learned samplers (trained per batch exactly as L's: the rules are fitted after them,
 # from training.rule_problems runs with the fixed rules):
+#   B    Table I's baseline (hand-coded samplers, backtracking), for reference
 #   L    fixed iteration limit, uniform resample (Table I's L)
 #   LG   learned return rule (back to the task planner once progress stalls)
 #   LS   learned resample rule (the parameter most likely to resolve the failure)
@@ -14,6 +15,7 @@ environments: 50
 batch_size: 5
 compare: [L, LG, LS, LGS]   # averages over environments every system solves
 systems:
+  - {name: B, config: "../pick_place/scenario{N}.yaml"}
   - {name: L, config: "../pick_place/scenario{N}_learned.yaml", train: true}
   - name: LG
     config: "../pick_place/scenario{N}_learned.yaml"
