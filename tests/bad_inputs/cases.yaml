@@ -479,6 +479,15 @@ cases:
   - name: weights_binary
     args: 'run weights/learned.yaml --weights weights/binary.yaml'
     error: 'weights/binary\.yaml:1:1: expected a mapping'
+  - name: weights_bad_rules
+    args: 'run weights/learned.yaml --weights weights/bad_rules.yaml'
+    error: 'weights/bad_rules\.yaml:20:\d+: refinement_rules\.resample\.motion_failure/grasp_pose_left/own: expected \[tries, resolved\]'
+  - name: weights_without_rules_for_a_learned_rule
+    args: 'run weights/learned_rules.yaml --weights weights/without_rules.yaml'
+    error: 'weights/without_rules\.yaml: no refinement_rules, but weights/learned_rules\.yaml has refinement\.return_rule: learned'
+  - name: weights_none_for_a_learned_rule
+    args: 'run weights/learned_rules.yaml'
+    error: 'weights/learned_rules\.yaml: refinement\.return_rule: learned needs a weights file with refinement_rules'
   - name: weights_missing_file
     args: 'check weights/missing_weights.yaml'
     error: 'weights/missing_weights\.yaml:4:\d+.*no_such_weights\.yaml'
