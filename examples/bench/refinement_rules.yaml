@@ -7,13 +7,16 @@
 #   LG   learned return rule (back to the task planner once progress stalls)
 #   LS   learned resample rule (the parameter most likely to resolve the failure)
 #   LGS  both
+#   LWV  L warm-started, with the violation rewards (warm_start.yaml's LWV), fixed rules
+#   LWVS LWV with the learned resample rule
+#   LVS  L with the violation rewards and the learned resample rule
 #   refinery bench examples/bench/refinement_rules.yaml --out /tmp/rules
 #   refinery bench examples/bench/refinement_rules.yaml --out /tmp/rules-quick --quick
 seed: 1
 scenarios: [1, 2, 3, 4, 5]
 environments: 50
 batch_size: 5
-compare: [L, LG, LS, LGS]   # averages over environments every system solves
+compare: [L, LG, LS, LGS, LWV, LWVS, LVS]   # averages over environments all of them solve
 systems:
   - {name: B, config: "../pick_place/scenario{N}.yaml"}
   - {name: L, config: "../pick_place/scenario{N}_learned.yaml", train: true}
@@ -29,4 +32,21 @@ systems:
     config: "../pick_place/scenario{N}_learned.yaml"
     train: true
     overrides: {refinement.return_rule: learned, refinement.resample_rule: learned}
+  - name: LWV
+    config: "../pick_place/scenario{N}_learned.yaml"
+    train: true
+    overrides:
+      training.warm_start: {sampler: {plugin: baseline}, problems: 5}
+      training.reward_violations: true
+  - name: LWVS
+    config: "../pick_place/scenario{N}_learned.yaml"
+    train: true
+    overrides:
+      training.warm_start: {sampler: {plugin: baseline}, problems: 5}
+      training.reward_violations: true
+      refinement.resample_rule: learned
+  - name: LVS
+    config: "../pick_place/scenario{N}_learned.yaml"
+    train: true
+    overrides: {training.reward_violations: true, refinement.resample_rule: learned}
 quick: {environments: 2, training_problems: 3, samples_per_problem: 8}
