@@ -54,6 +54,7 @@ void createPlugin(PluginLoader& loader, const RunConfig& config, const PluginSpe
 std::size_t checkRunnable(const RunConfig& config, PluginLoader& loader,
                           const std::string& pddl_prefix) {
   Pipeline pipeline(config, loader);
+  pipeline.checkLearnedRulesLoaded();
   pipeline.makeWorld();
   if (config.problem.settings.IsDefined() && !config.problem.settings.IsNull()) {
     // The domain reads and checks the problem (what cannot be reached is an error); the

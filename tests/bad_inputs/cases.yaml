@@ -488,6 +488,9 @@ cases:
   - name: weights_none_for_a_learned_rule
     args: 'run weights/learned_rules.yaml'
     error: 'weights/learned_rules\.yaml: refinement\.return_rule: learned needs a weights file with refinement_rules'
+  - name: weights_none_for_a_learned_rule_check
+    args: 'check weights/learned_rules.yaml'
+    error: 'weights/learned_rules\.yaml: refinement\.return_rule: learned needs a weights file with refinement_rules'
   - name: weights_missing_file
     args: 'check weights/missing_weights.yaml'
     error: 'weights/missing_weights\.yaml:4:\d+.*no_such_weights\.yaml'

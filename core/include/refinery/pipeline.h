@@ -140,6 +140,9 @@ class Pipeline {
   PluginPtr<ParameterSampler> makeSampler(const PluginSpec& spec) const;
   /// The learned refinement rules of the config's weights file (empty when it has none).
   const RefinementRules& refinementRules() const { return rules_; }
+  /// A ConfigError naming the config and the key when a refinement rule is `learned` but no
+  /// rules were loaded (run() checks it before refining; `refinery check` too).
+  void checkLearnedRulesLoaded() const;
   /// Creates the configured motion planner, seeded with `seed`.
   PluginPtr<MotionPlanner> makeMotionPlanner(std::uint64_t seed) const;
 

@@ -106,6 +106,13 @@ Pipeline::Pipeline(const RunConfig& config, PluginLoader& loader)
 
 Pipeline::~Pipeline() = default;
 
+void Pipeline::checkLearnedRulesLoaded() const {
+  if (!config_.refinement.learnedRules() || !rules_.empty()) return;
+  throw ConfigError(config_.file.string() + ": " + learnedRuleKeys() +
+                    ": learned needs a weights file with refinement_rules (weights:); train "
+                    "with this config to fit them");
+}
+
 std::string Pipeline::learnedRuleKeys() const {
   const RefinementSettings& r = config_.refinement;
   std::string keys;
@@ -401,11 +408,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
       RandomizedRefinementSettings settings =
           randomizedSettings(config_.refinement, *bound, base_task, facts, facts_of_news);
       if (!options.fixed_rules && config_.refinement.learnedRules()) {
-        if (rules_.empty()) {
-          throw ConfigError(config_.file.string() + ": " + learnedRuleKeys() +
-                            ": learned needs a weights file with refinement_rules (weights:); "
-                            "train with this config to fit them");
-        }
+        checkLearnedRulesLoaded();
         // The last two plans max_replans allows are refined to the fixed limit: returning
         // from the last would end the run, and from the one before it would leave a single
         // plan for the facts it raised (or none, when they leave no plan and are reset).
