@@ -3,6 +3,7 @@
 // that cannot work, the failure-to-fact translation, base-pose feasibility.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "manipulation/idle_arms.h"
@@ -389,6 +390,44 @@ TEST(PickPlaceOperators, PostureRetriesFindAnotherIkSolutionWhenTheElbowIsInTheW
     EXPECT_GT((elbow - Eigen::Vector3d(0.43, 0.32, 1.08)).norm(), 0.05) << elbow.transpose();
     EXPECT_NE(refinement.finalState().scene.attachment("can1"), nullptr);
   }
+}
+
+// A base motion whose start collides (the left hand still around the can it just put down,
+// within the world's padding) cannot be mended by the base poses it owns: the failure
+// blames the putdown that ended there.
+TEST(PickPlaceOperators, AStepWhoseStartCollidesBlamesTheStepBeforeIt) {
+  const ManipulationProblem problem = tableProblem(0.78, 0.05);
+  const std::vector<PlanStep> plan{
+      step("grasp", {"left", "can1", "gp_can1_left", "bp_start"}),
+      step("putdown", {"left", "can1", "pd_target_left", "target", "bp_start"}),
+      step("move-base", {"bp_start", "bp_can1"})};
+  int blamed = 0;
+  for (const double back : {0.0, 0.005}) {
+    for (const double up : {0.0, 0.02}) {
+      test::OperatorRig rig(problem);
+      ManipulationPlan refinement(problem, plan, rig.initial(), rig.resources());
+      const int gp = parameterNamed(refinement, "gp_can1_left");
+      const int pd = parameterNamed(refinement, "pd_target_left");
+      const int bp = parameterNamed(refinement, "bp_can1");
+      ASSERT_TRUE(refinement.assign(gp, valueOf({-0.12, 0.0, 0.0})));
+      // A pre-place a few mm from the place: the retreat ends with the fingers at the can.
+      if (!refinement.assign(pd, valueOf({-back, 0.0, up}))) continue;
+      refinement.assign(bp, valueOf({-0.50, 0.45}));
+      if (!refinement.motionPlan(0).ok() || !refinement.motionPlan(1).ok()) continue;
+      const StepOutcome outcome = refinement.motionPlan(2);
+      if (outcome.ok()) continue;
+      if (outcome.predicate != "(collision-free start)") continue;
+      EXPECT_EQ(outcome.kind, StepOutcome::Kind::PreconditionViolation);
+      // The putdown's parameters (its base pose is the fixed bp_start), not the base motion's.
+      const std::vector<int>& named = outcome.violated_parameters;
+      EXPECT_NE(std::find(named.begin(), named.end(), pd), named.end());
+      EXPECT_NE(std::find(named.begin(), named.end(), gp), named.end());
+      EXPECT_EQ(std::find(named.begin(), named.end(), bp), named.end());
+      EXPECT_NE(outcome.detail.find("invalid_start"), std::string::npos) << outcome.detail;
+      ++blamed;
+    }
+  }
+  EXPECT_GT(blamed, 0);
 }
 
 TEST(PickPlaceOperators, UnknownActionsAndArmsAreErrors) {
