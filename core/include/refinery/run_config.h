@@ -61,7 +61,7 @@ struct RefinementSettings {
   std::string raise = "last";
   /// When to return to the task planner: `fixed` (Algorithm 1's max_iterations) or
   /// `learned` (refinement_rules.h: once progress stalls for the fitted patience; never on
-  /// the last plan max_replans allows). Randomized only; `learned` needs a weights file
+  /// the last two plans max_replans allows). Randomized only; `learned` needs a weights file
   /// with refinement_rules, which training writes when either rule is learned.
   std::string return_rule = "fixed";
   /// Which parameter of a failure to resample: `uniform` (Algorithm 1) or `learned`

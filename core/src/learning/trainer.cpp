@@ -147,6 +147,10 @@ TrainingResult Trainer::train(std::uint64_t seed, Deadline deadline,
   return result;
 }
 
+void Trainer::loadAll(const std::map<std::string, YAML::Node>& saved, const std::string& source) {
+  for (const auto& [key, sampler] : by_key_) sampler->load(saved.at(key), source);
+}
+
 std::uint64_t Trainer::ruleProblemSeed(std::uint64_t seed, int index) {
   return Rng(seed).fork("rule problem").fork(static_cast<std::uint64_t>(index)).next();
 }
@@ -154,8 +158,7 @@ std::uint64_t Trainer::ruleProblemSeed(std::uint64_t seed, int index) {
 void Trainer::fitRules(std::uint64_t seed, Deadline deadline, TrainingResult& result) {
   // Whole runs with the trained samplers and the fixed rules: every refinement of them,
   // the failed ones before a replan too, is a trace. The samplers' state is restored
-  // afterwards, as after evaluate().
-  const std::map<std::string, YAML::Node> saved = saveAll();
+  // afterwards (to the weights train() just saved), as after evaluate().
   std::vector<RefinementTrace> traces;
   RunOptions options;
   options.fixed_rules = true;
@@ -171,7 +174,7 @@ void Trainer::fitRules(std::uint64_t seed, Deadline deadline, TrainingResult& re
     pipeline_.run(*problem, problem_seed, deadline, nullptr, options);
     result.rule_problems_done = i + 1;
   }
-  for (const auto& [key, sampler] : by_key_) sampler->load(saved.at(key), "the trained weights");
+  loadAll(result.weights.samplers, "the trained weights");
   result.weights.rules = fitRefinementRules(traces);
 }
 
@@ -190,8 +193,7 @@ double Trainer::evaluate(std::uint64_t seed, int problems, Deadline deadline) {
     pipeline_.run(*problem, problem_seed, deadline, &learner, options);
     learner.endEpisode();
   }
-  for (const auto& [key, sampler] : by_key_)
-    sampler->load(saved.at(key), "the weights before evaluation");
+  loadAll(saved, "the weights before evaluation");
   return learner.rewardCount() == 0
              ? 0.0
              : learner.totalReward() / static_cast<double>(learner.rewardCount());

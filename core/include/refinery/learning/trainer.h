@@ -167,6 +167,9 @@ class Trainer {
   void fitRules(std::uint64_t seed, Deadline deadline, TrainingResult& result);
 
   std::map<std::string, YAML::Node> saveAll() const;
+  /// The inverse of saveAll(): every learnable sampler back to `saved` (which also drops
+  /// the samples and rewards it collected since); `source` names them in errors.
+  void loadAll(const std::map<std::string, YAML::Node>& saved, const std::string& source);
 
   Pipeline& pipeline_;
   std::map<std::string, LearnableSampler*> by_key_;
