@@ -42,7 +42,7 @@ option(REFINERY_BUILD_PYTHON "Build the Python module `refinery` (pybind11) into
 include(GNUInstallDirs)
 # Bumped whenever an interface, a value type passed across the plugin boundary, or the
 # registration scheme changes (core/version.h and RefineryConfig.cmake carry it).
-set(REFINERY_PLUGIN_ABI_VERSION 7)
+set(REFINERY_PLUGIN_ABI_VERSION 8)
 set(REFINERY_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/refinery/plugins")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

@@ -38,6 +38,8 @@ class FfPlanner final : public TaskPlanner {
 ///                                this grasp") through complement atoms (default true)
 ///   shorten_plan: true|false     rid the plan found of its detours: cycles, stretches one
 ///                                action does, removable actions (default true)
+///   goal_agenda: true|false      reach the stages of a goal agenda the problem gives (e.g.
+///                                a tower bottom up) in turn (default true)
 class FfPlannerFactory final : public TaskPlannerFactory {
  public:
   std::string description() const override {
@@ -63,6 +65,7 @@ class FfPlannerFactory final : public TaskPlannerFactory {
             : pddl::FfOptions::Relaxation::Layered;
     options.negated_atoms = reader.get<bool>("negated_atoms", options.negated_atoms);
     options.shorten_plan = reader.get<bool>("shorten_plan", options.shorten_plan);
+    options.goal_agenda = reader.get<bool>("goal_agenda", options.goal_agenda);
     reader.finish();
     if (!options.ehc && !options.fallback)
       reader.fail("ehc and fallback cannot both be false (there would be no search)");

@@ -38,6 +38,12 @@ struct FfOptions {
   bool negated_atoms = true;
   /// The plan found loses its detours (plan_elimination.h) before it is returned.
   bool shorten_plan = true;
+  /// When the task has a goal agenda (GroundTask::goal_agenda), reach its stages in turn,
+  /// each by enforced hill-climbing from where the last one ended, keeping the goals of
+  /// the stages before (FF's goal agenda, Koehler & Hoffmann 2000); the stages' plans
+  /// joined are shortened as one. When a stage's hill-climbing fails, the whole task is
+  /// searched as without an agenda. Needs `ehc`.
+  bool goal_agenda = true;
 };
 
 /// Grounds `task` and searches. Unsolvable when the relaxed goal is unreachable or the

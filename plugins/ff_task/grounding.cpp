@@ -7,17 +7,46 @@
 // the remaining formula is brought to DNF (instantiation.cpp, clauses.cpp).
 #include "ff_task/grounding.h"
 
+#include <string>
+#include <unordered_map>
+
+#include "refinery/pddl/task.h"
+
 #include "ff_task/instantiation.h"
 #include "ff_task/lifted_task.h"
 #include "ff_task/reachability.h"
 
 namespace refinery::pddl {
 
+namespace {
+
+/// The problem's goal agenda by atom id; none unless every atom of it is a positive atom
+/// of the ground goal (a disjunctive goal, compiled into a goal atom, has no agenda).
+std::vector<std::vector<AtomId>> groundAgenda(const Problem& problem, const GroundTask& task) {
+  if (problem.goal_agenda.empty()) return {};
+  std::unordered_map<std::string, AtomId> goal_atoms;
+  for (AtomId a : task.goal.positive) goal_atoms.emplace(task.atoms[a], a);
+  std::vector<std::vector<AtomId>> stages;
+  for (const auto& stage : problem.goal_agenda) {
+    std::vector<AtomId>& ids = stages.emplace_back();
+    for (const Atom& atom : stage) {
+      const auto it = goal_atoms.find(atom.str());
+      if (it == goal_atoms.end()) return {};
+      ids.push_back(it->second);
+    }
+  }
+  return stages;
+}
+
+}  // namespace
+
 GroundTask ground(const Task& task) {
   ff_detail::LiftedTask lifted(task);
   ff_detail::Reachability reached(lifted);
   reached.run();
-  return ff_detail::instantiate(lifted, reached);
+  GroundTask out = ff_detail::instantiate(lifted, reached);
+  out.goal_agenda = groundAgenda(task.problem(), out);
+  return out;
 }
 
 bool holds(const GroundCondition& condition, const State& state) {

@@ -54,6 +54,10 @@ struct GroundTask {
   /// Then: the goal's atoms that are never reached (of a conjunctive goal), "(pred a b)".
   std::vector<std::string> unreachable_goals;
   bool action_costs = false;
+  /// The problem's goal agenda (pddl::Problem::goal_agenda) as atom ids: stages of
+  /// positive goal atoms. Empty when the problem has none, or when one of its atoms is not
+  /// a positive atom of the (conjunctive) goal.
+  std::vector<std::vector<AtomId>> goal_agenda;
   std::size_t words() const { return (atoms.size() + 63) / 64; }
 };
 

@@ -73,6 +73,10 @@ void SearchContext::solved(std::uint32_t goal) {
   for (std::uint32_t id = goal; registry.parent(id) != kNoParent; id = registry.parent(id))
     ops.push_back(registry.op(id));
   std::reverse(ops.begin(), ops.end());
+  solved(std::move(ops));
+}
+
+void SearchContext::solved(std::vector<std::size_t> ops) {
   if (options.shorten_plan) {
     ops = shortenPlan(task, std::move(ops), [this](const State& s, std::vector<std::size_t>& out) {
       applicable(s, out);
@@ -87,6 +91,7 @@ void SearchContext::solved(std::uint32_t goal) {
     result.plan.push_back(PlanStep{op.name, op.args});
     result.cost += op.cost;
   }
+  plan_ops = std::move(ops);
 }
 
 }  // namespace refinery::pddl::ff_detail

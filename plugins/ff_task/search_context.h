@@ -35,6 +35,12 @@ class SearchContext {
   void applicable(const State& s, std::vector<std::size_t>& out) const;
   /// The result set to Solved, with the plan along the parent links from `goal`.
   void solved(std::uint32_t goal);
+  /// The result set to Solved with the plan `ops` (operator indices), shortened first
+  /// when the options say so; `plan_ops` keeps the operators of the plan returned.
+  void solved(std::vector<std::size_t> ops);
+
+  /// The plan of the last solved() as operator indices (goal operators included).
+  std::vector<std::size_t> plan_ops;
 
   const GroundTask& task;
   const FfOptions options;

@@ -10,6 +10,7 @@
 #include "manipulation/world_sync.h"
 #include "refinery/config.h"
 #include "refinery/error.h"
+#include "refinery/pddl/problem_builder.h"
 #include "refinery/rng.h"
 
 namespace refinery {
@@ -58,6 +59,48 @@ std::vector<std::pair<std::string, std::string>> towerOf(const std::vector<std::
   std::vector<std::pair<std::string, std::string>> on;
   for (std::size_t i = 0; i + 1 < blocks.size(); ++i) on.emplace_back(blocks[i], blocks[i + 1]);
   return on;
+}
+
+/// The goal agenda (pddl::Problem::goal_agenda): towers bottom up. First the placements
+/// (a tower's bottom in its region), then each (on top below) at the height of `top` in its
+/// goal tower: a block can only go onto one that is already where the goal wants it, and
+/// putting one there earlier means taking it off again. None when a block starts on one the
+/// goal puts above it (the Sussman anomaly: C on A, goal A on B on C): building bottom up
+/// would then stack onto a block that still has to move, and take it all apart again.
+void addTowerAgenda(const StackProblem& stack, const SceneState& initial,
+                    pddl::ProblemBuilder& out) {
+  using Stage = std::vector<std::pair<std::string, std::vector<std::string>>>;
+  std::map<std::string, std::string> below_of;
+  for (const auto& [top, below] : stack.on) below_of[top] = below;
+  auto height = [&](std::string object) {
+    std::size_t h = 0;  // the goal's towers have no cycles (checked when they are read)
+    for (auto it = below_of.find(object); it != below_of.end() && h <= below_of.size();
+         it = below_of.find(object), ++h)
+      object = it->second;
+    return h;
+  };
+  auto inTower = [&](const std::string& object) {
+    return below_of.count(object) > 0 ||
+           std::any_of(stack.on.begin(), stack.on.end(),
+                       [&](const auto& pair) { return pair.second == object; });
+  };
+  for (const auto& [top, below] : stack.on) {
+    for (const std::string* object : {&top, &below}) {
+      for (std::string support = detail::supportOf(initial, *object); !support.empty();
+           support = detail::supportOf(initial, support))
+        if (inTower(support) && height(support) > height(*object)) return;
+    }
+  }
+  std::vector<Stage> stages(1);
+  for (const auto& placement : stack.base.goal)
+    stages[0].push_back({"at", {placement.object, placement.region}});
+  for (const auto& [top, below] : stack.on) {
+    const std::size_t h = height(top);
+    if (stages.size() <= h) stages.resize(h + 1);
+    stages[h].push_back({"on", {top, below}});
+  }
+  for (const Stage& stage : stages)
+    if (!stage.empty()) out.goalStage(stage);
 }
 
 void setGoalBodies(StackProblem& problem) {
@@ -226,6 +269,7 @@ pddl::Problem stackPddlProblem(const StackProblem& stack, const std::vector<ArmI
   }
   for (const auto& [top, below] : stack.on) out.goal("on", {top, below});
   for (const auto& placement : problem.goal) out.goal("at", {placement.object, placement.region});
+  addTowerAgenda(stack, initial, out);
   return out.problem();
 }
 

@@ -3,6 +3,7 @@
 #include "ff_task/ff_search.h"
 #include "ff_task/grounding.h"
 #include "pddl_samples.h"
+#include "refinery/pddl/problem_builder.h"
 #include "refinery/pddl/task.h"
 #include "refinery/pddl/validator.h"
 
@@ -117,6 +118,80 @@ TEST(PddlSearch, DisjunctiveGoalAndTimeout) {
 
   const TaskPlanResult late = ffSearch(task, {}, Deadline::at(Deadline::Clock::now()));
   EXPECT_EQ(late.status, TaskPlanStatus::Timeout);
+}
+
+/// The tiny domain with two balls in room a, both to go to room b (one hand: one at a
+/// time), the goal agenda's stages as given.
+Task twoBallsWithAgenda(const std::vector<std::string>& stage_balls) {
+  ProblemBuilder builder("two-balls", "tiny", "two balls (test)");
+  builder.objects({"a", "b"}, "room").objects({"ball1", "ball2"}, "ball");
+  builder.fact("at-robby", {"a"}).fact("at", {"ball1", "a"}).fact("at", {"ball2", "a"});
+  builder.fact("free", {});
+  builder.goal("at", {"ball1", "b"}).goal("at", {"ball2", "b"});
+  for (const auto& ball : stage_balls) builder.goalStage({{"at", {ball, "b"}}});
+  return Task(Task::parseDomain(test::kTinyDomain, "tiny.pddl"), builder.problem());
+}
+
+/// Where in `plan` `ball` is dropped in room b (-1: never).
+int dropIndex(const std::vector<PlanStep>& plan, const std::string& ball) {
+  for (std::size_t i = 0; i < plan.size(); ++i)
+    if (plan[i].action == "drop" && plan[i].arguments == std::vector<std::string>{ball, "b"})
+      return static_cast<int>(i);
+  return -1;
+}
+
+TEST(PddlGoalAgenda, StagesAreReachedInTheOrderTheProblemGives) {
+  for (const auto& order :
+       {std::vector<std::string>{"ball2", "ball1"}, std::vector<std::string>{"ball1", "ball2"}}) {
+    const Task task = twoBallsWithAgenda(order);
+    ASSERT_EQ(ground(task).goal_agenda.size(), 2u);
+    const TaskPlanResult r = solve(task);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_TRUE(validatePlan(task, r.plan).valid);
+    const int first = dropIndex(r.plan, order[0]);
+    const int second = dropIndex(r.plan, order[1]);
+    EXPECT_GE(first, 0) << order[0];
+    EXPECT_GT(second, first) << order[0] << " is the first stage";
+  }
+}
+
+TEST(PddlGoalAgenda, AnAgendaAtomOutsideTheGoalIsNoAgenda) {
+  ProblemBuilder builder("p", "tiny", "agenda outside the goal (test)");
+  builder.objects({"a", "b"}, "room").objects({"ball1"}, "ball");
+  builder.fact("at-robby", {"a"}).fact("at", {"ball1", "a"}).fact("free", {});
+  builder.goal("at", {"ball1", "b"});
+  builder.goalStage({{"at-robby", {"b"}}}).goalStage({{"at", {"ball1", "b"}}});
+  const Task task(Task::parseDomain(test::kTinyDomain, "tiny.pddl"), builder.problem());
+  EXPECT_TRUE(ground(task).goal_agenda.empty());
+  EXPECT_TRUE(solve(task).solved());
+}
+
+TEST(PddlGoalAgenda, AStageThatLeadsIntoADeadEndFallsBackToTheWholeTask) {
+  // Hill-climbing to the first stage's (p) takes the one-step way, which uses up the key
+  // that (q) needs: the second stage has no plan from there, the whole task has one.
+  const char* domain = R"PDDL(
+(define (domain key) (:requirements :strips)
+  (:predicates (key) (p) (half) (q))
+  (:action quick-p :parameters () :precondition (key) :effect (and (p) (not (key))))
+  (:action start-p :parameters () :precondition (and) :effect (half))
+  (:action finish-p :parameters () :precondition (half) :effect (p))
+  (:action make-q :parameters () :precondition (key) :effect (q))))PDDL";
+  ProblemBuilder builder("p", "key", "dead-end agenda (test)");
+  builder.fact("key", {}).goal("p", {}).goal("q", {});
+  builder.goalStage({{"p", {}}}).goalStage({{"q", {}}});
+  const Task task(Task::parseDomain(domain, "key.pddl"), builder.problem());
+  // The first stage alone is reached the quick way, so the second one starts without key.
+  ProblemBuilder first_stage("p", "key", "the first stage alone (test)");
+  first_stage.fact("key", {}).goal("p", {});
+  const TaskPlanResult quick =
+      solve(Task(Task::parseDomain(domain, "key.pddl"), first_stage.problem()));
+  ASSERT_TRUE(quick.solved()) << quick.message;
+  ASSERT_EQ(quick.plan.size(), 1u);
+  ASSERT_EQ(quick.plan[0].action, "quick-p");
+
+  const TaskPlanResult r = solve(task);
+  ASSERT_TRUE(r.solved()) << r.message;
+  EXPECT_TRUE(validatePlan(task, r.plan).valid);
 }
 
 }  // namespace

@@ -47,6 +47,13 @@ TEST(StackPddl, TheTowerIsPlannedAsTwoStacksAndTheValidatorAgrees) {
   const std::string text = task.problemText();
   EXPECT_NE(text.find("(:goal (and (on block1 block2) (on block2 block3)))"), std::string::npos)
       << text;
+  // The goal agenda builds the tower bottom up (the ff planner reaches it stage by stage).
+  const auto& agenda = task.problem().goal_agenda;
+  ASSERT_EQ(agenda.size(), 2u);
+  ASSERT_EQ(agenda[0].size(), 1u);
+  EXPECT_EQ(agenda[0][0].str(), "(on block2 block3)");
+  ASSERT_EQ(agenda[1].size(), 1u);
+  EXPECT_EQ(agenda[1][0].str(), "(on block1 block2)");
   EXPECT_NE(text.find("(clear block3)"), std::string::npos) << text;
   PluginLoader loader(test::buildTreePlugins());
   const auto ff = test::makePlugin<TaskPlanner>(loader, "ff", "{}", robot, "plugins.task_planner");
@@ -86,6 +93,26 @@ TEST(StackProblemFromConfig, SceneFilesNameTheirTowerAndBadOnesAreLocated) {
             std::string::npos);
   EXPECT_NE(message("{scenario: tower, blocks: 9}").find("problem.blocks"), std::string::npos);
   EXPECT_NE(message("{scenario: pyramid}").find("pyramid"), std::string::npos);
+}
+
+TEST(StackPddl, TheAgendaBuildsBottomUpFromTheRegionButNotIntoTheSussmanAnomaly) {
+  const auto robot = RobotModel::load(test::pr2LiteUrdf());
+  const auto arms = findArms(*robot);
+  const std::string scenes = (test::sourceDir() / "examples/tamp/scenes").string();
+  auto agendaOf = [&](const std::string& yaml) {
+    return stackPddlProblem(stackProblemFromConfig(YAML::Load(yaml), "run.yaml", scenes, 1), arms)
+        .goal_agenda;
+  };
+  // Hanoi: the bottom disc onto the last peg first, then the tower on it.
+  const auto hanoi = agendaOf("{scene: hanoi_3.yaml, tower: [d1, d2, d3], region: peg3}");
+  ASSERT_EQ(hanoi.size(), 3u);
+  EXPECT_EQ(hanoi[0].at(0).str(), "(at d3 peg3)");
+  EXPECT_EQ(hanoi[1].at(0).str(), "(on d2 d3)");
+  EXPECT_EQ(hanoi[2].at(0).str(), "(on d1 d2)");
+  // C starts on A, and the goal puts A above C: C must move before anything goes onto it.
+  EXPECT_TRUE(agendaOf("{scene: sussman.yaml, tower: [A, B, C]}").empty());
+  // The same cubes with the goal C on B on A: bottom up is right.
+  EXPECT_EQ(agendaOf("{scene: sussman.yaml, tower: [C, B, A]}").size(), 2u);
 }
 
 TEST(StackDomain, ThePipelineBuildsTheTowerOfTheExampleScene) {

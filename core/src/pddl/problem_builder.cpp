@@ -47,4 +47,12 @@ ProblemBuilder& ProblemBuilder::goal(const std::string& predicate,
   return *this;
 }
 
+ProblemBuilder& ProblemBuilder::goalStage(
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& atoms) {
+  std::vector<Atom> stage;
+  for (const auto& [predicate, args] : atoms) stage.push_back(atom(predicate, args));
+  problem_.goal_agenda.push_back(std::move(stage));
+  return *this;
+}
+
 }  // namespace refinery::pddl

@@ -134,6 +134,11 @@ struct Problem {
   Condition goal;
   /// `(:metric minimize (total-cost))` was given.
   bool minimize_total_cost = false;
+  /// A hint a domain may give with a conjunctive goal (not PDDL; no text carries it): the
+  /// goal's atoms in stages, in the order they are best reached, e.g. a tower bottom up.
+  /// A planner may reach them stage by stage, as FF's goal agenda does (the `ff` planner's
+  /// `goal_agenda`); any other planner ignores it. Empty: none.
+  std::vector<std::vector<Atom>> goal_agenda;
 };
 
 /// `name` as PDDL reads it: names are case-insensitive, and the parser, the problem builder

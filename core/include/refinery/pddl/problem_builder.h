@@ -4,6 +4,7 @@
 /// problems (DomainProblem::pddlProblem) without writing PDDL text for core to parse again.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "refinery/pddl/ast.h"
@@ -25,6 +26,10 @@ class ProblemBuilder {
   ProblemBuilder& fact(const std::string& predicate, const std::vector<std::string>& args);
   /// `(predicate args...)` in the goal, which is the conjunction of every goal atom.
   ProblemBuilder& goal(const std::string& predicate, const std::vector<std::string>& args);
+  /// Appends a stage to the goal agenda (Problem::goal_agenda): goal atoms, each
+  /// `{predicate, args}`, to be reached after those of the stages before.
+  ProblemBuilder& goalStage(
+      const std::vector<std::pair<std::string, std::vector<std::string>>>& atoms);
 
   const Problem& problem() const { return problem_; }
 
