@@ -6,9 +6,9 @@
 # sampler's `base_distance: 0.8` (tuned to the real PR2) goes with it.
 #   refinery bench examples/bench/tamp_pr2.yaml --out /tmp/tamp_pr2 --jobs 2
 seed: 1
-scenarios: [hanoi_3, hanoi_4, blocks_03, blocks_05, blocks_08, clutter, nonmono, sussman, swap,
-            set_table_far, clutter_ladder_01, clutter_ladder_02, clutter_ladder_04,
-            clutter_ladder_06, clutter_ladder_08, clutter_ladder_10, clutter_ladder_12,
+scenarios: [hanoi_3, hanoi_4, hanoi_5, hanoi_6, blocks_03, blocks_05, blocks_08, blocks_10,
+            clutter, nonmono, sussman, swap, set_table_far, clutter_ladder_01, clutter_ladder_02,
+            clutter_ladder_04, clutter_ladder_06, clutter_ladder_08, clutter_ladder_10, clutter_ladder_12,
             clutter_ladder_14]
 environments: 20
 batch_size: 20

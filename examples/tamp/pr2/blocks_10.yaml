@@ -1,0 +1,16 @@
+# The real PR2: blocks world, 10 cubes (scenes/blocks_10.yaml): unstack the two starting stacks and build one
+# tower, block_a at the bottom.
+# Same scene as examples/tamp/blocks_10.yaml (pr2_lite); base poses reach further.
+robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
+domain: {plugin: stack, posture_retries: 5, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+problem: {scene: ../scenes/blocks_10.yaml, tower: [block_j, block_i, block_h, block_g, block_f, block_e, block_d, block_c, block_b, block_a]}  # top first
+seed: 1
+plugins:
+  task_planner: {plugin: ff, time_limit: 3}
+  motion_planner: {plugin: ompl, planner: RRTConnect, max_checks: 20000, time_limit: 2.0}
+  collision_world: {plugin: fcl, padding: 0.004}  # as examples/pick_place/pr2/ (docs/collision.md)
+  samplers:
+    grasp_pose: {plugin: baseline}
+    putdown_pose: {plugin: baseline}
+    base_pose: {plugin: baseline, base_distance: 0.8}  # hand-tuned to the real PR2's reach (pr2_lite: 0.5 m)
+refinement: {algorithm: randomized, max_iterations: 100, max_replans: 200, time_limit: 60}
