@@ -1,6 +1,7 @@
 #include "manipulation/idle_arms.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "manipulation/operator_support.h"
 #include "manipulation/world_sync.h"
@@ -84,40 +85,68 @@ OperatorResult applyClearingIdleArms(ManipulationPlan::Operator& op, const ArmIn
                                      const std::vector<PlanParameter>& values,
                                      ManipulationResources& res,
                                      std::map<std::string, std::string>& attached) {
-  OperatorResult first = op.apply(start, values, res, attached);
-  if (first.outcome.ok()) return first;
-  std::vector<const ArmInfo*> idle =
-      idleArmsInTheWay(first.outcome.collisions, working, start, res.arms);
-  idle = armsToClear(std::move(idle), next, start);
-  if (idle.empty()) return first;
-  // The arms go home one after the other, each carrying what it holds.
-  OperatorResult cleared{{}, start, {}, 0, 0.0};
-  for (const ArmInfo* arm : idle) {
-    const JointGroup& group = res.robot->group(arm->group);
-    const Eigen::VectorXd goal = home.robot.groupPositions(group);
-    if ((cleared.end.robot.groupPositions(group) - goal).cwiseAbs().maxCoeff() < 1e-6) continue;
-    syncWorld(*res.world, attached, cleared.end, res.arms);
-    const MotionPlanResult motion = planMotion(res, arm->group, cleared.end.robot, goal, cleared);
-    if (!motion.solved()) {
-      addCounts(first, cleared);
-      return first;  // the arm cannot get out of the way: the first failure stands
+  OperatorResult last = op.apply(start, values, res, attached);
+  if (last.outcome.ok()) return last;
+  // Where an arm in the way goes: home first; then, for an empty arm the domain tucks for
+  // base motion, its tuck state (its home posture may be what is in the way).
+  auto homePosture = [&](const ArmInfo& arm) -> std::optional<Eigen::VectorXd> {
+    return home.robot.groupPositions(res.robot->group(arm.group));
+  };
+  auto tuckPosture = [&](const ArmInfo& arm,
+                         const GeometricState& now) -> std::optional<Eigen::VectorXd> {
+    const auto state = res.settings.tuck_states.find(arm.group);
+    if (state == res.settings.tuck_states.end() || !now.scene.heldBy(arm.tip_link).empty())
+      return std::nullopt;
+    RobotState target = now.robot;
+    for (const auto& [variable, value] : res.robot->groupState(arm.group, state->second))
+      target.setPosition(variable, value);
+    return target.groupPositions(res.robot->group(arm.group));
+  };
+  OperatorResult cleared{{}, start, {}, 0, 0.0};  // the arms' motions, one after the other
+  OperatorResult spent{{}, start, {}, 0, 0.0};    // the work of the attempts that failed
+  for (const bool tuck : {false, true}) {
+    const std::vector<const ArmInfo*> idle =
+        armsToClear(idleArmsInTheWay(last.outcome.collisions, working, cleared.end, res.arms), next,
+                    cleared.end);
+    bool moved = false;
+    bool stuck = false;
+    for (const ArmInfo* arm : idle) {
+      const JointGroup& group = res.robot->group(arm->group);
+      const std::optional<Eigen::VectorXd> goal =
+          tuck ? tuckPosture(*arm, cleared.end) : homePosture(*arm);
+      if (!goal || (cleared.end.robot.groupPositions(group) - *goal).cwiseAbs().maxCoeff() < 1e-6)
+        continue;
+      syncWorld(*res.world, attached, cleared.end, res.arms);
+      const MotionPlanResult motion =
+          planMotion(res, arm->group, cleared.end.robot, *goal, cleared);
+      if (!motion.solved()) {
+        stuck = true;  // the arm cannot get out of the way: the failure before stands
+        break;
+      }
+      cleared.trajectories.push_back(
+          makeTrajectory(op.name(), "clear", cleared.end.robot, cleared.end.scene, arm->group,
+                         motion.path, cleared.end.scene.heldBy(arm->tip_link), arm->group));
+      cleared.end.robot.setGroupPositions(group, motion.path.back());
+      moved = true;
     }
-    cleared.trajectories.push_back(
-        makeTrajectory(op.name(), "clear", cleared.end.robot, cleared.end.scene, arm->group,
-                       motion.path, cleared.end.scene.heldBy(arm->tip_link), arm->group));
-    cleared.end.robot.setGroupPositions(group, motion.path.back());
+    if (stuck) break;
+    if (!moved) continue;
+    OperatorResult again = op.apply(cleared.end, values, res, attached);
+    if (again.outcome.ok()) {
+      addCounts(again, last);
+      addCounts(again, spent);
+      addCounts(again, cleared);
+      again.trajectories.insert(again.trajectories.begin(), cleared.trajectories.begin(),
+                                cleared.trajectories.end());
+      return again;
+    }
+    addCounts(spent, last);
+    last = std::move(again);
   }
-  if (cleared.trajectories.empty()) return first;
-  OperatorResult second = op.apply(cleared.end, values, res, attached);
-  addCounts(second, first);
-  addCounts(second, cleared);
-  if (second.outcome.ok()) {
-    second.trajectories.insert(second.trajectories.begin(), cleared.trajectories.begin(),
-                               cleared.trajectories.end());
-  } else {
-    second.end = start;
-  }
-  return second;
+  addCounts(last, spent);
+  addCounts(last, cleared);
+  last.end = start;
+  return last;
 }
 
 }  // namespace refinery::detail

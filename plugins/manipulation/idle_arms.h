@@ -3,7 +3,9 @@
 // working arm (or what it holds) meets another arm (or what that one holds), or a base
 // motion fails because an arm (or what it holds) meets something (unless the next step
 // uses that arm while it holds its object), that arm moves back to its posture at the
-// start and the operator is tried again from there. Private to the pick-place operators.
+// start and the operator is tried again from there; if it is still in the way (or was home
+// already) and holds nothing, it tucks (the domain's base_motion_arms free state, when set)
+// and the operator is tried once more. Private to the pick-place operators.
 
 #include <map>
 #include <string>
@@ -29,10 +31,12 @@ std::vector<const ArmInfo*> armsToClear(std::vector<const ArmInfo*> idle, const 
 
 /// Runs `op` from `start`; when it fails with an idle arm in the way, moves each such arm
 /// to where it is in `home` (its posture at the problem's start) and runs `op` again from
-/// there. `working` is the arm `op` moves (null: a base motion); `next` the arm of the step
-/// after a base motion (null: none; see armsToClear). The result counts the work of
-/// every attempt and starts with the arms' motions (phase "clear"). An arm already at home
-/// is not moved: then the first failure stands.
+/// there; when that fails with an empty idle arm in the way too (or every such arm was home
+/// already), moves it to its tuck state (OperatorSettings::tuck_states; none set: no second
+/// try) and runs `op` once more. `working` is the arm `op` moves (null: a base motion);
+/// `next` the arm of the step after a base motion (null: none; see armsToClear). The result
+/// counts the work of every attempt and starts with the arms' motions (phase "clear"). An
+/// arm that cannot get to its posture ends the tries: the failure before stands.
 OperatorResult applyClearingIdleArms(ManipulationPlan::Operator& op, const ArmInfo* working,
                                      const ArmInfo* next, const GeometricState& start,
                                      const GeometricState& home,

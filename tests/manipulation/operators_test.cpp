@@ -356,6 +356,68 @@ TEST(PickPlaceOperators, TheNextStepsArmStaysOnlyWhileItHoldsSomething) {
   EXPECT_EQ(names(detail::armsToClear(both, right, state)), "left right ");
 }
 
+// An idle arm whose home posture is itself in the way tucks, when the domain tucks arms
+// for base motion (base_motion_arms), and the operator is tried once more from there.
+TEST(PickPlaceOperators, AnIdleArmInTheWayAtHomeTucksWhenTheDomainTucksArms) {
+  TwoArmTable t;
+  ASSERT_NE(t.left, nullptr);
+  ASSERT_NE(t.right, nullptr);
+  const JointGroup& left_group = t.rig.robot()->group("left_arm");
+  RobotState tucked = t.state.robot;
+  for (const auto& [variable, value] : t.rig.robot()->groupState("left_arm", "tucked_apart"))
+    tucked.setPosition(variable, value);
+  const Eigen::VectorXd tuck = tucked.groupPositions(left_group);
+  // A right-arm operator that meets the left forearm unless the left arm is tucked.
+  class BlockedByTheLeftArm final : public ManipulationPlan::Operator {
+   public:
+    BlockedByTheLeftArm(const ArmInfo* right, const JointGroup& left, Eigen::VectorXd tuck)
+        : Operator("reach", {}), right_(right), left_(left), tuck_(std::move(tuck)) {}
+    bool feasible(int, const std::vector<PlanParameter>&, const GeometricState&,
+                  ManipulationResources&, std::map<std::string, std::string>&) override {
+      return true;
+    }
+    OperatorResult apply(const GeometricState& start, const std::vector<PlanParameter>&,
+                         ManipulationResources&, std::map<std::string, std::string>&) override {
+      ++calls;
+      OperatorResult out{{}, start, {}, 0, 0.0};
+      if ((start.robot.groupPositions(left_) - tuck_).cwiseAbs().maxCoeff() > 1e-6) {
+        out.outcome.kind = StepOutcome::Kind::MotionFailure;
+        out.outcome.collisions.contacts.push_back({"r_gripper_palm_link", "l_forearm_link"});
+      }
+      return out;
+    }
+    const ArmInfo* arm() const override { return right_; }
+    int calls = 0;
+
+   private:
+    const ArmInfo* right_;
+    const JointGroup& left_;
+    Eigen::VectorXd tuck_;
+  };
+  for (const bool tucks : {false, true}) {
+    ManipulationResources resources = t.rig.resources();
+    if (tucks) resources.settings.tuck_states = {{"left_arm", "tucked_apart"}};
+    BlockedByTheLeftArm op(t.right, left_group, tuck);
+    std::map<std::string, std::string> attached;
+    const OperatorResult result = detail::applyClearingIdleArms(op, t.right, nullptr, t.state,
+                                                                t.state, {}, resources, attached);
+    if (!tucks) {
+      // The left arm is home already: nothing to try, the failure stands.
+      EXPECT_FALSE(result.outcome.ok());
+      EXPECT_EQ(op.calls, 1);
+      EXPECT_TRUE(result.trajectories.empty());
+      continue;
+    }
+    ASSERT_TRUE(result.outcome.ok());
+    EXPECT_EQ(op.calls, 2);
+    ASSERT_EQ(result.trajectories.size(), 1u);
+    EXPECT_EQ(result.trajectories[0].phase, "clear");
+    EXPECT_EQ(result.trajectories[0].group, "left_arm");
+    EXPECT_GE(result.planner_calls, 1);
+    EXPECT_LT((result.end.robot.groupPositions(left_group) - tuck).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
 // The IK solution nearest where the arm is puts pr2_lite's left elbow at about (0.43, 0.32,
 // 1.08) for this grasp of can1 from the robot's side; a fixed box there blocks the elbow,
 // not the hand. Without posture retries the approach fails on it; with them another IK
