@@ -1,7 +1,10 @@
 # Tower of Hanoi, 6 discs (scenes/hanoi_6.yaml): 63 moves at the least.
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: stack, posture_retries: 5}
+# A base motion that fails with an arm (or the disc it holds) in a tower tucks the arms and
+# carries the disc close, and drives again (docs/domains.md, "Tucking only when needed"):
+# hanoi_5 solved 3 of 10 seeds without it, 10 of 10 with it.
+domain: {plugin: stack, posture_retries: 5, base_motion_arms: {free: tucked_apart, holding: carry, when: needed}}
 problem: {scene: scenes/hanoi_6.yaml, tower: [d1, d2, d3, d4, d5, d6], region: peg3}  # top first
 seed: 1
 plugins:
