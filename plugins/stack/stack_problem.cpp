@@ -79,16 +79,11 @@ void addTowerAgenda(const StackProblem& stack, const SceneState& initial,
       object = it->second;
     return h;
   };
-  auto inTower = [&](const std::string& object) {
-    return below_of.count(object) > 0 ||
-           std::any_of(stack.on.begin(), stack.on.end(),
-                       [&](const auto& pair) { return pair.second == object; });
-  };
   for (const auto& [top, below] : stack.on) {
     for (const std::string* object : {&top, &below}) {
       for (std::string support = detail::supportOf(initial, *object); !support.empty();
            support = detail::supportOf(initial, support))
-        if (inTower(support) && height(support) > height(*object)) return;
+        if (height(support) > height(*object)) return;  // only a tower's blocks are above 0
     }
   }
   std::vector<Stage> stages(1);
