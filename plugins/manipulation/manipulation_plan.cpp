@@ -68,6 +68,7 @@ ManipulationPlan::ManipulationPlan(const ManipulationProblem& problem,
     }
   }
   cache_.resize(ops_.size());
+  ik_solved_.resize(ops_.size(), false);
 }
 
 int ManipulationPlan::baseParameter(const std::string& symbol,
@@ -283,6 +284,7 @@ StepPlanning ManipulationPlan::planStep(std::size_t op) {
                 step.arm() == nullptr && op + 1 < ops_.size() ? ops_[op + 1]->arm() : nullptr,
                 startStateOf(op), initial_, params_, resources_, attached)
           : step.apply(startStateOf(op), params_, resources_, attached);
+  if (result.ik_solved) ik_solved_[op] = true;
   if (result.start_invalid && op > 0 && result.outcome.kind == StepOutcome::Kind::MotionFailure) {
     // Resampling this step's own parameters would never mend its start: blame the
     // parameters of the step that ended there (Algorithm 1 resamples those of a violation).
@@ -314,6 +316,13 @@ const GeometricState& ManipulationPlan::finalState() const {
   return cache_.empty() || !cache_.back() ? initial_ : cache_.back()->result.end;
 }
 
+std::size_t ManipulationPlan::usesOfPose(const std::string& pose, int base) const {
+  std::size_t uses = 0;
+  for (const auto& other : ops_)
+    uses += other->obstructionTarget(params_).first == pose && other->baseParameter() == base;
+  return uses;
+}
+
 std::vector<std::string> ManipulationPlan::failureFacts(std::size_t op,
                                                         const StepOutcome& outcome) const {
   const auto [pose, object] = ops_[op]->obstructionTarget(params_);
@@ -324,7 +333,14 @@ std::vector<std::string> ManipulationPlan::failureFacts(std::size_t op,
   if (outcome.kind == StepOutcome::Kind::PreconditionViolation &&
       outcome.predicate.rfind("(ik-feasible ", 0) == 0) {
     // No IK solution for the pose from where the robot stands, after the refinement's
-    // resamples: the plan must try it with another arm or from another base pose.
+    // resamples: the plan must try it with another arm or from another base pose. Unless
+    // this step had one for other values in this refinement and other steps use the pose
+    // too: the fact is then false, and it would send every one of them around it
+    // (hanoi_6's smallest disc, moved 32 times, fetched from a base pose of its own each
+    // time: 7 of 20 seeds solved, 18 with this rule). The plan is refined again with
+    // fresh samples instead. A pose of one step keeps the fact even so: a plan that takes
+    // it with the other arm was the quicker way (blocks_08: median 4.5 s, 8.0 without).
+    if (ik_solved_[op] && usesOfPose(pose, base) > 1) return {};
     return {out_of_reach};
   }
   const Scene& scene = *problem_.scene;

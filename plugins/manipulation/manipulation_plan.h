@@ -160,6 +160,8 @@ class ManipulationPlan final : public BoundPlan {
   void bindGrasp(const PlanStep& step, BindingMemo& memo, PlanStepInfo& info);
   void bindPutdown(const PlanStep& step, bool onto_object, BindingMemo& memo, PlanStepInfo& info);
   const GeometricState& startStateOf(std::size_t op) const;
+  /// How many operators handle pose reference `pose` from base parameter `base`.
+  std::size_t usesOfPose(const std::string& pose, int base) const;
 
   const ManipulationProblem& problem_;
   GeometricState initial_;
@@ -171,6 +173,9 @@ class ManipulationPlan final : public BoundPlan {
   struct Cached;
   std::vector<std::unique_ptr<Cached>> cache_;
   std::uint64_t next_serial_ = 0;  ///< numbers each planned result (0: the initial state)
+  /// Per operator: its pose had an IK solution from its base pose in some attempt of this
+  /// refinement (failureFacts then raises no out-of-reach fact for it).
+  std::vector<bool> ik_solved_;
 };
 
 }  // namespace refinery

@@ -278,6 +278,7 @@ class GraspOperator final : public ManipulationPlan::Operator {
                               "no IK solution for the grasp from this base pose");
       return out;
     }
+    out.ik_solved = true;
     if (approach.hit) {
       out.outcome = violation("(collision-free approach " + values[gp].name + ")", {gp},
                               "the approach collides: " + describe(*approach.hit), *approach.hit);
@@ -400,6 +401,7 @@ class PutdownOperator final : public ManipulationPlan::Operator {
                                 "no IK solution for the putdown from this base pose");
         return out;
       }
+      out.ik_solved = true;
       if (placing.hit) {
         out.outcome =
             violation("(collision-free place " + values[pd].name + ")", blame,

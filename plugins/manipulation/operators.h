@@ -24,6 +24,9 @@ struct OperatorResult {
   /// The step's first motion found its start in collision (MotionStatus::InvalidStart):
   /// the step before left the robot there, so no value of this step's parameters helps.
   bool start_invalid = false;
+  /// The step's pose had an IK solution from its base pose (grasp and putdown): what an
+  /// out-of-reach fact of the step would deny.
+  bool ik_solved = false;
 };
 
 class ManipulationPlan::Operator {

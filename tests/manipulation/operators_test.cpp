@@ -196,6 +196,37 @@ TEST(PickPlaceOperators, FailureFactsNameMovableBlockersOnly) {
             (std::vector<std::string>{"(out-of-reach pd_target_left bp_start)"}));
 }
 
+TEST(PickPlaceOperators, AnOutOfReachFactOtherStepsOfThePoseRefuteIsNotRaised) {
+  // A pose reference used by two steps (can1 grasped, put down, grasped again): once the
+  // first grasp found an IK solution, the pose is not out of reach from there, and a later
+  // IK failure of that step raises no fact (it would cost every step of the pose a detour).
+  const ManipulationProblem problem = tableProblem(0.78, 0.05);
+  const std::vector<PlanStep> twice{
+      step("grasp", {"left", "can1", "gp_can1_left", "bp_start"}),
+      step("putdown", {"left", "can1", "pd_target_left", "target", "bp_start"}),
+      step("grasp", {"left", "can1", "gp_can1_left", "bp_start"}),
+      step("putdown", {"left", "can1", "pd_target_left", "target", "bp_start"})};
+  StepOutcome no_ik;
+  no_ik.kind = StepOutcome::Kind::PreconditionViolation;
+  no_ik.predicate = "(ik-feasible gp_can1_left)";
+  const std::vector<std::string> fact{"(out-of-reach gp_can1_left bp_start)"};
+  test::OperatorRig rig(problem);
+  {
+    ManipulationPlan untried(problem, twice, rig.initial(), rig.resources());
+    EXPECT_EQ(untried.failureFacts(0, no_ik), fact);  // nothing refutes it yet
+  }
+  for (const auto* plan : {&twice, &kPickPlace}) {
+    ManipulationPlan refinement(problem, *plan, rig.initial(), rig.resources());
+    const int gp = parameterNamed(refinement, "gp_can1_left");
+    ASSERT_TRUE(refinement.assign(gp, valueOf({-0.12, 0.0, 0.0})));
+    const StepOutcome reached = refinement.motionPlan(0);
+    ASSERT_NE(reached.predicate.rfind("(ik-feasible ", 0), 0u) << reached.detail;
+    // Used by one step only, the fact stays: it changes one step of the next plan.
+    EXPECT_EQ(refinement.failureFacts(0, no_ik),
+              plan == &twice ? std::vector<std::string>{} : fact);
+  }
+}
+
 TEST(PickPlaceOperators, BasePoseInsideTheTableIsInfeasibleBesideItFeasible) {
   // The robot starts away from the table and drives to can1.
   const ManipulationProblem problem =
