@@ -36,13 +36,6 @@ const ArmInfo* armOf(const std::string& body, const GeometricState& state,
   return nullptr;
 }
 
-void addCounts(OperatorResult& to, const OperatorResult& from) {
-  to.planner_calls += from.planner_calls;
-  to.planner_time_s += from.planner_time_s;
-  to.straight_checks += from.straight_checks;
-  to.collision_checks += from.collision_checks;
-}
-
 }  // namespace
 
 std::vector<const ArmInfo*> idleArmsInTheWay(const CollisionReport& report, const ArmInfo* working,

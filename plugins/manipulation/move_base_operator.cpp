@@ -1,4 +1,5 @@
 // The base motion of the pick-place interface layer (makeMoveBaseOperator).
+#include <algorithm>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -81,10 +82,31 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
 
   // Before the base moves, each arm takes its base-motion pose (OperatorSettings): the
   // free arms tuck first, so that the arm that holds an object has room to fold it in.
-  // False, with the failure in `out`, when an arm cannot get there.
+  // Where a free arm's tuck meets the holding arm as it holds its object (hanoi_6: the
+  // right tuck against the left upper arm, after a grasp high on a tower), the holding
+  // arm folds in first instead. False, with the first order's failure in `out`, when an
+  // arm cannot get there either way.
   bool armsForBaseMotion(ManipulationResources& res, OperatorResult& out) const {
     if (res.settings.tuck_states.empty()) return true;
-    for (const bool holding : {false, true}) {
+    const OperatorResult before = out;
+    if (armsInOrder(res, /*free_first=*/true, out)) return true;
+    const bool some_arm_holds =
+        std::any_of(res.arms.begin(), res.arms.end(),
+                    [&](const ArmInfo& a) { return holds(before.end.scene, a); });
+    if (!some_arm_holds || res.arms.size() < 2) return false;
+    // From where the first order started; its work is spent all the same.
+    OperatorResult again{before.outcome, before.end, before.trajectories, 0, 0.0};
+    if (armsInOrder(res, /*free_first=*/false, again)) {
+      detail::addCounts(again, out);
+      out = std::move(again);
+      return true;
+    }
+    detail::addCounts(out, again);
+    return false;
+  }
+
+  bool armsInOrder(ManipulationResources& res, bool free_first, OperatorResult& out) const {
+    for (const bool holding : {!free_first, free_first}) {
       for (const ArmInfo& arm : res.arms) {
         if (holds(out.end.scene, arm) != holding) continue;
         if (!moveArmTo(res, arm, baseMotionState(res, out.end.scene, arm),

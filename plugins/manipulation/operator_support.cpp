@@ -79,4 +79,11 @@ RobotState randomArmSeed(RobotState state, const JointGroup& group, Rng& rng) {
   return state;
 }
 
+void addCounts(OperatorResult& to, const OperatorResult& from) {
+  to.planner_calls += from.planner_calls;
+  to.planner_time_s += from.planner_time_s;
+  to.straight_checks += from.straight_checks;
+  to.collision_checks += from.collision_checks;
+}
+
 }  // namespace refinery::detail

@@ -71,4 +71,8 @@ Trajectory makeTrajectory(const std::string& action, const std::string& phase,
                           const std::string& group, std::vector<Eigen::VectorXd> waypoints,
                           const std::string& object = "", const std::string& arm_group = "");
 
+/// Adds the work counted in `from` (planner calls and time, straight pieces, collision
+/// checks) to `to`.
+void addCounts(OperatorResult& to, const OperatorResult& from);
+
 }  // namespace refinery::detail

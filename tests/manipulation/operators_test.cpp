@@ -323,6 +323,41 @@ TEST(PickPlaceOperators, ArmsTuckForBaseMotionOnlyWhenNeeded) {
   EXPECT_EQ(phasesOf(posted, true), (Phases{"tuck", "tuck", "base", "untuck"}));
 }
 
+TEST(PickPlaceOperators, TheHoldingArmFoldsInFirstWhereTheFreeArmsTuckMeetsIt) {
+  // The left hand holds a bead where the right arm's tuck would meet it (found by a random
+  // search: the right tucked_apart forearm meets the left hand there): tucking the free arm first
+  // cannot work; carrying first, then tucking, does (carry and tucked_apart are clear of
+  // each other).
+  const Eigen::Vector3d start(-0.6, 0.0, 0.0);
+  const ManipulationProblem problem = tableProblem(
+      0.78, 0.05,
+      [](SceneBuilder& b) {
+        b.addMovable("bead", Shape::box(0.01, 0.01, 0.01),
+                     Pose(Eigen::Translation3d(-2.0, 0.0, 0.005)));
+      },
+      start);
+  test::OperatorRig rig(problem);
+  GeometricState holding = rig.initial();
+  const JointGroup& left = rig.robot()->group("left_arm");
+  Eigen::VectorXd grasped(7);
+  grasped << -0.057, 0.001, 2.073, -1.909, 0.682, -1.31, 0.221;
+  holding.robot.setGroupPositions(left, grasped);
+  holding.scene.attach("bead", armOfGroup(rig.arms(), "left_arm")->tip_link, Pose::Identity());
+  ManipulationResources resources = rig.resources();
+  resources.settings.tuck_states = {{"left_arm", "tucked_apart"}, {"right_arm", "tucked_apart"}};
+  resources.settings.carry_states = {{"left_arm", "carry"}, {"right_arm", "carry"}};
+  ManipulationPlan refinement(problem, {step("move-base", {"bp_start", "bp_can1"})}, holding,
+                              resources);
+  ASSERT_TRUE(refinement.assign(parameterNamed(refinement, "bp_can1"), valueOf({-0.50, 0.0})));
+  const StepOutcome outcome = refinement.motionPlan(0);
+  ASSERT_TRUE(outcome.ok()) << outcome.detail;
+  std::vector<std::string> phases;
+  for (const Trajectory& t : refinement.trajectories()) phases.push_back(t.phase + " " + t.group);
+  EXPECT_EQ(phases, (std::vector<std::string>{"carry left_arm", "tuck right_arm", "base base",
+                                              "untuck right_arm"}));
+  EXPECT_GE(refinement.stats().mp_calls, 4u);  // the failed first order's call counts too
+}
+
 // pr2_lite at tableProblem's table, for the idle-arm tests: its start state and both arms.
 struct TwoArmTable {
   ManipulationProblem problem = tableProblem(0.78, 0.05);
