@@ -39,7 +39,8 @@ nlohmann::json historyJson(const std::vector<TaskPlanRecord>& history) {
     nlohmann::json entry = {{"plan_length", r.plan_length},
                             {"facts_given", r.facts_given},
                             {"reused", r.reused},
-                            {"fact_reset", r.fact_reset}};
+                            {"fact_reset", r.fact_reset},
+                            {"facts_forgotten", r.facts_forgotten}};
     if (!r.fact_reset) entry["refinement"] = statsJson(r.refinement);
     if (!r.failed_step.empty()) {
       entry["failed_step"] = r.failed_step;
@@ -98,7 +99,7 @@ void printRun(std::ostream& out, const RunOutcome& outcome) {
   out << "plan (" << outcome.task_plans << " symbolic plan" << (outcome.task_plans == 1 ? "" : "s");
   if (outcome.fact_resets > 0)
     out << "; the learned facts forgotten " << outcome.fact_resets << " time"
-        << (outcome.fact_resets == 1 ? "" : "s") << " when they left no plan";
+        << (outcome.fact_resets == 1 ? "" : "s");
   out << "):\n";
   for (const auto& step : outcome.plan) out << "  " << step.toString() << "\n";
   for (const auto& fact : outcome.facts) out << "learned: " << fact << "\n";

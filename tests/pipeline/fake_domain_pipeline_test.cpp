@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -44,11 +45,13 @@ const char* const kDoorsPddl = R"PDDL(
 class DoorsProblem final : public DomainProblem {
  public:
   DoorsProblem(std::shared_ptr<const Scene> scene, std::shared_ptr<const RobotModel> robot,
-               std::vector<std::string> doors, std::map<std::string, int> fails)
+               std::vector<std::string> doors, std::map<std::string, int> fails,
+               std::set<std::string> silent)
       : scene_(std::move(scene)),
         robot_(std::move(robot)),
         doors_(std::move(doors)),
-        fails_left_(std::move(fails)) {}
+        fails_left_(std::move(fails)),
+        silent_(std::move(silent)) {}
 
   std::string description() const override { return "doors"; }
   std::shared_ptr<const Scene> scene() const override { return scene_; }
@@ -73,12 +76,15 @@ class DoorsProblem final : public DomainProblem {
     --left;
     return true;
   }
+  /// Whether `door`'s failures raise no fact (the domain cannot say why it is stuck).
+  bool silent(const std::string& door) const { return silent_.count(door) > 0; }
 
  private:
   std::shared_ptr<const Scene> scene_;
   std::shared_ptr<const RobotModel> robot_;
   std::vector<std::string> doors_;
   mutable std::map<std::string, int> fails_left_;
+  std::set<std::string> silent_;
 };
 
 /// One step per plan step, one 1-D knob parameter per step; a failing door fails every
@@ -101,6 +107,7 @@ class DoorsPlan final : public BoundPlan {
       params_.push_back(p);
       doors_.push_back(step.arguments.at(0));
       failing_.push_back(problem.takeFailure(step.arguments.at(0)));
+      silent_.push_back(problem.silent(step.arguments.at(0)));
       steps_.push_back({step.action, {{p.target, "door", "", -1}, {p.name, "knob", "", 0}}});
     }
   }
@@ -130,6 +137,7 @@ class DoorsPlan final : public BoundPlan {
   std::vector<Trajectory> trajectories() const override { return {}; }
   const GeometricState& finalState() const override { return initial_; }
   std::vector<std::string> failureFacts(std::size_t op, const StepOutcome&) const override {
+    if (silent_[op]) return {};
     return {"(" + fact_predicate_ + " " + doors_[op] + ")"};
   }
 
@@ -151,6 +159,7 @@ class DoorsPlan final : public BoundPlan {
   std::vector<PlanParameter> params_;
   std::vector<std::string> doors_;
   std::vector<bool> failing_;
+  std::vector<bool> silent_;
   std::vector<PlanStepInfo> steps_;
 };
 
@@ -178,13 +187,15 @@ class DoorsDomain final : public Domain {
     const auto scene = Scene::load(reader.getPath("scene", source.config_dir, true));
     std::vector<std::string> doors;
     std::map<std::string, int> fails;
+    std::set<std::string> silent;
     for (const auto& door : source.settings["doors"]) {
       doors.push_back(door["name"].as<std::string>());
       fails[doors.back()] = door["fails"].as<int>();
+      if (door["silent"].as<bool>(false)) silent.insert(doors.back());
     }
     reader.allow("doors");
     reader.finish();
-    return std::make_unique<DoorsProblem>(scene, robot_, doors, fails);
+    return std::make_unique<DoorsProblem>(scene, robot_, doors, fails, silent);
   }
   void syncToStart(const DomainProblem& problem, CollisionWorld& world) const override {
     world.setRobotState(problem.initialState().robot);
@@ -301,6 +312,30 @@ TEST_F(FakeDomainPipeline, ForgetsTheFactsWhenTogetherTheyLeaveNoPlan) {
   EXPECT_EQ(outcome.task_plans, 4);  // door1, door2, none (reset), door1
   EXPECT_EQ(planText(outcome), "(pass door1 k_door1)");
   EXPECT_EQ(outcome.facts, (std::vector<std::string>{"(blocked door1)", "(blocked door2)"}));
+}
+
+TEST_F(FakeDomainPipeline, ForgetsTheFactsAfterRefinementsInARowThatRaiseNone) {
+  // door1 fails once and says so; door2 then fails in every plan without saying why. Its
+  // plan, refined again and again, would spend every replan; after forget_facts_after of
+  // them the facts are forgotten and door1, which works now, is taken.
+  const std::string doors = "[{name: door1, fails: 1}, {name: door2, fails: 99, silent: true}]";
+  refinement_ = "max_iterations: 3, forget_facts_after: 2";
+  const RunOutcome outcome = run(doors, 8);
+  ASSERT_TRUE(outcome.solved) << outcome.message;
+  EXPECT_EQ(outcome.fact_resets, 1);
+  EXPECT_EQ(planText(outcome), "(pass door1 k_door1)");
+  // door1 (raises its fact), door2, door2 again (the facts forgotten after it), door1.
+  ASSERT_EQ(outcome.history.size(), 4u);
+  EXPECT_FALSE(outcome.history[1].facts_forgotten);
+  EXPECT_TRUE(outcome.history[2].reused);
+  EXPECT_TRUE(outcome.history[2].facts_forgotten);
+  EXPECT_EQ(outcome.history[3].facts_given, 0u);
+  // 0: kept until they leave no plan, which they never do here.
+  refinement_ = "max_iterations: 3, forget_facts_after: 0";
+  const RunOutcome kept = run(doors, 8);
+  EXPECT_FALSE(kept.solved);
+  EXPECT_EQ(kept.fact_resets, 0);
+  EXPECT_EQ(kept.task_plans, 9);
 }
 
 TEST_F(FakeDomainPipeline, KeepsAHistoryOfEveryPlanAndWhatItsFailureRaised) {

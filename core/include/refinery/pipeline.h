@@ -48,9 +48,12 @@ std::ostream& operator<<(std::ostream& out, RunStatus status);
 /// "history": where a run that replans a hundred times spent its time, and why).
 struct TaskPlanRecord {
   std::size_t plan_length = 0;
-  std::size_t facts_given = 0;      ///< failure facts the task planner was given for it
-  bool reused = false;              ///< the plan of the same facts, refined again
-  bool fact_reset = false;          ///< no plan for the facts: they were forgotten instead
+  std::size_t facts_given = 0;  ///< failure facts the task planner was given for it
+  bool reused = false;          ///< the plan of the same facts, refined again
+  bool fact_reset = false;      ///< no plan for the facts: they were forgotten instead
+  /// After its refinement the facts were forgotten: forget_facts_after refinements in a
+  /// row raised none
+  bool facts_forgotten = false;
   RefinementStats refinement;       ///< of its refinement (zero when fact_reset)
   std::string failed_step;          ///< the step that failed last ("" when solved or reset)
   std::string failure;              ///< how it failed
@@ -64,8 +67,8 @@ struct RunOutcome {
   std::string message;
   std::vector<PlanStep> plan;  ///< the last symbolic plan (the one refined last)
   int task_plans = 0;          ///< symbolic plans made
-  /// Times the learned facts were forgotten because together they left no plan (each
-  /// start over is one of the task_plans)
+  /// Times the learned facts were forgotten: together they left no plan (each start over
+  /// is one of the task_plans), or forget_facts_after refinements in a row raised none
   int fact_resets = 0;
   double wall_time_s = 0.0;
   RefinementStats final_refinement;       ///< of the last plan's refinement (Table I's numbers)

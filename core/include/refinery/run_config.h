@@ -56,6 +56,11 @@ struct RefinementSettings {
   /// Return to the task planner once the same new failure facts came this often in one
   /// refinement (randomized only; 0: Algorithm 1's fixed max_iterations alone).
   int return_after_repeats = 0;
+  /// Forget the learned failure facts once this many refinements in a row raised none
+  /// (the same plan refined again each time, its failure one the facts cannot express, such
+  /// as a base pose where the tucked arms meet the table): planning starts over without
+  /// them, as when they leave no plan. 0: only then.
+  int forget_facts_after = 5;
   /// Which failure a refinement that gives up raises as facts: `last` (Algorithm 1) or
   /// `most_frequent` (the new facts its failures named most often; randomized only).
   std::string raise = "last";

@@ -270,6 +270,8 @@ RunConfig runConfigFromYaml(const YAML::Node& root, const fs::path& file, bool w
     r.max_replans = static_cast<int>(refinement.getInt("max_replans", r.max_replans, 0, 10000));
     r.return_after_repeats = static_cast<int>(
         refinement.getInt("return_after_repeats", r.return_after_repeats, 0, 1000000));
+    r.forget_facts_after =
+        static_cast<int>(refinement.getInt("forget_facts_after", r.forget_facts_after, 0, 1000000));
     r.raise = refinement.getChoice("raise", r.raise, {"last", "most_frequent"});
     r.return_rule = refinement.getChoice("return_rule", r.return_rule, {"fixed", "learned"});
     r.resample_rule =

@@ -349,6 +349,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
   // The plan found for each set of facts: a refinement that fails without a new fact (or
   // after a reset) refines the same plan again with fresh samples, without planning again.
   std::map<std::vector<std::string>, TaskPlanResult> plans_by_facts;
+  int refinements_without_news = 0;  // in a row, for forget_facts_after
   for (int attempt = 0; attempt <= max_replans; ++attempt) {
     if (deadline.expired()) return finish(RunStatus::Timeout, "the time limit passed");
     TaskPlanResult plan;
@@ -442,6 +443,7 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
     }
     if (result.status == RefinementResult::Status::Timeout)
       return finish(RunStatus::Timeout, result.message);
+    const std::size_t facts_before = facts.size();
     if (result.last_failure) {
       const std::vector<std::string> raised =
           result.most_frequent_news.empty()
@@ -462,6 +464,16 @@ RunOutcome Pipeline::run(const DomainProblem& problem, std::uint64_t seed, Deadl
       outcome.message = "last failure: " + record.failed_step + ": " + record.failure;
     } else {
       outcome.message = result.message;
+    }
+    // The same facts refined again and again, each refinement raising none: what fails is
+    // something they cannot say, and more of the same plan will not mend it. Forget them.
+    refinements_without_news = facts.size() > facts_before ? 0 : refinements_without_news + 1;
+    const int forget_after = config_.refinement.forget_facts_after;
+    if (forget_after > 0 && refinements_without_news >= forget_after && !facts.empty()) {
+      facts.clear();
+      ++outcome.fact_resets;
+      record.facts_forgotten = true;
+      refinements_without_news = 0;
     }
   }
   return finish(RunStatus::RefinementFailed, "no valid refinement after " +
