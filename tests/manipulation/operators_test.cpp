@@ -1,6 +1,8 @@
 // The operators of the pick-place interface layer through ManipulationPlan, on small
 // hand-built scenes at the paper's table with pr2_lite: a clear pick and place, grasps
-// that cannot work, the failure-to-fact translation, base-pose feasibility.
+// that cannot work, the failure-to-fact translation, base-pose feasibility, the arms'
+// postures for base motion and the idle arm. Over 500 lines because each test builds the
+// small scene it needs next to its assertions; they share tableProblem and the rig.
 #include <gtest/gtest.h>
 
 #include <algorithm>
