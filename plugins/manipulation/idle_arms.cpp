@@ -91,8 +91,7 @@ OperatorResult applyClearingIdleArms(ManipulationPlan::Operator& op, const ArmIn
     if (state == res.settings.tuck_states.end() || !now.scene.heldBy(arm.tip_link).empty())
       return std::nullopt;
     RobotState target = now.robot;
-    for (const auto& [variable, value] : res.robot->groupState(arm.group, state->second))
-      target.setPosition(variable, value);
+    setArmState(target, arm, state->second);
     return target.groupPositions(res.robot->group(arm.group));
   };
   OperatorResult cleared{{}, start, {}, 0, 0.0};  // the arms' motions, one after the other

@@ -38,7 +38,7 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
     // Otherwise it is decided by whether the robot fits tucked.
     for (const ArmInfo& arm : res.arms) {
       // Which arm holds what later in the plan is not known here: as at the start.
-      setArmState(state.robot, arm, baseMotionState(res, state.scene, arm));
+      detail::setArmState(state.robot, arm, baseMotionState(res, state.scene, arm));
     }
     return fitsAmongFixedBodies(state, res, attached);
   }
@@ -88,12 +88,12 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
   // arm cannot get there either way.
   bool armsForBaseMotion(ManipulationResources& res, OperatorResult& out) const {
     if (res.settings.tuck_states.empty()) return true;
-    const OperatorResult before = out;
-    if (armsInOrder(res, /*free_first=*/true, out)) return true;
     const bool some_arm_holds =
         std::any_of(res.arms.begin(), res.arms.end(),
-                    [&](const ArmInfo& a) { return holds(before.end.scene, a); });
-    if (!some_arm_holds || res.arms.size() < 2) return false;
+                    [&](const ArmInfo& a) { return holds(out.end.scene, a); });
+    if (!some_arm_holds || res.arms.size() < 2) return armsInOrder(res, /*free_first=*/true, out);
+    const OperatorResult before = out;  // only where the other order may be needed
+    if (armsInOrder(res, /*free_first=*/true, out)) return true;
     // From where the first order started; its work is spent all the same.
     OperatorResult again{before.outcome, before.end, before.trajectories, 0, 0.0};
     if (armsInOrder(res, /*free_first=*/false, again)) {
@@ -160,15 +160,10 @@ class MoveBaseOperator final : public ManipulationPlan::Operator {
     return (holds(scene, arm) ? res.settings.carry_states : res.settings.tuck_states).at(arm.group);
   }
 
-  static void setArmState(RobotState& robot, const ArmInfo& arm, const std::string& state) {
-    for (const auto& [variable, value] : robot.model().groupState(arm.group, state))
-      robot.setPosition(variable, value);
-  }
-
   bool moveArmTo(ManipulationResources& res, const ArmInfo& arm, const std::string& state,
                  const char* phase, OperatorResult& out) const {
     RobotState target = out.end.robot;
-    setArmState(target, arm, state);
+    detail::setArmState(target, arm, state);
     return moveArm(res, arm, target.groupPositions(res.robot->group(arm.group)), phase, out);
   }
 

@@ -79,6 +79,11 @@ RobotState randomArmSeed(RobotState state, const JointGroup& group, Rng& rng) {
   return state;
 }
 
+void setArmState(RobotState& robot, const ArmInfo& arm, const std::string& state) {
+  for (const auto& [variable, value] : robot.model().groupState(arm.group, state))
+    robot.setPosition(variable, value);
+}
+
 void addCounts(OperatorResult& to, const OperatorResult& from) {
   to.planner_calls += from.planner_calls;
   to.planner_time_s += from.planner_time_s;

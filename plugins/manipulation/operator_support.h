@@ -71,6 +71,9 @@ Trajectory makeTrajectory(const std::string& action, const std::string& phase,
                           const std::string& group, std::vector<Eigen::VectorXd> waypoints,
                           const std::string& object = "", const std::string& arm_group = "");
 
+/// Sets `arm`'s joints in `robot` to the SRDF group_state `state` of its group.
+void setArmState(RobotState& robot, const ArmInfo& arm, const std::string& state);
+
 /// Adds the work counted in `from` (planner calls and time, straight pieces, collision
 /// checks) to `to`.
 void addCounts(OperatorResult& to, const OperatorResult& from);
