@@ -17,6 +17,7 @@ refinery_add_plugin_objects(manipulation_objects INCLUDE_DIR "${PROJECT_SOURCE_D
     reach.cpp
     robot_start.cpp
     scenarios.cpp
+    straight_pieces.cpp
     symbols.cpp
     validation.cpp
     world_sync.cpp)

@@ -123,6 +123,8 @@ ManipulationDomain::ManipulationDomain(const YAML::Node& settings, const PluginC
       reader.getPositive("base_square", operator_settings_.base_square);
   operator_settings_.posture_retries = static_cast<int>(
       reader.getInt("posture_retries", operator_settings_.posture_retries, 0, 100));
+  operator_settings_.cartesian_step =
+      reader.getPositive("cartesian_step", operator_settings_.cartesian_step, true);
   reader.finish();
   for (const auto& arm : arms_) {
     IkOptions arm_options = feasibilityIkOptions(arm);

@@ -53,6 +53,12 @@ struct OperatorSettings {
   double min_standoff = 0.02;         ///< pre-grasp at least this far outside the object
   double check_step = 0.02;           ///< rad: collision checks along straight joint segments
   double grasp_height_margin = 0.03;  ///< grasp at least this far inside the object's height
+  /// The straight pieces (approach, lift, place, retreat) keep the tool frame on its line:
+  /// IK at waypoints this far apart (metres; straight_pieces.h). 0: IK at the piece's end
+  /// only, the arm moving on the joint-space line to it (the tool's path may bow).
+  double cartesian_step = 0.0;
+  /// rad: the most one joint may turn between two waypoints before the piece fails.
+  double cartesian_max_jump = 0.3;
   /// The SRDF group_state each arm (by its group) moves to before the base moves (as a PR2
   /// tucks its arms to drive): `tuck_states` for an arm that holds nothing, `carry_states`
   /// for one that holds an object. Empty: the arms stay as they are.

@@ -6,6 +6,7 @@
 #include <initializer_list>
 
 #include "manipulation/operator_support.h"
+#include "manipulation/straight_pieces.h"
 #include "manipulation/world_sync.h"
 #include "refinery/error.h"
 
@@ -15,6 +16,7 @@ ManipulationPlan::Operator::~Operator() = default;
 
 namespace {
 
+using detail::ArmPath;
 using detail::checkSegment;
 using detail::describe;
 using detail::downwardToolPose;
@@ -22,6 +24,7 @@ using detail::horizontalToolPose;
 using detail::makeTrajectory;
 using detail::PieceResult;
 using detail::planMotion;
+using detail::solveStraightPiece;
 using detail::solveWithPostureRetries;
 
 StepOutcome violation(std::string predicate, std::vector<int> params, std::string detail_text,
@@ -139,46 +142,46 @@ bool solveInto(ManipulationResources& res, RobotState& state, const ArmInfo& arm
 }
 
 /// The motion planner may end a transit whole turns of a continuous joint away from the
-/// IK solution it was asked for (the same pose). Shifts the IK states that follow by the
-/// same turns so that the next piece starts exactly where the transit ended.
+/// IK solution it was asked for (the same pose). Shifts the IK states and the straight
+/// pieces that follow by the same turns so that the next piece starts exactly where the
+/// transit ended.
 void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
-                  std::initializer_list<RobotState*> states) {
+                  std::initializer_list<RobotState*> states,
+                  std::initializer_list<ArmPath*> paths) {
   const Eigen::VectorXd shift = reached - states.begin()[0]->groupPositions(group);
   for (RobotState* state : states)
     state->setGroupPositions(group, state->groupPositions(group) + shift);
+  detail::shiftPaths(shift, paths);
 }
 
-/// Checks a straight piece of `state`'s arm `group` from `from` to `to` (approach, lift,
-/// place, retreat) and counts it, with its collision checks, in `out`.
+/// Checks a straight piece of `state`'s arm `group` along `path` (approach, lift, place,
+/// retreat) and counts it, with its collision checks, in `out`.
 std::optional<CollisionReport> checkPiece(ManipulationResources& res, OperatorResult& out,
                                           const RobotState& state, const JointGroup& group,
-                                          const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+                                          const ArmPath& path) {
   ++out.straight_checks;
-  return checkSegment(*res.world, state, group, from, to, res.settings.check_step,
-                      &out.collision_checks);
-}
-
-/// A straight joint-space piece of an arm from `from` to `to` (approach, lift, place,
-/// retreat), handling `object`.
-Trajectory straightPiece(const std::string& action, const std::string& phase,
-                         const RobotState& from, const RobotState& to, const SceneState& scene,
-                         const std::string& group, const std::string& object) {
-  const JointGroup& g = from.model().group(group);
-  return makeTrajectory(action, phase, from, scene, group,
-                        {from.groupPositions(g), to.groupPositions(g)}, object, group);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    auto hit = checkSegment(*res.world, state, group, path[i - 1], path[i], res.settings.check_step,
+                            &out.collision_checks);
+    if (hit) return hit;
+  }
+  return std::nullopt;
 }
 
 /// The trajectories of a grasp or a putdown: the arm's transit to the pre-pose `a`, then
-/// the straight pieces a -> b (`first`, among the objects as they start) and b -> c
-/// (`second`, among the objects as they end).
+/// the straight pieces `first_path` from `a` (`first`, among the objects as they start)
+/// and `second_path` from `b` (`second`, among the objects as they end).
 void addArmTrajectories(OperatorResult& out, const std::string& action, const std::string& group,
                         const GeometricState& start, const std::vector<Eigen::VectorXd>& transit,
                         const std::string& object, const char* first, const RobotState& a,
-                        const RobotState& b, const char* second, const RobotState& c) {
+                        const ArmPath& first_path, const char* second, const RobotState& b,
+                        const ArmPath& second_path) {
   out.trajectories.push_back(
       makeTrajectory(action, "transit", start.robot, start.scene, group, transit));
-  out.trajectories.push_back(straightPiece(action, first, a, b, start.scene, group, object));
-  out.trajectories.push_back(straightPiece(action, second, b, c, out.end.scene, group, object));
+  out.trajectories.push_back(
+      makeTrajectory(action, first, a, start.scene, group, first_path, object, group));
+  out.trajectories.push_back(
+      makeTrajectory(action, second, b, out.end.scene, group, second_path, object, group));
 }
 
 /// Plans the arm's transit from where it starts to `pre`, among the objects as they start.
@@ -257,6 +260,8 @@ class GraspOperator final : public ManipulationPlan::Operator {
     RobotState pre = start.robot;
     RobotState grasp = start.robot;
     RobotState lift = start.robot;
+    ArmPath approach_path;
+    ArmPath lift_path;
     // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
     const PieceResult approach = solveWithPostureRetries(
@@ -264,14 +269,15 @@ class GraspOperator final : public ManipulationPlan::Operator {
         [&](const RobotState& seed) {
           pre = seed;
           return solveInto(res, pre, b_.arm, poses->pre) &&
-                 (grasp = pre, solveInto(res, grasp, b_.arm, poses->grasp)) &&
-                 (lift = grasp, solveInto(res, lift, b_.arm, poses->lift));
+                 solveStraightPiece(res, b_.arm, pre, poses->pre, poses->grasp, grasp,
+                                    approach_path) &&
+                 solveStraightPiece(res, b_.arm, grasp, poses->grasp, poses->lift, lift, lift_path);
         },
         [&] {
           // The fingers close around it: allowed for the approach only (once attached, the
           // world sync allows the holding hand).
           const detail::HandContactScope touching(*res.world, b_.arm, b_.object);
-          return checkPiece(res, out, pre, arm, pre.groupPositions(arm), grasp.groupPositions(arm));
+          return checkPiece(res, out, pre, arm, approach_path);
         });
     if (!approach.ik_solved) {
       out.outcome = violation("(ik-feasible " + values[gp].name + ")", {gp, b_.base},
@@ -295,7 +301,7 @@ class GraspOperator final : public ManipulationPlan::Operator {
     {
       // It leaves what it stood on: contact allowed for the lift only.
       const detail::SupportContactScope leaving(*res.world, start.scene.scene(), b_.object, below);
-      hit = checkPiece(res, out, grasp, arm, grasp.groupPositions(arm), lift.groupPositions(arm));
+      hit = checkPiece(res, out, grasp, arm, lift_path);
     }
     if (!hit) {
       res.world->setRobotState(lift);
@@ -312,10 +318,10 @@ class GraspOperator final : public ManipulationPlan::Operator {
     const MotionPlanResult transit =
         planTransit(res, b_.arm, start, pre, attached, out, "pre-grasp");
     if (!transit.solved()) return out;
-    continueFrom(transit.path.back(), arm, {&pre, &grasp, &lift});
+    continueFrom(transit.path.back(), arm, {&pre, &grasp, &lift}, {&approach_path, &lift_path});
     out.end.robot = lift;
     addArmTrajectories(out, name(), b_.arm.group, start, transit.path, b_.object, "approach", pre,
-                       grasp, "lift", lift);
+                       approach_path, "lift", grasp, lift_path);
     if (!below.empty()) out.trajectories.back().notes[detail::kNoteSupport] = below;
     return out;
   }
@@ -376,6 +382,7 @@ class PutdownOperator final : public ManipulationPlan::Operator {
     const JointGroup& arm = start.robot.model().group(b_.arm.group);
     RobotState pre = start.robot;
     RobotState place = start.robot;
+    ArmPath place_path;
     // The straight pieces first (see planTransit).
     detail::syncWorld(*res.world, attached, start, res.arms);
     {
@@ -388,12 +395,9 @@ class PutdownOperator final : public ManipulationPlan::Operator {
           [&](const RobotState& seed) {
             pre = seed;
             return solveInto(res, pre, b_.arm, poses.pre) &&
-                   (place = pre, solveInto(res, place, b_.arm, poses.place));
+                   solveStraightPiece(res, b_.arm, pre, poses.pre, poses.place, place, place_path);
           },
-          [&] {
-            return checkPiece(res, out, pre, arm, pre.groupPositions(arm),
-                              place.groupPositions(arm));
-          });
+          [&] { return checkPiece(res, out, pre, arm, place_path); });
       if (!placing.ik_solved) {
         std::vector<int> ik_blame = blame;
         ik_blame.push_back(b_.base);
@@ -428,10 +432,12 @@ class PutdownOperator final : public ManipulationPlan::Operator {
     out.end.scene.detach(b_.object, rest);
     out.end.robot = place;
     detail::syncWorld(*res.world, attached, out.end, res.arms);
+    // The retreat goes back along the place's own line.
+    ArmPath retreat_path = detail::reversed(place_path);
     std::optional<CollisionReport> hit;
     {
       const detail::HandContactScope opening(*res.world, b_.arm, b_.object);  // around it
-      hit = checkPiece(res, out, place, arm, place.groupPositions(arm), pre.groupPositions(arm));
+      hit = checkPiece(res, out, place, arm, retreat_path);
     }
     if (hit) {
       out.outcome = violation("(collision-free retreat " + values[pd].name + ")", blame,
@@ -442,10 +448,10 @@ class PutdownOperator final : public ManipulationPlan::Operator {
     const MotionPlanResult transit =
         planTransit(res, b_.arm, start, pre, attached, out, "pre-place");
     if (!transit.solved()) return out;
-    continueFrom(transit.path.back(), arm, {&pre, &place});
+    continueFrom(transit.path.back(), arm, {&pre, &place}, {&place_path, &retreat_path});
     out.end.robot = pre;
     addArmTrajectories(out, name(), b_.arm.group, start, transit.path, b_.object, "place", pre,
-                       place, "retreat", pre);
+                       place_path, "retreat", place, retreat_path);
     if (!b_.support.empty())
       out.trajectories[out.trajectories.size() - 2].notes[detail::kNoteSupport] = b_.support;
     return out;

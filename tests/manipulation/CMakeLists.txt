@@ -8,4 +8,4 @@ refinery_add_test(manipulation_test LABELS sanitize SOURCES scenarios_test.cpp p
 refinery_add_test(manipulation_robot_start_test LABELS sanitize SOURCES robot_start_test.cpp
   LINK_LIBRARIES stack_objects manipulation_objects)
 refinery_add_test(manipulation_operators_test LABELS sanitize SOURCES operators_test.cpp
-  tool_pose_test.cpp LINK_LIBRARIES manipulation_objects)
+  tool_pose_test.cpp straight_pieces_test.cpp LINK_LIBRARIES manipulation_objects)
