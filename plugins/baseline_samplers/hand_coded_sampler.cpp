@@ -62,6 +62,14 @@ std::vector<ParameterValue> HandCodedSampler::enumerate(const SampleContext& con
     if (bounds.dimension() != 2)
       throw PluginError("baseline sampler: a base parameter needs 2 dimensions");
     const double d = settings_.base_distance;
+    if (settings_.base_headings > 0) {
+      for (int k = 0; k < settings_.base_headings; ++k) {
+        const double angle = M_PI + 2.0 * M_PI * k / settings_.base_headings;
+        values.push_back(
+            clampedInto(bounds, Eigen::Vector2d(d * std::cos(angle), d * std::sin(angle))));
+      }
+      return values;
+    }
     const Eigen::Vector2d spots[] = {{-d, 0.0}, {-d, 0.5 * d}, {-d, -0.5 * d}, {-d, d}, {-d, -d},
                                      {0.0, d},  {0.0, -d},     {d, 0.0},       {d, d},  {d, -d}};
     for (const auto& spot : spots) values.push_back(clampedInto(bounds, spot));
@@ -81,7 +89,7 @@ ParameterValue HandCodedSampler::sample(const SampleContext& context, Rng& rng) 
 /// Settings (all optional): grasp_approaches (8), grasp_standoff (0.10 m), grasp_heights
 /// ([0, 0.05] m above the object's centre), top_grasps (false), top_grasp_height (0.15 m
 /// above the object's centre), putdown_standoff (0.10 m), putdown_height
-/// (0.03 m), base_distance (0.5 m).
+/// (0.03 m), base_distance (0.5 m), base_headings (0: the square's ten spots).
 class HandCodedSamplerFactory final : public SamplerFactory {
  public:
   std::string description() const override {
@@ -103,6 +111,9 @@ class HandCodedSamplerFactory final : public SamplerFactory {
     s.putdown_standoff = reader.getPositive("putdown_standoff", s.putdown_standoff);
     s.putdown_height = reader.get<double>("putdown_height", s.putdown_height);
     s.base_distance = reader.getPositive("base_distance", s.base_distance);
+    s.base_headings = static_cast<int>(reader.getInt("base_headings", s.base_headings, 0, 360));
+    if (s.base_headings == 1 || s.base_headings == 2)
+      reader.failAt("base_headings", "needs 0 (the square's spots) or at least 3");
     reader.finish();
     return std::make_unique<HandCodedSampler>(s);
   }

@@ -6,7 +6,9 @@
 //                  robot's side first), at a fixed standoff, at a few heights; with
 //                  top_grasps, four grasps from straight above;
 //   putdown_pose*: approaches only from the four cardinal directions (-x, +y, -y, +x);
-//   base_pose:     a fixed set of base positions around what the robot approaches.
+//   base_pose:     a fixed set of base positions around what the robot approaches: ten
+//                  spots on a square (the paper's), or with base_headings n, n spots on
+//                  the circle at base_distance.
 // sample() draws uniformly from the set; enumerate() lists it, for backtracking.
 
 #include <vector>
@@ -26,6 +28,13 @@ struct HandCodedSettings {
   double putdown_standoff = 0.10;
   double putdown_height = 0.03;
   double base_distance = 0.5;
+  /// 0: the ten spots of a square around the target, at base_distance straight ahead,
+  /// behind and beside it and 1.41 x base_distance at its corners (the paper's; pr2_lite
+  /// reaches from its 0.71 m corners). n >= 3: n spots on the circle of radius
+  /// base_distance, every 360/n degrees from the -x side, all as far as a robot that must
+  /// stand about base_distance away reaches from (the real PR2 reaches nothing from the
+  /// square's 1.13 m corners at 0.8 m).
+  int base_headings = 0;
 };
 
 class HandCodedSampler final : public ParameterSampler {

@@ -20,7 +20,7 @@ set_target_properties(test_missing_dependency PROPERTIES SKIP_BUILD_RPATH ON)
 
 refinery_add_test(plugin_loader_test LABELS sanitize SOURCES plugin_loader_test.cpp cli_plugins_test.cpp
   in_process_factory_test.cpp
-  uniform_sampler_test.cpp)
+  uniform_sampler_test.cpp baseline_sampler_test.cpp)
 target_compile_definitions(plugin_loader_test PRIVATE TEST_PLUGIN_ROOT="${test_plugin_root}")
 add_dependencies(plugin_loader_test test_good test_throwing test_wrong_abi test_no_registrations
   test_not_a_plugin test_missing_dependency baseline_samplers refinery)
