@@ -3,7 +3,7 @@
 # each a named scenario whose run config is examples/tamp/pr2/<name>.yaml, and tamp.yaml's
 # protocol: 20 test environments (run seeds) per problem, B as the config is, U and L by
 # `overrides:`. The overrides replace each sampler's whole mapping, so the baseline base
-# sampler's `base_distance: 0.8` (tuned to the real PR2) goes with it.
+# sampler's settings (tuned to the real PR2: `base_distance`, `base_headings`) go with it.
 #   refinery bench examples/bench/tamp_pr2.yaml --out /tmp/tamp_pr2 --jobs 2
 seed: 1
 scenarios: [hanoi_3, hanoi_4, hanoi_5, hanoi_6, blocks_03, blocks_05, blocks_08, blocks_10,

@@ -2,7 +2,7 @@
 # tower, block_a at the bottom.
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: stack, posture_retries: 5}
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02}
 problem: {scene: scenes/blocks_05.yaml, tower: [block_e, block_d, block_c, block_b, block_a]}  # top first
 seed: 1
 plugins:

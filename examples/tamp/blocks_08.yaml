@@ -5,7 +5,7 @@ robot: ../models/pr2_lite/pr2_lite.urdf
 # The arm that reached the last block drives with the base as it is unless it would run
 # into the tower the base drives up to: then both arms tuck first (docs/domains.md), into
 # `tucked_apart`, which keeps them 1.5 cm apart (in `tucked` they are under 1 mm apart).
-domain: {plugin: stack, posture_retries: 5, base_motion_arms: {free: tucked_apart, holding: carry, when: needed}}
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02, base_motion_arms: {free: tucked_apart, holding: carry, when: needed}}
 problem: {scene: scenes/blocks_08.yaml, tower: [block_h, block_g, block_f, block_e, block_d, block_c, block_b, block_a]}  # top first
 seed: 1
 plugins:

@@ -3,7 +3,7 @@
 # way; a red stick that blocks a grasp goes to a stash spot (every region no goal names).
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: pick_place, posture_retries: 5}
+domain: {plugin: pick_place, posture_retries: 5, cartesian_step: 0.02}
 problem:
   scene: scenes/clutter.yaml
   goal:

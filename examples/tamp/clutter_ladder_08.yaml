@@ -2,7 +2,7 @@
 # each blue stick onto table3, each green one onto table4, no red sticks.
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: pick_place, posture_retries: 5}
+domain: {plugin: pick_place, posture_retries: 5, cartesian_step: 0.02}
 problem:
   scene: scenes/clutter_ladder_08.yaml
   goal:

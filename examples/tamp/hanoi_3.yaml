@@ -2,7 +2,7 @@
 # wider disc on a narrower one; peg2 and peg1 are the spare spots.
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: stack, posture_retries: 5}
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02}
 problem: {scene: scenes/hanoi_3.yaml, tower: [d1, d2, d3], region: peg3}  # top first; the bottom disc ends on peg3
 seed: 1
 plugins:

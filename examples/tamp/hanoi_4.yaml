@@ -4,7 +4,7 @@ robot: ../models/pr2_lite/pr2_lite.urdf
 # A base motion that fails with an arm (or the disc it holds) in a tower tucks the arms and
 # carries the disc close, and drives again (docs/domains.md, "Tucking only when needed"):
 # 20 of 20 seeds, median 0.10 s and 104 MP calls with it; 1.9 s and 319 without.
-domain: {plugin: stack, posture_retries: 5, base_motion_arms: {free: tucked_apart, holding: carry, when: needed}}
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02, base_motion_arms: {free: tucked_apart, holding: carry, when: needed}}
 problem: {scene: scenes/hanoi_4.yaml, tower: [d1, d2, d3, d4], region: peg3}  # top first
 seed: 1
 plugins:

@@ -5,7 +5,7 @@ robot: ../models/pr2_lite/pr2_lite.urdf
 # carries the disc close, and drives again (docs/domains.md, "Tucking only when needed"):
 # 0 of 10 seeds solved without it, 4 of 10 with it (7 of 20 at 20 seeds; 19 of 20 since
 # the failure-fact changes of docs/RESULTS.md, "facts that are false, or that lead nowhere").
-domain: {plugin: stack, posture_retries: 5, base_motion_arms: {free: tucked_apart, holding: carry, when: needed}}
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02, base_motion_arms: {free: tucked_apart, holding: carry, when: needed}}
 problem: {scene: scenes/hanoi_6.yaml, tower: [d1, d2, d3, d4, d5, d6], region: peg3}  # top first
 seed: 1
 plugins:

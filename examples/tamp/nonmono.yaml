@@ -4,7 +4,7 @@
 # put back.
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: pick_place, posture_retries: 5}
+domain: {plugin: pick_place, posture_retries: 5, cartesian_step: 0.02}
 problem:
   scene: scenes/nonmono.yaml
   goal:

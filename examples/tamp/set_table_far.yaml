@@ -2,7 +2,7 @@
 # robot starts out of reach and drives to the table.
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: pick_place, posture_retries: 5}
+domain: {plugin: pick_place, posture_retries: 5, cartesian_step: 0.02}
 problem:
   scene: scenes/set_table_far.yaml
   goal:

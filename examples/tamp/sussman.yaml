@@ -1,7 +1,7 @@
 # The Sussman anomaly (scenes/sussman.yaml): C on A at the start; build A on B on C.
 # Hand-coded samplers, randomized refinement.
 robot: ../models/pr2_lite/pr2_lite.urdf
-domain: {plugin: stack, posture_retries: 5}
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02}
 problem: {scene: scenes/sussman.yaml, tower: [A, B, C]}  # top first: A on B on C
 seed: 1
 plugins:

@@ -2,7 +2,7 @@
 # tower, block_a at the bottom.
 # Same scene as examples/tamp/blocks_03.yaml (pr2_lite); base poses reach further.
 robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
-domain: {plugin: stack, posture_retries: 5, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
 problem: {scene: ../scenes/blocks_03.yaml, tower: [block_c, block_b, block_a]}  # top first
 seed: 1
 plugins:

@@ -2,7 +2,7 @@
 # each blue stick onto table3, each green one onto table4, no red sticks.
 # Same scene as examples/tamp/clutter_ladder_10.yaml (pr2_lite); base poses reach further.
 robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
-domain: {plugin: pick_place, posture_retries: 5, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+domain: {plugin: pick_place, posture_retries: 5, cartesian_step: 0.02, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
 problem:
   scene: ../scenes/clutter_ladder_10.yaml
   goal:
@@ -24,5 +24,5 @@ plugins:
   samplers:
     grasp_pose: {plugin: baseline}
     putdown_pose: {plugin: baseline}
-    base_pose: {plugin: baseline, base_distance: 0.8}  # hand-tuned to the real PR2's reach (pr2_lite: 0.5 m)
+    base_pose: {plugin: baseline, base_distance: 0.7, base_headings: 8}  # eight spots 0.7 m away: the real PR2 reaches from there (pr2_lite: the square at 0.5 m)
 refinement: {algorithm: randomized, max_iterations: 100, max_replans: 200, time_limit: 60}

@@ -2,7 +2,7 @@
 # wider disc on a narrower one; peg2 and peg1 are the spare spots.
 # Same scene as examples/tamp/hanoi_3.yaml (pr2_lite); base poses reach further.
 robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
-domain: {plugin: stack, posture_retries: 5, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
 problem: {scene: ../scenes/hanoi_3.yaml, tower: [d1, d2, d3], region: peg3}  # top first; the bottom disc ends on peg3
 seed: 1
 plugins:

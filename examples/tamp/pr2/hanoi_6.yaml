@@ -1,7 +1,7 @@
 # The real PR2: tower of Hanoi, 6 discs (scenes/hanoi_6.yaml): 63 moves at the least.
 # Same scene as examples/tamp/hanoi_6.yaml (pr2_lite); base poses reach further.
 robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
-domain: {plugin: stack, posture_retries: 5, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
 problem: {scene: ../scenes/hanoi_6.yaml, tower: [d1, d2, d3, d4, d5, d6], region: peg3}  # top first
 seed: 1
 plugins:

@@ -1,7 +1,7 @@
 # The real PR2: the Sussman anomaly (scenes/sussman.yaml): C on A at the start; build A on B on C.
 # Same scene as examples/tamp/sussman.yaml (pr2_lite); base poses reach further.
 robot: ../../models/pr2/pr2.urdf  # the real PR2, meshes as convex hulls; pr2.srdf beside it
-domain: {plugin: stack, posture_retries: 5, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
+domain: {plugin: stack, posture_retries: 5, cartesian_step: 0.02, base_square: 1.8}  # base poses up to 0.9 m from a target: the real PR2 reaches over a table from about 0.8 m
 problem: {scene: ../scenes/sussman.yaml, tower: [A, B, C]}  # top first: A on B on C
 seed: 1
 plugins:
