@@ -12,5 +12,5 @@ plugins:
   samplers:
     grasp_pose: {plugin: baseline}
     putdown_pose: {plugin: baseline}
-    base_pose: {plugin: baseline, base_distance: 0.8}  # hand-tuned to the real PR2's reach (pr2_lite: 0.5 m)
+    base_pose: {plugin: baseline, base_distance: 0.6}  # the square's corners 0.85 m away: the real PR2 reaches over a tower from nearer than over a table (pr2_lite: 0.5 m)
 refinement: {algorithm: randomized, max_iterations: 100, max_replans: 200, time_limit: 60}
