@@ -3,7 +3,6 @@
 #include "manipulation/operators.h"
 
 #include <cmath>
-#include <initializer_list>
 
 #include "manipulation/operator_support.h"
 #include "manipulation/straight_pieces.h"
@@ -17,7 +16,8 @@ ManipulationPlan::Operator::~Operator() = default;
 namespace {
 
 using detail::ArmPath;
-using detail::checkSegment;
+using detail::checkPiece;
+using detail::continueFrom;
 using detail::describe;
 using detail::downwardToolPose;
 using detail::horizontalToolPose;
@@ -139,33 +139,6 @@ bool solveInto(ManipulationResources& res, RobotState& state, const ArmInfo& arm
   if (!solution) return false;
   state.setGroupPositions(state.model().group(arm.group), *solution);
   return true;
-}
-
-/// The motion planner may end a transit whole turns of a continuous joint away from the
-/// IK solution it was asked for (the same pose). Shifts the IK states and the straight
-/// pieces that follow by the same turns so that the next piece starts exactly where the
-/// transit ended.
-void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
-                  std::initializer_list<RobotState*> states,
-                  std::initializer_list<ArmPath*> paths) {
-  const Eigen::VectorXd shift = reached - states.begin()[0]->groupPositions(group);
-  for (RobotState* state : states)
-    state->setGroupPositions(group, state->groupPositions(group) + shift);
-  detail::shiftPaths(shift, paths);
-}
-
-/// Checks a straight piece of `state`'s arm `group` along `path` (approach, lift, place,
-/// retreat) and counts it, with its collision checks, in `out`.
-std::optional<CollisionReport> checkPiece(ManipulationResources& res, OperatorResult& out,
-                                          const RobotState& state, const JointGroup& group,
-                                          const ArmPath& path) {
-  ++out.straight_checks;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    auto hit = checkSegment(*res.world, state, group, path[i - 1], path[i], res.settings.check_step,
-                            &out.collision_checks);
-    if (hit) return hit;
-  }
-  return std::nullopt;
 }
 
 /// The trajectories of a grasp or a putdown: the arm's transit to the pre-pose `a`, then

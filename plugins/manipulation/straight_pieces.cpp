@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "manipulation/world_sync.h"
 #include "refinery/robot_model.h"
 
 namespace refinery::detail {
@@ -74,7 +75,24 @@ ArmPath reversed(ArmPath path) {
   return path;
 }
 
-void shiftPaths(const Eigen::VectorXd& shift, std::initializer_list<ArmPath*> paths) {
+std::optional<CollisionReport> checkPiece(ManipulationResources& res, OperatorResult& out,
+                                          const RobotState& state, const JointGroup& group,
+                                          const ArmPath& path) {
+  ++out.straight_checks;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    auto hit = checkSegment(*res.world, state, group, path[i - 1], path[i], res.settings.check_step,
+                            &out.collision_checks);
+    if (hit) return hit;
+  }
+  return std::nullopt;
+}
+
+void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
+                  std::initializer_list<RobotState*> states,
+                  std::initializer_list<ArmPath*> paths) {
+  const Eigen::VectorXd shift = reached - states.begin()[0]->groupPositions(group);
+  for (RobotState* state : states)
+    state->setGroupPositions(group, state->groupPositions(group) + shift);
   for (ArmPath* path : paths)
     for (Eigen::VectorXd& q : *path) q += shift;
 }

@@ -1,12 +1,13 @@
 #pragma once
 // The straight pieces of a grasp or a putdown (approach, lift, place, retreat): the tool
 // frame on a straight line between two poses, as the arm's positions at waypoints along it.
-// Private to this folder (operators.cpp).
+// Private to this folder (operators.cpp): solving, checking and shifting them.
 
 #include <initializer_list>
+#include <optional>
 #include <vector>
 
-#include "manipulation/manipulation_plan.h"
+#include "manipulation/operators.h"
 
 namespace refinery::detail {
 
@@ -30,7 +31,17 @@ bool solveStraightPiece(ManipulationResources& res, const ArmInfo& arm, const Ro
 /// `path` in reverse order (a retreat along the place's own line).
 ArmPath reversed(ArmPath path);
 
-/// Adds `shift` to every waypoint of every path (continueFrom's whole turns).
-void shiftPaths(const Eigen::VectorXd& shift, std::initializer_list<ArmPath*> paths);
+/// Checks a straight piece of `state`'s arm `group` along `path` and counts it, with its
+/// collision checks, in `out`; the first collision found, if any.
+std::optional<CollisionReport> checkPiece(ManipulationResources& res, OperatorResult& out,
+                                          const RobotState& state, const JointGroup& group,
+                                          const ArmPath& path);
+
+/// The motion planner may end a transit whole turns of a continuous joint away from the
+/// IK solution it was asked for (the same pose). Shifts the IK states and the straight
+/// pieces that follow by the same turns so that the next piece starts exactly where the
+/// transit ended (`reached`; the first state is the one it was asked for).
+void continueFrom(const Eigen::VectorXd& reached, const JointGroup& group,
+                  std::initializer_list<RobotState*> states, std::initializer_list<ArmPath*> paths);
 
 }  // namespace refinery::detail

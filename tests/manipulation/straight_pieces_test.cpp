@@ -27,16 +27,27 @@ struct PieceRig {
   }
 };
 
+/// The straight piece from the arm's start to 6 cm forward and 8 cm down (10 cm), with
+/// `cartesian_step` `step`: its ends' tool poses `a` and `b`, its last state `to` and its
+/// waypoints; false when it has none.
+bool forwardAndDown(PieceRig& p, double step, Pose& a, Pose& b, RobotState& to,
+                    detail::ArmPath& path) {
+  p.res.settings.cartesian_step = step;
+  const RobotState& from = p.rig.initial().robot;
+  a = p.toolPose(from);
+  b = a;
+  b.translation() += Eigen::Vector3d(0.06, 0.0, -0.08);
+  to = from;
+  return detail::solveStraightPiece(p.res, p.arm, from, a, b, to, path);
+}
+
 TEST(StraightPieces, TheToolKeepsToItsLineAtEveryWaypoint) {
   PieceRig p;
-  p.res.settings.cartesian_step = 0.02;
-  const RobotState from = p.rig.initial().robot;
-  const Pose a = p.toolPose(from);
-  Pose b = a;
-  b.translation() += Eigen::Vector3d(0.06, 0.0, -0.08);  // 10 cm forward and down
+  const RobotState& from = p.rig.initial().robot;
+  Pose a, b;
   RobotState to = from;
   detail::ArmPath path;
-  ASSERT_TRUE(detail::solveStraightPiece(p.res, p.arm, from, a, b, to, path));
+  ASSERT_TRUE(forwardAndDown(p, 0.02, a, b, to, path));
   ASSERT_EQ(path.size(), 6u);  // five waypoints of 2 cm after the start
   EXPECT_TRUE(path.front().isApprox(from.groupPositions(p.group)));
   EXPECT_TRUE(path.back().isApprox(to.groupPositions(p.group)));
@@ -53,14 +64,10 @@ TEST(StraightPieces, TheToolKeepsToItsLineAtEveryWaypoint) {
 
 TEST(StraightPieces, WithoutACartesianStepAPieceIsOneIkSolutionAway) {
   PieceRig p;
-  p.res.settings.cartesian_step = 0.0;
-  const RobotState from = p.rig.initial().robot;
-  const Pose a = p.toolPose(from);
-  Pose b = a;
-  b.translation() += Eigen::Vector3d(0.06, 0.0, -0.08);
-  RobotState to = from;
+  Pose a, b;
+  RobotState to = p.rig.initial().robot;
   detail::ArmPath path;
-  ASSERT_TRUE(detail::solveStraightPiece(p.res, p.arm, from, a, b, to, path));
+  ASSERT_TRUE(forwardAndDown(p, 0.0, a, b, to, path));
   ASSERT_EQ(path.size(), 2u);
   EXPECT_LT((p.toolPose(to).translation() - b.translation()).norm(), 2e-3);
 }
